@@ -1,0 +1,58 @@
+cmake_minimum_required(VERSION 3.25)
+project(eikon
+  VERSION 0.1.0
+  DESCRIPTION "Eikonal solvers and Fast Marching Learning"
+  LANGUAGES CXX)
+
+# Options default to ON only when eikon is the top-level project, so that
+# add_subdirectory(eikon) in a planner builds just the libraries.
+if(PROJECT_IS_TOP_LEVEL)
+  set(_eikon_top ON)
+else()
+  set(_eikon_top OFF)
+endif()
+option(EIKON_BUILD_APPS "Build the eikon command line" ${_eikon_top})
+option(EIKON_BUILD_TESTS "Build the Catch2 test suite" ${_eikon_top})
+option(EIKON_BUILD_BENCHMARKS "Build the benchmark programs" ${_eikon_top})
+option(EIKON_INSTALL "Generate install and export rules" ${_eikon_top})
+option(EIKON_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
+set(EIKON_SANITIZE "" CACHE STRING "Sanitizers for eikon's own targets, e.g. address,undefined")
+
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+include(EikonTargetOptions)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Boost 1.74 REQUIRED)
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+
+add_subdirectory(engine)
+add_subdirectory(solvers)
+add_subdirectory(fml)
+
+if(EIKON_BUILD_APPS)
+  add_subdirectory(apps)
+endif()
+if(EIKON_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
+endif()
+if(EIKON_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+if(EIKON_INSTALL)
+  include(GNUInstallDirs)
+  include(CMakePackageConfigHelpers)
+  install(EXPORT eikonTargets
+    NAMESPACE eikon::
+    DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/eikon)
+  configure_package_config_file(cmake/eikonConfig.cmake.in
+    ${CMAKE_CURRENT_BINARY_DIR}/eikonConfig.cmake
+    INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/eikon)
+  write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/eikonConfigVersion.cmake
+    COMPATIBILITY SameMinorVersion)
+  install(FILES
+    ${CMAKE_CURRENT_BINARY_DIR}/eikonConfig.cmake
+    ${CMAKE_CURRENT_BINARY_DIR}/eikonConfigVersion.cmake
+    DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/eikon)
+endif()

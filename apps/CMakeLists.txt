@@ -1,0 +1,21 @@
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(PNG REQUIRED)
+find_package(xtensor REQUIRED)
+
+# The subcommands live in an internal library so that the test suite can
+# exercise the file formats and value parsers directly. It is not installed.
+add_library(eikon_cli STATIC
+  cmd_solvers.cpp cmd_solve.cpp cli_parse.cpp speed_spec.cpp npy_io.cpp png_image.cpp)
+target_include_directories(eikon_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(eikon_cli
+  PUBLIC eikon::solvers eikon::fml
+  PRIVATE nlohmann_json::nlohmann_json PNG::PNG xtensor)
+eikon_target_options(eikon_cli)
+
+add_executable(eikon main.cpp)
+target_link_libraries(eikon PRIVATE eikon_cli CLI11::CLI11)
+eikon_target_options(eikon)
+if(EIKON_INSTALL)
+  install(TARGETS eikon RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endif()

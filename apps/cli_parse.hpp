@@ -1,0 +1,27 @@
+#pragma once
+// Parsing of the command line's small value syntaxes ("1001x1001", "3,4", "a:b:c").
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace eikon::apps {
+
+/// Splits on @p sep; "a,,b" gives an empty middle field.
+std::vector<std::string> split(std::string_view text, char sep);
+
+/// A whole-string integer or number; throws eikon::InvalidArgument naming @p what.
+std::int64_t parseInt(std::string_view text, std::string_view what);
+double parseDouble(std::string_view text, std::string_view what);
+
+/// "1001x1001[x...]": 2 to 4 positive extents.
+std::vector<std::int64_t> parseShape(std::string_view text);
+
+/// "i,j[,...]": exactly @p dims integers.
+std::vector<std::int64_t> parseCell(std::string_view text, std::size_t dims, std::string_view what);
+
+/// "H" (every axis) or "H0,H1,...": @p dims spacings.
+std::vector<double> parseSpacing(std::string_view text, std::size_t dims);
+
+}  // namespace eikon::apps

@@ -1,0 +1,225 @@
+#include "cli_parse.hpp"
+#include "commands.hpp"
+#include "npy_io.hpp"
+#include "png_image.hpp"
+#include "speed_spec.hpp"
+
+#include "eikon/engine/error.hpp"
+#include "eikon/solvers/registry.hpp"
+
+#include <nlohmann/json.hpp>
+#include <sys/resource.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <cstdio>
+#include <iostream>
+#include <limits>
+
+namespace eikon::apps {
+
+namespace {
+
+std::size_t peakRssBytes() {
+  rusage usage{};
+  ::getrusage(RUSAGE_SELF, &usage);
+  return static_cast<std::size_t>(usage.ru_maxrss) * 1024u;
+}
+
+template <int N>
+engine::Coord<N> toCoord(const std::vector<std::int64_t>& v) {
+  engine::Coord<N> c;
+  for (int a = 0; a < N; ++a) c[a] = v[a];
+  return c;
+}
+
+struct ErrorStats {
+  double maxErr = 0.0;
+  double meanErr = 0.0;
+};
+
+// Error against T(x) = min_s (value_s + |x - x_s| / F), the exact solution for
+// uniform speed F, over every cell the solve reached.
+template <int N>
+ErrorStats exactError(const engine::DenseGrid<double, N>& arrival, const solvers::Problem<engine::DenseGrid<double, N>>& p,
+                      double speed) {
+  const auto& layout = arrival.layout();
+  std::vector<engine::WorldPoint<N>> at;
+  for (const auto& s : p.sources()) at.push_back(layout.geometry().worldOf(layout.cellOf(s.index)));
+  ErrorStats e;
+  std::int64_t counted = 0;
+  for (engine::Index i = 0; i < arrival.size(); ++i) {
+    const double t = arrival[i];
+    if (!std::isfinite(t)) continue;
+    const engine::WorldPoint<N> x = layout.geometry().worldOf(layout.cellOf(i));
+    double exact = std::numeric_limits<double>::infinity();
+    for (std::size_t k = 0; k < at.size(); ++k) {
+      exact = std::min(exact, p.sources()[k].value + (x - at[k]).norm() / speed);
+    }
+    const double err = std::abs(t - exact);
+    e.maxErr = std::max(e.maxErr, err);
+    e.meanErr += err;
+    ++counted;
+  }
+  if (counted > 0) e.meanErr /= static_cast<double>(counted);
+  return e;
+}
+
+// The 2-D slice through axes 0 and 1 at @p through (the other coordinates fixed).
+template <int N>
+void writeSlicePng(const std::string& path, const engine::DenseGrid<double, N>& arrival,
+                   const engine::DenseGrid<double, N>& speed, engine::Coord<N> through) {
+  const auto& layout = arrival.layout();
+  const std::int64_t rows = layout.shape()[0];
+  const std::int64_t cols = layout.shape()[1];
+  std::vector<double> t(static_cast<std::size_t>(rows * cols));
+  std::vector<double> f(t.size());
+  for (std::int64_t i = 0; i < rows; ++i) {
+    for (std::int64_t j = 0; j < cols; ++j) {
+      through[0] = i;
+      through[1] = j;
+      const engine::Index k = layout.indexOf(through);
+      t[i * cols + j] = arrival[k];
+      f[i * cols + j] = speed[k];
+    }
+  }
+  writePng(path, renderArrival(t, f, rows, cols));
+}
+
+template <int N>
+int solveIn(const SolveArgs& args, const std::vector<std::int64_t>& shapeVec) {
+  using Grid = engine::DenseGrid<double, N>;
+  std::array<double, N> spacing = engine::GridGeometry<N>::unitSpacing();
+  if (!args.spacing.empty()) {
+    const auto h = parseSpacing(args.spacing, N);
+    std::copy(h.begin(), h.end(), spacing.begin());
+  }
+  const engine::GridGeometry<N> geometry(toCoord<N>(shapeVec), spacing);
+
+  // Cheap checks first, so that bad input fails before large allocations.
+  solvers::ParamSet params;
+  for (const auto& text : args.params) {
+    const solvers::ParamSet parsed = solvers::ParamSet::parse(text);
+    for (const auto& [k, v] : parsed.values()) params.set(k, v);
+  }
+  const auto info = solvers::Registry::global().info(args.solver);
+  if (args.order != 0) {
+    if (args.order < 1 || args.order > info.traits.order) {
+      throw InvalidArgument("solver '" + info.name + "' offers order 1" +
+                            (info.traits.order > 1 ? " to " + std::to_string(info.traits.order) : "") +
+                            ", not " + std::to_string(args.order));
+    }
+    // Solvers without an "order" parameter are first order only.
+    const bool declares = std::any_of(info.params.begin(), info.params.end(),
+                                      [](const solvers::ParamSpec& p) { return p.name == "order"; });
+    if (declares) params.set("order", std::to_string(args.order));
+  }
+  std::vector<engine::Coord<N>> sources;
+  for (const auto& s : args.sources) sources.push_back(toCoord<N>(parseCell(s, N, "--source")));
+  std::vector<engine::Coord<N>> targets;
+  for (const auto& s : args.stopAt) targets.push_back(toCoord<N>(parseCell(s, N, "--stop-at")));
+  if (args.threads < 0) throw InvalidArgument("--threads must be 0 (default) or positive");
+  for (const auto& c : sources) {
+    if (!geometry.contains(c)) {
+      throw InvalidArgument("source " + engine::toString<N>(c) + " is outside the " +
+                            engine::shapeString<N>(geometry.shape()) + " grid");
+    }
+  }
+  auto solver = solvers::Registry::global().create<Grid>(args.solver, params);
+
+  SpeedField<N> speed = makeSpeed<N>(args.speed, geometry);
+  solvers::Problem<Grid> problem(speed.grid);
+  for (const auto& c : sources) problem.addSource(c);
+  for (const auto& c : targets) problem.stopWhenAccepted(c);
+  if (args.timeBudget > 0) problem.setTimeBudget(args.timeBudget);
+
+  Grid arrival(geometry, std::numeric_limits<double>::infinity());
+  solvers::SolveOptions options;
+  options.threads = args.threads;
+  const solvers::SolveReport report = solver->solve(problem, arrival, options);
+
+  std::optional<ErrorStats> err;
+  if (speed.uniform && !problem.sources().empty()) err = exactError<N>(arrival, problem, *speed.uniform);
+
+  if (!args.out.empty()) {
+    writeNpy(args.out, shapeVec, arrival.data());
+  }
+  if (!args.png.empty()) {
+    engine::Coord<N> through{};
+    for (int a = 0; a < N; ++a) through[a] = geometry.shape()[a] / 2;
+    if (!sources.empty()) through = sources.front();
+    writeSlicePng<N>(args.png, arrival, speed.grid, through);
+  }
+
+  const int order = static_cast<int>(params.getInt("order", 1, 1, 9));
+  if (args.json) {
+    nlohmann::json j = {{"solver", info.name},
+                        {"dims", N},
+                        {"grid", shapeVec},
+                        {"spacing", spacing},
+                        {"cells", geometry.cellCount()},
+                        {"threads", report.threads},
+                        {"order", order},
+                        {"speed", args.speed},
+                        {"status", solvers::toString(report.status)},
+                        {"stop_reason", solvers::toString(report.stopReason)},
+                        {"accepted", report.acceptedCells},
+                        {"unreachable", report.unreachableCells},
+                        {"iterations", report.iterations},
+                        {"updates", report.updates},
+                        {"seconds", report.seconds},
+                        {"peak_bytes", report.peakBytes},
+                        {"rss_peak_bytes", peakRssBytes()}};
+    if (err) {
+      j["max_err"] = err->maxErr;
+      j["mean_err"] = err->meanErr;
+    }
+    std::cout << j.dump() << "\n";
+  } else {
+    std::printf("solver      %s (%s)\n", info.name.c_str(), info.summary.c_str());
+    std::printf("grid        %s, %lld cells, order %d, speed %s\n", engine::shapeString<N>(geometry.shape()).c_str(),
+                static_cast<long long>(geometry.cellCount()), order, args.speed.c_str());
+    std::printf("status      %s", std::string(solvers::toString(report.status)).c_str());
+    if (report.stopReason != solvers::StopReason::None) {
+      std::printf(" (%s)", std::string(solvers::toString(report.stopReason)).c_str());
+    }
+    std::printf("\naccepted    %lld cells, %lld unreachable\n", static_cast<long long>(report.acceptedCells),
+                static_cast<long long>(report.unreachableCells));
+    std::printf("time        %.4f s on %d thread(s), %s scratch\n", report.seconds, report.threads,
+                engine::formatBytes(static_cast<double>(report.peakBytes)).c_str());
+    if (err) std::printf("error       max %.4g, mean %.4g (against the exact distance)\n", err->maxErr, err->meanErr);
+    if (!args.out.empty()) std::printf("wrote       %s\n", args.out.c_str());
+    if (!args.png.empty()) std::printf("wrote       %s\n", args.png.c_str());
+  }
+  return 0;
+}
+
+}  // namespace
+
+int runSolve(const SolveArgs& args) {
+  if (args.grid.empty()) throw InvalidArgument("--grid is required, e.g. --grid 1001x1001");
+  const auto shape = parseShape(args.grid);
+  switch (shape.size()) {
+    case 2: return solveIn<2>(args, shape);
+    case 3: return solveIn<3>(args, shape);
+    default: return solveIn<4>(args, shape);
+  }
+}
+
+int runDemo(const std::string& outDir) {
+  SolveArgs args;
+  args.grid = "801x801";
+  args.spacing = "0.00125";  // the unit square
+  args.sources = {"700,60"};
+  args.speed = "walls:3";
+  args.out = outDir + "/arrival.npy";
+  args.png = outDir + "/arrival.png";
+  std::error_code ec;
+  std::filesystem::create_directories(outDir, ec);
+  if (ec) throw IoError("cannot create directory '" + outDir + "': " + ec.message());
+  std::printf("eikon demo: fast marching on an 801x801 grid with three walls, each with a gap\n\n");
+  return runSolve(args);
+}
+
+}  // namespace eikon::apps

@@ -1,0 +1,30 @@
+#pragma once
+// The eikon subcommands. Each returns the process exit code and throws
+// eikon::Error (or std::exception) for main to turn into one line on stderr.
+
+#include <string>
+#include <vector>
+
+namespace eikon::apps {
+
+struct SolveArgs {
+  std::string solver = "fmm";
+  std::string grid;
+  std::string spacing;
+  std::vector<std::string> sources;
+  std::string speed = "uniform";
+  int order = 0;  // 0: the solver's default
+  int threads = 0;
+  std::vector<std::string> stopAt;
+  double timeBudget = 0.0;  // 0: none
+  std::vector<std::string> params;
+  std::string out;
+  std::string png;
+  bool json = false;
+};
+
+int runSolvers(bool json);
+int runSolve(const SolveArgs& args);
+int runDemo(const std::string& outDir);
+
+}  // namespace eikon::apps

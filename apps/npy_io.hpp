@@ -1,0 +1,22 @@
+#pragma once
+// NumPy .npy reading and writing for the command line (xtensor's xnpy underneath).
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace eikon::apps {
+
+struct NpyArray {
+  std::vector<std::int64_t> shape;
+  std::vector<double> values;  // C order
+};
+
+/// Reads a float32 or float64 array (either memory order) as doubles in C order.
+/// Throws eikon::IoError naming the file on any failure.
+NpyArray readNpy(const std::string& path);
+
+/// Writes float64 values in C order; the file appears only once complete.
+void writeNpy(const std::string& path, const std::vector<std::int64_t>& shape, const double* values);
+
+}  // namespace eikon::apps

@@ -1,0 +1,128 @@
+#include "speed_spec.hpp"
+
+#include "cli_parse.hpp"
+#include "npy_io.hpp"
+
+#include "eikon/engine/error.hpp"
+
+#include <cmath>
+#include <numbers>
+#include <random>
+
+namespace eikon::apps {
+
+namespace {
+
+bool endsWith(const std::string& s, std::string_view suffix) {
+  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+void expectFields(const std::vector<std::string>& f, std::size_t n, const std::string& spec, const char* form) {
+  if (f.size() != n) throw InvalidArgument("--speed '" + spec + "' must be of the form " + form);
+}
+
+// Visits every cell with its coordinates, without a division per cell.
+template <int N, class FnT>
+void forEachCell(const engine::GridGeometry<N>& g, FnT&& fn) {
+  engine::Coord<N> c{};
+  for (engine::Index i = 0; i < g.cellCount(); ++i) {
+    fn(i, c);
+    for (int a = N - 1; a >= 0; --a) {
+      if (++c[a] < g.shape()[a]) break;
+      c[a] = 0;
+    }
+  }
+}
+
+}  // namespace
+
+template <int N>
+SpeedField<N> makeSpeed(const std::string& spec, const engine::GridGeometry<N>& geometry) {
+  const auto f = split(spec, ':');
+  const std::string& kind = f[0];
+  if (kind == "uniform") {
+    if (f.size() > 2) throw InvalidArgument("--speed '" + spec + "' must be of the form uniform[:F]");
+    const double v = f.size() == 2 ? parseDouble(f[1], "--speed uniform") : 1.0;
+    return {engine::DenseGrid<double, N>(geometry, v), v};
+  }
+  if (kind == "checker") {
+    expectFields(f, 4, spec, "checker:PERIOD:LOW:HIGH");
+    const std::int64_t period = parseInt(f[1], "--speed checker period");
+    if (period < 1) throw InvalidArgument("--speed '" + spec + "': the period must be at least 1 cell");
+    const double lo = parseDouble(f[2], "--speed checker low");
+    const double hi = parseDouble(f[3], "--speed checker high");
+    SpeedField<N> s{engine::DenseGrid<double, N>(geometry), std::nullopt};
+    forEachCell<N>(geometry, [&](engine::Index i, const engine::Coord<N>& c) {
+      std::int64_t parity = 0;
+      for (int a = 0; a < N; ++a) parity += c[a] / period;
+      s.grid[i] = parity % 2 == 0 ? lo : hi;
+    });
+    return s;
+  }
+  if (kind == "random") {
+    expectFields(f, 4, spec, "random:LOW:HIGH:SEED");
+    const double lo = parseDouble(f[1], "--speed random low");
+    const double hi = parseDouble(f[2], "--speed random high");
+    const std::int64_t seed = parseInt(f[3], "--speed random seed");
+    if (!(lo <= hi)) throw InvalidArgument("--speed '" + spec + "': LOW must not exceed HIGH");
+    SpeedField<N> s{engine::DenseGrid<double, N>(geometry), std::nullopt};
+    std::mt19937_64 rng(static_cast<std::uint64_t>(seed));
+    std::uniform_real_distribution<double> dist(lo, hi);
+    for (double& v : s.grid.values()) v = dist(rng);
+    return s;
+  }
+  if (kind == "sine") {
+    expectFields(f, 1, spec, "sine");
+    SpeedField<N> s{engine::DenseGrid<double, N>(geometry), std::nullopt};
+    forEachCell<N>(geometry, [&](engine::Index i, const engine::Coord<N>& c) {
+      double p = 0.5;
+      for (int a = 0; a < N; ++a) {
+        p *= std::sin(2.0 * std::numbers::pi * static_cast<double>(c[a]) / static_cast<double>(geometry.shape()[a]));
+      }
+      s.grid[i] = 1.0 + p;
+    });
+    return s;
+  }
+  if (kind == "walls") {
+    expectFields(f, 2, spec, "walls:K");
+    const std::int64_t walls = parseInt(f[1], "--speed walls count");
+    const std::int64_t across = geometry.shape()[1];
+    const std::int64_t along = geometry.shape()[0];
+    if (walls < 0 || walls >= across / 2) {
+      throw InvalidArgument("--speed '" + spec + "': between 0 and " + std::to_string(across / 2 - 1) +
+                            " walls fit across axis 1 of this grid");
+    }
+    const std::int64_t gap = std::max<std::int64_t>(1, along / 8);
+    SpeedField<N> s{engine::DenseGrid<double, N>(geometry, 1.0), std::nullopt};
+    forEachCell<N>(geometry, [&](engine::Index i, const engine::Coord<N>& c) {
+      for (std::int64_t w = 1; w <= walls; ++w) {
+        if (c[1] != w * across / (walls + 1)) continue;
+        const bool gapAtStart = w % 2 == 0;
+        const bool inGap = gapAtStart ? c[0] < gap : c[0] >= along - gap;
+        if (!inGap) s.grid[i] = 0.0;
+      }
+    });
+    if (walls == 0) s.uniform = 1.0;
+    return s;
+  }
+  if (endsWith(spec, ".npy")) {
+    const NpyArray a = readNpy(spec);
+    const std::vector<std::int64_t> expected(geometry.shape().begin(), geometry.shape().end());
+    if (a.shape != expected) {
+      std::string got;
+      for (std::size_t k = 0; k < a.shape.size(); ++k) got += (k ? "x" : "") + std::to_string(a.shape[k]);
+      throw InvalidArgument("speed file '" + spec + "' has shape " + (got.empty() ? "()" : got) +
+                            " but the grid is " + engine::shapeString<N>(geometry.shape()));
+    }
+    SpeedField<N> s{engine::DenseGrid<double, N>(geometry), std::nullopt};
+    std::copy(a.values.begin(), a.values.end(), s.grid.values().begin());
+    return s;
+  }
+  throw InvalidArgument("unknown --speed '" + spec + "'; expected " + speedSpecHelp);
+}
+
+template SpeedField<2> makeSpeed<2>(const std::string&, const engine::GridGeometry<2>&);
+template SpeedField<3> makeSpeed<3>(const std::string&, const engine::GridGeometry<3>&);
+template SpeedField<4> makeSpeed<4>(const std::string&, const engine::GridGeometry<4>&);
+
+}  // namespace eikon::apps

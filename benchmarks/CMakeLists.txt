@@ -1,0 +1,1 @@
+# Benchmarks: see README.md in this folder.

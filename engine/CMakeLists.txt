@@ -1,0 +1,3 @@
+eikon_add_library(engine
+  SOURCES src/memory.cpp
+  PUBLIC_LINK Eigen3::Eigen)

@@ -1,0 +1,91 @@
+#pragma once
+/// @file
+/// @brief A field stored densely, one value per cell.
+
+#include "eikon/engine/dense_layout.hpp"
+#include "eikon/engine/memory.hpp"
+
+#include <algorithm>
+#include <new>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace eikon::engine {
+
+/// @brief One value per cell of an N-D grid, in row-major order.
+///
+/// A grid is a single field (speed, arrival time, per-cell solver state): the
+/// solver keeps its scratch in grids of its own (`Rebind<U>`), never inside the
+/// grids it is given, so concurrent solves on one speed field are safe.
+///
+/// @tparam T value type (double for fields; solvers rebind to their state types).
+/// @tparam N dimensions, 2 to 4.
+template <class T, int N>
+class DenseGrid {
+ public:
+  using value_type = T;
+  using LayoutType = DenseLayout<N>;
+  static constexpr int dims = N;
+  template <class U>
+  using Rebind = DenseGrid<U, N>;
+
+  /// @throw eikon::ResourceError if the values do not fit in physical memory.
+  explicit DenseGrid(const GridGeometry<N>& geometry, const T& initial = T{})
+      : DenseGrid(LayoutType(geometry), initial) {}
+
+  explicit DenseGrid(const LayoutType& layout, const T& initial = T{}) : layout_(layout) {
+    const double bytes = static_cast<double>(layout_.indexSpace()) * sizeof(T);
+    const std::string what =
+        "a " + shapeString<N>(layout_.shape()) + " grid of " + std::to_string(sizeof(T)) + "-byte values";
+    checkAllocation(bytes, what);
+    try {
+      values_.assign(static_cast<std::size_t>(layout_.indexSpace()), initial);
+    } catch (const std::bad_alloc&) {
+      throw ResourceError(what + " (" + formatBytes(bytes) + ") could not be allocated");
+    }
+  }
+
+  const LayoutType& layout() const { return layout_; }
+  const GridGeometry<N>& geometry() const { return layout_.geometry(); }
+  Index size() const { return layout_.indexSpace(); }
+  std::size_t bytes() const { return values_.size() * sizeof(T); }
+
+  T get(Index i) const { return values_[static_cast<std::size_t>(i)]; }
+  void set(Index i, const T& v) { values_[static_cast<std::size_t>(i)] = v; }
+  T& operator[](Index i) { return values_[static_cast<std::size_t>(i)]; }
+  const T& operator[](Index i) const { return values_[static_cast<std::size_t>(i)]; }
+
+  /// Bounds-checked access by cell.
+  /// @throw eikon::InvalidArgument if @p cell is outside the grid.
+  const T& at(const Coord<N>& cell) const { return values_[checkedIndex(cell)]; }
+  T& at(const Coord<N>& cell) { return values_[checkedIndex(cell)]; }
+
+  void fill(const T& v) { std::fill(values_.begin(), values_.end(), v); }
+
+  T* data() { return values_.data(); }
+  const T* data() const { return values_.data(); }
+  std::span<T> values() { return values_; }
+  std::span<const T> values() const { return values_; }
+
+ private:
+  std::size_t checkedIndex(const Coord<N>& cell) const {
+    if (!layout_.geometry().contains(cell)) {
+      throw InvalidArgument("cell " + toString<N>(cell) + " is outside the " +
+                            shapeString<N>(layout_.shape()) + " grid");
+    }
+    return static_cast<std::size_t>(layout_.indexOf(cell));
+  }
+
+  LayoutType layout_;
+  std::vector<T> values_;
+};
+
+using DenseGrid2d = DenseGrid<double, 2>;
+using DenseGrid3d = DenseGrid<double, 3>;
+using DenseGrid4d = DenseGrid<double, 4>;
+using DenseGrid2f = DenseGrid<float, 2>;
+using DenseGrid3f = DenseGrid<float, 3>;
+using DenseGrid4f = DenseGrid<float, 4>;
+
+}  // namespace eikon::engine

@@ -1,0 +1,110 @@
+#pragma once
+/// @file
+/// @brief Shape, spacing and placement of an N-D grid in world coordinates.
+
+#include "eikon/engine/coord.hpp"
+#include "eikon/engine/error.hpp"
+
+#include <cmath>
+#include <limits>
+#include <string>
+
+namespace eikon::engine {
+
+/// @brief Cells per axis, spacing per axis and the world position of cell 0.
+///
+/// Cell `c` has its centre at `origin + c ⊙ spacing` (component-wise). The
+/// geometry owns no values: every field on the grid (speed, arrival, per-cell
+/// state) is a separate array sharing one geometry, and both dense and tiled
+/// layouts are built on it.
+///
+/// @tparam N number of dimensions, 2 to 4.
+template <int N>
+class GridGeometry {
+  static_assert(N >= 2 && N <= 4, "eikon grids have 2, 3 or 4 dimensions");
+
+ public:
+  static constexpr int dims = N;
+
+  /// @param shape cells per axis, each at least 1.
+  /// @param spacing cell size per axis, each finite and > 0.
+  /// @param origin world position of the centre of cell (0, ..., 0).
+  /// @throw eikon::InvalidArgument on a non-positive extent or spacing, a
+  ///        non-finite origin, or a cell count that overflows a 64-bit index.
+  explicit GridGeometry(const Coord<N>& shape, const std::array<double, N>& spacing = unitSpacing(),
+                        const WorldPoint<N>& origin = WorldPoint<N>::Zero())
+      : shape_(shape), spacing_(spacing), origin_(origin) {
+    cellCount_ = 1;
+    for (int a = 0; a < N; ++a) {
+      if (shape_[a] < 1) {
+        throw InvalidArgument("grid extent along axis " + std::to_string(a) + " is " +
+                              std::to_string(shape_[a]) + "; every axis needs at least 1 cell");
+      }
+      if (!(std::isfinite(spacing_[a]) && spacing_[a] > 0.0)) {
+        throw InvalidArgument("grid spacing along axis " + std::to_string(a) + " is " +
+                              std::to_string(spacing_[a]) + "; it must be finite and positive");
+      }
+      if (!std::isfinite(origin_[a])) {
+        throw InvalidArgument("grid origin along axis " + std::to_string(a) + " is not finite");
+      }
+      if (cellCount_ > std::numeric_limits<Index>::max() / shape_[a]) {
+        throw InvalidArgument("grid " + shapeString<N>(shape_) +
+                              " has more cells than a 64-bit index can address");
+      }
+      cellCount_ *= shape_[a];
+    }
+  }
+
+  static std::array<double, N> unitSpacing() {
+    std::array<double, N> h;
+    h.fill(1.0);
+    return h;
+  }
+
+  const Coord<N>& shape() const { return shape_; }
+  std::int64_t extent(int axis) const { return shape_[axis]; }
+  const std::array<double, N>& spacing() const { return spacing_; }
+  const WorldPoint<N>& origin() const { return origin_; }
+  std::int64_t cellCount() const { return cellCount_; }
+
+  bool contains(const Coord<N>& cell) const {
+    for (int a = 0; a < N; ++a) {
+      if (cell[a] < 0 || cell[a] >= shape_[a]) return false;
+    }
+    return true;
+  }
+
+  /// World position of the centre of @p cell (which may lie outside the grid).
+  WorldPoint<N> worldOf(const Coord<N>& cell) const {
+    WorldPoint<N> p;
+    for (int a = 0; a < N; ++a) p[a] = origin_[a] + static_cast<double>(cell[a]) * spacing_[a];
+    return p;
+  }
+
+  /// Fractional cell coordinates of a world point (cell centres are integers).
+  WorldPoint<N> continuousCellOf(const WorldPoint<N>& point) const {
+    WorldPoint<N> c;
+    for (int a = 0; a < N; ++a) c[a] = (point[a] - origin_[a]) / spacing_[a];
+    return c;
+  }
+
+  /// The cell whose centre is nearest to @p point; it may lie outside the grid.
+  Coord<N> nearestCellOf(const WorldPoint<N>& point) const {
+    const WorldPoint<N> c = continuousCellOf(point);
+    Coord<N> cell;
+    for (int a = 0; a < N; ++a) cell[a] = static_cast<std::int64_t>(std::llround(c[a]));
+    return cell;
+  }
+
+  friend bool operator==(const GridGeometry& x, const GridGeometry& y) {
+    return x.shape_ == y.shape_ && x.spacing_ == y.spacing_ && x.origin_ == y.origin_;
+  }
+
+ private:
+  Coord<N> shape_;
+  std::array<double, N> spacing_;
+  WorldPoint<N> origin_;
+  std::int64_t cellCount_ = 0;
+};
+
+}  // namespace eikon::engine

@@ -1,0 +1,30 @@
+#pragma once
+/// @file
+/// @brief Guards against allocations the machine cannot hold.
+///
+/// On Linux a huge std::vector may be granted lazily and the process killed
+/// later when the pages are touched; checking the size against physical memory
+/// first turns that into a clear ResourceError.
+
+#include <cstddef>
+#include <string_view>
+
+namespace eikon::engine {
+
+/// Physical memory of the machine in bytes (0 if it cannot be determined).
+std::size_t physicalMemoryBytes();
+
+/// Memory that can be allocated now without swapping (MemAvailable on Linux;
+/// physical memory elsewhere).
+std::size_t availableMemoryBytes();
+
+/// Human-readable size, e.g. "1.50 GiB".
+std::string formatBytes(double bytes);
+
+/// @brief Throws ResourceError if @p bytes exceed the memory available now.
+/// @param bytes the size of the allocation about to be made.
+/// @param what names the allocation in the message ("a 100000x100000 grid of 8-byte values").
+/// @throw eikon::ResourceError naming @p what, the size and the machine's memory.
+void checkAllocation(double bytes, std::string_view what);
+
+}  // namespace eikon::engine

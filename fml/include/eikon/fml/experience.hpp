@@ -1,0 +1,54 @@
+#pragma once
+/// @file
+/// @brief Demonstrations: the experience Fast Marching Learning learns from.
+///
+/// Gómez, Álvarez, Garrido, Moreno, "Fast Marching-based globally stable
+/// motion learning", Soft Computing 21(10), 2017, §3 (Algorithm 1, step 1):
+/// K demonstrations, each a sequence of N-D points; the goal of the learned
+/// motion is the centroid of the demonstrations' final points.
+
+#include "eikon/engine/coord.hpp"
+
+#include <utility>
+#include <vector>
+
+namespace eikon::fml {
+
+/// One demonstration: points in world coordinates with optional time stamps.
+template <int N>
+struct Demonstration {
+  std::vector<engine::WorldPoint<N>> points;
+  std::vector<double> times;  ///< empty, or one non-decreasing time stamp per point
+};
+
+/// @brief A validated set of demonstrations.
+/// @tparam N workspace dimension, 2 to 4.
+template <int N>
+class Experience {
+  static_assert(N >= 2 && N <= 4, "demonstrations are 2-, 3- or 4-dimensional");
+
+ public:
+  /// @throw eikon::InvalidArgument naming the demonstration (0-based) and point
+  ///        if there are no demonstrations, a demonstration has no point, a
+  ///        coordinate or time is not finite, the times do not match the points
+  ///        in number, or the times decrease.
+  explicit Experience(std::vector<Demonstration<N>> demonstrations);
+
+  const std::vector<Demonstration<N>>& demonstrations() const { return demonstrations_; }
+  std::size_t size() const { return demonstrations_.size(); }
+
+  /// Centroid of the demonstrations' final points (the paper's goal).
+  engine::WorldPoint<N> goal() const;
+
+  /// Component-wise minimum and maximum over every point.
+  std::pair<engine::WorldPoint<N>, engine::WorldPoint<N>> bounds() const;
+
+ private:
+  std::vector<Demonstration<N>> demonstrations_;
+};
+
+extern template class Experience<2>;
+extern template class Experience<3>;
+extern template class Experience<4>;
+
+}  // namespace eikon::fml

@@ -1,0 +1,63 @@
+#include "eikon/fml/experience.hpp"
+
+#include "eikon/engine/error.hpp"
+
+#include <cmath>
+#include <string>
+
+namespace eikon::fml {
+
+template <int N>
+Experience<N>::Experience(std::vector<Demonstration<N>> demonstrations)
+    : demonstrations_(std::move(demonstrations)) {
+  if (demonstrations_.empty()) throw InvalidArgument("no demonstrations given");
+  for (std::size_t d = 0; d < demonstrations_.size(); ++d) {
+    const Demonstration<N>& demo = demonstrations_[d];
+    const std::string name = "demonstration " + std::to_string(d);
+    if (demo.points.empty()) throw InvalidArgument(name + " has no points");
+    for (std::size_t k = 0; k < demo.points.size(); ++k) {
+      if (!demo.points[k].allFinite()) {
+        throw InvalidArgument(name + ", point " + std::to_string(k) + " has a non-finite coordinate");
+      }
+    }
+    if (demo.times.empty()) continue;
+    if (demo.times.size() != demo.points.size()) {
+      throw InvalidArgument(name + " has " + std::to_string(demo.points.size()) + " points but " +
+                            std::to_string(demo.times.size()) + " time stamps");
+    }
+    for (std::size_t k = 0; k < demo.times.size(); ++k) {
+      if (!std::isfinite(demo.times[k])) {
+        throw InvalidArgument(name + ", time stamp " + std::to_string(k) + " is not finite");
+      }
+      if (k > 0 && demo.times[k] < demo.times[k - 1]) {
+        throw InvalidArgument(name + ", time stamp " + std::to_string(k) + " goes back in time");
+      }
+    }
+  }
+}
+
+template <int N>
+engine::WorldPoint<N> Experience<N>::goal() const {
+  engine::WorldPoint<N> sum = engine::WorldPoint<N>::Zero();
+  for (const Demonstration<N>& demo : demonstrations_) sum += demo.points.back();
+  return sum / static_cast<double>(demonstrations_.size());
+}
+
+template <int N>
+std::pair<engine::WorldPoint<N>, engine::WorldPoint<N>> Experience<N>::bounds() const {
+  engine::WorldPoint<N> lo = demonstrations_.front().points.front();
+  engine::WorldPoint<N> hi = lo;
+  for (const Demonstration<N>& demo : demonstrations_) {
+    for (const engine::WorldPoint<N>& p : demo.points) {
+      lo = lo.cwiseMin(p);
+      hi = hi.cwiseMax(p);
+    }
+  }
+  return {lo, hi};
+}
+
+template class Experience<2>;
+template class Experience<3>;
+template class Experience<4>;
+
+}  // namespace eikon::fml

@@ -1,0 +1,154 @@
+#pragma once
+/// @file
+/// @brief Fast marching with a Boost.Heap priority queue.
+///
+/// Sethian, "A fast marching level set method for monotonically advancing
+/// fronts", PNAS 93(4), 1996; Tsitsiklis, "Efficient algorithms for globally
+/// optimal trajectories", IEEE TAC 40(9), 1995.
+///
+/// Contract: cells are accepted in increasing arrival order; a cell's value is
+/// computed from accepted (frozen) neighbours only, with the upwind update of
+/// local_update.hpp, so the result is the exact solution of the discrete
+/// upwind scheme (trait `exact`). O(n log n) for n reached cells.
+/// Parameters: `order` (1 or 2, default 1).
+
+#include "eikon/engine/stencil.hpp"
+#include "eikon/solvers/allocation_tally.hpp"
+#include "eikon/solvers/eikonal_solver.hpp"
+#include "eikon/solvers/heap_policy.hpp"
+#include "eikon/solvers/local_update.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdint>
+#include <limits>
+#include <utility>
+#include <vector>
+
+namespace eikon::solvers {
+
+/// Per-cell state of the marching solvers.
+enum class CellState : std::uint8_t { Far = 0, Narrow = 1, Frozen = 2 };
+
+/// @brief Sethian's fast marching method on any grid, the heap a policy.
+/// @tparam GridT the field grid type.
+/// @tparam HeapPolicyT one of the heap policies of heap_policy.hpp.
+template <engine::FieldGrid GridT, class HeapPolicyT>
+class FmmSolver final : public EikonalSolver<GridT> {
+ public:
+  /// The parameters FmmSolver reads.
+  static std::vector<ParamSpec> paramSpecs() {
+    return {{"order", "1", "accuracy order: 1, or 2 (second-order upwind where two frozen neighbours allow)"}};
+  }
+
+  /// @throw eikon::InvalidArgument if `order` is not 1 or 2.
+  FmmSolver(SolverInfo info, const ParamSet& params)
+      : info_(std::move(info)), order_(static_cast<int>(params.getInt("order", 1, 1, 2))) {}
+
+  const SolverInfo& info() const override { return info_; }
+
+  SolveReport solve(const Problem<GridT>& problem, GridT& arrival, const SolveOptions& /*options*/) override {
+    using Clock = std::chrono::steady_clock;
+    constexpr int n = GridT::dims;
+    constexpr double inf = std::numeric_limits<double>::infinity();
+    using Heap = typename HeapPolicyT::template Heap<HeapNode, HeapNodeCompare, CountingAllocator<HeapNode>>;
+    using Handle = typename Heap::handle_type;
+    using StateGrid = typename GridT::template Rebind<CellState>;
+    using HandleGrid = typename GridT::template Rebind<Handle>;
+
+    const auto start = Clock::now();
+    const std::int64_t passable = validateProblem(problem, arrival);
+    const GridT& speed = problem.speed();
+    const auto& layout = speed.layout();
+    const StopCondition& stop = problem.stop();
+
+    std::array<double, n> invH2;
+    for (int a = 0; a < n; ++a) invH2[a] = 1.0 / (layout.geometry().spacing()[a] * layout.geometry().spacing()[a]);
+
+    std::vector<Index> targets = stop.targets;
+    std::sort(targets.begin(), targets.end());
+    targets.erase(std::unique(targets.begin(), targets.end()), targets.end());
+    std::size_t targetsLeft = targets.size();
+
+    SolveReport report;
+    AllocationTally tally;
+    const ScopedTally scope(tally);
+    arrival.fill(static_cast<typename GridT::value_type>(inf));
+    StateGrid state(layout, CellState::Far);
+    HandleGrid handles(layout);
+    Heap heap;
+
+    // Decrease-key or insert; the arrival grid always holds the queued value.
+    auto offer = [&](Index j, double t) {
+      if (!(t < static_cast<double>(arrival.get(j)))) return;
+      arrival.set(j, static_cast<typename GridT::value_type>(t));
+      if (state.get(j) == CellState::Far) {
+        handles.set(j, heap.push(HeapNode{t, j}));
+        state.set(j, CellState::Narrow);
+      } else {
+        heap.increase(handles.get(j), HeapNode{t, j});
+      }
+    };
+
+    for (const Source& s : problem.sources()) offer(s.index, s.value);
+    if (heap.empty()) {
+      report.status = SolveStatus::NoSources;
+      report.unreachableCells = passable;
+      report.peakBytes = state.bytes() + handles.bytes();
+      report.seconds = std::chrono::duration<double>(Clock::now() - start).count();
+      return report;
+    }
+
+    auto known = [&](Index j) { return state.get(j) == CellState::Frozen; };
+    auto value = [&](Index j) { return static_cast<double>(arrival.get(j)); };
+
+    while (!heap.empty()) {
+      const HeapNode top = heap.top();
+      if (stop.arrivalLimit && top.value > *stop.arrivalLimit) {
+        report.stopReason = StopReason::ArrivalLimit;
+        break;
+      }
+      heap.pop();
+      state.set(top.index, CellState::Frozen);
+      ++report.acceptedCells;
+      if (targetsLeft > 0 && std::binary_search(targets.begin(), targets.end(), top.index) &&
+          --targetsLeft == 0) {
+        report.stopReason = StopReason::TargetReached;
+        break;
+      }
+      if (stop.timeBudgetSeconds && (report.acceptedCells & 511) == 0 &&
+          std::chrono::duration<double>(Clock::now() - start).count() > *stop.timeBudgetSeconds) {
+        report.stopReason = StopReason::TimeBudget;
+        break;
+      }
+      const engine::Coord<n> cell = layout.cellOf(top.index);
+      engine::forEachFaceNeighbour(layout, top.index, cell,
+                                   [&](Index j, const engine::Coord<n>& nbCell, int, int) {
+        if (state.get(j) == CellState::Frozen) return;
+        const double f = static_cast<double>(speed.get(j));
+        if (f <= 0.0) return;
+        ++report.updates;
+        offer(j, upwindUpdate(layout, j, nbCell, f, invH2, order_, value, known));
+      });
+    }
+    report.iterations = report.acceptedCells;
+
+    if (report.stopReason != StopReason::None) {
+      // Queued values are tentative; clear them so that every finite value is final.
+      for (const HeapNode& node : heap) arrival.set(node.index, static_cast<typename GridT::value_type>(inf));
+      report.status = SolveStatus::StoppedEarly;
+    } else {
+      report.unreachableCells = passable - report.acceptedCells;
+      report.status = report.unreachableCells > 0 ? SolveStatus::Unreachable : SolveStatus::Converged;
+    }
+    report.peakBytes = state.bytes() + handles.bytes() + tally.peak;
+    report.seconds = std::chrono::duration<double>(Clock::now() - start).count();
+    return report;
+  }
+
+ private:
+  SolverInfo info_;
+  int order_;
+};
+
+}  // namespace eikon::solvers

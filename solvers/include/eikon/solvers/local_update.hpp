@@ -1,0 +1,136 @@
+#pragma once
+/// @file
+/// @brief The upwind local update shared by every solver.
+///
+/// Discretisation (Sethian 1996, "A fast marching level set method for
+/// monotonically advancing fronts", PNAS 93; Sethian 1999, "Level Set Methods
+/// and Fast Marching Methods", §8 for the second-order variant): for a cell x
+/// with speed F, the Godunov upwind scheme
+///
+///     Σ_a max(D_a⁻T, -D_a⁺T, 0)² = 1 / F²
+///
+/// reduces, per axis a, to one term c_a (t - v_a)² with v_a the smaller known
+/// neighbour value along a. First order: v = T₁, c = 1/h². Second order where
+/// the second neighbour on the same side is known and T₂ ≤ T₁:
+/// v = (4T₁ - T₂)/3, c = 9/(4h²). Terms with v_a ≥ t drop out (the max(…, 0)),
+/// which is why the terms are taken in increasing v and the solution grown one
+/// dimension at a time.
+
+#include "eikon/engine/coord.hpp"
+
+#include <array>
+#include <cmath>
+#include <limits>
+
+namespace eikon::solvers {
+
+/// One upwind axis of the local quadratic: coef · (t - value)².
+struct UpwindTerm {
+  double value;
+  double coef;
+};
+
+/// @brief Solves Σ coef_k (t - value_k)² = rhs over the terms with value_k < t.
+///
+/// Sorts the terms by value and adds them while the current solution exceeds
+/// the next value. At each step the previous solution t_{k-1} > v_k, so the new
+/// quadratic is ≤ rhs at t = v_k and has a real root ≥ v_k: the discriminant is
+/// non-negative in exact arithmetic and is clamped at 0 against round-off.
+/// The quadratic is solved in s = t - v_0, which keeps precision when the
+/// values are large and close together.
+///
+/// @param terms @p count terms, reordered in place.
+/// @param count number of terms (at most the grid dimension).
+/// @param rhs 1/F², > 0.
+/// @return the solution, or +inf if @p count is 0.
+inline double solveUpwind(UpwindTerm* terms, int count, double rhs) {
+  if (count == 0) return std::numeric_limits<double>::infinity();
+  for (int k = 1; k < count; ++k) {
+    const UpwindTerm key = terms[k];
+    int j = k - 1;
+    while (j >= 0 && terms[j].value > key.value) {
+      terms[j + 1] = terms[j];
+      --j;
+    }
+    terms[j + 1] = key;
+  }
+  const double v0 = terms[0].value;
+  double a = terms[0].coef;
+  double b = 0.0;  // Σ c·d with d = v - v0
+  double c = 0.0;  // Σ c·d²
+  double s = std::sqrt(rhs / a);
+  for (int k = 1; k < count; ++k) {
+    const double d = terms[k].value - v0;
+    if (s <= d) break;
+    a += terms[k].coef;
+    b += terms[k].coef * d;
+    c += terms[k].coef * d * d;
+    // a s² - 2 b s + (c - rhs) = 0, larger root.
+    const double disc = b * b - a * (c - rhs);
+    s = (b + std::sqrt(disc > 0.0 ? disc : 0.0)) / a;
+  }
+  return v0 + s;
+}
+
+/// @brief The upwind update of one cell from its known neighbours.
+///
+/// @param layout grid layout (for neighbour indices and borders).
+/// @param index, cell the cell to update, given both ways.
+/// @param speed F at the cell, > 0.
+/// @param invH2 1/h² per axis.
+/// @param order 1 or 2 (second order where two known neighbours allow it).
+/// @param value value(j): the current arrival at index j.
+/// @param known known(j): whether j's value may be used (frozen in FMM).
+/// @return the tentative arrival; +inf if no neighbour is known.
+template <class LayoutT, class ValueFnT, class KnownFnT>
+inline double upwindUpdate(const LayoutT& layout, engine::Index index,
+                           const engine::Coord<LayoutT::dims>& cell, double speed,
+                           const std::array<double, LayoutT::dims>& invH2, int order,
+                           ValueFnT&& value, KnownFnT&& known) {
+  constexpr int n = LayoutT::dims;
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  const auto& shape = layout.shape();
+  std::array<UpwindTerm, n> terms;
+  int count = 0;
+  for (int a = 0; a < n; ++a) {
+    double best = inf;
+    int bestSide = 0;
+    engine::Index bestIndex = 0;
+    if (cell[a] > 0) {
+      const engine::Index j = layout.step(index, cell, a, -1);
+      if (known(j)) {
+        const double v = value(j);
+        if (v < best) { best = v; bestSide = -1; bestIndex = j; }
+      }
+    }
+    if (cell[a] + 1 < shape[a]) {
+      const engine::Index j = layout.step(index, cell, a, +1);
+      if (known(j)) {
+        const double v = value(j);
+        if (v < best) { best = v; bestSide = +1; bestIndex = j; }
+      }
+    }
+    if (bestSide == 0) continue;
+    double termValue = best;
+    double coef = invH2[a];
+    if (order >= 2) {
+      const std::int64_t second = cell[a] + 2 * bestSide;
+      if (second >= 0 && second < shape[a]) {
+        engine::Coord<n> mid = cell;
+        mid[a] += bestSide;
+        const engine::Index j2 = layout.step(bestIndex, mid, a, bestSide);
+        if (known(j2)) {
+          const double t2 = value(j2);
+          if (t2 <= best) {
+            termValue = (4.0 * best - t2) / 3.0;
+            coef = 2.25 * invH2[a];
+          }
+        }
+      }
+    }
+    terms[count++] = {termValue, coef};
+  }
+  return solveUpwind(terms.data(), count, 1.0 / (speed * speed));
+}
+
+}  // namespace eikon::solvers

@@ -1,0 +1,153 @@
+#pragma once
+/// @file
+/// @brief An Eikonal problem: speed field, sources, stop conditions.
+
+#include "eikon/engine/coord.hpp"
+#include "eikon/engine/error.hpp"
+#include "eikon/engine/grid_concept.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace eikon::solvers {
+
+using engine::Index;
+
+/// A cell with an initial arrival value.
+struct Source {
+  Index index = 0;
+  double value = 0.0;
+};
+
+/// @brief Conditions that end a solve before it converges. Solvers whose
+/// traits say `earlyStop` honour them; the others throw if any is set.
+struct StopCondition {
+  /// Stop once every one of these cells has been accepted (final value).
+  std::vector<Index> targets;
+  /// Stop once this much wall time has passed (checked every few hundred cells or per sweep).
+  std::optional<double> timeBudgetSeconds;
+  /// Accept no cell whose arrival exceeds this value: a capped solve, as for a
+  /// distance band of given width.
+  std::optional<double> arrivalLimit;
+
+  bool any() const { return !targets.empty() || timeBudgetSeconds || arrivalLimit; }
+};
+
+/// @brief The boundary-value problem |∇T(x)| F(x) = 1 on a grid, T = value at the sources.
+///
+/// The solution is T(x) = min over sources s of (value_s + geodesic travel
+/// time from s to x): a source whose value another source's wave beats gets the
+/// smaller value. Cells with F = 0 are obstacles and are never entered.
+///
+/// The problem refers to the speed grid, it does not copy it: the grid must
+/// outlive the problem.
+///
+/// @tparam GridT the grid type of the speed field (DenseGrid<double, N>, ...).
+template <engine::FieldGrid GridT>
+class Problem {
+ public:
+  static constexpr int dims = GridT::dims;
+  using CoordType = engine::Coord<dims>;
+
+  explicit Problem(const GridT& speed) : speed_(&speed) {}
+
+  const GridT& speed() const { return *speed_; }
+  const typename GridT::LayoutType& layout() const { return speed_->layout(); }
+
+  /// @brief Adds a source cell with initial arrival @p value.
+  /// @throw eikon::InvalidArgument if @p cell is outside the grid or @p value is not finite.
+  Problem& addSource(const CoordType& cell, double value = 0.0) {
+    requireInside(cell, "source");
+    if (!std::isfinite(value)) {
+      throw InvalidArgument("source " + engine::toString<dims>(cell) + " has a non-finite value");
+    }
+    sources_.push_back({layout().indexOf(cell), value});
+    return *this;
+  }
+
+  std::span<const Source> sources() const { return sources_; }
+
+  /// @brief Stop once @p cell is accepted (several calls: once all are).
+  /// @throw eikon::InvalidArgument if @p cell is outside the grid.
+  Problem& stopWhenAccepted(const CoordType& cell) {
+    requireInside(cell, "stop target");
+    stop_.targets.push_back(layout().indexOf(cell));
+    return *this;
+  }
+
+  /// @throw eikon::InvalidArgument unless @p seconds is finite and > 0.
+  Problem& setTimeBudget(double seconds) {
+    if (!(std::isfinite(seconds) && seconds > 0.0)) {
+      throw InvalidArgument("time budget must be a positive number of seconds, got " +
+                            std::to_string(seconds));
+    }
+    stop_.timeBudgetSeconds = seconds;
+    return *this;
+  }
+
+  /// @throw eikon::InvalidArgument if @p limit is NaN.
+  Problem& setArrivalLimit(double limit) {
+    if (std::isnan(limit)) throw InvalidArgument("arrival limit is NaN");
+    stop_.arrivalLimit = limit;
+    return *this;
+  }
+
+  const StopCondition& stop() const { return stop_; }
+
+ private:
+  void requireInside(const CoordType& cell, const char* what) const {
+    if (!speed_->geometry().contains(cell)) {
+      throw InvalidArgument(std::string(what) + " " + engine::toString<dims>(cell) +
+                            " is outside the " + engine::shapeString<dims>(speed_->geometry().shape()) +
+                            " grid");
+    }
+  }
+
+  const GridT* speed_;
+  std::vector<Source> sources_;
+  StopCondition stop_;
+};
+
+/// @brief The checks every solver makes before it starts; returns the number
+/// of passable (F > 0) cells.
+/// @throw eikon::InvalidArgument if a speed is NaN, negative or infinite (naming
+///        the first such cell), if a source lies on an obstacle, or if
+///        @p arrival does not have the speed grid's layout.
+template <engine::FieldGrid GridT>
+std::int64_t validateProblem(const Problem<GridT>& problem, const GridT& arrival) {
+  constexpr int n = GridT::dims;
+  const GridT& speed = problem.speed();
+  if (!(arrival.layout() == speed.layout())) {
+    throw InvalidArgument("arrival grid " + engine::shapeString<n>(arrival.geometry().shape()) +
+                          " does not match the speed grid " +
+                          engine::shapeString<n>(speed.geometry().shape()));
+  }
+  std::int64_t passable = 0;
+  const Index count = speed.layout().indexSpace();
+  for (Index i = 0; i < count; ++i) {
+    const double f = static_cast<double>(speed.get(i));
+    // One comparison on the common path; the reason is worked out only on failure.
+    if (f >= 0.0 && f <= std::numeric_limits<double>::max()) {
+      passable += f > 0.0;
+      continue;
+    }
+    const std::string cell = engine::toString<n>(speed.layout().cellOf(i));
+    if (std::isnan(f)) throw InvalidArgument("speed at cell " + cell + " is NaN");
+    if (std::isinf(f) && f > 0) throw InvalidArgument("speed at cell " + cell + " is infinite");
+    throw InvalidArgument("speed at cell " + cell + " is negative (" + std::to_string(f) + ")");
+  }
+  for (const Source& s : problem.sources()) {
+    if (!(speed.get(s.index) > 0)) {
+      throw InvalidArgument("source " + engine::toString<n>(speed.layout().cellOf(s.index)) +
+                            " lies on an obstacle (speed 0)");
+    }
+  }
+  return passable;
+}
+
+}  // namespace eikon::solvers

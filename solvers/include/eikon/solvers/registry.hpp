@@ -1,0 +1,102 @@
+#pragma once
+/// @file
+/// @brief Run-time creation of solvers by name.
+
+#include "eikon/engine/dense_grid.hpp"
+#include "eikon/solvers/eikonal_solver.hpp"
+
+#include <functional>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <string_view>
+#include <tuple>
+#include <vector>
+
+namespace eikon::solvers {
+
+/// A list of grid types.
+template <class... GridTs>
+struct GridList {};
+
+/// The grid types every registered solver is instantiated for.
+using SupportedGrids = GridList<engine::DenseGrid2d, engine::DenseGrid3d, engine::DenseGrid4d>;
+
+/// Creates a configured solver for one grid type.
+template <class GridT>
+using SolverFactory =
+    std::function<std::unique_ptr<EikonalSolver<GridT>>(const SolverInfo&, const ParamSet&)>;
+
+/// @brief Solvers by name, each available for every grid in SupportedGrids.
+///
+/// `Registry::global()` holds the built-in solvers (registered explicitly by
+/// registerBuiltinSolvers on first use, not by static initialisers, which
+/// vanish when linked from a static library). Users add their own with add<>().
+/// All member functions are thread-safe.
+class Registry {
+ public:
+  /// An empty registry (for tests, or a user's own selection of solvers).
+  Registry() = default;
+  Registry(const Registry&) = delete;
+  Registry& operator=(const Registry&) = delete;
+
+  /// The process-wide registry, holding the built-in solvers.
+  static Registry& global();
+
+  /// @brief Registers `SolverT<G>` for every grid G under `info.name`.
+  /// `SolverT<G>` must be constructible from (SolverInfo, const ParamSet&).
+  /// @throw eikon::InvalidArgument if the name is empty or already registered.
+  template <template <class> class SolverT>
+  void add(SolverInfo info) {
+    addEntry(Entry{std::move(info), makeFactories<SolverT>(SupportedGrids{})});
+  }
+
+  /// @brief Creates the solver @p name for grids of type @p GridT.
+  /// @throw eikon::InvalidArgument for an unknown name (listing the known
+  ///        ones), an undeclared parameter, or a parameter value out of range.
+  template <class GridT>
+  std::unique_ptr<EikonalSolver<GridT>> create(std::string_view name, const ParamSet& params = {}) const {
+    const Entry entry = find(name);
+    params.checkKnown(entry.info.name, entry.info.params);
+    return std::get<SolverFactory<GridT>>(entry.factories)(entry.info, params);
+  }
+
+  /// @throw eikon::InvalidArgument for an unknown name, listing the known ones.
+  SolverInfo info(std::string_view name) const;
+  bool contains(std::string_view name) const;
+  /// All solvers, in registration order.
+  std::vector<SolverInfo> list() const;
+  std::vector<std::string> names() const;
+
+ private:
+  template <class List>
+  struct FactoryTuple;
+  template <class... GridTs>
+  struct FactoryTuple<GridList<GridTs...>> {
+    using type = std::tuple<SolverFactory<GridTs>...>;
+  };
+  using Factories = typename FactoryTuple<SupportedGrids>::type;
+
+  struct Entry {
+    SolverInfo info;
+    Factories factories;
+  };
+
+  template <template <class> class SolverT, class... GridTs>
+  static Factories makeFactories(GridList<GridTs...>) {
+    return Factories{SolverFactory<GridTs>([](const SolverInfo& info, const ParamSet& params) {
+      return std::unique_ptr<EikonalSolver<GridTs>>(std::make_unique<SolverT<GridTs>>(info, params));
+    })...};
+  }
+
+  void addEntry(Entry entry);
+  Entry find(std::string_view name) const;
+
+  mutable std::mutex mutex_;
+  std::vector<Entry> entries_;
+};
+
+/// Registers eikon's built-in solvers into @p registry.
+void registerBuiltinSolvers(Registry& registry);
+
+}  // namespace eikon::solvers
