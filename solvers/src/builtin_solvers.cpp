@@ -13,6 +13,10 @@ template <class GridT>
 using FmmFibonacci = FmmSolver<GridT, FibonacciHeapPolicy>;
 template <class GridT>
 using FmmPairing = FmmSolver<GridT, PairingHeapPolicy>;
+template <class GridT>
+using FmmLazyBinary = FmmSolver<GridT, LazyBinaryHeapPolicy>;
+template <class GridT>
+using FmmLazyQuaternary = FmmSolver<GridT, LazyQuaternaryHeapPolicy>;
 
 SolverInfo fmmInfo(std::string name, std::string heap) {
   return SolverInfo{std::move(name),
@@ -31,6 +35,8 @@ void registerBuiltinSolvers(Registry& registry) {
   registry.add<FmmQuaternary>(fmmInfo("fmm-4ary", "4-ary heap"));
   registry.add<FmmFibonacci>(fmmInfo("fmm-fib", "Fibonacci heap"));
   registry.add<FmmPairing>(fmmInfo("fmm-pairing", "pairing heap"));
+  registry.add<FmmLazyBinary>(fmmInfo("fmm-lazy-binary", "binary heap, lazy deletion instead of decrease-key,"));
+  registry.add<FmmLazyQuaternary>(fmmInfo("fmm-lazy-4ary", "4-ary heap, lazy deletion instead of decrease-key,"));
 }
 
 }  // namespace eikon::solvers

@@ -30,6 +30,20 @@ namespace eikon::solvers {
 /// Per-cell state of the marching solvers.
 enum class CellState : std::uint8_t { Far = 0, Narrow = 1, Frozen = 2 };
 
+/// Per-cell heap handles for mutable heaps; nothing for lazy ones.
+template <class GridT, class HeapT, bool LazyT>
+struct HandleStore {
+  explicit HandleStore(const typename GridT::LayoutType& layout) : grid(layout) {}
+  std::size_t bytes() const { return grid.bytes(); }
+  typename GridT::template Rebind<typename HeapT::handle_type> grid;
+};
+
+template <class GridT, class HeapT>
+struct HandleStore<GridT, HeapT, true> {
+  explicit HandleStore(const typename GridT::LayoutType& /*layout*/) {}
+  std::size_t bytes() const { return 0; }
+};
+
 /// @brief Sethian's fast marching method on any grid, the heap a policy.
 /// @tparam GridT the field grid type.
 /// @tparam HeapPolicyT one of the heap policies of heap_policy.hpp.
@@ -52,9 +66,8 @@ class FmmSolver final : public EikonalSolver<GridT> {
     constexpr int n = GridT::dims;
     constexpr double inf = std::numeric_limits<double>::infinity();
     using Heap = typename HeapPolicyT::template Heap<HeapNode, HeapNodeCompare, CountingAllocator<HeapNode>>;
-    using Handle = typename Heap::handle_type;
     using StateGrid = typename GridT::template Rebind<CellState>;
-    using HandleGrid = typename GridT::template Rebind<Handle>;
+    constexpr bool lazy = HeapPolicyT::lazy;
 
     const auto start = Clock::now();
     const std::int64_t passable = validateProblem(problem, arrival);
@@ -75,18 +88,22 @@ class FmmSolver final : public EikonalSolver<GridT> {
     const ScopedTally scope(tally);
     arrival.fill(static_cast<typename GridT::value_type>(inf));
     StateGrid state(layout, CellState::Far);
-    HandleGrid handles(layout);
+    HandleStore<GridT, Heap, lazy> handles(layout);
     Heap heap;
 
-    // Decrease-key or insert; the arrival grid always holds the queued value.
+    // Insert, or lower a queued value; the arrival grid always holds the
+    // smallest value offered so far.
     auto offer = [&](Index j, double t) {
       if (!(t < static_cast<double>(arrival.get(j)))) return;
       arrival.set(j, static_cast<typename GridT::value_type>(t));
-      if (state.get(j) == CellState::Far) {
-        handles.set(j, heap.push(HeapNode{t, j}));
+      if constexpr (lazy) {
+        heap.push(HeapNode{t, j});
+        state.set(j, CellState::Narrow);
+      } else if (state.get(j) == CellState::Far) {
+        handles.grid.set(j, heap.push(HeapNode{t, j}));
         state.set(j, CellState::Narrow);
       } else {
-        heap.increase(handles.get(j), HeapNode{t, j});
+        heap.increase(handles.grid.get(j), HeapNode{t, j});
       }
     };
 
@@ -109,6 +126,9 @@ class FmmSolver final : public EikonalSolver<GridT> {
         break;
       }
       heap.pop();
+      if constexpr (lazy) {
+        if (state.get(top.index) == CellState::Frozen) continue;  // a stale duplicate
+      }
       state.set(top.index, CellState::Frozen);
       ++report.acceptedCells;
       if (targetsLeft > 0 && std::binary_search(targets.begin(), targets.end(), top.index) &&

@@ -2,10 +2,16 @@
 /// @file
 /// @brief Priority-queue policies for the marching solvers (Boost.Heap).
 ///
-/// Each policy names a mutable Boost heap, one that can lower a queued cell's
-/// arrival in place (decrease-key through a handle kept per cell). The queue
-/// holds (arrival, index) pairs ordered by arrival then index, a total order,
-/// so every policy pops the same sequence and gives a bitwise-identical field.
+/// A policy names a Boost heap and how a queued cell's arrival is lowered:
+/// - mutable policies (`lazy = false`) decrease the key in place through a
+///   handle kept per cell (8 bytes a cell, a node allocation per push);
+/// - lazy policies (`lazy = true`) push the cell again with the lower value and
+///   skip the stale entry when it surfaces (Jones, Baerentzen, Sramek, "3D
+///   distance fields: a survey", IEEE TVCG 2006, calls this the simplified FMM):
+///   no handles, a flat array heap, at most 2N entries per cell.
+/// The queue holds (arrival, index) pairs ordered by arrival then index, a total
+/// order, so every policy accepts cells in the same sequence and gives a
+/// bitwise-identical field.
 ///
 /// Complexities (push / pop / decrease-key): binary and 4-ary heaps
 /// O(log n) / O(log n) / O(log n); Fibonacci O(1) / O(log n) amortised / O(1)
@@ -35,6 +41,7 @@ struct HeapNodeCompare {
 
 template <unsigned ArityT>
 struct DaryHeapPolicy {
+  static constexpr bool lazy = false;
   template <class NodeT, class CompareT, class AllocT>
   using Heap = boost::heap::d_ary_heap<NodeT, boost::heap::arity<ArityT>, boost::heap::mutable_<true>,
                                        boost::heap::compare<CompareT>, boost::heap::allocator<AllocT>>;
@@ -43,15 +50,28 @@ using BinaryHeapPolicy = DaryHeapPolicy<2>;
 using QuaternaryHeapPolicy = DaryHeapPolicy<4>;
 
 struct FibonacciHeapPolicy {
+  static constexpr bool lazy = false;
   template <class NodeT, class CompareT, class AllocT>
   using Heap = boost::heap::fibonacci_heap<NodeT, boost::heap::compare<CompareT>,
                                            boost::heap::allocator<AllocT>>;
 };
 
 struct PairingHeapPolicy {
+  static constexpr bool lazy = false;
   template <class NodeT, class CompareT, class AllocT>
   using Heap = boost::heap::pairing_heap<NodeT, boost::heap::compare<CompareT>,
                                          boost::heap::allocator<AllocT>>;
 };
+
+/// A d-ary heap without handles, for lazy deletion.
+template <unsigned ArityT>
+struct LazyDaryHeapPolicy {
+  static constexpr bool lazy = true;
+  template <class NodeT, class CompareT, class AllocT>
+  using Heap = boost::heap::d_ary_heap<NodeT, boost::heap::arity<ArityT>, boost::heap::compare<CompareT>,
+                                       boost::heap::allocator<AllocT>>;
+};
+using LazyBinaryHeapPolicy = LazyDaryHeapPolicy<2>;
+using LazyQuaternaryHeapPolicy = LazyDaryHeapPolicy<4>;
 
 }  // namespace eikon::solvers
