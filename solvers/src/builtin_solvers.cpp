@@ -18,9 +18,8 @@ using FmmLazyBinary = FmmSolver<GridT, LazyBinaryHeapPolicy>;
 template <class GridT>
 using FmmLazyQuaternary = FmmSolver<GridT, LazyQuaternaryHeapPolicy>;
 
-SolverInfo fmmInfo(std::string name, std::string heap) {
-  return SolverInfo{std::move(name),
-                    "fast marching (Sethian 1996) with a " + std::move(heap) + " (Boost.Heap)",
+SolverInfo fmmInfo(std::string name, std::string queue) {
+  return SolverInfo{std::move(name), "fast marching (Sethian 1996), " + std::move(queue),
                     SolverTraits{.parallel = false, .exact = true, .order = 2, .earlyStop = true},
                     FmmSolver<engine::DenseGrid2d, BinaryHeapPolicy>::paramSpecs()};
 }
@@ -30,13 +29,13 @@ SolverInfo fmmInfo(std::string name, std::string heap) {
 void registerBuiltinSolvers(Registry& registry) {
   // `fmm` is the heap the heap benchmark (benchmarks/fmm_heaps) found fastest;
   // the others stay registered so that the choice can be re-measured.
-  registry.add<FmmQuaternary>(fmmInfo("fmm", "4-ary heap"));
-  registry.add<FmmBinary>(fmmInfo("fmm-binary", "binary heap"));
-  registry.add<FmmQuaternary>(fmmInfo("fmm-4ary", "4-ary heap"));
-  registry.add<FmmFibonacci>(fmmInfo("fmm-fib", "Fibonacci heap"));
-  registry.add<FmmPairing>(fmmInfo("fmm-pairing", "pairing heap"));
-  registry.add<FmmLazyBinary>(fmmInfo("fmm-lazy-binary", "binary heap, lazy deletion instead of decrease-key,"));
-  registry.add<FmmLazyQuaternary>(fmmInfo("fmm-lazy-4ary", "4-ary heap, lazy deletion instead of decrease-key,"));
+  registry.add<FmmQuaternary>(fmmInfo("fmm", "Boost 4-ary heap with decrease-key"));
+  registry.add<FmmBinary>(fmmInfo("fmm-binary", "Boost binary heap with decrease-key"));
+  registry.add<FmmQuaternary>(fmmInfo("fmm-4ary", "Boost 4-ary heap with decrease-key"));
+  registry.add<FmmFibonacci>(fmmInfo("fmm-fib", "Boost Fibonacci heap"));
+  registry.add<FmmPairing>(fmmInfo("fmm-pairing", "Boost pairing heap"));
+  registry.add<FmmLazyBinary>(fmmInfo("fmm-lazy-binary", "Boost binary heap with lazy deletion"));
+  registry.add<FmmLazyQuaternary>(fmmInfo("fmm-lazy-4ary", "Boost 4-ary heap with lazy deletion"));
 }
 
 }  // namespace eikon::solvers

@@ -28,7 +28,12 @@
 namespace eikon::solvers {
 
 /// Per-cell state of the marching solvers.
-enum class CellState : std::uint8_t { Far = 0, Narrow = 1, Frozen = 2 };
+enum class CellState : std::uint8_t {
+  Far = 0,     ///< not reached
+  Narrow = 1,  ///< queued with a tentative value
+  Frozen = 2,  ///< accepted: final
+  Fixed = 3,   ///< a source not yet accepted: queued, its value never recomputed
+};
 
 /// Per-cell heap handles for mutable heaps; nothing for lazy ones.
 template <class GridT, class HeapT, bool LazyT>
@@ -95,19 +100,24 @@ class FmmSolver final : public EikonalSolver<GridT> {
     // smallest value offered so far.
     auto offer = [&](Index j, double t) {
       if (!(t < static_cast<double>(arrival.get(j)))) return;
+      const bool isSource = state.get(j) == CellState::Fixed;
       arrival.set(j, static_cast<typename GridT::value_type>(t));
       if constexpr (lazy) {
         heap.push(HeapNode{t, j});
-        state.set(j, CellState::Narrow);
       } else if (state.get(j) == CellState::Far) {
         handles.grid.set(j, heap.push(HeapNode{t, j}));
-        state.set(j, CellState::Narrow);
       } else {
         heap.increase(handles.grid.get(j), HeapNode{t, j});
       }
+      if (!isSource) state.set(j, CellState::Narrow);
     };
 
-    for (const Source& s : problem.sources()) offer(s.index, s.value);
+    // Sources are boundary data: queued with their values, which updates from
+    // neighbours never replace (a duplicate source keeps the smaller value).
+    for (const Source& s : problem.sources()) {
+      offer(s.index, s.value);
+      state.set(s.index, CellState::Fixed);
+    }
     if (heap.empty()) {
       report.status = SolveStatus::NoSources;
       report.unreachableCells = passable;
@@ -144,7 +154,8 @@ class FmmSolver final : public EikonalSolver<GridT> {
       const engine::Coord<n> cell = layout.cellOf(top.index);
       engine::forEachFaceNeighbour(layout, top.index, cell,
                                    [&](Index j, const engine::Coord<n>& nbCell, int, int) {
-        if (state.get(j) == CellState::Frozen) return;
+        const CellState sj = state.get(j);
+        if (sj == CellState::Frozen || sj == CellState::Fixed) return;
         const double f = static_cast<double>(speed.get(j));
         if (f <= 0.0) return;
         ++report.updates;
@@ -155,7 +166,12 @@ class FmmSolver final : public EikonalSolver<GridT> {
 
     if (report.stopReason != StopReason::None) {
       // Queued values are tentative; clear them so that every finite value is final.
-      for (const HeapNode& node : heap) arrival.set(node.index, static_cast<typename GridT::value_type>(inf));
+      for (const HeapNode& node : heap) {
+        // A lazy heap also holds stale entries of accepted cells: keep those.
+        if (state.get(node.index) != CellState::Frozen) {
+          arrival.set(node.index, static_cast<typename GridT::value_type>(inf));
+        }
+      }
       report.status = SolveStatus::StoppedEarly;
     } else {
       report.unreachableCells = passable - report.acceptedCells;

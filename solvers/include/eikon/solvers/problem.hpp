@@ -40,9 +40,12 @@ struct StopCondition {
 
 /// @brief The boundary-value problem |∇T(x)| F(x) = 1 on a grid, T = value at the sources.
 ///
-/// The solution is T(x) = min over sources s of (value_s + geodesic travel
-/// time from s to x): a source whose value another source's wave beats gets the
-/// smaller value. Cells with F = 0 are obstacles and are never entered.
+/// Sources are Dirichlet data: every solver keeps their values as given and
+/// computes the other cells from them, so a band of cells initialised with
+/// exact values (as around an interface) stays exact. Where the values are
+/// compatible (no source reached from another sooner than its own value) the
+/// solution is T(x) = min over sources s of (value_s + geodesic travel time from
+/// s to x). Cells with F = 0 are obstacles and are never entered.
 ///
 /// The problem refers to the speed grid, it does not copy it: the grid must
 /// outlive the problem.

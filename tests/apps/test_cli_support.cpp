@@ -1,0 +1,167 @@
+// The command line's file formats and value parsers, tested directly.
+
+#include "cli_parse.hpp"
+#include "commands.hpp"
+#include "npy_io.hpp"
+#include "speed_spec.hpp"
+
+#include "eikon/engine/error.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+using namespace eikon;
+using Catch::Matchers::Contains;
+
+namespace {
+
+std::filesystem::path scratchDir() {
+  auto dir = std::filesystem::temp_directory_path() / ("eikon-tests-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+// A .npy written byte by byte, as NumPy does, independent of the code under test.
+void writeRawNpy(const std::filesystem::path& path, const std::string& descr, bool fortran,
+                 const std::string& shape, const void* data, std::size_t bytes) {
+  std::string header = "{'descr': '" + descr + "', 'fortran_order': " + (fortran ? "True" : "False") +
+                       ", 'shape': " + shape + ", }";
+  while ((10 + header.size() + 1) % 64 != 0) header += ' ';
+  header += '\n';
+  std::ofstream out(path, std::ios::binary);
+  out.write("\x93NUMPY\x01\x00", 8);
+  const std::uint16_t len = static_cast<std::uint16_t>(header.size());
+  out.put(static_cast<char>(len & 0xff));
+  out.put(static_cast<char>(len >> 8));
+  out << header;
+  out.write(static_cast<const char*>(data), static_cast<std::streamsize>(bytes));
+}
+
+}  // namespace
+
+TEST_CASE("Grid, cell and spacing syntaxes parse and name their errors", "[apps][parse]") {
+  CHECK(apps::parseShape("1001x1001") == std::vector<std::int64_t>{1001, 1001});
+  CHECK(apps::parseShape("4x5x6x7").size() == 4);
+  CHECK_THROWS_WITH(apps::parseShape("1001"), Contains("2 to 4 extents"));
+  CHECK_THROWS_WITH(apps::parseShape("2x2x2x2x2"), Contains("2 to 4 extents"));
+  CHECK_THROWS_WITH(apps::parseShape("10x0"), Contains("extent below 1"));
+  CHECK_THROWS_WITH(apps::parseShape("10xa"), Contains("'a' is not an integer"));
+  CHECK(apps::parseCell("3,4", 2, "--source") == std::vector<std::int64_t>{3, 4});
+  CHECK_THROWS_WITH(apps::parseCell("3,4", 3, "--source"), Contains("--source '3,4' has 2 coordinates; the grid has 3"));
+  CHECK_THROWS_WITH(apps::parseCell("3,x", 2, "--source"), Contains("not an integer"));
+  CHECK(apps::parseSpacing("0.5", 3) == std::vector<double>{0.5, 0.5, 0.5});
+  CHECK(apps::parseSpacing("1,2", 2) == std::vector<double>{1, 2});
+  CHECK_THROWS_WITH(apps::parseSpacing("1,2", 3), Contains("must give 1 or 3 values"));
+  CHECK_THROWS_WITH(apps::parseSpacing("-1", 2), Contains("finite and positive"));
+}
+
+TEST_CASE(".npy files round-trip and float32 or Fortran-order files read as C-order doubles", "[apps][npy]") {
+  const auto dir = scratchDir();
+  const std::vector<double> values{1, 2, 3, 4, 5, 6};
+  apps::writeNpy((dir / "a.npy").string(), {2, 3}, values.data());
+  const auto back = apps::readNpy((dir / "a.npy").string());
+  CHECK(back.shape == std::vector<std::int64_t>{2, 3});
+  CHECK(back.values == values);
+  CHECK_FALSE(std::filesystem::exists(dir / "a.npy.partial"));
+
+  const float f32[6] = {1.5f, 2, 3, 4, 5, 6};
+  writeRawNpy(dir / "f.npy", "<f4", false, "(3, 2)", f32, sizeof f32);
+  const auto f = apps::readNpy((dir / "f.npy").string());
+  CHECK(f.shape == std::vector<std::int64_t>{3, 2});
+  CHECK(f.values[0] == 1.5);
+  // Fortran order: memory holds column 0 first; element (0, 1) is memory[2].
+  const double fortran[6] = {1, 2, 3, 4, 5, 6};
+  writeRawNpy(dir / "fo.npy", "<f8", true, "(2, 3)", fortran, sizeof fortran);
+  const auto fo = apps::readNpy((dir / "fo.npy").string());
+  CHECK(fo.values == std::vector<double>{1, 3, 5, 2, 4, 6});
+
+  const std::int32_t ints[2] = {1, 2};
+  writeRawNpy(dir / "i.npy", "<i4", false, "(2,)", ints, sizeof ints);
+  CHECK_THROWS_WITH(apps::readNpy((dir / "i.npy").string()), Contains("dtype <i4; expected float32 or float64"));
+  writeRawNpy(dir / "short.npy", "<f8", false, "(100,)", fortran, sizeof fortran);
+  CHECK_THROWS_WITH(apps::readNpy((dir / "short.npy").string()), Contains("truncated"));
+  std::ofstream(dir / "junk.npy") << "not numpy";
+  CHECK_THROWS_AS(apps::readNpy((dir / "junk.npy").string()), IoError);
+  CHECK_THROWS_WITH(apps::readNpy((dir / "missing.npy").string()), Contains("cannot open"));
+  CHECK_THROWS_AS(apps::writeNpy((dir / "no/such/dir/x.npy").string(), {2, 3}, values.data()), IoError);
+  std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("Speed specifications build the documented fields", "[apps][speed]") {
+  const engine::GridGeometry<2> g({20, 30});
+  const auto uniform = apps::makeSpeed<2>("uniform:2.5", g);
+  REQUIRE(uniform.uniform);
+  CHECK(*uniform.uniform == 2.5);
+  CHECK(uniform.grid.at({19, 29}) == 2.5);
+
+  const auto checker = apps::makeSpeed<2>("checker:4:1:10", g);
+  CHECK_FALSE(checker.uniform);
+  CHECK(checker.grid.at({0, 0}) == 1.0);
+  CHECK(checker.grid.at({3, 3}) == 1.0);
+  CHECK(checker.grid.at({4, 0}) == 10.0);
+  CHECK(checker.grid.at({4, 4}) == 1.0);
+
+  const auto r1 = apps::makeSpeed<2>("random:1:10:7", g);
+  const auto r2 = apps::makeSpeed<2>("random:1:10:7", g);
+  const auto r3 = apps::makeSpeed<2>("random:1:10:8", g);
+  bool same = true, differs = false;
+  for (engine::Index i = 0; i < r1.grid.size(); ++i) {
+    CHECK(r1.grid[i] >= 1.0);
+    CHECK(r1.grid[i] <= 10.0);
+    same = same && r1.grid[i] == r2.grid[i];
+    differs = differs || r1.grid[i] != r3.grid[i];
+  }
+  CHECK(same);
+  CHECK(differs);
+
+  const auto sine = apps::makeSpeed<2>("sine", g);
+  CHECK(sine.grid.at({5, 0}) == Approx(1.0));
+  CHECK(sine.grid.at({5, 7}) == Approx(1.0 + 0.5 * std::sin(2 * M_PI * 5 / 20) * std::sin(2 * M_PI * 7 / 30)));
+
+  const auto walls = apps::makeSpeed<2>("walls:2", g);
+  std::int64_t zeros = 0;
+  for (double v : walls.grid.values()) zeros += v == 0.0;
+  CHECK(zeros == 2 * (20 - 20 / 8));
+  CHECK(walls.grid.at({19, 10}) == 1.0);  // wall 1 at column 10 has its gap at the end of axis 0
+  CHECK(walls.grid.at({0, 10}) == 0.0);
+  CHECK(walls.grid.at({0, 20}) == 1.0);   // wall 2 at column 20 has it at the start
+
+  CHECK_THROWS_WITH(apps::makeSpeed<2>("checker:0:1:2", g), Contains("period must be at least 1"));
+  CHECK_THROWS_WITH(apps::makeSpeed<2>("checker:4:1", g), Contains("checker:PERIOD:LOW:HIGH"));
+  CHECK_THROWS_WITH(apps::makeSpeed<2>("random:5:1:0", g), Contains("LOW must not exceed HIGH"));
+  CHECK_THROWS_WITH(apps::makeSpeed<2>("walls:40", g), Contains("walls fit"));
+  CHECK_THROWS_WITH(apps::makeSpeed<2>("bogus", g), Contains("unknown --speed 'bogus'"));
+}
+
+TEST_CASE("A speed file must have the grid's shape", "[apps][speed][errors]") {
+  const auto dir = scratchDir();
+  const std::vector<double> values(6, 1.0);
+  apps::writeNpy((dir / "s.npy").string(), {2, 3}, values.data());
+  CHECK_THROWS_WITH(apps::makeSpeed<2>((dir / "s.npy").string(), engine::GridGeometry<2>({3, 2})),
+                    Contains("has shape 2x3 but the grid is 3x2"));
+  const auto ok = apps::makeSpeed<2>((dir / "s.npy").string(), engine::GridGeometry<2>({2, 3}));
+  CHECK(ok.grid.at({1, 2}) == 1.0);
+  std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("eikon solve writes the arrival field it reports", "[apps][solve]") {
+  const auto dir = scratchDir();
+  apps::SolveArgs args;
+  args.grid = "21x31";
+  args.spacing = "0.5";
+  args.sources = {"10,15"};
+  args.out = (dir / "t.npy").string();
+  args.png = (dir / "t.png").string();
+  args.json = true;
+  CHECK(apps::runSolve(args) == 0);
+  const auto t = apps::readNpy(args.out);
+  CHECK(t.shape == std::vector<std::int64_t>{21, 31});
+  CHECK(t.values[10 * 31 + 15] == 0.0);
+  CHECK(t.values[10 * 31 + 16] == Approx(0.5));  // one cell along axis 1 at h = 0.5
+  CHECK(t.values[0 * 31 + 15] == Approx(5.0));   // ten cells along axis 0
+  CHECK(std::filesystem::file_size(args.png) > 100);
+  std::filesystem::remove_all(dir);
+}

@@ -1,0 +1,63 @@
+#include "eikon/solvers/fmm_solver.hpp"
+#include "eikon/solvers/registry.hpp"
+
+#include <catch2/catch.hpp>
+
+using namespace eikon;
+using Catch::Matchers::Contains;
+
+namespace {
+
+// A user's own solver: here the binary-heap FMM under another name, registered
+// into a private registry as a planner would.
+template <class GridT>
+using MySolver = solvers::FmmSolver<GridT, solvers::BinaryHeapPolicy>;
+
+}  // namespace
+
+TEST_CASE("The global registry lists the built-in solvers with their traits", "[solvers][registry]") {
+  const auto& registry = solvers::Registry::global();
+  const auto names = registry.names();
+  REQUIRE(std::find(names.begin(), names.end(), "fmm") != names.end());
+  const auto fmm = registry.info("fmm");
+  CHECK(fmm.traits.exact);
+  CHECK_FALSE(fmm.traits.parallel);
+  CHECK(fmm.traits.order == 2);
+  CHECK(fmm.traits.earlyStop);
+  CHECK(fmm.params.size() == 1);
+  CHECK(fmm.params[0].name == "order");
+  CHECK(registry.list().size() == names.size());
+  auto solver = registry.create<engine::DenseGrid3d>("fmm");
+  CHECK(solver->name() == "fmm");
+}
+
+TEST_CASE("An unknown solver name is an error that lists the known ones", "[solvers][registry][errors]") {
+  CHECK_THROWS_AS(solvers::Registry::global().create<engine::DenseGrid2d>("fnm"), InvalidArgument);
+  CHECK_THROWS_WITH(solvers::Registry::global().info("fnm"),
+                    Contains("unknown solver 'fnm'") && Contains("known solvers: fmm, "));
+}
+
+TEST_CASE("Undeclared parameters are rejected with the declared ones listed", "[solvers][registry][errors]") {
+  solvers::ParamSet params;
+  params.set("buckets", "10");
+  CHECK_THROWS_WITH(solvers::Registry::global().create<engine::DenseGrid2d>("fmm", params),
+                    Contains("solver 'fmm' has no parameter 'buckets'; it takes: order"));
+}
+
+TEST_CASE("A registry takes user solvers and rejects duplicate names", "[solvers][registry]") {
+  solvers::Registry registry;
+  CHECK(registry.names().empty());
+  CHECK_THROWS_WITH(registry.info("mine"), Contains("known solvers: (none)"));
+  registry.add<MySolver>({"mine", "my planner's FMM", {}, {}});
+  CHECK(registry.contains("mine"));
+  CHECK_THROWS_WITH(registry.add<MySolver>({"mine", "again", {}, {}}), Contains("already registered"));
+  CHECK_THROWS_WITH(registry.add<MySolver>({"", "nameless", {}, {}}), Contains("non-empty name"));
+  auto solver = registry.create<engine::DenseGrid4d>("mine");
+  const engine::DenseGrid4d speed(engine::GridGeometry<4>({3, 3, 3, 3}), 1.0);
+  solvers::Problem<engine::DenseGrid4d> p(speed);
+  p.addSource({1, 1, 1, 1});
+  engine::DenseGrid4d arrival(speed.layout());
+  const auto report = solver->solve(p, arrival);
+  CHECK(report.status == solvers::SolveStatus::Converged);
+  CHECK(arrival.at({1, 1, 1, 2}) == Approx(1.0));
+}

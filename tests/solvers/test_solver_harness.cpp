@@ -1,0 +1,457 @@
+// The shared solver harness: every registered solver runs through the same
+// problems, so a solver is tested the moment it is registered. Expectations
+// depend only on the solver's declared traits (exact, order, early stop).
+
+#include "eikon/solvers/registry.hpp"
+#include "eikon/solvers/solve.hpp"
+
+#include "../test_support.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <random>
+
+using namespace eikon;
+using engine::Coord;
+using engine::DenseGrid;
+using engine::GridGeometry;
+using engine::Index;
+using solvers::Problem;
+using solvers::SolveStatus;
+using solvers::StopReason;
+using Catch::Matchers::Contains;
+
+namespace {
+
+std::vector<std::string> allSolvers() { return solvers::Registry::global().names(); }
+
+template <int N>
+solvers::Solution<DenseGrid<double, N>> run(const std::string& name, const Problem<DenseGrid<double, N>>& p,
+                                            const solvers::ParamSet& params = {}, int threads = 0) {
+  solvers::SolveOptions options;
+  options.threads = threads;
+  return solvers::solve(p, name, params, options);
+}
+
+// Tolerance for agreement with the reference `fmm`: an exact solver converges to
+// the same discrete solution (up to its stopping tolerance); an approximate one
+// only to within its documented error.
+double agreementTolerance(const solvers::SolverInfo& info) { return info.traits.exact ? 1e-6 : 1e-2; }
+
+// First-order upwind error from a point source: O(h log(R/h)), the log from the
+// source singularity (Zhao, "A fast sweeping method for Eikonal equations",
+// Math. Comp. 74, 2005). Theory gives no constant; this one has about 2x
+// headroom over measured errors in 2-D to 4-D, and lies far below the O(R)
+// error of an inconsistent update (the L1 metric is 0.29 R off on a diagonal).
+double firstOrderBound(double h, double radius, int dims) {
+  return h * (1.0 + 0.5 * (dims - 1) * std::log(std::max(radius / h, 1.0)));
+}
+
+template <int N>
+void checkPointSource(const std::string& name, std::int64_t n, const std::array<double, N>& spacing) {
+  const GridGeometry<N> g(test::cube<N>(n), spacing);
+  const DenseGrid<double, N> speed(g, 1.0);
+  Coord<N> src;
+  src.fill(n / 2);
+  Problem<DenseGrid<double, N>> p(speed);
+  p.addSource(src);
+  const auto s = run<N>(name, p);
+  CHECK(s.report.status == SolveStatus::Converged);
+  CHECK(s.report.acceptedCells == g.cellCount());
+  CHECK(s.report.unreachableCells == 0);
+
+  const double hMax = *std::max_element(spacing.begin(), spacing.end());
+  double radius = 0.0;
+  for (int a = 0; a < N; ++a) radius += std::pow(spacing[a] * static_cast<double>(n / 2), 2);
+  radius = std::sqrt(radius);
+  const double bound = firstOrderBound(hMax, radius, N);
+  bool allFinite = true;
+  double worstOver = 0.0, worstUnder = 0.0, worstAxis = 0.0;
+  test::forEachCell<N>(g, [&](Index i, const Coord<N>& c) {
+    const double exact = test::distance<N>(g, c, src);
+    const double t = s.arrival[i];
+    allFinite = allFinite && std::isfinite(t);
+    worstOver = std::max(worstOver, t - exact);
+    worstUnder = std::max(worstUnder, exact - t);
+    int offAxis = 0;
+    for (int a = 0; a < N; ++a) offAxis += c[a] != src[a];
+    // On an axis through the source every update is one-dimensional: exact.
+    if (offAxis <= 1) worstAxis = std::max(worstAxis, std::abs(t - exact));
+  });
+  INFO(name << " " << N << "-D point source: max over " << worstOver << ", max under " << worstUnder
+            << ", bound " << bound << " (h " << hMax << ", R " << radius << ")");
+  CHECK(allFinite);
+  // The monotone first-order scheme never undercuts the Euclidean distance.
+  CHECK(worstUnder <= 1e-9 * radius);
+  CHECK(worstOver <= bound);
+  CHECK(worstAxis <= 1e-9 * radius);
+}
+
+}  // namespace
+
+TEST_CASE("Every solver reproduces point-source distances within the first-order bound", "[harness]") {
+  for (const auto& name : allSolvers()) {
+    DYNAMIC_SECTION(name << " in 2-D") { checkPointSource<2>(name, 101, {1.0, 1.0}); }
+    DYNAMIC_SECTION(name << " in 3-D") { checkPointSource<3>(name, 33, {1.0, 1.0, 1.0}); }
+    DYNAMIC_SECTION(name << " in 4-D") { checkPointSource<4>(name, 15, {1.0, 1.0, 1.0, 1.0}); }
+    DYNAMIC_SECTION(name << " with anisotropic spacing in 2-D") { checkPointSource<2>(name, 81, {1.0, 0.5}); }
+    DYNAMIC_SECTION(name << " with anisotropic spacing in 3-D") {
+      checkPointSource<3>(name, 25, {0.5, 1.0, 0.25});
+    }
+  }
+}
+
+TEST_CASE("Every solver's first-order error shrinks like h log(1/h) under refinement", "[harness]") {
+  // On the unit square the world error is h (a + b log(1/h)); refining h by 4
+  // divides it by about 3 (4 times a log ratio). An O(1) error would not shrink.
+  for (const auto& name : allSolvers()) {
+    DYNAMIC_SECTION(name) {
+      double errors[2];
+      const std::int64_t sizes[2] = {41, 161};
+      for (int k = 0; k < 2; ++k) {
+        const double h = 1.0 / static_cast<double>(sizes[k] - 1);
+        const GridGeometry<2> g({sizes[k], sizes[k]}, {h, h});
+        const DenseGrid<double, 2> speed(g, 1.0);
+        Problem<DenseGrid<double, 2>> p(speed);
+        p.addSource({sizes[k] / 4, sizes[k] / 2});
+        const auto s = run<2>(name, p);
+        const Coord<2> src{sizes[k] / 4, sizes[k] / 2};
+        errors[k] = test::compare<2>(s.arrival, [&](Index, const Coord<2>& c) {
+          return test::distance<2>(g, c, src);
+        }).maxAbs;
+      }
+      INFO("errors " << errors[0] << " -> " << errors[1]);
+      CHECK(errors[0] / errors[1] >= 2.5);
+    }
+  }
+}
+
+namespace {
+
+// Max error outside a ball of radius 0.1 around (0.5, 0.5) on the unit square,
+// the ball's cells given exact distances as sources: smooth data, so the error
+// is O(h^order), free of the point-source singularity.
+double ballError(const std::string& name, std::int64_t n, int order) {
+  const double h = 1.0 / static_cast<double>(n - 1);
+  const GridGeometry<2> g({n, n}, {h, h});
+  const DenseGrid<double, 2> speed(g, 1.0);
+  Problem<DenseGrid<double, 2>> p(speed);
+  const engine::WorldPoint<2> centre(0.5, 0.5);
+  test::forEachCell<2>(g, [&](Index, const Coord<2>& c) {
+    const double r = (g.worldOf(c) - centre).norm();
+    if (r <= 0.1) p.addSource(c, r);
+  });
+  solvers::ParamSet params;
+  params.set("order", std::to_string(order));
+  const auto s = run<2>(name, p, params);
+  return test::compare<2>(s.arrival, [&](Index, const Coord<2>& c) { return (g.worldOf(c) - centre).norm(); })
+      .maxAbs;
+}
+
+}  // namespace
+
+TEST_CASE("Every second-order solver converges at second order on smooth data", "[harness][order]") {
+  for (const auto& name : allSolvers()) {
+    if (solvers::Registry::global().info(name).traits.order < 2) continue;
+    DYNAMIC_SECTION(name) {
+      const double first = ballError(name, 201, 1);
+      const double coarse = ballError(name, 101, 2);
+      const double fine = ballError(name, 201, 2);
+      INFO("first order " << first << "; second order " << coarse << " -> " << fine);
+      // Halving h divides an O(h^2) error by 4; allow for the first-order
+      // cells next to the ball and to obstacles (ratio 3), and far below first order.
+      CHECK(coarse / fine >= 3.0);
+      CHECK(fine <= first / 5.0);
+    }
+  }
+}
+
+TEST_CASE("Every solver takes the minimum over several sources with their initial values", "[harness]") {
+  const GridGeometry<2> g({81, 61});
+  const DenseGrid<double, 2> speed(g, 2.0);
+  struct Src { Coord<2> cell; double value; };
+  // Compatible values: the source given 7 is farther than 7 time units (14 cells at F = 2) from the others.
+  const std::vector<Src> sources = {{{10, 10}, 0.0}, {{60, 50}, 0.0}, {{40, 5}, 7.0}};
+  for (const auto& name : allSolvers()) {
+    DYNAMIC_SECTION(name) {
+      Problem<DenseGrid<double, 2>> p(speed);
+      for (const auto& s : sources) p.addSource(s.cell, s.value);
+      const auto s = run<2>(name, p);
+      CHECK(s.report.status == SolveStatus::Converged);
+      const auto err = test::compare<2>(s.arrival, [&](Index, const Coord<2>& c) {
+        double best = test::inf;
+        for (const auto& src : sources) best = std::min(best, src.value + test::distance<2>(g, c, src.cell) / 2.0);
+        return best;
+      });
+      INFO("over " << err.maxOver << ", under " << err.maxUnder);
+      // Where two waves meet, the update combines an axis from each and can
+      // undercut both: by at most (1 - 1/sqrt 2) h / F, two neighbours one
+      // cell upwind giving h / (F sqrt 2) where each wave alone gives h / F.
+      CHECK(err.maxUnder <= (1.0 - std::sqrt(0.5)) * 1.0 / 2.0);
+      CHECK(err.maxOver <= firstOrderBound(1.0, 60.0, 2) / 2.0);
+      CHECK(s.arrival.at({40, 5}) == 7.0);
+      CHECK(s.arrival.at({10, 12}) == Approx(1.0));
+    }
+  }
+}
+
+TEST_CASE("Every solver keeps source values as given (Dirichlet data)", "[harness]") {
+  const GridGeometry<2> g({30, 30});
+  const DenseGrid<double, 2> speed(g, 1.0);
+  for (const auto& name : allSolvers()) {
+    DYNAMIC_SECTION(name) {
+      Problem<DenseGrid<double, 2>> p(speed);
+      // The second source is reached from the first after 1, but keeps its 50;
+      // a duplicate of the first keeps the smaller of its two values.
+      p.addSource({10, 10}, 0.5).addSource({10, 10}, 0.0).addSource({10, 11}, 50.0);
+      const auto s = run<2>(name, p);
+      CHECK(s.arrival.at({10, 10}) == 0.0);
+      CHECK(s.arrival.at({10, 11}) == 50.0);
+      // Beyond the fixed cell, the wave comes around it, not through it.
+      CHECK(s.arrival.at({10, 12}) > 2.0);
+      CHECK(s.arrival.at({10, 12}) < 5.0);
+      CHECK(s.arrival.at({10, 9}) == Approx(1.0));
+    }
+  }
+}
+
+TEST_CASE("Every solver goes around a wall through its gap", "[harness][obstacles]") {
+  // A one-cell wall at column 50 over rows 0..79; the gap is rows 80..100.
+  const GridGeometry<2> g({101, 101});
+  DenseGrid<double, 2> speed(g, 1.0);
+  for (std::int64_t i = 0; i < 80; ++i) speed.at({i, 50}) = 0.0;
+  const Coord<2> src{20, 20};
+  const Coord<2> behind{20, 80};
+  // Continuous geodesic around the wall's end (the corners of the obstacle
+  // cells at (79.5, 49.5) and (79.5, 50.5)).
+  const double leg = std::hypot(79.5 - 20.0, 49.5 - 20.0);
+  const double geodesic = 2.0 * leg + 1.0;
+  for (const auto& name : allSolvers()) {
+    DYNAMIC_SECTION(name) {
+      Problem<DenseGrid<double, 2>> p(speed);
+      p.addSource(src);
+      const auto s = run<2>(name, p);
+      CHECK(s.report.status == SolveStatus::Converged);
+      CHECK(s.report.acceptedCells == g.cellCount() - 80);
+      for (std::int64_t i = 0; i < 80; ++i) CHECK(std::isinf(s.arrival.at({i, 50})));
+      const double t = s.arrival.at(behind);
+      INFO("arrival behind the wall " << t << ", geodesic " << geodesic << ", straight line 60");
+      CHECK(t >= geodesic - 0.5);
+      CHECK(t <= geodesic + firstOrderBound(1.0, geodesic, 2));
+      // On the source's side, nothing changes: the distance is Euclidean to first order.
+      CHECK(s.arrival.at({20, 40}) == Approx(20.0));
+    }
+  }
+}
+
+TEST_CASE("Every solver leaves an enclosed region at +inf and reports it unreachable", "[harness][obstacles]") {
+  const GridGeometry<2> g({40, 40});
+  DenseGrid<double, 2> speed(g, 1.0);
+  for (std::int64_t k = 10; k <= 20; ++k) {
+    speed.at({10, k}) = speed.at({20, k}) = speed.at({k, 10}) = speed.at({k, 20}) = 0.0;
+  }
+  for (const auto& name : allSolvers()) {
+    DYNAMIC_SECTION(name) {
+      Problem<DenseGrid<double, 2>> p(speed);
+      p.addSource({2, 2});
+      const auto s = run<2>(name, p);
+      CHECK(s.report.status == SolveStatus::Unreachable);
+      CHECK(s.report.unreachableCells == 81);
+      std::int64_t finite = 0;
+      test::forEachCell<2>(g, [&](Index i, const Coord<2>& c) {
+        const bool inside = c[0] > 10 && c[0] < 20 && c[1] > 10 && c[1] < 20;
+        if (inside || speed[i] == 0.0) {
+          CHECK(std::isinf(s.arrival[i]));
+        } else {
+          ++finite;
+          CHECK(std::isfinite(s.arrival[i]));
+        }
+      });
+      CHECK(finite == 1600 - 81 - 40);
+    }
+  }
+}
+
+TEST_CASE("Every solver reports a problem without sources", "[harness]") {
+  const DenseGrid<double, 3> speed(GridGeometry<3>({5, 6, 7}), 1.0);
+  for (const auto& name : allSolvers()) {
+    DYNAMIC_SECTION(name) {
+      const auto s = run<3>(name, Problem<DenseGrid<double, 3>>(speed));
+      CHECK(s.report.status == SolveStatus::NoSources);
+      CHECK(s.report.acceptedCells == 0);
+      for (double t : s.arrival.values()) CHECK(std::isinf(t));
+    }
+  }
+}
+
+TEST_CASE("Every solver agrees with fmm on varying speeds", "[harness][agreement]") {
+  const GridGeometry<2> g2({90, 70});
+  DenseGrid<double, 2> checker(g2), random2(g2);
+  test::forEachCell<2>(g2, [&](Index i, const Coord<2>& c) {
+    checker[i] = ((c[0] / 7 + c[1] / 7) % 2 == 0) ? 1.0 : 10.0;
+  });
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(1.0, 10.0);
+  for (double& v : random2.values()) v = u(rng);
+  const GridGeometry<3> g3({20, 25, 18}, {1.0, 0.5, 2.0});
+  DenseGrid<double, 3> random3(g3);
+  for (double& v : random3.values()) v = u(rng);
+
+  auto agree = [](const auto& a, const auto& b, double tol) {
+    double worst = 0.0;
+    for (Index i = 0; i < a.size(); ++i) {
+      if (std::isinf(a[i]) || std::isinf(b[i])) {
+        REQUIRE(std::isinf(a[i]) == std::isinf(b[i]));
+        continue;
+      }
+      worst = std::max(worst, std::abs(a[i] - b[i]) / std::max(std::abs(b[i]), 1e-300));
+    }
+    INFO("worst relative difference " << worst);
+    CHECK(worst <= tol);
+  };
+  for (const auto& name : allSolvers()) {
+    const double tol = agreementTolerance(solvers::Registry::global().info(name));
+    DYNAMIC_SECTION(name << " on a 1:10 checkerboard") {
+      Problem<DenseGrid<double, 2>> p(checker);
+      p.addSource({45, 35});
+      agree(run<2>(name, p).arrival, run<2>("fmm", p).arrival, tol);
+    }
+    DYNAMIC_SECTION(name << " on random speeds in 2-D") {
+      Problem<DenseGrid<double, 2>> p(random2);
+      p.addSource({3, 60}).addSource({80, 10});
+      agree(run<2>(name, p).arrival, run<2>("fmm", p).arrival, tol);
+    }
+    DYNAMIC_SECTION(name << " on random speeds in 3-D with anisotropic spacing") {
+      Problem<DenseGrid<double, 3>> p(random3);
+      p.addSource({10, 12, 9});
+      agree(run<3>(name, p).arrival, run<3>("fmm", p).arrival, tol);
+    }
+  }
+}
+
+TEST_CASE("Every solver gives the same field with 1 and 2 threads", "[harness][threads]") {
+  const GridGeometry<2> g({120, 100});
+  DenseGrid<double, 2> speed(g);
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> u(1.0, 10.0);
+  for (double& v : speed.values()) v = u(rng);
+  for (const auto& name : allSolvers()) {
+    DYNAMIC_SECTION(name) {
+      Problem<DenseGrid<double, 2>> p(speed);
+      p.addSource({60, 50});
+      const auto one = run<2>(name, p, {}, 1);
+      const auto two = run<2>(name, p, {}, 2);
+      bool identical = true;
+      for (Index i = 0; i < one.arrival.size(); ++i) identical = identical && one.arrival[i] == two.arrival[i];
+      CHECK(identical);
+      if (!solvers::Registry::global().info(name).traits.parallel) CHECK(two.report.threads == 1);
+    }
+  }
+}
+
+TEST_CASE("Every early-stopping solver honours targets, arrival limits and time budgets", "[harness][stop]") {
+  const GridGeometry<2> g({101, 101});
+  DenseGrid<double, 2> speed(g);
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(1.0, 3.0);
+  for (double& v : speed.values()) v = u(rng);
+  for (const auto& name : allSolvers()) {
+    const auto info = solvers::Registry::global().info(name);
+    if (!info.traits.earlyStop) continue;
+    Problem<DenseGrid<double, 2>> full(speed);
+    full.addSource({50, 50});
+    const auto reference = run<2>(name, full);
+    // Early-stopped values are final: they equal the full solve's.
+    auto checkFinalValues = [&](const DenseGrid<double, 2>& t) {
+      for (Index i = 0; i < t.size(); ++i) {
+        if (std::isfinite(t[i])) REQUIRE(t[i] == Approx(reference.arrival[i]).epsilon(1e-9));
+      }
+    };
+    DYNAMIC_SECTION(name << ": stop at a target cell") {
+      Problem<DenseGrid<double, 2>> p(speed);
+      p.addSource({50, 50}).stopWhenAccepted({60, 55});
+      const auto s = run<2>(name, p);
+      CHECK(s.report.status == SolveStatus::StoppedEarly);
+      CHECK(s.report.stopReason == StopReason::TargetReached);
+      CHECK(s.report.acceptedCells < g.cellCount());
+      CHECK(s.arrival.at({60, 55}) == Approx(reference.arrival.at({60, 55})).epsilon(1e-9));
+      checkFinalValues(s.arrival);
+    }
+    DYNAMIC_SECTION(name << ": stop once every one of several targets is accepted") {
+      Problem<DenseGrid<double, 2>> p(speed);
+      p.addSource({50, 50}).stopWhenAccepted({55, 50}).stopWhenAccepted({50, 80});
+      const auto s = run<2>(name, p);
+      CHECK(s.report.stopReason == StopReason::TargetReached);
+      CHECK(std::isfinite(s.arrival.at({55, 50})));
+      CHECK(std::isfinite(s.arrival.at({50, 80})));
+      checkFinalValues(s.arrival);
+    }
+    DYNAMIC_SECTION(name << ": arrival limit") {
+      const double limit = 15.0;
+      Problem<DenseGrid<double, 2>> p(speed);
+      p.addSource({50, 50}).setArrivalLimit(limit);
+      const auto s = run<2>(name, p);
+      CHECK(s.report.status == SolveStatus::StoppedEarly);
+      CHECK(s.report.stopReason == StopReason::ArrivalLimit);
+      for (Index i = 0; i < s.arrival.size(); ++i) {
+        if (std::isfinite(s.arrival[i])) REQUIRE(s.arrival[i] <= limit);
+        if (reference.arrival[i] < limit - 1e-9) REQUIRE(std::isfinite(s.arrival[i]));
+      }
+      checkFinalValues(s.arrival);
+    }
+    DYNAMIC_SECTION(name << ": time budget") {
+      const GridGeometry<2> big({301, 301});
+      const DenseGrid<double, 2> unit(big, 1.0);
+      Problem<DenseGrid<double, 2>> p(unit);
+      p.addSource({150, 150}).setTimeBudget(1e-9);
+      const auto s = run<2>(name, p);
+      CHECK(s.report.status == SolveStatus::StoppedEarly);
+      CHECK(s.report.stopReason == StopReason::TimeBudget);
+      CHECK(s.report.acceptedCells < big.cellCount());
+    }
+  }
+}
+
+TEST_CASE("Every solver rejects bad speeds, sources on obstacles and mismatched grids", "[harness][errors]") {
+  const GridGeometry<2> g({10, 12});
+  for (const auto& name : allSolvers()) {
+    DYNAMIC_SECTION(name) {
+      auto solver = solvers::Registry::global().create<engine::DenseGrid2d>(name);
+      DenseGrid<double, 2> arrival(g);
+      auto attempt = [&](DenseGrid<double, 2>& speed) {
+        Problem<DenseGrid<double, 2>> p(speed);
+        p.addSource({1, 1});
+        solver->solve(p, arrival);
+      };
+      DenseGrid<double, 2> speed(g, 1.0);
+      speed.at({3, 4}) = std::nan("");
+      CHECK_THROWS_WITH(attempt(speed), Contains("speed at cell (3, 4) is NaN"));
+      speed.at({3, 4}) = -0.5;
+      CHECK_THROWS_WITH(attempt(speed), Contains("speed at cell (3, 4) is negative"));
+      speed.at({3, 4}) = test::inf;
+      CHECK_THROWS_WITH(attempt(speed), Contains("speed at cell (3, 4) is infinite"));
+      speed.at({3, 4}) = 1.0;
+      speed.at({1, 1}) = 0.0;
+      CHECK_THROWS_WITH(attempt(speed), Contains("source (1, 1) lies on an obstacle"));
+      speed.at({1, 1}) = 1.0;
+      DenseGrid<double, 2> wrong(GridGeometry<2>({12, 10}));
+      Problem<DenseGrid<double, 2>> p(speed);
+      p.addSource({1, 1});
+      CHECK_THROWS_WITH(solver->solve(p, wrong), Contains("does not match the speed grid"));
+      CHECK_NOTHROW(solver->solve(p, arrival));
+    }
+  }
+}
+
+TEST_CASE("Problems reject sources and targets outside the grid", "[harness][errors]") {
+  const DenseGrid<double, 3> speed(GridGeometry<3>({4, 5, 6}), 1.0);
+  Problem<DenseGrid<double, 3>> p(speed);
+  CHECK_THROWS_WITH(p.addSource({4, 0, 0}), Contains("source (4, 0, 0) is outside the 4x5x6 grid"));
+  CHECK_THROWS_WITH(p.addSource({0, -1, 0}), Contains("outside"));
+  CHECK_THROWS_WITH(p.addSource({0, 0, 0}, std::nan("")), Contains("non-finite value"));
+  CHECK_THROWS_WITH(p.stopWhenAccepted({0, 5, 0}), Contains("stop target (0, 5, 0) is outside"));
+  CHECK_THROWS_WITH(p.setTimeBudget(0.0), Contains("positive number of seconds"));
+  CHECK_THROWS_WITH(p.setArrivalLimit(std::nan("")), Contains("NaN"));
+  CHECK(p.sources().empty());
+}

@@ -1,0 +1,56 @@
+#pragma once
+// Helpers shared by the tests: exact solutions and grid walks.
+
+#include "eikon/engine/dense_grid.hpp"
+#include "eikon/solvers/problem.hpp"
+
+#include <cmath>
+#include <limits>
+#include <vector>
+
+namespace eikon::test {
+
+constexpr double inf = std::numeric_limits<double>::infinity();
+
+/// Visits every cell of @p g with its index and coordinates.
+template <int N, class FnT>
+void forEachCell(const engine::GridGeometry<N>& g, FnT&& fn) {
+  const engine::DenseLayout<N> layout(g);
+  for (engine::Index i = 0; i < g.cellCount(); ++i) fn(i, layout.cellOf(i));
+}
+
+/// A grid of extent @p n on every axis.
+template <int N>
+engine::Coord<N> cube(std::int64_t n) {
+  engine::Coord<N> c;
+  c.fill(n);
+  return c;
+}
+
+/// Euclidean world distance between two cells' centres.
+template <int N>
+double distance(const engine::GridGeometry<N>& g, const engine::Coord<N>& a, const engine::Coord<N>& b) {
+  return (g.worldOf(a) - g.worldOf(b)).norm();
+}
+
+struct ErrorSummary {
+  double maxOver = 0.0;   // max(T - exact)
+  double maxUnder = 0.0;  // max(exact - T)
+  double maxAbs = 0.0;
+};
+
+/// Compares @p arrival with exact(index, cell) over the cells where @p arrival is finite.
+template <int N, class ExactFnT>
+ErrorSummary compare(const engine::DenseGrid<double, N>& arrival, ExactFnT&& exact) {
+  ErrorSummary s;
+  forEachCell<N>(arrival.geometry(), [&](engine::Index i, const engine::Coord<N>& c) {
+    if (!std::isfinite(arrival[i])) return;
+    const double d = arrival[i] - exact(i, c);
+    s.maxOver = std::max(s.maxOver, d);
+    s.maxUnder = std::max(s.maxUnder, -d);
+    s.maxAbs = std::max(s.maxAbs, std::abs(d));
+  });
+  return s;
+}
+
+}  // namespace eikon::test
