@@ -17,8 +17,16 @@ bool endsWith(const std::string& s, std::string_view suffix) {
   return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
+// Built with append: GCC 12 warns falsely (-Wrestrict, bug 105329) on some
+// literal + std::string chains.
+[[noreturn]] void badSpec(const std::string& spec, std::string_view problem) {
+  std::string message = "--speed '";
+  message.append(spec).append("' ").append(problem);
+  throw InvalidArgument(message);
+}
+
 void expectFields(const std::vector<std::string>& f, std::size_t n, const std::string& spec, const char* form) {
-  if (f.size() != n) throw InvalidArgument("--speed '" + spec + "' must be of the form " + form);
+  if (f.size() != n) badSpec(spec, std::string("must be of the form ") + form);
 }
 
 // Visits every cell with its coordinates, without a division per cell.
@@ -41,14 +49,14 @@ SpeedField<N> makeSpeed(const std::string& spec, const engine::GridGeometry<N>& 
   const auto f = split(spec, ':');
   const std::string& kind = f[0];
   if (kind == "uniform") {
-    if (f.size() > 2) throw InvalidArgument("--speed '" + spec + "' must be of the form uniform[:F]");
+    if (f.size() > 2) badSpec(spec, "must be of the form uniform[:F]");
     const double v = f.size() == 2 ? parseDouble(f[1], "--speed uniform") : 1.0;
     return {engine::DenseGrid<double, N>(geometry, v), v};
   }
   if (kind == "checker") {
     expectFields(f, 4, spec, "checker:PERIOD:LOW:HIGH");
     const std::int64_t period = parseInt(f[1], "--speed checker period");
-    if (period < 1) throw InvalidArgument("--speed '" + spec + "': the period must be at least 1 cell");
+    if (period < 1) badSpec(spec, "has a period below 1; the period must be at least 1 cell");
     const double lo = parseDouble(f[2], "--speed checker low");
     const double hi = parseDouble(f[3], "--speed checker high");
     SpeedField<N> s{engine::DenseGrid<double, N>(geometry), std::nullopt};
@@ -64,7 +72,7 @@ SpeedField<N> makeSpeed(const std::string& spec, const engine::GridGeometry<N>& 
     const double lo = parseDouble(f[1], "--speed random low");
     const double hi = parseDouble(f[2], "--speed random high");
     const std::int64_t seed = parseInt(f[3], "--speed random seed");
-    if (!(lo <= hi)) throw InvalidArgument("--speed '" + spec + "': LOW must not exceed HIGH");
+    if (!(lo <= hi)) badSpec(spec, "has LOW above HIGH; LOW must not exceed HIGH");
     SpeedField<N> s{engine::DenseGrid<double, N>(geometry), std::nullopt};
     std::mt19937_64 rng(static_cast<std::uint64_t>(seed));
     std::uniform_real_distribution<double> dist(lo, hi);
@@ -89,8 +97,8 @@ SpeedField<N> makeSpeed(const std::string& spec, const engine::GridGeometry<N>& 
     const std::int64_t across = geometry.shape()[1];
     const std::int64_t along = geometry.shape()[0];
     if (walls < 0 || walls >= across / 2) {
-      throw InvalidArgument("--speed '" + spec + "': between 0 and " + std::to_string(across / 2 - 1) +
-                            " walls fit across axis 1 of this grid");
+      badSpec(spec, "asks for too many walls: between 0 and " + std::to_string(across / 2 - 1) +
+                        " walls fit across axis 1 of this grid");
     }
     const std::int64_t gap = std::max<std::int64_t>(1, along / 8);
     SpeedField<N> s{engine::DenseGrid<double, N>(geometry, 1.0), std::nullopt};
@@ -110,7 +118,10 @@ SpeedField<N> makeSpeed(const std::string& spec, const engine::GridGeometry<N>& 
     const std::vector<std::int64_t> expected(geometry.shape().begin(), geometry.shape().end());
     if (a.shape != expected) {
       std::string got;
-      for (std::size_t k = 0; k < a.shape.size(); ++k) got += (k ? "x" : "") + std::to_string(a.shape[k]);
+      for (std::size_t k = 0; k < a.shape.size(); ++k) {
+        if (k > 0) got += 'x';
+        got += std::to_string(a.shape[k]);
+      }
       throw InvalidArgument("speed file '" + spec + "' has shape " + (got.empty() ? "()" : got) +
                             " but the grid is " + engine::shapeString<N>(geometry.shape()));
     }
@@ -118,7 +129,9 @@ SpeedField<N> makeSpeed(const std::string& spec, const engine::GridGeometry<N>& 
     std::copy(a.values.begin(), a.values.end(), s.grid.values().begin());
     return s;
   }
-  throw InvalidArgument("unknown --speed '" + spec + "'; expected " + speedSpecHelp);
+  std::string message = "unknown --speed '";
+  message.append(spec).append("'; expected ").append(speedSpecHelp);
+  throw InvalidArgument(message);
 }
 
 template SpeedField<2> makeSpeed<2>(const std::string&, const engine::GridGeometry<2>&);

@@ -80,3 +80,19 @@ eikon_cli_error("unknown solver parameter" "has no parameter 'buckets'" solve --
 eikon_cli_error("unknown flag" "--bogus" solve --grid 10x10 --bogus)
 set_tests_properties("cli: error: speed file of the wrong shape" PROPERTIES
   DEPENDS "cli: solve second order on a checkerboard writes .npy and .png")
+
+# --- Consuming eikon as a package ------------------------------------------
+if(EIKON_INSTALL)
+  set(_pkg ${CMAKE_CURRENT_BINARY_DIR}/package)
+  add_test(NAME "package: install" COMMAND ${CMAKE_COMMAND} --install ${PROJECT_BINARY_DIR} --prefix ${_pkg}/prefix)
+  add_test(NAME "package: find_package(eikon) in a consumer project" COMMAND ${CMAKE_COMMAND}
+    -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/package/consumer -DBINARY=${_pkg}/consumer -DPREFIX=${_pkg}/prefix
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/package/build_and_run.cmake)
+  set_tests_properties("package: install" PROPERTIES FIXTURES_SETUP eikon_installed LABELS package)
+  set_tests_properties("package: find_package(eikon) in a consumer project" PROPERTIES
+    FIXTURES_REQUIRED eikon_installed LABELS package)
+endif()
+add_test(NAME "package: add_subdirectory(eikon) in a consumer project" COMMAND ${CMAKE_COMMAND}
+  -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/package/subdir -DBINARY=${CMAKE_CURRENT_BINARY_DIR}/package/subdir
+  -DEIKON_SOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/package/build_and_run.cmake)
+set_tests_properties("package: add_subdirectory(eikon) in a consumer project" PROPERTIES LABELS package)

@@ -27,9 +27,10 @@ SolverInfo fmmInfo(std::string name, std::string queue) {
 }  // namespace
 
 void registerBuiltinSolvers(Registry& registry) {
-  // `fmm` is the heap the heap benchmark (benchmarks/fmm_heaps) found fastest;
+  // `fmm` uses the heap benchmarks/fmm_heaps found fastest (binary; 4-ary within
+  // 2 %, Fibonacci, pairing and lazy deletion 1.2-2x slower, 2-D to 4-D);
   // the others stay registered so that the choice can be re-measured.
-  registry.add<FmmQuaternary>(fmmInfo("fmm", "Boost 4-ary heap with decrease-key"));
+  registry.add<FmmBinary>(fmmInfo("fmm", "Boost binary heap with decrease-key"));
   registry.add<FmmBinary>(fmmInfo("fmm-binary", "Boost binary heap with decrease-key"));
   registry.add<FmmQuaternary>(fmmInfo("fmm-4ary", "Boost 4-ary heap with decrease-key"));
   registry.add<FmmFibonacci>(fmmInfo("fmm-fib", "Boost Fibonacci heap"));

@@ -1,0 +1,6 @@
+# Consumes an installed eikon through find_package.
+cmake_minimum_required(VERSION 3.25)
+project(eikon_consumer LANGUAGES CXX)
+find_package(eikon 0.1 REQUIRED)
+add_executable(consumer ../consumer.cpp)
+target_link_libraries(consumer PRIVATE eikon::solvers)
