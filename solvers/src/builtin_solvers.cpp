@@ -1,5 +1,6 @@
 #include "eikon/solvers/fmm_solver.hpp"
 #include "eikon/solvers/registry.hpp"
+#include "eikon/solvers/ufmm_solver.hpp"
 
 namespace eikon::solvers {
 
@@ -37,6 +38,10 @@ void registerBuiltinSolvers(Registry& registry) {
   registry.add<FmmPairing>(fmmInfo("fmm-pairing", "Boost pairing heap"));
   registry.add<FmmLazyBinary>(fmmInfo("fmm-lazy-binary", "Boost binary heap with lazy deletion"));
   registry.add<FmmLazyQuaternary>(fmmInfo("fmm-lazy-4ary", "Boost 4-ary heap with lazy deletion"));
+  registry.add<UfmmSolver>(SolverInfo{
+      "ufmm", "untidy-queue fast marching (Yatziv, Bartesaghi, Sapiro 2006): bucket queue, O(n)",
+      SolverTraits{.parallel = false, .exact = false, .order = 1, .earlyStop = true},
+      UfmmSolver<engine::DenseGrid2d>::paramSpecs()});
 }
 
 }  // namespace eikon::solvers

@@ -14,6 +14,7 @@
 
 #include "eikon/engine/stencil.hpp"
 #include "eikon/solvers/allocation_tally.hpp"
+#include "eikon/solvers/cell_state.hpp"
 #include "eikon/solvers/eikonal_solver.hpp"
 #include "eikon/solvers/heap_policy.hpp"
 #include "eikon/solvers/local_update.hpp"
@@ -26,14 +27,6 @@
 #include <vector>
 
 namespace eikon::solvers {
-
-/// Per-cell state of the marching solvers.
-enum class CellState : std::uint8_t {
-  Far = 0,     ///< not reached
-  Narrow = 1,  ///< queued with a tentative value
-  Frozen = 2,  ///< accepted: final
-  Fixed = 3,   ///< a source not yet accepted: queued, its value never recomputed
-};
 
 /// Per-cell heap handles for mutable heaps; nothing for lazy ones.
 template <class GridT, class HeapT, bool LazyT>
@@ -75,7 +68,7 @@ class FmmSolver final : public EikonalSolver<GridT> {
     constexpr bool lazy = HeapPolicyT::lazy;
 
     const auto start = Clock::now();
-    const std::int64_t passable = validateProblem(problem, arrival);
+    const std::int64_t passable = validateProblem(problem, arrival).passable;
     const GridT& speed = problem.speed();
     const auto& layout = speed.layout();
     const StopCondition& stop = problem.stop();

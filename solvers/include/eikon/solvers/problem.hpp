@@ -11,6 +11,7 @@
 #include <limits>
 #include <optional>
 #include <span>
+#include <string_view>
 #include <string>
 #include <vector>
 
@@ -116,13 +117,19 @@ class Problem {
   StopCondition stop_;
 };
 
-/// @brief The checks every solver makes before it starts; returns the number
-/// of passable (F > 0) cells.
+/// What validateProblem learns about a problem in its one pass over the speeds.
+struct ProblemStats {
+  std::int64_t passable = 0;  ///< cells with F > 0
+  double minSpeed = 0.0;      ///< smallest F over passable cells (0 if none)
+  double maxSpeed = 0.0;      ///< largest F
+};
+
+/// @brief The checks every solver makes before it starts.
 /// @throw eikon::InvalidArgument if a speed is NaN, negative or infinite (naming
 ///        the first such cell), if a source lies on an obstacle, or if
 ///        @p arrival does not have the speed grid's layout.
 template <engine::FieldGrid GridT>
-std::int64_t validateProblem(const Problem<GridT>& problem, const GridT& arrival) {
+ProblemStats validateProblem(const Problem<GridT>& problem, const GridT& arrival) {
   constexpr int n = GridT::dims;
   const GridT& speed = problem.speed();
   if (!(arrival.layout() == speed.layout())) {
@@ -130,13 +137,19 @@ std::int64_t validateProblem(const Problem<GridT>& problem, const GridT& arrival
                           " does not match the speed grid " +
                           engine::shapeString<n>(speed.geometry().shape()));
   }
-  std::int64_t passable = 0;
+  ProblemStats stats;
+  double lo = std::numeric_limits<double>::infinity();
+  double hi = 0.0;
   const Index count = speed.layout().indexSpace();
   for (Index i = 0; i < count; ++i) {
     const double f = static_cast<double>(speed.get(i));
     // One comparison on the common path; the reason is worked out only on failure.
     if (f >= 0.0 && f <= std::numeric_limits<double>::max()) {
-      passable += f > 0.0;
+      if (f > 0.0) {
+        ++stats.passable;
+        lo = std::min(lo, f);
+        hi = std::max(hi, f);
+      }
       continue;
     }
     const std::string cell = engine::toString<n>(speed.layout().cellOf(i));
@@ -150,7 +163,22 @@ std::int64_t validateProblem(const Problem<GridT>& problem, const GridT& arrival
                             " lies on an obstacle (speed 0)");
     }
   }
-  return passable;
+  if (stats.passable > 0) {
+    stats.minSpeed = lo;
+    stats.maxSpeed = hi;
+  }
+  return stats;
+}
+
+/// @brief For solvers whose traits say `earlyStop = false`.
+/// @throw eikon::InvalidArgument naming the solver if @p problem sets any stop condition.
+template <engine::FieldGrid GridT>
+void rejectStopConditions(const Problem<GridT>& problem, std::string_view solverName) {
+  if (problem.stop().any()) {
+    throw InvalidArgument("solver '" + std::string(solverName) +
+                          "' does not support stop conditions (targets, time budget, arrival limit): "
+                          "its values are final only once it converges; use fmm or another marching solver");
+  }
 }
 
 }  // namespace eikon::solvers
