@@ -1,5 +1,6 @@
 #include "eikon/solvers/fmm_solver.hpp"
 #include "eikon/solvers/registry.hpp"
+#include "eikon/solvers/sweeping_solver.hpp"
 #include "eikon/solvers/ufmm_solver.hpp"
 
 namespace eikon::solvers {
@@ -14,6 +15,10 @@ template <class GridT>
 using FmmFibonacci = FmmSolver<GridT, FibonacciHeapPolicy>;
 template <class GridT>
 using FmmPairing = FmmSolver<GridT, PairingHeapPolicy>;
+template <class GridT>
+using Fsm = SweepingSolver<GridT, false>;
+template <class GridT>
+using Lsm = SweepingSolver<GridT, true>;
 template <class GridT>
 using FmmLazyBinary = FmmSolver<GridT, LazyBinaryHeapPolicy>;
 template <class GridT>
@@ -42,6 +47,11 @@ void registerBuiltinSolvers(Registry& registry) {
       "ufmm", "untidy-queue fast marching (Yatziv, Bartesaghi, Sapiro 2006): bucket queue, O(n)",
       SolverTraits{.parallel = false, .exact = false, .order = 1, .earlyStop = true},
       UfmmSolver<engine::DenseGrid2d>::paramSpecs()});
+  const SolverTraits sweeping{.parallel = true, .exact = true, .order = 1, .earlyStop = false};
+  registry.add<Fsm>(SolverInfo{"fsm", "fast sweeping (Zhao 2005), parallel by block-hyperplanes (Detrixhe et al. 2013)",
+                               sweeping, Fsm<engine::DenseGrid2d>::paramSpecs()});
+  registry.add<Lsm>(SolverInfo{"lsm", "locking sweeping (Bak, McLaughlin, Renzi 2010), parallel by block-hyperplanes",
+                               sweeping, Lsm<engine::DenseGrid2d>::paramSpecs()});
 }
 
 }  // namespace eikon::solvers

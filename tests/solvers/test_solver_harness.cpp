@@ -413,6 +413,22 @@ TEST_CASE("Every early-stopping solver honours targets, arrival limits and time 
   }
 }
 
+TEST_CASE("Solvers without early stop reject stop conditions by name", "[harness][stop][errors]") {
+  const DenseGrid<double, 2> speed(GridGeometry<2>({20, 20}), 1.0);
+  for (const auto& name : allSolvers()) {
+    if (solvers::Registry::global().info(name).traits.earlyStop) continue;
+    DYNAMIC_SECTION(name) {
+      Problem<DenseGrid<double, 2>> target(speed), budget(speed), limit(speed);
+      target.addSource({1, 1}).stopWhenAccepted({5, 5});
+      budget.addSource({1, 1}).setTimeBudget(10.0);
+      limit.addSource({1, 1}).setArrivalLimit(3.0);
+      for (const auto* p : {&target, &budget, &limit}) {
+        CHECK_THROWS_WITH(run<2>(name, *p), Contains("solver '" + name + "' does not support stop conditions"));
+      }
+    }
+  }
+}
+
 TEST_CASE("Every solver rejects bad speeds, sources on obstacles and mismatched grids", "[harness][errors]") {
   const GridGeometry<2> g({10, 12});
   for (const auto& name : allSolvers()) {

@@ -1,0 +1,100 @@
+#pragma once
+/// @file
+/// @brief Block-hyperplane orderings for parallel Gauss–Seidel sweeps.
+///
+/// Detrixhe, Gibou, Min, "A parallel fast sweeping method for the Eikonal
+/// equation", J. Comput. Phys. 237, 2013: in each of the 2^N sweep directions,
+/// cells on one hyperplane Σ c_a = k (in the direction's flipped coordinates)
+/// share no face, so they can be updated at once, and the result is the serial
+/// hyperplane-ordered sweep's. Here the unit is a block of cells rather than a
+/// cell, so that one barrier serves a block-hyperplane instead of each cell
+/// hyperplane: blocks whose block coordinates have the same sum share no face
+/// either, each block is swept serially in the sweep's direction, and the
+/// field is the same whatever the number of threads.
+
+#include "eikon/engine/coord.hpp"
+
+#include <span>
+#include <vector>
+
+namespace eikon::solvers {
+
+/// @brief The blocks of a grid, grouped by block-hyperplane.
+template <int N>
+class BlockSweepPlan {
+ public:
+  /// @param shape grid extents; @param side cells per block along every axis (≥ 1).
+  BlockSweepPlan(const engine::Coord<N>& shape, std::int64_t side) : shape_(shape), side_(side) {
+    std::int64_t planes = 1;
+    for (int a = 0; a < N; ++a) {
+      blocks_[a] = (shape[a] + side - 1) / side;
+      planes += blocks_[a] - 1;
+    }
+    hyperplanes_.resize(static_cast<std::size_t>(planes));
+    engine::Coord<N> b{};
+    while (true) {
+      std::int64_t sum = 0;
+      for (int a = 0; a < N; ++a) sum += b[a];
+      hyperplanes_[static_cast<std::size_t>(sum)].push_back(b);
+      int a = N - 1;
+      while (a >= 0 && ++b[a] == blocks_[a]) b[a--] = 0;
+      if (a < 0) break;
+    }
+  }
+
+  std::size_t hyperplaneCount() const { return hyperplanes_.size(); }
+  /// Blocks with block-coordinate sum @p k, for the unflipped direction.
+  std::span<const engine::Coord<N>> hyperplane(std::size_t k) const { return hyperplanes_[k]; }
+  const engine::Coord<N>& blocks() const { return blocks_; }
+  std::int64_t side() const { return side_; }
+
+  /// Block @p b seen from sweep direction @p direction (bit a set: axis a descending).
+  engine::Coord<N> oriented(const engine::Coord<N>& b, unsigned direction) const {
+    engine::Coord<N> out = b;
+    for (int a = 0; a < N; ++a) {
+      if ((direction >> a) & 1u) out[a] = blocks_[a] - 1 - b[a];
+    }
+    return out;
+  }
+
+  /// Calls fn(index, cell) for every cell of block @p b, in direction @p direction.
+  template <class LayoutT, class FnT>
+  void forEachCell(const LayoutT& layout, const engine::Coord<N>& b, unsigned direction, FnT&& fn) const {
+    engine::Coord<N> first, last, step;
+    for (int a = 0; a < N; ++a) {
+      const std::int64_t lo = b[a] * side_;
+      const std::int64_t hi = std::min(lo + side_, shape_[a]) - 1;
+      const bool down = (direction >> a) & 1u;
+      first[a] = down ? hi : lo;
+      last[a] = down ? lo : hi;
+      step[a] = down ? -1 : 1;
+    }
+    engine::Coord<N> c = first;
+    constexpr int inner = N - 1;
+    while (true) {
+      engine::Index i = layout.indexOf(c);
+      while (true) {
+        fn(i, c);
+        if (c[inner] == last[inner]) break;
+        i = layout.step(i, c, inner, static_cast<int>(step[inner]));
+        c[inner] += step[inner];
+      }
+      c[inner] = first[inner];
+      int a = inner - 1;
+      while (a >= 0 && c[a] == last[a]) {
+        c[a] = first[a];
+        --a;
+      }
+      if (a < 0) break;
+      c[a] += step[a];
+    }
+  }
+
+ private:
+  engine::Coord<N> shape_;
+  engine::Coord<N> blocks_{};
+  std::int64_t side_;
+  std::vector<std::vector<engine::Coord<N>>> hyperplanes_;
+};
+
+}  // namespace eikon::solvers

@@ -1,0 +1,211 @@
+#pragma once
+/// @file
+/// @brief Fast sweeping and locking sweeping, parallel with OpenMP.
+///
+/// - `fsm`: Zhao, "A fast sweeping method for Eikonal equations", Math. Comp.
+///   74(250), 2005. Gauss–Seidel sweeps of the upwind update in the 2^N
+///   alternating orderings until a sweep changes no value by more than the
+///   tolerance.
+/// - `lsm`: Bak, McLaughlin, Renzi, "Some improvements for the fast sweeping
+///   method", SIAM J. Sci. Comput. 32(5), 2010: the same sweeps, skipping every
+///   cell none of whose neighbours changed since the cell was last visited
+///   (and every block none of whose cells or face-adjacent blocks did).
+///
+/// Both are parallel by block-hyperplanes (block_sweep.hpp), so the field is
+/// bitwise identical for any number of threads. Both converge to the exact
+/// solution of the first-order discrete scheme, up to the tolerance (trait
+/// `exact`). Values are final only at convergence, so neither supports stop
+/// conditions. Parameters: `tolerance` (largest relative change of a sweep that
+/// ends the solve, default 1e-12), `block` (cells per block side, default 64 in
+/// 2-D, 16 in 3-D, 8 in 4-D).
+
+#include "eikon/solvers/allocation_tally.hpp"
+#include "eikon/solvers/block_sweep.hpp"
+#include "eikon/solvers/eikonal_solver.hpp"
+#include "eikon/solvers/local_update.hpp"
+
+#include <omp.h>
+
+#include <chrono>
+#include <climits>
+#include <cstdint>
+#include <limits>
+#include <optional>
+#include <vector>
+
+namespace eikon::solvers {
+
+/// @brief Fast sweeping (LockingT = false) or locking sweeping (LockingT = true).
+template <engine::FieldGrid GridT, bool LockingT>
+class SweepingSolver final : public EikonalSolver<GridT> {
+  static constexpr int n = GridT::dims;
+
+ public:
+  static constexpr std::int64_t defaultBlock = n == 2 ? 64 : n == 3 ? 16 : 8;
+
+  static std::vector<ParamSpec> paramSpecs() {
+    return {{"tolerance", "1e-12", "a sweep whose largest relative change is at most this ends the solve"},
+            {"block", "64 (2-D), 16 (3-D), 8 (4-D)", "cells per block side of the parallel ordering"}};
+  }
+
+  /// @throw eikon::InvalidArgument if `tolerance` is outside [0, 0.1] or `block` outside [2, 4096].
+  SweepingSolver(SolverInfo info, const ParamSet& params)
+      : info_(std::move(info)),
+        tolerance_(params.getDouble("tolerance", 1e-12, 0.0, 0.1)),
+        block_(params.getInt("block", defaultBlock, 2, 4096)) {}
+
+  const SolverInfo& info() const override { return info_; }
+
+  SolveReport solve(const Problem<GridT>& problem, GridT& arrival, const SolveOptions& options) override {
+    using Clock = std::chrono::steady_clock;
+    using Value = typename GridT::value_type;
+    constexpr double inf = std::numeric_limits<double>::infinity();
+    const auto start = Clock::now();
+    rejectStopConditions(problem, info_.name);
+    const ProblemStats stats = validateProblem(problem, arrival);
+    const GridT& speed = problem.speed();
+    const auto& layout = speed.layout();
+    std::array<double, n> invH2;
+    for (int a = 0; a < n; ++a) invH2[a] = 1.0 / (layout.geometry().spacing()[a] * layout.geometry().spacing()[a]);
+
+    SolveReport report;
+    report.threads = options.threads > 0 ? options.threads : omp_get_max_threads();
+    arrival.fill(static_cast<Value>(inf));
+    // Cells a sweep never updates: sources (Dirichlet data) and obstacles.
+    typename GridT::template Rebind<std::uint8_t> fixed(layout, 0);
+    for (Index i = 0; i < layout.indexSpace(); ++i) fixed.set(i, speed.get(i) > 0 ? 0 : 1);
+    for (const Source& s : problem.sources()) {
+      // A duplicate source keeps the smaller value.
+      arrival.set(s.index, static_cast<Value>(std::min(s.value, static_cast<double>(arrival.get(s.index)))));
+      fixed.set(s.index, 1);
+    }
+    report.peakBytes = fixed.bytes();
+    if (problem.sources().empty()) {
+      report.status = SolveStatus::NoSources;
+      report.unreachableCells = stats.passable;
+      report.seconds = std::chrono::duration<double>(Clock::now() - start).count();
+      return report;
+    }
+
+    const BlockSweepPlan<n> plan(layout.shape(), block_);
+    // Locking: the sweep in which each cell (and each block) last changed.
+    constexpr std::int32_t never = INT32_MIN / 2;
+    using StampGrid = typename GridT::template Rebind<std::int32_t>;
+    std::optional<StampGrid> cellStamp;
+    std::vector<std::int32_t> blockStamp;
+    engine::Coord<n> blockStrides{};
+    if constexpr (LockingT) {
+      cellStamp.emplace(layout, never);
+      for (const Source& s : problem.sources()) cellStamp->set(s.index, -1);
+      std::int64_t total = 1;
+      for (int a = n - 1; a >= 0; --a) {
+        blockStrides[a] = total;
+        total *= plan.blocks()[a];
+      }
+      blockStamp.assign(static_cast<std::size_t>(total), never);
+      for (const Source& s : problem.sources()) blockStamp[blockIndex(layout.cellOf(s.index), blockStrides)] = -1;
+      report.peakBytes += cellStamp->bytes() + blockStamp.size() * sizeof(std::int32_t);
+    }
+
+    auto value = [&](Index j) { return static_cast<double>(arrival.get(j)); };
+    auto always = [](Index) { return true; };
+    const double tol = tolerance_;
+    std::int64_t changedInSweep = 0;
+    std::int64_t updates = 0;
+    int sweeps = 0;
+
+#pragma omp parallel num_threads(report.threads) reduction(+ : updates)
+    {
+      for (int sweep = 0;; ++sweep) {
+        const unsigned direction = static_cast<unsigned>(sweep) % (1u << n);
+        std::int64_t changed = 0;
+        for (std::size_t k = 0; k < plan.hyperplaneCount(); ++k) {
+          const auto blocks = plan.hyperplane(k);
+#pragma omp for schedule(dynamic, 1)
+          for (std::size_t q = 0; q < blocks.size(); ++q) {
+            const engine::Coord<n> b = plan.oriented(blocks[q], direction);
+            if constexpr (LockingT) {
+              if (!blockActive(b, blockStamp, blockStrides, plan.blocks(), sweep)) continue;
+            }
+            plan.forEachCell(layout, b, direction, [&](Index i, const engine::Coord<n>& c) {
+              if (fixed.get(i) != 0) return;
+              if constexpr (LockingT) {
+                if (!neighbourChanged(layout, *cellStamp, i, c, sweep)) return;
+              }
+              ++updates;
+              const double t = upwindUpdate(layout, i, c, static_cast<double>(speed.get(i)), invH2, 1, value, always);
+              const double old = static_cast<double>(arrival.get(i));
+              if (!(t < old)) return;
+              arrival.set(i, static_cast<Value>(t));
+              if (old - t > tol * t) {
+                ++changed;
+                if constexpr (LockingT) {
+                  cellStamp->set(i, sweep);
+                  blockStamp[blockIndex(c, blockStrides)] = sweep;
+                }
+              }
+            });
+          }
+        }
+#pragma omp atomic
+        changedInSweep += changed;
+#pragma omp barrier
+        const bool done = changedInSweep == 0;
+#pragma omp barrier
+#pragma omp single
+        {
+          sweeps = sweep + 1;
+          changedInSweep = 0;
+        }
+        if (done) break;
+      }
+    }
+    report.iterations = sweeps;
+    report.updates = updates;
+
+    std::int64_t reached = 0;
+    for (Index i = 0; i < layout.indexSpace(); ++i) reached += std::isfinite(static_cast<double>(arrival.get(i)));
+    report.acceptedCells = reached;
+    report.unreachableCells = stats.passable - reached;
+    report.status = report.unreachableCells > 0 ? SolveStatus::Unreachable : SolveStatus::Converged;
+    report.seconds = std::chrono::duration<double>(Clock::now() - start).count();
+    return report;
+  }
+
+ private:
+  std::size_t blockIndex(const engine::Coord<n>& cell, const engine::Coord<n>& strides) const {
+    std::int64_t k = 0;
+    for (int a = 0; a < n; ++a) k += (cell[a] / block_) * strides[a];
+    return static_cast<std::size_t>(k);
+  }
+
+  // A block needs a visit if it or a face-adjacent block changed since the last sweep.
+  static bool blockActive(const engine::Coord<n>& b, const std::vector<std::int32_t>& stamps,
+                          const engine::Coord<n>& strides, const engine::Coord<n>& blocks, int sweep) {
+    std::int64_t k = 0;
+    for (int a = 0; a < n; ++a) k += b[a] * strides[a];
+    if (stamps[static_cast<std::size_t>(k)] >= sweep - 1) return true;
+    for (int a = 0; a < n; ++a) {
+      if (b[a] > 0 && stamps[static_cast<std::size_t>(k - strides[a])] >= sweep - 1) return true;
+      if (b[a] + 1 < blocks[a] && stamps[static_cast<std::size_t>(k + strides[a])] >= sweep - 1) return true;
+    }
+    return false;
+  }
+
+  template <class LayoutT, class StampGridT>
+  static bool neighbourChanged(const LayoutT& layout, const StampGridT& stamps, Index i, const engine::Coord<n>& c,
+                               int sweep) {
+    const auto& shape = layout.shape();
+    for (int a = 0; a < n; ++a) {
+      if (c[a] > 0 && stamps.get(layout.step(i, c, a, -1)) >= sweep - 1) return true;
+      if (c[a] + 1 < shape[a] && stamps.get(layout.step(i, c, a, +1)) >= sweep - 1) return true;
+    }
+    return false;
+  }
+
+  SolverInfo info_;
+  double tolerance_;
+  std::int64_t block_;
+};
+
+}  // namespace eikon::solvers
