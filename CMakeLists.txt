@@ -19,6 +19,8 @@ option(EIKON_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 set(EIKON_SANITIZE "" CACHE STRING "Sanitizers for eikon's own targets, e.g. address,undefined")
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+# Before any target: the install include directory of every library comes from it.
+include(GNUInstallDirs)
 include(EikonTargetOptions)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -41,7 +43,6 @@ if(EIKON_BUILD_TESTS)
 endif()
 
 if(EIKON_INSTALL)
-  include(GNUInstallDirs)
   include(CMakePackageConfigHelpers)
   install(EXPORT eikonTargets
     NAMESPACE eikon::

@@ -1,6 +1,6 @@
 #include "cli_parse.hpp"
 
-#include "eikon/engine/error.hpp"
+#include "eikon/error.hpp"
 
 #include <charconv>
 #include <cmath>

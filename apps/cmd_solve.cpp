@@ -3,8 +3,9 @@
 #include "npy_io.hpp"
 #include "png_image.hpp"
 #include "speed_spec.hpp"
+#include "staged_outputs.hpp"
 
-#include "eikon/engine/error.hpp"
+#include "eikon/error.hpp"
 #include "eikon/solvers/registry.hpp"
 
 #include <nlohmann/json.hpp>
@@ -110,7 +111,11 @@ int solveIn(const SolveArgs& args, const std::vector<std::int64_t>& shapeVec) {
                             (info.traits.order > 1 ? " to " + std::to_string(info.traits.order) : "") +
                             ", not " + std::to_string(args.order));
     }
-    // Solvers without an "order" parameter are first order only.
+    if (params.has("order") && params.getInt("order", 0, 0, 99) != args.order) {
+      throw InvalidArgument("--order " + std::to_string(args.order) + " contradicts --param order=" +
+                            params.values().find("order")->second);
+    }
+    // A solver offering order 2 declares the `order` parameter; first-order solvers need none.
     const bool declares = std::any_of(info.params.begin(), info.params.end(),
                                       [](const solvers::ParamSpec& p) { return p.name == "order"; });
     if (declares) params.set("order", std::to_string(args.order));
@@ -127,12 +132,15 @@ int solveIn(const SolveArgs& args, const std::vector<std::int64_t>& shapeVec) {
     }
   }
   auto solver = solvers::Registry::global().create<Grid>(args.solver, params);
+  if (!args.png.empty()) checkPngSize(geometry.shape()[1], geometry.shape()[0]);
+  std::optional<double> timeBudget;
+  if (!args.timeBudget.empty()) timeBudget = parseDouble(args.timeBudget, "--time-budget");
 
   SpeedField<N> speed = makeSpeed<N>(args.speed, geometry);
   solvers::Problem<Grid> problem(speed.grid);
   for (const auto& c : sources) problem.addSource(c);
   for (const auto& c : targets) problem.stopWhenAccepted(c);
-  if (args.timeBudget > 0) problem.setTimeBudget(args.timeBudget);
+  if (timeBudget) problem.setTimeBudget(*timeBudget);
 
   Grid arrival(geometry, std::numeric_limits<double>::infinity());
   solvers::SolveOptions options;
@@ -142,15 +150,15 @@ int solveIn(const SolveArgs& args, const std::vector<std::int64_t>& shapeVec) {
   std::optional<ErrorStats> err;
   if (speed.uniform && !problem.sources().empty()) err = exactError<N>(arrival, problem, *speed.uniform);
 
-  if (!args.out.empty()) {
-    writeNpy(args.out, shapeVec, arrival.data());
-  }
+  StagedOutputs outputs;
+  if (!args.out.empty()) writeNpy(outputs.stage(args.out), shapeVec, arrival.data());
   if (!args.png.empty()) {
     engine::Coord<N> through{};
     for (int a = 0; a < N; ++a) through[a] = geometry.shape()[a] / 2;
     if (!sources.empty()) through = sources.front();
-    writeSlicePng<N>(args.png, arrival, speed.grid, through);
+    writeSlicePng<N>(outputs.stage(args.png), arrival, speed.grid, through);
   }
+  outputs.commit();
 
   const int order = static_cast<int>(params.getInt("order", 1, 1, 9));
   if (args.json) {

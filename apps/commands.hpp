@@ -16,7 +16,7 @@ struct SolveArgs {
   int order = 0;  // 0: the solver's default
   int threads = 0;
   std::vector<std::string> stopAt;
-  double timeBudget = 0.0;  // 0: none
+  std::string timeBudget;  // seconds; empty: none
   std::vector<std::string> params;
   std::string out;
   std::string png;

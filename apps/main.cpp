@@ -3,7 +3,7 @@
 #include "commands.hpp"
 #include "speed_spec.hpp"
 
-#include "eikon/engine/error.hpp"
+#include "eikon/error.hpp"
 
 #include <CLI/CLI.hpp>
 
@@ -43,7 +43,7 @@ int main(int argc, char** argv) {
   solveCmd->add_option("--order", solve.order, "Accuracy order, 1 or 2 (default: the solver's, 1)");
   solveCmd->add_option("--threads", solve.threads, "Threads for parallel solvers (0: OpenMP default)");
   solveCmd->add_option("--stop-at", solve.stopAt, "Stop once this cell i,j[,...] is accepted (repeatable)");
-  solveCmd->add_option("--time-budget", solve.timeBudget, "Stop after this many seconds");
+  solveCmd->add_option("--time-budget", solve.timeBudget, "Stop after this many seconds (marching solvers)");
   solveCmd->add_option("--param", solve.params, "Solver parameter key=value (repeatable)");
   solveCmd->add_option("--out", solve.out, "Write the arrival field as .npy (float64, C order, +inf unreached)");
   solveCmd->add_option("--png", solve.png, "Write a picture of the arrival field (2-D, or the slice "

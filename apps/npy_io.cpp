@@ -1,13 +1,11 @@
 #include "npy_io.hpp"
 
-#include "eikon/engine/error.hpp"
+#include "eikon/error.hpp"
 
 #include <xtensor/xadapt.hpp>
 #include <xtensor/xarray.hpp>
 #include <xtensor/xnpy.hpp>
 
-#include <cstdio>
-#include <filesystem>
 #include <fstream>
 
 namespace eikon::apps {
@@ -49,15 +47,18 @@ void writeNpy(const std::string& path, const std::vector<std::int64_t>& shape, c
   std::vector<std::size_t> extents(shape.begin(), shape.end());
   std::size_t count = 1;
   for (std::size_t e : extents) count *= e;
-  const std::string partial = path + ".partial";
+  std::ofstream stream(path, std::ios::binary | std::ios::trunc);
+  if (!stream) throw IoError("cannot write '" + path + "'");
   try {
-    xt::dump_npy(partial, xt::adapt(values, count, xt::no_ownership(), extents));
-    std::filesystem::rename(partial, path);
+    // xnpy's writer does not check the stream; this function does.
+    xt::detail::dump_npy_stream(stream, xt::adapt(values, count, xt::no_ownership(), extents));
   } catch (const std::exception& e) {
-    std::error_code ignored;
-    std::filesystem::remove(partial, ignored);
     throw IoError("cannot write '" + path + "' (" + e.what() + ")");
   }
+  stream.flush();
+  if (!stream) throw IoError("cannot write '" + path + "': the write failed (disk full?)");
+  stream.close();
+  if (!stream) throw IoError("cannot write '" + path + "': closing it failed");
 }
 
 }  // namespace eikon::apps

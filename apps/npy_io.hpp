@@ -16,7 +16,8 @@ struct NpyArray {
 /// Throws eikon::IoError naming the file on any failure.
 NpyArray readNpy(const std::string& path);
 
-/// Writes float64 values in C order; the file appears only once complete.
+/// Writes float64 values in C order to exactly @p path (stage it with
+/// StagedOutputs for all-or-nothing output). Throws eikon::IoError on any failure.
 void writeNpy(const std::string& path, const std::vector<std::int64_t>& shape, const double* values);
 
 }  // namespace eikon::apps

@@ -1,15 +1,16 @@
 #include "png_image.hpp"
 
-#include "eikon/engine/error.hpp"
+#include "eikon/error.hpp"
 
 #include <png.h>
 
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <csetjmp>
 #include <cstdio>
-#include <filesystem>
 #include <limits>
+#include <string>
 
 namespace eikon::apps {
 
@@ -32,33 +33,72 @@ std::array<std::uint8_t, 3> ramp(double x) {
 
 }  // namespace
 
+namespace {
+
+// libpng reports errors by longjmp; these handlers keep its messages off
+// stderr and hand the text to the IoError instead.
+struct PngErrorState {
+  std::jmp_buf jump;
+  std::string message;
+};
+
+[[noreturn]] void onPngError(png_structp png, png_const_charp message) {
+  auto* state = static_cast<PngErrorState*>(png_get_error_ptr(png));
+  state->message = message != nullptr ? message : "unknown libpng error";
+  std::longjmp(state->jump, 1);
+}
+
+void onPngWarning(png_structp /*png*/, png_const_charp /*message*/) {}
+
+// Everything between setjmp and a possible longjmp lives in this function
+// and touches no local that is modified after setjmp (C11 7.13.2.1).
+bool encodePng(std::FILE* file, const RgbImage& image, PngErrorState& state) {
+  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &state, onPngError, onPngWarning);
+  if (png == nullptr) {
+    state.message = "libpng could not start";
+    return false;
+  }
+  png_infop info = png_create_info_struct(png);
+  if (info == nullptr) {
+    png_destroy_write_struct(&png, nullptr);
+    state.message = "libpng could not start";
+    return false;
+  }
+  if (setjmp(state.jump) != 0) {
+    png_destroy_write_struct(&png, &info);
+    return false;
+  }
+  png_init_io(png, file);
+  png_set_IHDR(png, info, static_cast<png_uint_32>(image.width), static_cast<png_uint_32>(image.height), 8,
+               PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  png_write_info(png, info);
+  for (int y = 0; y < image.height; ++y) {
+    png_write_row(png, &image.pixels[static_cast<std::size_t>(y) * static_cast<std::size_t>(image.width) * 3]);
+  }
+  png_write_end(png, nullptr);
+  png_destroy_write_struct(&png, &info);
+  return true;
+}
+
+}  // namespace
+
+void checkPngSize(std::int64_t width, std::int64_t height) {
+  if (width < 1 || height < 1 || width > maxPngSide || height > maxPngSide) {
+    throw InvalidArgument("a " + std::to_string(height) + "x" + std::to_string(width) +
+                          " picture is beyond PNG's limits here (1 to " + std::to_string(maxPngSide) +
+                          " pixels a side)");
+  }
+}
+
 void writePng(const std::string& path, const RgbImage& image) {
-  const std::string partial = path + ".partial";
-  std::FILE* file = std::fopen(partial.c_str(), "wb");
+  checkPngSize(image.width, image.height);
+  std::FILE* file = std::fopen(path.c_str(), "wb");
   if (file == nullptr) throw IoError("cannot write '" + path + "'");
-  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
-  png_infop info = png != nullptr ? png_create_info_struct(png) : nullptr;
-  volatile bool ok = png != nullptr && info != nullptr;
-  if (ok && setjmp(png_jmpbuf(png)) != 0) ok = false;  // libpng reports errors by longjmp
-  if (ok) {
-    png_init_io(png, file);
-    png_set_IHDR(png, info, static_cast<png_uint_32>(image.width), static_cast<png_uint_32>(image.height), 8,
-                 PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
-    png_write_info(png, info);
-    for (int y = 0; y < image.height; ++y) {
-      png_write_row(png, const_cast<png_bytep>(&image.pixels[static_cast<std::size_t>(y) * image.width * 3]));
-    }
-    png_write_end(png, nullptr);
-  }
-  png_destroy_write_struct(png != nullptr ? &png : nullptr, info != nullptr ? &info : nullptr);
+  PngErrorState state;
+  const bool encoded = encodePng(file, image, state);
   const bool closed = std::fclose(file) == 0;
-  ok = closed && ok;
-  std::error_code ec;
-  if (ok) std::filesystem::rename(partial, path, ec);
-  if (!ok || ec) {
-    std::filesystem::remove(partial, ec);
-    throw IoError("cannot write '" + path + "'");
-  }
+  if (!encoded) throw IoError("cannot write '" + path + "': " + state.message);
+  if (!closed) throw IoError("cannot write '" + path + "': closing it failed (disk full?)");
 }
 
 RgbImage renderArrival(const std::vector<double>& values, const std::vector<double>& speed,
@@ -74,6 +114,7 @@ RgbImage renderArrival(const std::vector<double>& values, const std::vector<doub
   const double range = maxT > minT ? maxT - minT : 1.0;
   const double spacing = range / std::max(isolines, 1);
   auto band = [&](std::int64_t k) { return std::floor((values[k] - minT) / spacing); };
+  checkPngSize(cols, rows);
   RgbImage img(static_cast<int>(cols), static_cast<int>(rows));
   for (std::int64_t i = 0; i < rows; ++i) {
     for (std::int64_t j = 0; j < cols; ++j) {

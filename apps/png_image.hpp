@@ -22,7 +22,14 @@ struct RgbImage {
   }
 };
 
-/// Writes @p image; the file appears only once complete. Throws eikon::IoError.
+/// libpng's default limit on rows and columns.
+inline constexpr std::int64_t maxPngSide = 1000000;
+
+/// Throws eikon::InvalidArgument unless a width x height picture can be written.
+void checkPngSize(std::int64_t width, std::int64_t height);
+
+/// Writes @p image to exactly @p path (stage it with StagedOutputs for
+/// all-or-nothing output). Throws eikon::IoError with libpng's message.
 void writePng(const std::string& path, const RgbImage& image);
 
 /// A picture of a 2-D arrival field: colour by arrival time, dark iso-lines,

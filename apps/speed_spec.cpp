@@ -3,7 +3,7 @@
 #include "cli_parse.hpp"
 #include "npy_io.hpp"
 
-#include "eikon/engine/error.hpp"
+#include "eikon/error.hpp"
 
 #include <cmath>
 #include <numbers>
@@ -72,6 +72,7 @@ SpeedField<N> makeSpeed(const std::string& spec, const engine::GridGeometry<N>& 
     const double lo = parseDouble(f[1], "--speed random low");
     const double hi = parseDouble(f[2], "--speed random high");
     const std::int64_t seed = parseInt(f[3], "--speed random seed");
+    if (!(std::isfinite(lo) && std::isfinite(hi))) badSpec(spec, "needs finite LOW and HIGH");
     if (!(lo <= hi)) badSpec(spec, "has LOW above HIGH; LOW must not exceed HIGH");
     SpeedField<N> s{engine::DenseGrid<double, N>(geometry), std::nullopt};
     std::mt19937_64 rng(static_cast<std::uint64_t>(seed));
@@ -96,9 +97,10 @@ SpeedField<N> makeSpeed(const std::string& spec, const engine::GridGeometry<N>& 
     const std::int64_t walls = parseInt(f[1], "--speed walls count");
     const std::int64_t across = geometry.shape()[1];
     const std::int64_t along = geometry.shape()[0];
-    if (walls < 0 || walls >= across / 2) {
-      badSpec(spec, "asks for too many walls: between 0 and " + std::to_string(across / 2 - 1) +
-                        " walls fit across axis 1 of this grid");
+    if (walls < 0) badSpec(spec, "asks for a negative number of walls");
+    if (walls > 0 && walls >= across / 2) {
+      badSpec(spec, "asks for too many walls: at most " + std::to_string(std::max<std::int64_t>(0, across / 2 - 1)) +
+                        " fit across axis 1 of this grid");
     }
     const std::int64_t gap = std::max<std::int64_t>(1, along / 8);
     SpeedField<N> s{engine::DenseGrid<double, N>(geometry, 1.0), std::nullopt};

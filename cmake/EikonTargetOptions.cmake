@@ -29,7 +29,6 @@ function(eikon_add_library name)
   target_link_libraries(eikon_${name} PUBLIC ${ARG_PUBLIC_LINK})
   eikon_target_options(eikon_${name})
   if(EIKON_INSTALL)
-    include(GNUInstallDirs)
     install(TARGETS eikon_${name} EXPORT eikonTargets
       ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
       LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}

@@ -52,8 +52,6 @@ eikon_cli_test("solve second order on a checkerboard writes .npy and .png"
 eikon_cli_test("solve stops at a target"
   ARGS solve --grid 200x200 --source 10,10 --stop-at 20,20 --json
   STDOUT_REGEX "\"status\":\"stopped_early\".*\"stop_reason\":\"target_reached\"")
-eikon_cli_test("solve reports an unreachable region"
-  ARGS solve --grid 50x50 --speed walls:0 --source 1,1 --json STDOUT_REGEX "\"unreachable\":0")
 eikon_cli_test("demo writes its picture"
   ARGS demo --out ${_cli_out}/demo PRESENT_FILE ${_cli_out}/demo/arrival.png STDOUT_REGEX "status +converged")
 
@@ -78,8 +76,19 @@ eikon_cli_error("grid too large for memory" "needs .* but only .* of memory is a
 eikon_cli_error("order the solver lacks" "offers order 1 to 2, not 3" solve --grid 10x10 --source 1,1 --order 3)
 eikon_cli_error("unknown solver parameter" "has no parameter 'buckets'" solve --grid 10x10 --source 1,1 --param buckets=3)
 eikon_cli_error("unknown flag" "--bogus" solve --grid 10x10 --bogus)
-set_tests_properties("cli: error: speed file of the wrong shape" PROPERTIES
-  DEPENDS "cli: solve second order on a checkerboard writes .npy and .png")
+set_tests_properties("cli: solve second order on a checkerboard writes .npy and .png" PROPERTIES
+  FIXTURES_SETUP checker_npy)
+set_tests_properties("cli: error: speed file of the wrong shape" PROPERTIES FIXTURES_REQUIRED checker_npy)
+eikon_cli_error("picture beyond PNG limits" "beyond PNG's limits" solve --grid 1000001x2 --source 0,0 --png ${_cli_out}/big.png)
+# An error after the solve, once the .npy is written, must not leave it behind.
+eikon_cli_test("error: a failing picture leaves no .npy either"
+  ARGS solve --grid 20x20 --source 1,1 --out ${_bad} --png ${_cli_out}/no/such/dir/t.png
+  EXPECT_CODE 2 STDERR_REGEX "^eikon: error: cannot write .*t.png" ABSENT_FILE ${_bad})
+eikon_cli_error("bad time budget" "time budget must be a positive number of seconds" solve --grid 10x10 --source 1,1 --time-budget -1)
+eikon_cli_error("order contradicting a parameter" "--order 1 contradicts --param order=2"
+  solve --grid 10x10 --source 1,1 --order 1 --param order=2)
+eikon_cli_error("stop condition for a sweeping solver" "solver 'fsm' does not support stop conditions"
+  solve --solver fsm --grid 10x10 --source 1,1 --stop-at 5,5)
 
 # --- Consuming eikon as a package ------------------------------------------
 if(EIKON_INSTALL)

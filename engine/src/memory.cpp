@@ -1,6 +1,6 @@
 #include "eikon/engine/memory.hpp"
 
-#include "eikon/engine/error.hpp"
+#include "eikon/error.hpp"
 
 #include <unistd.h>
 
@@ -49,6 +49,7 @@ std::size_t availableMemoryBytes() {
 }
 
 void checkAllocation(double bytes, std::string_view what) {
+  if (bytes < 64.0 * 1024 * 1024) return;
   const std::size_t available = availableMemoryBytes();
   if (available != 0 && bytes > static_cast<double>(available)) {
     throw ResourceError(std::string(what) + " needs " + formatBytes(bytes) + " but only " +

@@ -1,6 +1,6 @@
 #include "eikon/solvers/param_set.hpp"
 
-#include "eikon/engine/error.hpp"
+#include "eikon/error.hpp"
 
 #include <charconv>
 #include <cmath>

@@ -1,6 +1,6 @@
 #include "eikon/solvers/registry.hpp"
 
-#include "eikon/engine/error.hpp"
+#include "eikon/error.hpp"
 
 namespace eikon::solvers {
 

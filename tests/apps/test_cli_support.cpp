@@ -5,13 +5,17 @@
 #include "npy_io.hpp"
 #include "speed_spec.hpp"
 
-#include "eikon/engine/error.hpp"
+#include "eikon/error.hpp"
 
 #include <catch2/catch.hpp>
+
+#include <unistd.h>
 
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
+#include <numbers>
 
 using namespace eikon;
 using Catch::Matchers::Contains;
@@ -65,7 +69,15 @@ TEST_CASE(".npy files round-trip and float32 or Fortran-order files read as C-or
   const auto back = apps::readNpy((dir / "a.npy").string());
   CHECK(back.shape == std::vector<std::int64_t>{2, 3});
   CHECK(back.values == values);
-  CHECK_FALSE(std::filesystem::exists(dir / "a.npy.partial"));
+  // The bytes NumPy expects: magic, version 1.0, a dict naming float64, C order, the shape.
+  std::ifstream raw(dir / "a.npy", std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(raw)), std::istreambuf_iterator<char>());
+  CHECK(bytes.substr(0, 8) == std::string("\x93NUMPY\x01\x00", 8));
+  const std::size_t headerLength = static_cast<unsigned char>(bytes[8]) + 256u * static_cast<unsigned char>(bytes[9]);
+  const std::string header = bytes.substr(10, headerLength);
+  CHECK_THAT(header, Contains("'descr': '<f8'") && Contains("'fortran_order': False") && Contains("'shape': (2, 3)"));
+  CHECK((10 + headerLength) % 16 == 0);
+  CHECK(bytes.size() == 10 + headerLength + 6 * sizeof(double));
 
   const float f32[6] = {1.5f, 2, 3, 4, 5, 6};
   writeRawNpy(dir / "f.npy", "<f4", false, "(3, 2)", f32, sizeof f32);
@@ -119,7 +131,7 @@ TEST_CASE("Speed specifications build the documented fields", "[apps][speed]") {
 
   const auto sine = apps::makeSpeed<2>("sine", g);
   CHECK(sine.grid.at({5, 0}) == Approx(1.0));
-  CHECK(sine.grid.at({5, 7}) == Approx(1.0 + 0.5 * std::sin(2 * M_PI * 5 / 20) * std::sin(2 * M_PI * 7 / 30)));
+  CHECK(sine.grid.at({5, 7}) == Approx(1.0 + 0.5 * std::sin(2 * std::numbers::pi * 5 / 20) * std::sin(2 * std::numbers::pi * 7 / 30)));
 
   const auto walls = apps::makeSpeed<2>("walls:2", g);
   std::int64_t zeros = 0;
@@ -132,7 +144,8 @@ TEST_CASE("Speed specifications build the documented fields", "[apps][speed]") {
   CHECK_THROWS_WITH(apps::makeSpeed<2>("checker:0:1:2", g), Contains("period must be at least 1"));
   CHECK_THROWS_WITH(apps::makeSpeed<2>("checker:4:1", g), Contains("checker:PERIOD:LOW:HIGH"));
   CHECK_THROWS_WITH(apps::makeSpeed<2>("random:5:1:0", g), Contains("LOW must not exceed HIGH"));
-  CHECK_THROWS_WITH(apps::makeSpeed<2>("walls:40", g), Contains("walls fit"));
+  CHECK_THROWS_WITH(apps::makeSpeed<2>("walls:40", g), Contains("at most 14 fit across axis 1"));
+  CHECK_THROWS_WITH(apps::makeSpeed<2>("random:0:inf:1", g), Contains("needs finite LOW and HIGH"));
   CHECK_THROWS_WITH(apps::makeSpeed<2>("bogus", g), Contains("unknown --speed 'bogus'"));
 }
 
@@ -144,6 +157,26 @@ TEST_CASE("A speed file must have the grid's shape", "[apps][speed][errors]") {
                     Contains("has shape 2x3 but the grid is 3x2"));
   const auto ok = apps::makeSpeed<2>((dir / "s.npy").string(), engine::GridGeometry<2>({2, 3}));
   CHECK(ok.grid.at({1, 2}) == 1.0);
+  std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("eikon solve reports an enclosed region as unreachable and writes +inf there", "[apps][solve]") {
+  const auto dir = scratchDir();
+  // A 12x12 speed field with a ring of obstacles around the 4x4 block [4, 7]^2.
+  std::vector<double> speed(144, 1.0);
+  for (int k = 3; k <= 8; ++k) speed[3 * 12 + k] = speed[8 * 12 + k] = speed[k * 12 + 3] = speed[k * 12 + 8] = 0.0;
+  apps::writeNpy((dir / "ring.npy").string(), {12, 12}, speed.data());
+  apps::SolveArgs args;
+  args.grid = "12x12";
+  args.speed = (dir / "ring.npy").string();
+  args.sources = {"0,0"};
+  args.out = (dir / "t.npy").string();
+  args.json = true;
+  CHECK(apps::runSolve(args) == 0);
+  const auto t = apps::readNpy(args.out);
+  CHECK(std::isinf(t.values[5 * 12 + 5]));  // inside the ring
+  CHECK(std::isinf(t.values[3 * 12 + 3]));  // an obstacle
+  CHECK(std::isfinite(t.values[11 * 12 + 11]));
   std::filesystem::remove_all(dir);
 }
 

@@ -99,3 +99,15 @@ TEST_CASE("Rebind gives a grid of another value type on the same layout", "[engi
   CHECK(state.layout() == field.layout());
   CHECK(state.bytes() == 35);
 }
+
+TEST_CASE("Layouts index beyond 2^31 cells without overflow", "[engine][dense]") {
+  // 2^12 x 2^12 x 2^12 x 2^8 = 2^44 cells: only the layout, no values.
+  const engine::GridGeometry<4> g({4096, 4096, 4096, 256});
+  const engine::DenseLayout<4> layout(g);
+  CHECK(layout.indexSpace() == std::int64_t{1} << 44);
+  const Coord<4> far{4095, 4000, 3, 255};
+  const Index i = layout.indexOf(far);
+  CHECK(i > (std::int64_t{1} << 40));
+  CHECK(layout.cellOf(i) == far);
+  CHECK(layout.step(i, far, 0, -1) == layout.indexOf({4094, 4000, 3, 255}));
+}

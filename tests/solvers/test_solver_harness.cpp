@@ -41,9 +41,10 @@ double agreementTolerance(const solvers::SolverInfo& info) { return info.traits.
 
 // First-order upwind error from a point source: O(h log(R/h)), the log from the
 // source singularity (Zhao, "A fast sweeping method for Eikonal equations",
-// Math. Comp. 74, 2005). Theory gives no constant; this one has about 2x
-// headroom over measured errors in 2-D to 4-D, and lies far below the O(R)
-// error of an inconsistent update (the L1 metric is 0.29 R off on a diagonal).
+// Math. Comp. 74, 2005). Theory gives the rate, not the constant: the constant
+// here is a regression limit with about 2x headroom over the errors measured in
+// 2-D to 4-D, far below the O(R) error of an inconsistent update (the L1 metric
+// is 0.29 R off on a diagonal).
 double firstOrderBound(double h, double radius, int dims) {
   return h * (1.0 + 0.5 * (dims - 1) * std::log(std::max(radius / h, 1.0)));
 }
@@ -159,8 +160,9 @@ TEST_CASE("Every second-order solver converges at second order on smooth data", 
       const double coarse = ballError(name, 101, 2);
       const double fine = ballError(name, 201, 2);
       INFO("first order " << first << "; second order " << coarse << " -> " << fine);
-      // Halving h divides an O(h^2) error by 4; allow for the first-order
-      // cells next to the ball and to obstacles (ratio 3), and far below first order.
+      // Halving h divides an O(h^2) error by 4 (measured 4.0-4.5); the limits
+      // (3, and 5x below first order) leave room for the first-order updates
+      // the scheme falls back to where a second neighbour is missing.
       CHECK(coarse / fine >= 3.0);
       CHECK(fine <= first / 5.0);
     }
@@ -237,6 +239,9 @@ TEST_CASE("Every solver goes around a wall through its gap", "[harness][obstacle
       for (std::int64_t i = 0; i < 80; ++i) CHECK(std::isinf(s.arrival.at({i, 50})));
       const double t = s.arrival.at(behind);
       INFO("arrival behind the wall " << t << ", geodesic " << geodesic << ", straight line 60");
+      // The monotone scheme stays above the continuous geodesic up to where the
+      // discrete wall ends: the corner lies between the last wall centre (79)
+      // and the first gap centre (80), half a cell either way.
       CHECK(t >= geodesic - 0.5);
       CHECK(t <= geodesic + firstOrderBound(1.0, geodesic, 2));
       // On the source's side, nothing changes: the distance is Euclidean to first order.
@@ -409,6 +414,26 @@ TEST_CASE("Every early-stopping solver honours targets, arrival limits and time 
       CHECK(s.report.status == SolveStatus::StoppedEarly);
       CHECK(s.report.stopReason == StopReason::TimeBudget);
       CHECK(s.report.acceptedCells < big.cellCount());
+      Problem<DenseGrid<double, 2>> full301(unit);
+      full301.addSource({150, 150});
+      const auto whole = run<2>(name, full301);
+      for (Index i = 0; i < s.arrival.size(); ++i) {
+        if (std::isfinite(s.arrival[i])) REQUIRE(s.arrival[i] == whole.arrival[i]);
+      }
+      // A budget that cannot run out changes nothing.
+      Problem<DenseGrid<double, 2>> generous(unit);
+      generous.addSource({150, 150}).setTimeBudget(1e6);
+      const auto g2 = run<2>(name, generous);
+      CHECK(g2.report.status == SolveStatus::Converged);
+      CHECK(g2.report.acceptedCells == big.cellCount());
+    }
+    DYNAMIC_SECTION(name << ": sources not yet reached keep their values after an early stop") {
+      Problem<DenseGrid<double, 2>> p(speed);
+      p.addSource({50, 50}).addSource({5, 5}, 40.0).stopWhenAccepted({52, 50});
+      const auto s = run<2>(name, p);
+      CHECK(s.report.stopReason == StopReason::TargetReached);
+      CHECK(s.arrival.at({5, 5}) == 40.0);
+      CHECK(std::isinf(s.arrival.at({5, 6})));
     }
   }
 }
@@ -451,14 +476,30 @@ TEST_CASE("Every solver rejects bad speeds, sources on obstacles and mismatched 
       speed.at({1, 1}) = 0.0;
       CHECK_THROWS_WITH(attempt(speed), Contains("source (1, 1) lies on an obstacle"));
       speed.at({1, 1}) = 1.0;
+      speed.at({3, 4}) = 1e-200;
+      CHECK_THROWS_WITH(attempt(speed), Contains("speed at cell (3, 4) is below the smallest supported speed"));
+      speed.at({3, 4}) = 1.0;
       DenseGrid<double, 2> wrong(GridGeometry<2>({12, 10}));
       Problem<DenseGrid<double, 2>> p(speed);
       p.addSource({1, 1});
       CHECK_THROWS_WITH(solver->solve(p, wrong), Contains("does not match the speed grid"));
+      CHECK_THROWS_WITH(solver->solve(p, speed), Contains("the arrival grid is the speed grid"));
+      solvers::SolveOptions negative;
+      negative.threads = -1;
+      CHECK_THROWS_WITH(solver->solve(p, arrival, negative), Contains("thread count must be 0"));
       CHECK_NOTHROW(solver->solve(p, arrival));
+      if (solver->traits().earlyStop) {
+        speed.at({6, 6}) = 0.0;
+        Problem<DenseGrid<double, 2>> q(speed);
+        q.addSource({1, 1}).stopWhenAccepted({6, 6});
+        CHECK_THROWS_WITH(solver->solve(q, arrival), Contains("stop target (6, 6) lies on an obstacle"));
+      }
     }
   }
 }
+
+static_assert(!std::is_constructible_v<Problem<DenseGrid<double, 2>>, DenseGrid<double, 2>&&>,
+              "a Problem must not bind to a temporary speed grid");
 
 TEST_CASE("Problems reject sources and targets outside the grid", "[harness][errors]") {
   const DenseGrid<double, 3> speed(GridGeometry<3>({4, 5, 6}), 1.0);

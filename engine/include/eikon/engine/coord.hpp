@@ -17,9 +17,10 @@ using Index = std::int64_t;
 template <int N>
 using Coord = std::array<std::int64_t, N>;
 
-/// A point in world coordinates.
+/// A point in world coordinates. Unaligned, so that the layout of types holding
+/// one does not depend on the SIMD flags a translation unit is compiled with.
 template <int N>
-using WorldPoint = Eigen::Matrix<double, N, 1>;
+using WorldPoint = Eigen::Matrix<double, N, 1, Eigen::DontAlign>;
 
 /// "(i, j, k)" for messages.
 template <int N>

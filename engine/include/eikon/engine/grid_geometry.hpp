@@ -3,7 +3,7 @@
 /// @brief Shape, spacing and placement of an N-D grid in world coordinates.
 
 #include "eikon/engine/coord.hpp"
-#include "eikon/engine/error.hpp"
+#include "eikon/error.hpp"
 
 #include <cmath>
 #include <limits>

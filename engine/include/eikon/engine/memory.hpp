@@ -7,6 +7,7 @@
 /// first turns that into a clear ResourceError.
 
 #include <cstddef>
+#include <string>
 #include <string_view>
 
 namespace eikon::engine {
@@ -22,6 +23,8 @@ std::size_t availableMemoryBytes();
 std::string formatBytes(double bytes);
 
 /// @brief Throws ResourceError if @p bytes exceed the memory available now.
+/// Allocations below 64 MiB are not checked (they cannot be what exhausts the
+/// machine, and the check reads /proc).
 /// @param bytes the size of the allocation about to be made.
 /// @param what names the allocation in the message ("a 100000x100000 grid of 8-byte values").
 /// @throw eikon::ResourceError naming @p what, the size and the machine's memory.

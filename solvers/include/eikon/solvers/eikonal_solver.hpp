@@ -6,6 +6,11 @@
 #include "eikon/solvers/solve_report.hpp"
 #include "eikon/solvers/solver_traits.hpp"
 
+#include <omp.h>
+
+#include <chrono>
+#include <limits>
+#include <string>
 #include <string_view>
 
 namespace eikon::solvers {
@@ -16,13 +21,25 @@ struct SolveOptions {
   int threads = 0;
 };
 
+/// What the interface hands a solver's doSolve, once the common checks are done.
+struct SolveContext {
+  ProblemStats stats;                            ///< from validateProblem
+  std::chrono::steady_clock::time_point start;   ///< when solve() was called (for time budgets)
+  int threads = 1;                               ///< resolved thread count (1 for serial solvers)
+
+  double elapsed() const {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  }
+};
+
 /// @brief An Eikonal solver for grids of type @p GridT.
 ///
 /// Created configured (parameters are fixed at creation, see Registry), then
-/// solved any number of times. A solve is one virtual call; the cell loops are
-/// concrete templates behind it. Solvers own their scratch and are not copyable.
-/// One solver object runs one solve at a time; create one per thread for
-/// concurrent solves.
+/// solved any number of times. solve() is the one virtual dispatch per solve:
+/// it makes the checks every solver shares and calls the solver's doSolve,
+/// whose cell loops are concrete templates. Solvers own their scratch and are
+/// not copyable. One solver object runs one solve at a time; create one per
+/// thread for concurrent solves.
 template <engine::FieldGrid GridT>
 class EikonalSolver {
  public:
@@ -40,13 +57,41 @@ class EikonalSolver {
   /// @brief Solves @p problem into @p arrival.
   /// @param arrival overwritten: final arrival times; +inf where a cell is an
   ///        obstacle, unreachable, or not accepted before a stop condition fired
-  ///        (so every finite value is final).
-  /// @return how the solve ended (SolveReport).
-  /// @throw eikon::InvalidArgument for bad speeds, sources on obstacles, a
-  ///        mismatched arrival grid (see validateProblem), or stop conditions
-  ///        the solver does not support.
-  virtual SolveReport solve(const Problem<GridT>& problem, GridT& arrival,
-                            const SolveOptions& options = {}) = 0;
+  ///        (so every finite value is final; sources keep their values).
+  /// @param options thread count for parallel solvers.
+  /// @return how the solve ended (SolveReport); `seconds` covers the checks too.
+  /// @throw eikon::InvalidArgument for bad speeds, sources or targets on
+  ///        obstacles, a mismatched or aliased arrival grid (validateProblem), a
+  ///        negative thread count, or stop conditions a solver without
+  ///        `earlyStop` cannot honour.
+  SolveReport solve(const Problem<GridT>& problem, GridT& arrival, const SolveOptions& options = {}) {
+    SolveContext context{{}, std::chrono::steady_clock::now(), 1};
+    if (options.threads < 0) {
+      throw InvalidArgument("thread count must be 0 (the OpenMP default) or positive, got " +
+                            std::to_string(options.threads));
+    }
+    if (!traits().earlyStop) rejectStopConditions(problem, name());
+    context.stats = validateProblem(problem, arrival);
+    if (traits().parallel) context.threads = options.threads > 0 ? options.threads : omp_get_max_threads();
+    arrival.fill(std::numeric_limits<typename GridT::value_type>::infinity());
+    SolveReport report;
+    if (problem.sources().empty()) {
+      report.status = SolveStatus::NoSources;
+      report.unreachableCells = context.stats.passable;
+    } else {
+      report = doSolve(problem, arrival, context);
+    }
+    report.threads = context.threads;
+    report.seconds = context.elapsed();
+    return report;
+  }
+
+ protected:
+  /// @brief The solver's own work.
+  /// @pre @p problem is valid and has sources; @p arrival matches its layout and
+  ///      holds +inf everywhere; stop conditions are set only if traits().earlyStop.
+  /// @return every report field but `seconds` and `threads`.
+  virtual SolveReport doSolve(const Problem<GridT>& problem, GridT& arrival, const SolveContext& context) = 0;
 };
 
 }  // namespace eikon::solvers

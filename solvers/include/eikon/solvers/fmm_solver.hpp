@@ -59,16 +59,15 @@ class FmmSolver final : public EikonalSolver<GridT> {
 
   const SolverInfo& info() const override { return info_; }
 
-  SolveReport solve(const Problem<GridT>& problem, GridT& arrival, const SolveOptions& /*options*/) override {
-    using Clock = std::chrono::steady_clock;
+ protected:
+  SolveReport doSolve(const Problem<GridT>& problem, GridT& arrival, const SolveContext& context) override {
     constexpr int n = GridT::dims;
     constexpr double inf = std::numeric_limits<double>::infinity();
     using Heap = typename HeapPolicyT::template Heap<HeapNode, HeapNodeCompare, CountingAllocator<HeapNode>>;
     using StateGrid = typename GridT::template Rebind<CellState>;
     constexpr bool lazy = HeapPolicyT::lazy;
 
-    const auto start = Clock::now();
-    const std::int64_t passable = validateProblem(problem, arrival).passable;
+    const std::int64_t passable = context.stats.passable;
     const GridT& speed = problem.speed();
     const auto& layout = speed.layout();
     const StopCondition& stop = problem.stop();
@@ -84,7 +83,6 @@ class FmmSolver final : public EikonalSolver<GridT> {
     SolveReport report;
     AllocationTally tally;
     const ScopedTally scope(tally);
-    arrival.fill(static_cast<typename GridT::value_type>(inf));
     StateGrid state(layout, CellState::Far);
     HandleStore<GridT, Heap, lazy> handles(layout);
     Heap heap;
@@ -111,13 +109,6 @@ class FmmSolver final : public EikonalSolver<GridT> {
       offer(s.index, s.value);
       state.set(s.index, CellState::Fixed);
     }
-    if (heap.empty()) {
-      report.status = SolveStatus::NoSources;
-      report.unreachableCells = passable;
-      report.peakBytes = state.bytes() + handles.bytes();
-      report.seconds = std::chrono::duration<double>(Clock::now() - start).count();
-      return report;
-    }
 
     auto known = [&](Index j) { return state.get(j) == CellState::Frozen; };
     auto value = [&](Index j) { return static_cast<double>(arrival.get(j)); };
@@ -129,6 +120,7 @@ class FmmSolver final : public EikonalSolver<GridT> {
         break;
       }
       heap.pop();
+      ++report.iterations;
       if constexpr (lazy) {
         if (state.get(top.index) == CellState::Frozen) continue;  // a stale duplicate
       }
@@ -140,7 +132,7 @@ class FmmSolver final : public EikonalSolver<GridT> {
         break;
       }
       if (stop.timeBudgetSeconds && (report.acceptedCells & 511) == 0 &&
-          std::chrono::duration<double>(Clock::now() - start).count() > *stop.timeBudgetSeconds) {
+          context.elapsed() > *stop.timeBudgetSeconds) {
         report.stopReason = StopReason::TimeBudget;
         break;
       }
@@ -155,13 +147,14 @@ class FmmSolver final : public EikonalSolver<GridT> {
         offer(j, upwindUpdate(layout, j, nbCell, f, invH2, order_, value, known));
       });
     }
-    report.iterations = report.acceptedCells;
 
     if (report.stopReason != StopReason::None) {
       // Queued values are tentative; clear them so that every finite value is final.
       for (const HeapNode& node : heap) {
-        // A lazy heap also holds stale entries of accepted cells: keep those.
-        if (state.get(node.index) != CellState::Frozen) {
+        // Keep accepted cells (a lazy heap also holds their stale entries) and
+        // sources (Dirichlet data, final by definition).
+        const CellState sn = state.get(node.index);
+        if (sn != CellState::Frozen && sn != CellState::Fixed) {
           arrival.set(node.index, static_cast<typename GridT::value_type>(inf));
         }
       }
@@ -171,7 +164,6 @@ class FmmSolver final : public EikonalSolver<GridT> {
       report.status = report.unreachableCells > 0 ? SolveStatus::Unreachable : SolveStatus::Converged;
     }
     report.peakBytes = state.bytes() + handles.bytes() + tally.peak;
-    report.seconds = std::chrono::duration<double>(Clock::now() - start).count();
     return report;
   }
 

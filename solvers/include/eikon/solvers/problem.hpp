@@ -3,7 +3,7 @@
 /// @brief An Eikonal problem: speed field, sources, stop conditions.
 
 #include "eikon/engine/coord.hpp"
-#include "eikon/engine/error.hpp"
+#include "eikon/error.hpp"
 #include "eikon/engine/grid_concept.hpp"
 
 #include <algorithm>
@@ -59,6 +59,8 @@ class Problem {
   using CoordType = engine::Coord<dims>;
 
   explicit Problem(const GridT& speed) : speed_(&speed) {}
+  /// A problem refers to its speed grid: a temporary would dangle.
+  explicit Problem(const GridT&& speed) = delete;
 
   const GridT& speed() const { return *speed_; }
   const typename GridT::LayoutType& layout() const { return speed_->layout(); }
@@ -124,14 +126,22 @@ struct ProblemStats {
   double maxSpeed = 0.0;      ///< largest F
 };
 
-/// @brief The checks every solver makes before it starts.
-/// @throw eikon::InvalidArgument if a speed is NaN, negative or infinite (naming
-///        the first such cell), if a source lies on an obstacle, or if
-///        @p arrival does not have the speed grid's layout.
+/// Positive speeds below this are rejected: 1/F² would overflow to +inf.
+inline constexpr double minimumSpeed = 1e-150;
+
+/// @brief The checks every solver makes before it starts (EikonalSolver::solve
+/// runs them for every solver).
+/// @throw eikon::InvalidArgument if a speed is NaN, negative, infinite or a
+///        positive value below minimumSpeed (naming the first such cell), if a
+///        source or stop target lies on an obstacle, or if @p arrival is the
+///        speed grid itself or does not have its layout.
 template <engine::FieldGrid GridT>
 ProblemStats validateProblem(const Problem<GridT>& problem, const GridT& arrival) {
   constexpr int n = GridT::dims;
   const GridT& speed = problem.speed();
+  if (&arrival == &speed) {
+    throw InvalidArgument("the arrival grid is the speed grid: a solve would overwrite its own input");
+  }
   if (!(arrival.layout() == speed.layout())) {
     throw InvalidArgument("arrival grid " + engine::shapeString<n>(arrival.geometry().shape()) +
                           " does not match the speed grid " +
@@ -144,7 +154,7 @@ ProblemStats validateProblem(const Problem<GridT>& problem, const GridT& arrival
   for (Index i = 0; i < count; ++i) {
     const double f = static_cast<double>(speed.get(i));
     // One comparison on the common path; the reason is worked out only on failure.
-    if (f >= 0.0 && f <= std::numeric_limits<double>::max()) {
+    if ((f >= minimumSpeed && f <= std::numeric_limits<double>::max()) || f == 0.0) {
       if (f > 0.0) {
         ++stats.passable;
         lo = std::min(lo, f);
@@ -155,12 +165,22 @@ ProblemStats validateProblem(const Problem<GridT>& problem, const GridT& arrival
     const std::string cell = engine::toString<n>(speed.layout().cellOf(i));
     if (std::isnan(f)) throw InvalidArgument("speed at cell " + cell + " is NaN");
     if (std::isinf(f) && f > 0) throw InvalidArgument("speed at cell " + cell + " is infinite");
+    if (f > 0) {
+      throw InvalidArgument("speed at cell " + cell + " is below the smallest supported speed 1e-150; "
+                            "use 0 for an obstacle");
+    }
     throw InvalidArgument("speed at cell " + cell + " is negative (" + std::to_string(f) + ")");
   }
   for (const Source& s : problem.sources()) {
     if (!(speed.get(s.index) > 0)) {
       throw InvalidArgument("source " + engine::toString<n>(speed.layout().cellOf(s.index)) +
                             " lies on an obstacle (speed 0)");
+    }
+  }
+  for (const Index t : problem.stop().targets) {
+    if (!(speed.get(t) > 0)) {
+      throw InvalidArgument("stop target " + engine::toString<n>(speed.layout().cellOf(t)) +
+                            " lies on an obstacle (speed 0) and can never be reached");
     }
   }
   if (stats.passable > 0) {

@@ -11,6 +11,7 @@
 #include <string>
 #include <string_view>
 #include <tuple>
+#include <type_traits>
 #include <vector>
 
 namespace eikon::solvers {
@@ -56,6 +57,8 @@ class Registry {
   ///        ones), an undeclared parameter, or a parameter value out of range.
   template <class GridT>
   std::unique_ptr<EikonalSolver<GridT>> create(std::string_view name, const ParamSet& params = {}) const {
+    static_assert(supports<GridT>(SupportedGrids{}),
+                  "solvers are registered for the grids in SupportedGrids only (DenseGrid<double, 2..4>)");
     const Entry entry = find(name);
     params.checkKnown(entry.info.name, entry.info.params);
     return std::get<SolverFactory<GridT>>(entry.factories)(entry.info, params);
@@ -87,6 +90,11 @@ class Registry {
     return Factories{SolverFactory<GridTs>([](const SolverInfo& info, const ParamSet& params) {
       return std::unique_ptr<EikonalSolver<GridTs>>(std::make_unique<SolverT<GridTs>>(info, params));
     })...};
+  }
+
+  template <class GridT, class... GridTs>
+  static constexpr bool supports(GridList<GridTs...>) {
+    return (std::is_same_v<GridT, GridTs> || ...);
   }
 
   void addEntry(Entry entry);

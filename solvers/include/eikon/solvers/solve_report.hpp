@@ -30,7 +30,7 @@ struct SolveReport {
   StopReason stopReason = StopReason::None;
   std::int64_t acceptedCells = 0;     ///< cells holding a final value at the end
   std::int64_t unreachableCells = 0;  ///< passable cells left at +inf by a converged solve
-  std::int64_t iterations = 0;        ///< heap pops (marching) or sweeps (sweeping)
+  std::int64_t iterations = 0;        ///< heap pops, stale ones included (fmm), buckets emptied (ufmm), sweeps (fsm, lsm)
   std::int64_t updates = 0;           ///< local upwind updates evaluated: work comparable across solvers
   double seconds = 0.0;               ///< wall time of the solve, validation included
   std::size_t peakBytes = 0;          ///< scratch the solver allocated at its peak (not the caller's grids)

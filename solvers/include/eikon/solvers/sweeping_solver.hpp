@@ -56,21 +56,16 @@ class SweepingSolver final : public EikonalSolver<GridT> {
 
   const SolverInfo& info() const override { return info_; }
 
-  SolveReport solve(const Problem<GridT>& problem, GridT& arrival, const SolveOptions& options) override {
-    using Clock = std::chrono::steady_clock;
+ protected:
+  SolveReport doSolve(const Problem<GridT>& problem, GridT& arrival, const SolveContext& context) override {
     using Value = typename GridT::value_type;
-    constexpr double inf = std::numeric_limits<double>::infinity();
-    const auto start = Clock::now();
-    rejectStopConditions(problem, info_.name);
-    const ProblemStats stats = validateProblem(problem, arrival);
+    const ProblemStats& stats = context.stats;
     const GridT& speed = problem.speed();
     const auto& layout = speed.layout();
     std::array<double, n> invH2;
     for (int a = 0; a < n; ++a) invH2[a] = 1.0 / (layout.geometry().spacing()[a] * layout.geometry().spacing()[a]);
 
     SolveReport report;
-    report.threads = options.threads > 0 ? options.threads : omp_get_max_threads();
-    arrival.fill(static_cast<Value>(inf));
     // Cells a sweep never updates: sources (Dirichlet data) and obstacles.
     typename GridT::template Rebind<std::uint8_t> fixed(layout, 0);
     for (Index i = 0; i < layout.indexSpace(); ++i) fixed.set(i, speed.get(i) > 0 ? 0 : 1);
@@ -80,12 +75,6 @@ class SweepingSolver final : public EikonalSolver<GridT> {
       fixed.set(s.index, 1);
     }
     report.peakBytes = fixed.bytes();
-    if (problem.sources().empty()) {
-      report.status = SolveStatus::NoSources;
-      report.unreachableCells = stats.passable;
-      report.seconds = std::chrono::duration<double>(Clock::now() - start).count();
-      return report;
-    }
 
     const BlockSweepPlan<n> plan(layout.shape(), block_);
     // Locking: the sweep in which each cell (and each block) last changed.
@@ -114,7 +103,7 @@ class SweepingSolver final : public EikonalSolver<GridT> {
     std::int64_t updates = 0;
     int sweeps = 0;
 
-#pragma omp parallel num_threads(report.threads) reduction(+ : updates)
+#pragma omp parallel num_threads(context.threads) reduction(+ : updates)
     {
       for (int sweep = 0;; ++sweep) {
         const unsigned direction = static_cast<unsigned>(sweep) % (1u << n);
@@ -168,7 +157,6 @@ class SweepingSolver final : public EikonalSolver<GridT> {
     report.acceptedCells = reached;
     report.unreachableCells = stats.passable - reached;
     report.status = report.unreachableCells > 0 ? SolveStatus::Unreachable : SolveStatus::Converged;
-    report.seconds = std::chrono::duration<double>(Clock::now() - start).count();
     return report;
   }
 

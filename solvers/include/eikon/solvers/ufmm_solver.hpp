@@ -58,8 +58,8 @@ class UfmmSolver final : public EikonalSolver<GridT> {
 
   const SolverInfo& info() const override { return info_; }
 
-  SolveReport solve(const Problem<GridT>& problem, GridT& arrival, const SolveOptions& /*options*/) override {
-    using Clock = std::chrono::steady_clock;
+ protected:
+  SolveReport doSolve(const Problem<GridT>& problem, GridT& arrival, const SolveContext& context) override {
     using Value = typename GridT::value_type;
     using StateGrid = typename GridT::template Rebind<CellState>;
     using Bucket = std::vector<Index, CountingAllocator<Index>>;
@@ -68,8 +68,7 @@ class UfmmSolver final : public EikonalSolver<GridT> {
     // A cap on the array: beyond it, values wait in the overflow heap.
     constexpr std::int64_t maxBuckets = std::int64_t{1} << 20;
 
-    const auto start = Clock::now();
-    const ProblemStats stats = validateProblem(problem, arrival);
+    const ProblemStats& stats = context.stats;
     const GridT& speed = problem.speed();
     const auto& layout = speed.layout();
     const auto& h = layout.geometry().spacing();
@@ -86,15 +85,7 @@ class UfmmSolver final : public EikonalSolver<GridT> {
     SolveReport report;
     AllocationTally tally;
     const ScopedTally scope(tally);
-    arrival.fill(static_cast<Value>(inf));
     StateGrid state(layout, CellState::Far);
-    if (problem.sources().empty() || stats.passable == 0) {
-      report.status = SolveStatus::NoSources;
-      report.unreachableCells = stats.passable;
-      report.peakBytes = state.bytes();
-      report.seconds = std::chrono::duration<double>(Clock::now() - start).count();
-      return report;
-    }
 
     const double delta = width_ / (stats.maxSpeed * std::sqrt(sumInvH2));
     const double span = hMax / stats.minSpeed;
@@ -166,7 +157,7 @@ class UfmmSolver final : public EikonalSolver<GridT> {
           break;
         }
         if (stop.timeBudgetSeconds && (report.acceptedCells & 511) == 0 &&
-            std::chrono::duration<double>(Clock::now() - start).count() > *stop.timeBudgetSeconds) {
+            context.elapsed() > *stop.timeBudgetSeconds) {
           report.stopReason = StopReason::TimeBudget;
           break;
         }
@@ -187,10 +178,11 @@ class UfmmSolver final : public EikonalSolver<GridT> {
     }
 
     if (report.stopReason != StopReason::None) {
-      // Queued values are tentative; clear them so that every finite value is final.
+      // Queued values are tentative; clear them so that every finite value is
+      // final (sources keep theirs: Dirichlet data).
       const Index count = layout.indexSpace();
       for (Index j = 0; j < count; ++j) {
-        if (state.get(j) != CellState::Frozen) arrival.set(j, static_cast<Value>(inf));
+        if (state.get(j) == CellState::Narrow) arrival.set(j, static_cast<Value>(inf));
       }
       report.status = SolveStatus::StoppedEarly;
     } else {
@@ -198,7 +190,6 @@ class UfmmSolver final : public EikonalSolver<GridT> {
       report.status = report.unreachableCells > 0 ? SolveStatus::Unreachable : SolveStatus::Converged;
     }
     report.peakBytes = state.bytes() + buckets.capacity() * sizeof(Bucket) + tally.peak;
-    report.seconds = std::chrono::duration<double>(Clock::now() - start).count();
     return report;
   }
 

@@ -2,8 +2,9 @@
 /// @file
 /// @brief The exceptions every eikon module throws.
 ///
-/// Errors are project-wide (they live in `eikon`, not `eikon::engine`) so that a
-/// caller catches one hierarchy whatever module threw. The library reports bad
+/// Errors are project-wide (eikon/error.hpp, namespace `eikon`) so that a
+/// caller catches one hierarchy whatever module threw; the engine target
+/// installs the header because every module depends on the engine. The library reports bad
 /// input by throwing, never by printing or exiting; how a solve ended (converged,
 /// stopped early, ...) is a status, not an exception.
 
