@@ -1,3 +1,4 @@
+#include "eikon/solvers/fim_solver.hpp"
 #include "eikon/solvers/fmm_solver.hpp"
 #include "eikon/solvers/registry.hpp"
 #include "eikon/solvers/sweeping_solver.hpp"
@@ -52,6 +53,8 @@ void registerBuiltinSolvers(Registry& registry) {
                                sweeping, Fsm<engine::DenseGrid2d>::paramSpecs()});
   registry.add<Lsm>(SolverInfo{"lsm", "locking sweeping (Bak, McLaughlin, Renzi 2010), parallel by block-hyperplanes",
                                sweeping, Lsm<engine::DenseGrid2d>::paramSpecs()});
+  registry.add<FimSolver>(SolverInfo{"fim", "fast iterative method (Jeong, Whitaker 2008), Jacobi updates of an active list",
+                                     sweeping, FimSolver<engine::DenseGrid2d>::paramSpecs()});
 }
 
 }  // namespace eikon::solvers

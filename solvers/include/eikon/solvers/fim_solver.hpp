@@ -1,0 +1,168 @@
+#pragma once
+/// @file
+/// @brief The fast iterative method, parallel with OpenMP.
+///
+/// Jeong, Whitaker, "A fast iterative method for Eikonal equations", SIAM J.
+/// Sci. Comput. 30(5), 2008.
+///
+/// Contract: an active list holds the cells whose values may still change.
+/// Each iteration updates every active cell from its neighbours; a cell whose
+/// value changed by at most the tolerance leaves the list, and each of its
+/// neighbours that the update would lower joins it. The iteration is
+/// Jacobi-style (every new value computed from the values at the iteration's
+/// start, then all written), which makes the field the same for any number of
+/// threads. It converges to the exact solution of the first-order scheme up to
+/// the tolerance (trait `exact`); values are final only then, so stop
+/// conditions are not supported. Parameters: `tolerance` (relative change
+/// under which a cell leaves the list, default 1e-12).
+
+#include "eikon/engine/stencil.hpp"
+#include "eikon/solvers/eikonal_solver.hpp"
+#include "eikon/solvers/local_update.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <vector>
+
+namespace eikon::solvers {
+
+/// @brief Fast iterative method (Jeong & Whitaker 2008) on any grid.
+template <engine::FieldGrid GridT>
+class FimSolver final : public EikonalSolver<GridT> {
+  static constexpr int n = GridT::dims;
+
+ public:
+  static std::vector<ParamSpec> paramSpecs() {
+    return {{"tolerance", "1e-12", "relative change under which a cell leaves the active list"}};
+  }
+
+  /// @throw eikon::InvalidArgument if `tolerance` is outside [0, 0.1].
+  FimSolver(SolverInfo info, const ParamSet& params)
+      : info_(std::move(info)), tolerance_(params.getDouble("tolerance", 1e-12, 0.0, 0.1)) {}
+
+  const SolverInfo& info() const override { return info_; }
+
+ protected:
+  SolveReport doSolve(const Problem<GridT>& problem, GridT& arrival, const SolveContext& context) override {
+    using Value = typename GridT::value_type;
+    enum : std::uint8_t { Idle = 0, Active = 1, Fixed = 2 };
+    const GridT& speed = problem.speed();
+    const auto& layout = speed.layout();
+    std::array<double, n> invH2;
+    for (int a = 0; a < n; ++a) invH2[a] = 1.0 / (layout.geometry().spacing()[a] * layout.geometry().spacing()[a]);
+
+    // Only the serial bookkeeping writes flags; the parallel loops compute values.
+    std::vector<std::uint8_t> flag(static_cast<std::size_t>(layout.indexSpace()));
+    for (Index i = 0; i < layout.indexSpace(); ++i) flag[static_cast<std::size_t>(i)] = speed.get(i) > 0 ? Idle : Fixed;
+    for (const Source& s : problem.sources()) {
+      arrival.set(s.index, static_cast<Value>(std::min(s.value, static_cast<double>(arrival.get(s.index)))));
+      flag[static_cast<std::size_t>(s.index)] = Fixed;
+    }
+    auto claim = [&](Index j) {
+      std::uint8_t& f = flag[static_cast<std::size_t>(j)];
+      if (f != Idle) return false;
+      f = Active;
+      return true;
+    };
+    auto value = [&](Index j) { return static_cast<double>(arrival.get(j)); };
+    auto always = [](Index) { return true; };
+    auto update = [&](Index i) {
+      const engine::Coord<n> c = layout.cellOf(i);
+      return upwindUpdate(layout, i, c, static_cast<double>(speed.get(i)), invH2, 1, value, always);
+    };
+
+    // The first active cells: the sources' updatable neighbours.
+    std::vector<Index> active;
+    for (const Source& s : problem.sources()) {
+      engine::forEachFaceNeighbour(layout, s.index, layout.cellOf(s.index), [&](Index j, const auto&, int, int) {
+        if (claim(j)) active.push_back(j);
+      });
+    }
+
+    SolveReport report;
+    std::vector<double> next;
+    std::vector<std::uint8_t> converged;
+    std::vector<Index> candidates, kept;
+    std::vector<double> candidateValue;
+    const double tol = tolerance_;
+    std::int64_t updates = 0;
+    std::size_t peakActive = active.size();
+    while (!active.empty()) {
+      ++report.iterations;
+      const auto count = static_cast<std::ptrdiff_t>(active.size());
+      next.resize(active.size());
+      converged.resize(active.size());
+      // 1. New values of the active cells, from the values at the iteration's start.
+#pragma omp parallel for num_threads(context.threads) schedule(static) reduction(+ : updates)
+      for (std::ptrdiff_t k = 0; k < count; ++k) {
+        const Index i = active[static_cast<std::size_t>(k)];
+        const double old = value(i);
+        const double t = std::min(old, update(i));
+        next[static_cast<std::size_t>(k)] = t;
+        converged[static_cast<std::size_t>(k)] = !(old - t > tol * t);
+        ++updates;
+      }
+      for (std::ptrdiff_t k = 0; k < count; ++k) {
+        arrival.set(active[static_cast<std::size_t>(k)], static_cast<Value>(next[static_cast<std::size_t>(k)]));
+      }
+      // 2. Converged cells leave; their idle neighbours become candidates (once each).
+      candidates.clear();
+      kept.clear();
+      for (std::ptrdiff_t k = 0; k < count; ++k) {
+        const Index i = active[static_cast<std::size_t>(k)];
+        if (!converged[static_cast<std::size_t>(k)]) {
+          kept.push_back(i);
+          continue;
+        }
+        flag[static_cast<std::size_t>(i)] = Idle;
+      }
+      for (std::ptrdiff_t k = 0; k < count; ++k) {
+        if (!converged[static_cast<std::size_t>(k)]) continue;
+        const Index i = active[static_cast<std::size_t>(k)];
+        // Claimed as Active now so that it is listed once; released below if it does not improve.
+        engine::forEachFaceNeighbour(layout, i, layout.cellOf(i), [&](Index j, const auto&, int, int) {
+          if (claim(j)) candidates.push_back(j);
+        });
+      }
+      // 3. Candidates the update lowers join the list (values read before any is written).
+      const auto candidateCount = static_cast<std::ptrdiff_t>(candidates.size());
+      candidateValue.resize(candidates.size());
+#pragma omp parallel for num_threads(context.threads) schedule(static) reduction(+ : updates)
+      for (std::ptrdiff_t k = 0; k < candidateCount; ++k) {
+        candidateValue[static_cast<std::size_t>(k)] = update(candidates[static_cast<std::size_t>(k)]);
+        ++updates;
+      }
+      for (std::ptrdiff_t k = 0; k < candidateCount; ++k) {
+        const Index j = candidates[static_cast<std::size_t>(k)];
+        const double t = candidateValue[static_cast<std::size_t>(k)];
+        const double old = value(j);
+        if (t < old && old - t > tol * t) {
+          arrival.set(j, static_cast<Value>(t));
+          kept.push_back(j);
+        } else {
+          flag[static_cast<std::size_t>(j)] = Idle;
+        }
+      }
+      active.swap(kept);
+      peakActive = std::max(peakActive, active.size());
+    }
+    report.updates = updates;
+
+    std::int64_t reached = 0;
+    for (Index i = 0; i < layout.indexSpace(); ++i) reached += std::isfinite(static_cast<double>(arrival.get(i)));
+    report.acceptedCells = reached;
+    report.unreachableCells = context.stats.passable - reached;
+    report.status = report.unreachableCells > 0 ? SolveStatus::Unreachable : SolveStatus::Converged;
+    report.peakBytes = flag.size() + peakActive * (2 * sizeof(Index) + sizeof(double) + 1) * 2;
+    return report;
+  }
+
+ private:
+  SolverInfo info_;
+  double tolerance_;
+};
+
+}  // namespace eikon::solvers
