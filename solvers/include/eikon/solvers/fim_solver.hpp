@@ -88,6 +88,8 @@ class FimSolver final : public EikonalSolver<GridT> {
     std::vector<Index> candidates, kept;
     std::vector<double> candidateValue;
     const double tol = tolerance_;
+    // Below this many cells a parallel loop costs more than it saves.
+    constexpr std::ptrdiff_t parallelFrom = 4096;
     std::int64_t updates = 0;
     std::size_t peakActive = active.size();
     while (!active.empty()) {
@@ -96,7 +98,7 @@ class FimSolver final : public EikonalSolver<GridT> {
       next.resize(active.size());
       converged.resize(active.size());
       // 1. New values of the active cells, from the values at the iteration's start.
-#pragma omp parallel for num_threads(context.threads) schedule(static) reduction(+ : updates)
+#pragma omp parallel for num_threads(context.threads) schedule(static) reduction(+ : updates) if (count >= parallelFrom)
       for (std::ptrdiff_t k = 0; k < count; ++k) {
         const Index i = active[static_cast<std::size_t>(k)];
         const double old = value(i);
@@ -130,7 +132,7 @@ class FimSolver final : public EikonalSolver<GridT> {
       // 3. Candidates the update lowers join the list (values read before any is written).
       const auto candidateCount = static_cast<std::ptrdiff_t>(candidates.size());
       candidateValue.resize(candidates.size());
-#pragma omp parallel for num_threads(context.threads) schedule(static) reduction(+ : updates)
+#pragma omp parallel for num_threads(context.threads) schedule(static) reduction(+ : updates) if (candidateCount >= parallelFrom)
       for (std::ptrdiff_t k = 0; k < candidateCount; ++k) {
         candidateValue[static_cast<std::size_t>(k)] = update(candidates[static_cast<std::size_t>(k)]);
         ++updates;
