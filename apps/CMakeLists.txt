@@ -6,10 +6,10 @@ find_package(xtensor REQUIRED)
 # The subcommands live in an internal library so that the test suite can
 # exercise the file formats and value parsers directly. It is not installed.
 add_library(eikon_cli STATIC
-  cmd_solvers.cpp cmd_solve.cpp cli_parse.cpp speed_spec.cpp npy_io.cpp png_image.cpp staged_outputs.cpp)
+  cmd_solvers.cpp cmd_solve.cpp cmd_bench.cpp cli_parse.cpp speed_spec.cpp npy_io.cpp png_image.cpp staged_outputs.cpp)
 target_include_directories(eikon_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(eikon_cli
-  PUBLIC eikon::solvers eikon::fml
+  PUBLIC eikon::solvers eikon::fml eikon::benchmarks
   PRIVATE nlohmann_json::nlohmann_json PNG::PNG xtensor)
 eikon_target_options(eikon_cli)
 

@@ -23,7 +23,18 @@ struct SolveArgs {
   bool json = false;
 };
 
+struct BenchArgs {
+  std::string scenarios = "empty";
+  int dims = 2;
+  std::string sizes = "256,512";
+  std::string solvers = "fmm,ufmm,fsm";
+  std::string threads = "1,2";
+  int reps = 3;
+  std::string out;
+};
+
 int runSolvers(bool json);
+int runBench(const BenchArgs& args);
 int runSolve(const SolveArgs& args);
 int runDemo(const std::string& outDir);
 

@@ -50,6 +50,18 @@ int main(int argc, char** argv) {
                                            "through the first source on axes 0 and 1)");
   solveCmd->add_flag("--json", solve.json, "Print the report as one JSON object");
 
+  eikon::apps::BenchArgs bench;
+  CLI::App* benchCmd = app.add_subcommand("bench", "Compare solvers: scenarios x solvers x sizes x threads, JSON lines");
+  benchCmd->add_option("--scenario", bench.scenarios, "Scenario names, comma-separated, or all "
+                                                       "(empty, checker, checker100, random, sine, barriers[:K], maze, multi)")
+      ->capture_default_str();
+  benchCmd->add_option("--dims", bench.dims, "Dimensions: 2, 3 or 4")->capture_default_str();
+  benchCmd->add_option("--sizes", bench.sizes, "Cells per axis, comma-separated")->capture_default_str();
+  benchCmd->add_option("--solvers", bench.solvers, "Solver names, comma-separated, or all")->capture_default_str();
+  benchCmd->add_option("--threads", bench.threads, "Thread counts, comma-separated")->capture_default_str();
+  benchCmd->add_option("--reps", bench.reps, "Solves per row (the row reports the median)")->capture_default_str();
+  benchCmd->add_option("--out", bench.out, "Write the rows to this .jsonl file instead of stdout");
+
   std::string demoOut = "eikon-demo";
   CLI::App* demoCmd = app.add_subcommand("demo", "Run the built-in demonstration and write its pictures");
   demoCmd->add_option("--out", demoOut, "Output directory")->capture_default_str();
@@ -70,6 +82,7 @@ int main(int argc, char** argv) {
     if (solversCmd->parsed()) return eikon::apps::runSolvers(solversJson);
     if (solveCmd->parsed()) return eikon::apps::runSolve(solve);
     if (demoCmd->parsed()) return eikon::apps::runDemo(demoOut);
+    if (benchCmd->parsed()) return eikon::apps::runBench(bench);
   } catch (const std::bad_alloc&) {
     return fail("out of memory");
   } catch (const std::exception& e) {

@@ -3,11 +3,10 @@
 #include "cli_parse.hpp"
 #include "npy_io.hpp"
 
+#include "eikon/benchmarks/speed_fields.hpp"
 #include "eikon/error.hpp"
 
 #include <cmath>
-#include <numbers>
-#include <random>
 
 namespace eikon::apps {
 
@@ -29,19 +28,6 @@ void expectFields(const std::vector<std::string>& f, std::size_t n, const std::s
   if (f.size() != n) badSpec(spec, std::string("must be of the form ") + form);
 }
 
-// Visits every cell with its coordinates, without a division per cell.
-template <int N, class FnT>
-void forEachCell(const engine::GridGeometry<N>& g, FnT&& fn) {
-  engine::Coord<N> c{};
-  for (engine::Index i = 0; i < g.cellCount(); ++i) {
-    fn(i, c);
-    for (int a = N - 1; a >= 0; --a) {
-      if (++c[a] < g.shape()[a]) break;
-      c[a] = 0;
-    }
-  }
-}
-
 }  // namespace
 
 template <int N>
@@ -57,14 +43,9 @@ SpeedField<N> makeSpeed(const std::string& spec, const engine::GridGeometry<N>& 
     expectFields(f, 4, spec, "checker:PERIOD:LOW:HIGH");
     const std::int64_t period = parseInt(f[1], "--speed checker period");
     if (period < 1) badSpec(spec, "has a period below 1; the period must be at least 1 cell");
-    const double lo = parseDouble(f[2], "--speed checker low");
-    const double hi = parseDouble(f[3], "--speed checker high");
     SpeedField<N> s{engine::DenseGrid<double, N>(geometry), std::nullopt};
-    forEachCell<N>(geometry, [&](engine::Index i, const engine::Coord<N>& c) {
-      std::int64_t parity = 0;
-      for (int a = 0; a < N; ++a) parity += c[a] / period;
-      s.grid[i] = parity % 2 == 0 ? lo : hi;
-    });
+    benchmarks::fillChecker<N>(s.grid, period, parseDouble(f[2], "--speed checker low"),
+                               parseDouble(f[3], "--speed checker high"));
     return s;
   }
   if (kind == "random") {
@@ -75,45 +56,41 @@ SpeedField<N> makeSpeed(const std::string& spec, const engine::GridGeometry<N>& 
     if (!(std::isfinite(lo) && std::isfinite(hi))) badSpec(spec, "needs finite LOW and HIGH");
     if (!(lo <= hi)) badSpec(spec, "has LOW above HIGH; LOW must not exceed HIGH");
     SpeedField<N> s{engine::DenseGrid<double, N>(geometry), std::nullopt};
-    std::mt19937_64 rng(static_cast<std::uint64_t>(seed));
-    std::uniform_real_distribution<double> dist(lo, hi);
-    for (double& v : s.grid.values()) v = dist(rng);
+    benchmarks::fillRandom<N>(s.grid, lo, hi, static_cast<std::uint64_t>(seed));
     return s;
   }
   if (kind == "sine") {
     expectFields(f, 1, spec, "sine");
     SpeedField<N> s{engine::DenseGrid<double, N>(geometry), std::nullopt};
-    forEachCell<N>(geometry, [&](engine::Index i, const engine::Coord<N>& c) {
-      double p = 0.5;
-      for (int a = 0; a < N; ++a) {
-        p *= std::sin(2.0 * std::numbers::pi * static_cast<double>(c[a]) / static_cast<double>(geometry.shape()[a]));
-      }
-      s.grid[i] = 1.0 + p;
-    });
+    benchmarks::fillSine<N>(s.grid);
     return s;
   }
   if (kind == "walls") {
     expectFields(f, 2, spec, "walls:K");
     const std::int64_t walls = parseInt(f[1], "--speed walls count");
-    const std::int64_t across = geometry.shape()[1];
-    const std::int64_t along = geometry.shape()[0];
-    if (walls < 0) badSpec(spec, "asks for a negative number of walls");
-    if (walls > 0 && walls >= across / 2) {
-      badSpec(spec, "asks for too many walls: at most " + std::to_string(std::max<std::int64_t>(0, across / 2 - 1)) +
-                        " fit across axis 1 of this grid");
-    }
-    const std::int64_t gap = std::max<std::int64_t>(1, along / 8);
     SpeedField<N> s{engine::DenseGrid<double, N>(geometry, 1.0), std::nullopt};
-    forEachCell<N>(geometry, [&](engine::Index i, const engine::Coord<N>& c) {
-      for (std::int64_t w = 1; w <= walls; ++w) {
-        if (c[1] != w * across / (walls + 1)) continue;
-        const bool gapAtStart = w % 2 == 0;
-        const bool inGap = gapAtStart ? c[0] < gap : c[0] >= along - gap;
-        if (!inGap) s.grid[i] = 0.0;
-      }
-    });
+    try {
+      benchmarks::addWalls<N>(s.grid, walls);
+    } catch (const InvalidArgument& e) {
+      badSpec(spec, e.what());
+    }
     if (walls == 0) s.uniform = 1.0;
     return s;
+  }
+  if (kind == "maze") {
+    expectFields(f, 3, spec, "maze:CORRIDOR:SEED");
+    if constexpr (N != 2) {
+      badSpec(spec, "is 2-D only");
+    } else {
+      SpeedField<N> s{engine::DenseGrid<double, N>(geometry), std::nullopt};
+      try {
+        benchmarks::fillMaze(s.grid, parseInt(f[1], "--speed maze corridor"),
+                             static_cast<std::uint64_t>(parseInt(f[2], "--speed maze seed")));
+      } catch (const InvalidArgument& e) {
+        badSpec(spec, e.what());
+      }
+      return s;
+    }
   }
   if (endsWith(spec, ".npy")) {
     const NpyArray a = readNpy(spec);

@@ -13,7 +13,8 @@ inline constexpr const char* speedSpecHelp =
     "uniform[:F] (default F=1) | FILE.npy (float32/float64 of the grid's shape) | "
     "checker:PERIOD:LOW:HIGH (tiles of PERIOD cells) | random:LOW:HIGH:SEED (uniform per cell) | "
     "sine (F = 1 + 0.5 prod_a sin(2 pi c_a / n_a)) | walls:K (K one-cell walls across axis 1, "
-    "each with a gap at alternating ends of axis 0; F=1 elsewhere)";
+    "each with a gap at alternating ends of axis 0; F=1 elsewhere) | maze:CORRIDOR:SEED (2-D: a perfect maze of "
+    "corridors CORRIDOR cells wide, F=1, walls F=0; cell (CORRIDOR/2, CORRIDOR/2) is free)";
 
 template <int N>
 struct SpeedField {

@@ -11,8 +11,9 @@ add_executable(eikon_tests
   solvers/test_fmm.cpp
   solvers/test_solver_harness.cpp
   fml/test_experience.cpp
-  apps/test_cli_support.cpp)
-target_link_libraries(eikon_tests PRIVATE eikon::solvers eikon::fml eikon_cli Catch2::Catch2)
+  apps/test_cli_support.cpp
+  benchmarks/test_scenarios.cpp)
+target_link_libraries(eikon_tests PRIVATE eikon::solvers eikon::fml eikon::benchmarks eikon_cli Catch2::Catch2)
 eikon_target_options(eikon_tests)
 catch_discover_tests(eikon_tests TEST_PREFIX "unit: ")
 
@@ -52,6 +53,23 @@ eikon_cli_test("solve second order on a checkerboard writes .npy and .png"
 eikon_cli_test("solve stops at a target"
   ARGS solve --grid 200x200 --source 10,10 --stop-at 20,20 --json
   STDOUT_REGEX "\"status\":\"stopped_early\".*\"stop_reason\":\"target_reached\"")
+eikon_cli_test("bench smoke: one row with every field"
+  ARGS bench --scenario checker --dims 2 --sizes 32 --solvers fmm --threads 1 --reps 1
+  JSON_KEYS scenario solver dims grid cells threads seconds seconds_min seconds_max sweeps max_err mean_err
+            peak_bytes cpu cores compiler revision)
+# plot.py needs Debian's python3-matplotlib (scripts/install-deps --bench), which
+# belongs to the system interpreter; the test is skipped without it.
+find_program(EIKON_SYSTEM_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(NOT EIKON_SYSTEM_PYTHON)
+  find_program(EIKON_SYSTEM_PYTHON python3)
+endif()
+if(EIKON_SYSTEM_PYTHON)
+  add_test(NAME "bench: plot.py turns rows into figures" COMMAND ${CMAKE_COMMAND}
+    -DEIKON=$<TARGET_FILE:eikon> -DPYTHON=${EIKON_SYSTEM_PYTHON} -DPLOT=${PROJECT_SOURCE_DIR}/benchmarks/plot.py
+    -DOUT=${_cli_out}/plots -P ${CMAKE_CURRENT_SOURCE_DIR}/benchmarks/run_plot.cmake)
+  set_tests_properties("bench: plot.py turns rows into figures" PROPERTIES
+    SKIP_REGULAR_EXPRESSION "matplotlib is not installed: skipped")
+endif()
 eikon_cli_test("demo writes its picture"
   ARGS demo --out ${_cli_out}/demo PRESENT_FILE ${_cli_out}/demo/arrival.png STDOUT_REGEX "status +converged")
 
@@ -65,7 +83,9 @@ eikon_cli_error("unknown solver" "unknown solver 'nope'; known solvers: fmm" sol
 eikon_cli_error("source outside the grid" "source .10, 1. is outside the 10x10 grid" solve --grid 10x10 --source 10,1)
 eikon_cli_error("source with the wrong dimension" "has 3 coordinates; the grid has 2" solve --grid 10x10 --source 1,1,1)
 eikon_cli_error("negative speed" "speed at cell .0, 0. is negative" solve --grid 10x10 --source 1,1 --speed uniform:-1)
-eikon_cli_error("NaN speed" "is NaN" solve --grid 10x10 --source 1,1 --speed checker:2:nan:1)
+eikon_cli_error("NaN speed" "speed at cell .0, 0. is NaN" solve --grid 10x10 --source 1,1 --speed uniform:nan)
+eikon_cli_error("non-finite checker speed" "checker speeds must be finite" solve --grid 10x10 --source 1,1 --speed checker:2:nan:1)
+eikon_cli_error("bench with an unknown scenario" "unknown scenario 'nope'" bench --scenario nope --sizes 32)
 eikon_cli_error("speed file of the wrong shape" "has shape 64x48 but the grid is 10x10"
   solve --grid 10x10 --source 1,1 --speed ${_cli_out}/t.npy)
 eikon_cli_error("missing speed file" "cannot open" solve --grid 10x10 --source 1,1 --speed ${_cli_out}/none.npy)

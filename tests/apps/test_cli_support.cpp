@@ -144,7 +144,7 @@ TEST_CASE("Speed specifications build the documented fields", "[apps][speed]") {
   CHECK_THROWS_WITH(apps::makeSpeed<2>("checker:0:1:2", g), Contains("period must be at least 1"));
   CHECK_THROWS_WITH(apps::makeSpeed<2>("checker:4:1", g), Contains("checker:PERIOD:LOW:HIGH"));
   CHECK_THROWS_WITH(apps::makeSpeed<2>("random:5:1:0", g), Contains("LOW must not exceed HIGH"));
-  CHECK_THROWS_WITH(apps::makeSpeed<2>("walls:40", g), Contains("at most 14 fit across axis 1"));
+  CHECK_THROWS_WITH(apps::makeSpeed<2>("walls:40", g), Contains("at most 14 walls fit across axis 1"));
   CHECK_THROWS_WITH(apps::makeSpeed<2>("random:0:inf:1", g), Contains("needs finite LOW and HIGH"));
   CHECK_THROWS_WITH(apps::makeSpeed<2>("bogus", g), Contains("unknown --speed 'bogus'"));
 }

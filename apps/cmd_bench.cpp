@@ -1,0 +1,48 @@
+#include "cli_parse.hpp"
+#include "commands.hpp"
+#include "staged_outputs.hpp"
+
+#include "eikon/benchmarks/runner.hpp"
+#include "eikon/benchmarks/scenario.hpp"
+#include "eikon/error.hpp"
+
+#include <fstream>
+#include <iostream>
+
+namespace eikon::apps {
+
+int runBench(const BenchArgs& args) {
+  benchmarks::BenchConfig config;
+  config.scenarios = split(args.scenarios, ',');
+  config.dims = args.dims;
+  for (const auto& s : split(args.sizes, ',')) config.sizes.push_back(parseInt(s, "--sizes"));
+  config.solvers = split(args.solvers, ',');
+  config.threads.clear();
+  for (const auto& t : split(args.threads, ',')) config.threads.push_back(static_cast<int>(parseInt(t, "--threads")));
+  config.reps = args.reps;
+  config = benchmarks::expandConfig(config);  // all names checked before any solve
+
+  StagedOutputs outputs;
+  std::ofstream file;
+  if (!args.out.empty()) {
+    const std::string partial = outputs.stage(args.out);
+    file.open(partial, std::ios::trunc);
+    if (!file) throw IoError("cannot write '" + args.out + "'");
+  }
+  std::ostream& sink = args.out.empty() ? std::cout : file;
+  benchmarks::runBenchmarks(
+      config,
+      [&](const nlohmann::json& row) {
+        sink << row.dump() << "\n";
+        sink.flush();
+      },
+      [](std::string_view line) { std::cerr << line << "\n"; });
+  if (!args.out.empty()) {
+    file.close();
+    if (!file) throw IoError("cannot write '" + args.out + "'");
+    outputs.commit();
+  }
+  return 0;
+}
+
+}  // namespace eikon::apps

@@ -1,0 +1,54 @@
+#pragma once
+/// @file
+/// @brief The benchmark runner: scenarios × solvers × sizes × threads → one JSON row each.
+///
+/// Modelled on OMPL's tools::Benchmark: benchmarking is a library facility fed
+/// with solvers and problems, writing machine-readable rows; plotting is a
+/// separate script (benchmarks/plot.py). The runner never prints: rows and
+/// progress lines go to the callbacks.
+
+#include <nlohmann/json.hpp>
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace eikon::benchmarks {
+
+struct BenchConfig {
+  std::vector<std::string> scenarios;  ///< names, or "all"
+  int dims = 2;
+  std::vector<std::int64_t> sizes;     ///< cells per axis
+  std::vector<std::string> solvers;    ///< registered names, or "all"
+  std::vector<int> threads{1};
+  int reps = 3;                        ///< solves per row; the row reports their median
+};
+
+/// Facts about the machine and build, written into every row.
+struct MachineInfo {
+  std::string cpu;
+  int cores = 0;
+  std::string compiler;
+  std::string revision;  ///< git describe at configure time
+};
+
+MachineInfo machineInfo();
+
+/// @brief Expands "all" and checks every name, dimension, size, thread count and rep count.
+/// @throw eikon::InvalidArgument naming the first bad entry.
+BenchConfig expandConfig(BenchConfig config);
+
+/// @brief Runs every combination of @p config (expanded), solving `reps` times each.
+///
+/// Row fields: scenario, solver, dims, grid, size, cells, threads, reps,
+/// seconds (median of reps), seconds_min, seconds_max, status, accepted,
+/// sweeps (iterations), updates, max_err, mean_err (absolute, in the units of
+/// T, against `reference`: "exact" where the scenario's solution is known,
+/// otherwise "fmm", the first-order fast marching field on the same grid),
+/// peak_bytes, and the machine facts cpu, cores, compiler, revision.
+void runBenchmarks(const BenchConfig& config, const std::function<void(const nlohmann::json&)>& row,
+                   const std::function<void(std::string_view)>& progress);
+
+}  // namespace eikon::benchmarks

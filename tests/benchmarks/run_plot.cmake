@@ -1,0 +1,23 @@
+# Runs a tiny benchmark and plot.py on it; without matplotlib it prints the
+# line the test's SKIP_REGULAR_EXPRESSION matches.
+execute_process(COMMAND "${PYTHON}" -c "import matplotlib" RESULT_VARIABLE has_mpl OUTPUT_QUIET ERROR_QUIET)
+if(NOT has_mpl EQUAL 0)
+  message(FATAL_ERROR "matplotlib is not installed: skipped")
+endif()
+file(REMOVE_RECURSE "${OUT}")
+file(MAKE_DIRECTORY "${OUT}")
+execute_process(COMMAND "${EIKON}" bench --scenario empty,random --dims 2 --sizes 32,48 --solvers fmm,fsm
+  --threads 1,2 --reps 1 --out "${OUT}/rows.jsonl" RESULT_VARIABLE code ERROR_QUIET)
+if(NOT code EQUAL 0)
+  message(FATAL_ERROR "eikon bench failed (${code})")
+endif()
+execute_process(COMMAND "${PYTHON}" "${PLOT}" "${OUT}/rows.jsonl" --out "${OUT}" RESULT_VARIABLE code
+  OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT code EQUAL 0)
+  message(FATAL_ERROR "plot.py failed (${code}):\n${out}\n${err}")
+endif()
+foreach(f time_empty_2d.png time_random_2d.png speedup_random_2d.png error_vs_time.png summary.md)
+  if(NOT EXISTS "${OUT}/${f}")
+    message(FATAL_ERROR "plot.py did not write ${f}")
+  endif()
+endforeach()

@@ -1,0 +1,113 @@
+#include "eikon/benchmarks/runner.hpp"
+#include "eikon/benchmarks/scenario.hpp"
+#include "eikon/benchmarks/speed_fields.hpp"
+#include "eikon/error.hpp"
+#include "eikon/solvers/solve.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <set>
+
+using namespace eikon;
+using Catch::Matchers::Contains;
+
+namespace {
+
+template <int N>
+void checkScenario(const std::string& name, std::int64_t size) {
+  const auto s = benchmarks::makeScenario<N>(name, size);
+  REQUIRE_FALSE(s.sources.empty());
+  solvers::Problem<engine::DenseGrid<double, N>> p(s.speed);
+  for (const auto& c : s.sources) p.addSource(c);  // inside the grid
+  const auto solution = solvers::solve(p, "fmm");  // sources on free cells, or this throws
+  // Every scenario is connected: each free cell is reached.
+  CHECK(solution.report.status == solvers::SolveStatus::Converged);
+}
+
+}  // namespace
+
+TEST_CASE("Every scenario builds a connected problem in each of its dimensions", "[benchmarks]") {
+  for (const auto& info : benchmarks::scenarioCatalogue()) {
+    for (int dims : info.dims) {
+      DYNAMIC_SECTION(info.name << " in " << dims << "-D") {
+        if (dims == 2) checkScenario<2>(info.name, 64);
+        if (dims == 3) checkScenario<3>(info.name, 24);
+        if (dims == 4) checkScenario<4>(info.name, 16);
+      }
+    }
+  }
+  checkScenario<2>("barriers:0", 64);
+  checkScenario<2>("barriers:9", 64);
+}
+
+TEST_CASE("Scenario names, dimensions and sizes are checked", "[benchmarks][errors]") {
+  CHECK_THROWS_WITH(benchmarks::makeScenario<2>("nope", 64), Contains("unknown scenario 'nope'; known scenarios: empty"));
+  CHECK_THROWS_WITH(benchmarks::makeScenario<3>("maze", 64), Contains("'maze' is not defined in 3-D"));
+  CHECK_THROWS_WITH(benchmarks::makeScenario<2>("empty", 8), Contains("start at 16 cells"));
+  CHECK_THROWS_WITH(benchmarks::makeScenario<2>("barriers:12", 64), Contains("0 to 9"));
+}
+
+TEST_CASE("The maze is perfect: one free region, walls in between", "[benchmarks]") {
+  engine::DenseGrid2d speed(engine::GridGeometry<2>({64, 64}));
+  benchmarks::fillMaze(speed, 2, 7);
+  std::int64_t free = 0;
+  for (double v : speed.values()) free += v > 0;
+  // 16x16 rooms of 2x2 cells joined by 255 passages of 2x2 cells (a spanning tree).
+  CHECK(free == 16 * 16 * 4 + 255 * 4);
+  solvers::Problem<engine::DenseGrid2d> p(speed);
+  p.addSource({1, 1});
+  CHECK(solvers::solve(p, "fmm").report.status == solvers::SolveStatus::Converged);
+}
+
+TEST_CASE("The benchmark runner writes one row per combination with every field", "[benchmarks]") {
+  benchmarks::BenchConfig config;
+  config.scenarios = {"checker"};
+  config.dims = 2;
+  config.sizes = {32, 48};
+  config.solvers = {"fmm", "ufmm", "fsm"};
+  config.threads = {1, 2};
+  config.reps = 1;
+  std::vector<nlohmann::json> rows;
+  std::vector<std::string> progress;
+  benchmarks::runBenchmarks(config, [&](const nlohmann::json& r) { rows.push_back(r); },
+                            [&](std::string_view line) { progress.emplace_back(line); });
+  REQUIRE(rows.size() == 12);
+  CHECK(progress.size() == 12);
+  std::set<std::string> combos;
+  for (const auto& r : rows) {
+    for (const char* key : {"scenario", "solver", "dims", "grid", "cells", "threads", "seconds", "seconds_min",
+                            "seconds_max", "sweeps", "max_err", "mean_err", "peak_bytes", "cpu", "cores", "compiler",
+                            "revision", "reference"}) {
+      INFO(key);
+      CHECK(r.contains(key));
+    }
+    CHECK(r["reference"] == "fmm");
+    CHECK(r["seconds_min"].get<double>() <= r["seconds"].get<double>());
+    // fmm against itself is exact; the exact sweeper agrees to its tolerance.
+    if (r["solver"] == "fmm") CHECK(r["max_err"].get<double>() == 0.0);
+    if (r["solver"] == "fsm") CHECK(r["max_err"].get<double>() < 1e-9);
+    combos.insert(r["solver"].get<std::string>() + std::to_string(r["size"].get<int>()) +
+                  std::to_string(r["threads_requested"].get<int>()));
+  }
+  CHECK(combos.size() == 12);
+}
+
+TEST_CASE("The runner checks its configuration before solving", "[benchmarks][errors]") {
+  benchmarks::BenchConfig config;
+  config.scenarios = {"empty"};
+  config.sizes = {32};
+  config.solvers = {"fmm", "nope"};
+  CHECK_THROWS_WITH(benchmarks::expandConfig(config), Contains("unknown solver 'nope'"));
+  config.solvers = {"all"};
+  CHECK(benchmarks::expandConfig(config).solvers.size() == solvers::Registry::global().names().size());
+  config.threads = {0};
+  CHECK_THROWS_WITH(benchmarks::expandConfig(config), Contains("at least 1"));
+  config.threads = {1};
+  config.sizes = {4};
+  CHECK_THROWS_WITH(benchmarks::expandConfig(config), Contains("start at 16"));
+  config.sizes = {32};
+  config.scenarios = {"all"};
+  config.dims = 3;
+  const auto expanded = benchmarks::expandConfig(config);
+  CHECK(std::find(expanded.scenarios.begin(), expanded.scenarios.end(), "maze") == expanded.scenarios.end());
+}
