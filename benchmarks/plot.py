@@ -108,22 +108,28 @@ def main():
             plt.close(fig)
             written.append(name)
 
-    # Error vs time at each group's largest size.
-    fig, ax = plt.subplots(figsize=(6.4, 4.4))
+    # Error vs time at each group's largest size: colour = solver, marker = scenario.
+    fig, ax = plt.subplots(figsize=(7.2, 4.8))
     markers = "osD^v<>phx*"
+    solvers = sorted({r["solver"] for r in rows})
+    colours = {s: plt.cm.tab10(k % 10) for k, s in enumerate(solvers)}
     for k, ((scenario, dims), rs) in enumerate(sorted(groups.items())):
         largest = max(r["cells"] for r in rs)
-        pts = [r for r in rs if r["cells"] == largest and r.get("max_err") is not None]
-        for r in pts:
-            ax.scatter(r["seconds"], max(r["max_err"], 1e-16), marker=markers[k % len(markers)], s=18)
-        for r in pts:
-            ax.annotate(r["solver"], (r["seconds"], max(r["max_err"], 1e-16)), fontsize=6)
+        for r in rs:
+            if r["cells"] == largest and r.get("max_err") is not None:
+                ax.scatter(r["seconds"], max(r["max_err"], 1e-16), marker=markers[k % len(markers)], s=22,
+                           color=colours[r["solver"]])
+    for s in solvers:
+        ax.scatter([], [], color=colours[s], label=s)
+    for k, (scenario, dims) in enumerate(sorted(groups)):
+        ax.scatter([], [], color="black", marker=markers[k % len(markers)], label=f"{scenario} {dims}-D")
     ax.set_xscale("log")
     ax.set_yscale("log")
-    ax.set_xlabel("seconds")
-    ax.set_ylabel("max |T - reference| (1e-16 = identical)")
-    ax.set_title("error vs time, largest size of each scenario")
+    ax.set_xlabel("seconds (median, best thread count)")
+    ax.set_ylabel("max |T - reference|  (1e-16: identical)")
+    ax.set_title("error vs time at each scenario's largest size")
     ax.grid(True, which="both", alpha=0.3)
+    ax.legend(fontsize=6, ncol=2, loc="center left", bbox_to_anchor=(1.0, 0.5))
     fig.tight_layout()
     fig.savefig(os.path.join(args.out, "error_vs_time.png"), dpi=110)
     plt.close(fig)

@@ -10,6 +10,7 @@ add_executable(eikon_tests
   solvers/test_registry.cpp
   solvers/test_fmm.cpp
   solvers/test_solver_harness.cpp
+  solvers/test_solver_params.cpp
   fml/test_experience.cpp
   apps/test_cli_support.cpp
   benchmarks/test_scenarios.cpp)

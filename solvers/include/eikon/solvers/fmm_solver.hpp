@@ -18,6 +18,7 @@
 #include "eikon/solvers/eikonal_solver.hpp"
 #include "eikon/solvers/heap_policy.hpp"
 #include "eikon/solvers/local_update.hpp"
+#include "eikon/solvers/stop_tracker.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -75,10 +76,7 @@ class FmmSolver final : public EikonalSolver<GridT> {
     std::array<double, n> invH2;
     for (int a = 0; a < n; ++a) invH2[a] = 1.0 / (layout.geometry().spacing()[a] * layout.geometry().spacing()[a]);
 
-    std::vector<Index> targets = stop.targets;
-    std::sort(targets.begin(), targets.end());
-    targets.erase(std::unique(targets.begin(), targets.end()), targets.end());
-    std::size_t targetsLeft = targets.size();
+    StopTracker tracker(stop, context);
 
     SolveReport report;
     AllocationTally tally;
@@ -126,16 +124,8 @@ class FmmSolver final : public EikonalSolver<GridT> {
       }
       state.set(top.index, CellState::Frozen);
       ++report.acceptedCells;
-      if (targetsLeft > 0 && std::binary_search(targets.begin(), targets.end(), top.index) &&
-          --targetsLeft == 0) {
-        report.stopReason = StopReason::TargetReached;
-        break;
-      }
-      if (stop.timeBudgetSeconds && (report.acceptedCells & 511) == 0 &&
-          context.elapsed() > *stop.timeBudgetSeconds) {
-        report.stopReason = StopReason::TimeBudget;
-        break;
-      }
+      report.stopReason = tracker.onAccepted(top.index, report.acceptedCells);
+      if (report.stopReason != StopReason::None) break;
       const engine::Coord<n> cell = layout.cellOf(top.index);
       engine::forEachFaceNeighbour(layout, top.index, cell,
                                    [&](Index j, const engine::Coord<n>& nbCell, int, int) {

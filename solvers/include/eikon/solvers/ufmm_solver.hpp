@@ -33,6 +33,7 @@
 #include "eikon/solvers/cell_state.hpp"
 #include "eikon/solvers/eikonal_solver.hpp"
 #include "eikon/solvers/local_update.hpp"
+#include "eikon/solvers/stop_tracker.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -125,10 +126,7 @@ class UfmmSolver final : public EikonalSolver<GridT> {
       state.set(s.index, CellState::Fixed);
     }
 
-    std::vector<Index> targets = stop.targets;
-    std::sort(targets.begin(), targets.end());
-    targets.erase(std::unique(targets.begin(), targets.end()), targets.end());
-    std::size_t targetsLeft = targets.size();
+    StopTracker tracker(stop, context);
     auto known = [&](Index j) { return state.get(j) == CellState::Frozen; };
     auto value = [&](Index j) { return static_cast<double>(arrival.get(j)); };
 
@@ -152,15 +150,8 @@ class UfmmSolver final : public EikonalSolver<GridT> {
         if (stop.arrivalLimit && static_cast<double>(arrival.get(i)) > *stop.arrivalLimit) continue;
         state.set(i, CellState::Frozen);
         ++report.acceptedCells;
-        if (targetsLeft > 0 && std::binary_search(targets.begin(), targets.end(), i) && --targetsLeft == 0) {
-          report.stopReason = StopReason::TargetReached;
-          break;
-        }
-        if (stop.timeBudgetSeconds && (report.acceptedCells & 511) == 0 &&
-            context.elapsed() > *stop.timeBudgetSeconds) {
-          report.stopReason = StopReason::TimeBudget;
-          break;
-        }
+        report.stopReason = tracker.onAccepted(i, report.acceptedCells);
+        if (report.stopReason != StopReason::None) break;
         const engine::Coord<n> cell = layout.cellOf(i);
         engine::forEachFaceNeighbour(layout, i, cell, [&](Index j, const engine::Coord<n>& nbCell, int, int) {
           const CellState sj = state.get(j);

@@ -1,0 +1,41 @@
+#pragma once
+/// @file
+/// @brief Target and time-budget bookkeeping shared by the marching solvers.
+
+#include "eikon/solvers/eikonal_solver.hpp"
+
+#include <algorithm>
+#include <vector>
+
+namespace eikon::solvers {
+
+/// @brief Tells a marching solver, cell by accepted cell, whether a stop
+/// condition has fired. Targets are looked up in a sorted list; the clock is
+/// read once every 512 accepted cells, so the check costs next to nothing.
+class StopTracker {
+ public:
+  StopTracker(const StopCondition& stop, const SolveContext& context)
+      : targets_(stop.targets), budget_(stop.timeBudgetSeconds), context_(&context) {
+    std::sort(targets_.begin(), targets_.end());
+    targets_.erase(std::unique(targets_.begin(), targets_.end()), targets_.end());
+    left_ = targets_.size();
+  }
+
+  /// @param index the cell just accepted; @param accepted cells accepted so far.
+  /// @return the reason to stop now, or StopReason::None.
+  StopReason onAccepted(Index index, std::int64_t accepted) {
+    if (left_ > 0 && std::binary_search(targets_.begin(), targets_.end(), index) && --left_ == 0) {
+      return StopReason::TargetReached;
+    }
+    if (budget_ && (accepted & 511) == 0 && context_->elapsed() > *budget_) return StopReason::TimeBudget;
+    return StopReason::None;
+  }
+
+ private:
+  std::vector<Index> targets_;
+  std::size_t left_ = 0;
+  std::optional<double> budget_;
+  const SolveContext* context_;
+};
+
+}  // namespace eikon::solvers
