@@ -18,6 +18,7 @@
 #include "eikon/solvers/eikonal_solver.hpp"
 #include "eikon/solvers/heap_policy.hpp"
 #include "eikon/solvers/local_update.hpp"
+#include "eikon/solvers/scratch.hpp"
 #include "eikon/solvers/stop_tracker.hpp"
 
 #include <algorithm>
@@ -29,17 +30,20 @@
 
 namespace eikon::solvers {
 
-/// Per-cell heap handles for mutable heaps; nothing for lazy ones.
+/// Per-cell heap handles for mutable heaps (kept between solves; a handle is
+/// written before it is read, so a reused grid needs no reset); nothing for lazy heaps.
 template <class GridT, class HeapT, bool LazyT>
 struct HandleStore {
-  explicit HandleStore(const typename GridT::LayoutType& layout) : grid(layout) {}
-  std::size_t bytes() const { return grid.bytes(); }
-  typename GridT::template Rebind<typename HeapT::handle_type> grid;
+  using Grid = typename GridT::template Rebind<typename HeapT::handle_type>;
+  Grid& prepare(const typename GridT::LayoutType& layout) { return scratch.getUninitialised(layout); }
+  std::size_t bytes() const { return scratch.bytes(); }
+  Scratch<Grid> scratch;
 };
 
 template <class GridT, class HeapT>
 struct HandleStore<GridT, HeapT, true> {
-  explicit HandleStore(const typename GridT::LayoutType& /*layout*/) {}
+  struct None {};
+  None prepare(const typename GridT::LayoutType& /*layout*/) { return {}; }
   std::size_t bytes() const { return 0; }
 };
 
@@ -64,7 +68,6 @@ class FmmSolver final : public EikonalSolver<GridT> {
   SolveReport doSolve(const Problem<GridT>& problem, GridT& arrival, const SolveContext& context) override {
     constexpr int n = GridT::dims;
     constexpr double inf = std::numeric_limits<double>::infinity();
-    using Heap = typename HeapPolicyT::template Heap<HeapNode, HeapNodeCompare, CountingAllocator<HeapNode>>;
     using StateGrid = typename GridT::template Rebind<CellState>;
     constexpr bool lazy = HeapPolicyT::lazy;
 
@@ -81,8 +84,8 @@ class FmmSolver final : public EikonalSolver<GridT> {
     SolveReport report;
     AllocationTally tally;
     const ScopedTally scope(tally);
-    StateGrid state(layout, CellState::Far);
-    HandleStore<GridT, Heap, lazy> handles(layout);
+    StateGrid& state = state_.get(layout, CellState::Far);
+    auto&& handleGrid = handles_.prepare(layout);
     Heap heap;
 
     // Insert, or lower a queued value; the arrival grid always holds the
@@ -94,9 +97,9 @@ class FmmSolver final : public EikonalSolver<GridT> {
       if constexpr (lazy) {
         heap.push(HeapNode{t, j});
       } else if (state.get(j) == CellState::Far) {
-        handles.grid.set(j, heap.push(HeapNode{t, j}));
+        handleGrid.set(j, heap.push(HeapNode{t, j}));
       } else {
-        heap.increase(handles.grid.get(j), HeapNode{t, j});
+        heap.increase(handleGrid.get(j), HeapNode{t, j});
       }
       if (!isSource) state.set(j, CellState::Narrow);
     };
@@ -153,13 +156,16 @@ class FmmSolver final : public EikonalSolver<GridT> {
       report.unreachableCells = passable - report.acceptedCells;
       report.status = report.unreachableCells > 0 ? SolveStatus::Unreachable : SolveStatus::Converged;
     }
-    report.peakBytes = state.bytes() + handles.bytes() + tally.peak;
+    report.peakBytes = state.bytes() + handles_.bytes() + tally.peak;
     return report;
   }
 
  private:
+  using Heap = typename HeapPolicyT::template Heap<HeapNode, HeapNodeCompare, CountingAllocator<HeapNode>>;
   SolverInfo info_;
   int order_;
+  Scratch<typename GridT::template Rebind<CellState>> state_;
+  HandleStore<GridT, Heap, HeapPolicyT::lazy> handles_;
 };
 
 }  // namespace eikon::solvers

@@ -23,6 +23,7 @@
 #include "eikon/solvers/block_sweep.hpp"
 #include "eikon/solvers/eikonal_solver.hpp"
 #include "eikon/solvers/local_update.hpp"
+#include "eikon/solvers/scratch.hpp"
 
 #include <omp.h>
 
@@ -67,7 +68,7 @@ class SweepingSolver final : public EikonalSolver<GridT> {
 
     SolveReport report;
     // Cells a sweep never updates: sources (Dirichlet data) and obstacles.
-    typename GridT::template Rebind<std::uint8_t> fixed(layout, 0);
+    auto& fixed = fixed_.getUninitialised(layout);
     for (Index i = 0; i < layout.indexSpace(); ++i) fixed.set(i, speed.get(i) > 0 ? 0 : 1);
     for (const Source& s : problem.sources()) {
       // A duplicate source keeps the smaller value.
@@ -80,11 +81,11 @@ class SweepingSolver final : public EikonalSolver<GridT> {
     // Locking: the sweep in which each cell (and each block) last changed.
     constexpr std::int32_t never = INT32_MIN / 2;
     using StampGrid = typename GridT::template Rebind<std::int32_t>;
-    std::optional<StampGrid> cellStamp;
+    StampGrid* cellStamp = nullptr;
     std::vector<std::int32_t> blockStamp;
     engine::Coord<n> blockStrides{};
     if constexpr (LockingT) {
-      cellStamp.emplace(layout, never);
+      cellStamp = &stamps_.get(layout, never);
       for (const Source& s : problem.sources()) cellStamp->set(s.index, -1);
       std::int64_t total = 1;
       for (int a = n - 1; a >= 0; --a) {
@@ -194,6 +195,8 @@ class SweepingSolver final : public EikonalSolver<GridT> {
   SolverInfo info_;
   double tolerance_;
   std::int64_t block_;
+  Scratch<typename GridT::template Rebind<std::uint8_t>> fixed_;
+  Scratch<typename GridT::template Rebind<std::int32_t>> stamps_;
 };
 
 }  // namespace eikon::solvers

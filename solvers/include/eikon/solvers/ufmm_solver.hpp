@@ -33,6 +33,7 @@
 #include "eikon/solvers/cell_state.hpp"
 #include "eikon/solvers/eikonal_solver.hpp"
 #include "eikon/solvers/local_update.hpp"
+#include "eikon/solvers/scratch.hpp"
 #include "eikon/solvers/stop_tracker.hpp"
 
 #include <algorithm>
@@ -86,7 +87,7 @@ class UfmmSolver final : public EikonalSolver<GridT> {
     SolveReport report;
     AllocationTally tally;
     const ScopedTally scope(tally);
-    StateGrid state(layout, CellState::Far);
+    StateGrid& state = state_.get(layout, CellState::Far);
 
     const double delta = width_ / (stats.maxSpeed * std::sqrt(sumInvH2));
     const double span = hMax / stats.minSpeed;
@@ -187,6 +188,7 @@ class UfmmSolver final : public EikonalSolver<GridT> {
  private:
   SolverInfo info_;
   double width_;
+  Scratch<typename GridT::template Rebind<CellState>> state_;
 };
 
 }  // namespace eikon::solvers
