@@ -3,6 +3,9 @@
 
 #include <catch2/catch.hpp>
 
+#include <atomic>
+#include <thread>
+
 using namespace eikon;
 using Catch::Matchers::Contains;
 
@@ -60,4 +63,20 @@ TEST_CASE("A registry takes user solvers and rejects duplicate names", "[solvers
   const auto report = solver->solve(p, arrival);
   CHECK(report.status == solvers::SolveStatus::Converged);
   CHECK(arrival.at({1, 1, 1, 2}) == Approx(1.0));
+}
+
+TEST_CASE("The registry serves concurrent creation and listing", "[solvers][registry]") {
+  // Planners create solvers from several threads; every call must see the built-ins.
+  std::vector<std::thread> workers;
+  std::atomic<int> created{0};
+  for (int t = 0; t < 4; ++t) {
+    workers.emplace_back([&] {
+      for (int k = 0; k < 50; ++k) {
+        auto s = solvers::Registry::global().create<engine::DenseGrid3d>(k % 2 ? "fmm" : "lsm");
+        if (s && !solvers::Registry::global().list().empty()) ++created;
+      }
+    });
+  }
+  for (auto& w : workers) w.join();
+  CHECK(created == 200);
 }

@@ -130,23 +130,27 @@ TEST_CASE("Every solver's first-order error shrinks like h log(1/h) under refine
 
 namespace {
 
-// Max error outside a ball of radius 0.1 around (0.5, 0.5) on the unit square,
+// Max error outside a ball of radius 0.1 around the centre of the unit cube,
 // the ball's cells given exact distances as sources: smooth data, so the error
 // is O(h^order), free of the point-source singularity.
+template <int N>
 double ballError(const std::string& name, std::int64_t n, int order) {
   const double h = 1.0 / static_cast<double>(n - 1);
-  const GridGeometry<2> g({n, n}, {h, h});
-  const DenseGrid<double, 2> speed(g, 1.0);
-  Problem<DenseGrid<double, 2>> p(speed);
-  const engine::WorldPoint<2> centre(0.5, 0.5);
-  test::forEachCell<2>(g, [&](Index, const Coord<2>& c) {
+  std::array<double, N> spacing;
+  spacing.fill(h);
+  const GridGeometry<N> g(test::cube<N>(n), spacing);
+  const DenseGrid<double, N> speed(g, 1.0);
+  Problem<DenseGrid<double, N>> p(speed);
+  engine::WorldPoint<N> centre;
+  centre.fill(0.5);
+  test::forEachCell<N>(g, [&](Index, const Coord<N>& c) {
     const double r = (g.worldOf(c) - centre).norm();
     if (r <= 0.1) p.addSource(c, r);
   });
   solvers::ParamSet params;
   params.set("order", std::to_string(order));
-  const auto s = run<2>(name, p, params);
-  return test::compare<2>(s.arrival, [&](Index, const Coord<2>& c) { return (g.worldOf(c) - centre).norm(); })
+  const auto s = run<N>(name, p, params);
+  return test::compare<N>(s.arrival, [&](Index, const Coord<N>& c) { return (g.worldOf(c) - centre).norm(); })
       .maxAbs;
 }
 
@@ -156,14 +160,24 @@ TEST_CASE("Every second-order solver converges at second order on smooth data", 
   for (const auto& name : allSolvers()) {
     if (solvers::Registry::global().info(name).traits.order < 2) continue;
     DYNAMIC_SECTION(name) {
-      const double first = ballError(name, 201, 1);
-      const double coarse = ballError(name, 101, 2);
-      const double fine = ballError(name, 201, 2);
+      const double first = ballError<2>(name, 201, 1);
+      const double coarse = ballError<2>(name, 101, 2);
+      const double fine = ballError<2>(name, 201, 2);
       INFO("first order " << first << "; second order " << coarse << " -> " << fine);
       // Halving h divides an O(h^2) error by 4 (measured 4.0-4.5); the limits
       // (3, and 5x below first order) leave room for the first-order updates
       // the scheme falls back to where a second neighbour is missing.
       CHECK(coarse / fine >= 3.0);
+      CHECK(fine <= first / 5.0);
+    }
+    DYNAMIC_SECTION(name << " in 3-D") {
+      const double first = ballError<3>(name, 61, 1);
+      const double coarse = ballError<3>(name, 31, 2);
+      const double fine = ballError<3>(name, 61, 2);
+      INFO("first order " << first << "; second order " << coarse << " -> " << fine);
+      // Pre-asymptotic on grids this coarse (the ball is 3 cells wide at n = 31):
+      // measured 3.2 per halving and 12x below first order.
+      CHECK(coarse / fine >= 2.5);
       CHECK(fine <= first / 5.0);
     }
   }
