@@ -355,16 +355,33 @@ TEST_CASE("Every solver gives the same field with 1 and 2 threads", "[harness][t
   std::mt19937_64 rng(3);
   std::uniform_real_distribution<double> u(1.0, 10.0);
   for (double& v : speed.values()) v = u(rng);
+  // Large enough in 4-D for every solver's parallel path (fim's active list
+  // passes the size at which it goes parallel).
+  const GridGeometry<4> g4({16, 15, 14, 13});
+  DenseGrid<double, 4> speed4(g4);
+  for (double& v : speed4.values()) v = u(rng);
+  auto identical = [](const auto& a, const auto& b) {
+    for (Index i = 0; i < a.size(); ++i) {
+      if (!(a[i] == b[i])) return false;
+    }
+    return true;
+  };
   for (const auto& name : allSolvers()) {
-    DYNAMIC_SECTION(name) {
+    DYNAMIC_SECTION(name << " in 2-D") {
       Problem<DenseGrid<double, 2>> p(speed);
       p.addSource({60, 50});
       const auto one = run<2>(name, p, {}, 1);
       const auto two = run<2>(name, p, {}, 2);
-      bool identical = true;
-      for (Index i = 0; i < one.arrival.size(); ++i) identical = identical && one.arrival[i] == two.arrival[i];
-      CHECK(identical);
+      CHECK(identical(one.arrival, two.arrival));
       if (!solvers::Registry::global().info(name).traits.parallel) CHECK(two.report.threads == 1);
+    }
+    DYNAMIC_SECTION(name << " in 4-D") {
+      Problem<DenseGrid<double, 4>> p(speed4);
+      p.addSource({8, 7, 7, 6}).addSource({0, 0, 0, 0});
+      const auto one = run<4>(name, p, {}, 1);
+      const auto two = run<4>(name, p, {}, 2);
+      CHECK(identical(one.arrival, two.arrival));
+      CHECK(one.report.status == SolveStatus::Converged);
     }
   }
 }
