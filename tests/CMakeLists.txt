@@ -74,9 +74,11 @@ endif()
 eikon_cli_test("demo writes its picture"
   ARGS demo --out ${_cli_out}/demo PRESENT_FILE ${_cli_out}/demo/arrival.png STDOUT_REGEX "status +converged")
 
-# Every bad input: one line on stderr, exit code 2, no output file.
-set(_bad ${_cli_out}/bad.npy)
+# Every bad input: one line on stderr, exit code 2, no output file. Each test
+# has its own output path: ctest runs them in parallel.
 macro(eikon_cli_error name regex)
+  string(MAKE_C_IDENTIFIER "${name}" _id)
+  set(_bad ${_cli_out}/bad-${_id}.npy)
   eikon_cli_test("error: ${name}" ARGS ${ARGN} --out ${_bad}
     EXPECT_CODE 2 STDERR_REGEX "^eikon: error: .*${regex}" ABSENT_FILE ${_bad})
 endmacro()
@@ -103,8 +105,8 @@ set_tests_properties("cli: error: speed file of the wrong shape" PROPERTIES FIXT
 eikon_cli_error("picture beyond PNG limits" "beyond PNG's limits" solve --grid 1000001x2 --source 0,0 --png ${_cli_out}/big.png)
 # An error after the solve, once the .npy is written, must not leave it behind.
 eikon_cli_test("error: a failing picture leaves no .npy either"
-  ARGS solve --grid 20x20 --source 1,1 --out ${_bad} --png ${_cli_out}/no/such/dir/t.png
-  EXPECT_CODE 2 STDERR_REGEX "^eikon: error: cannot write .*t.png" ABSENT_FILE ${_bad})
+  ARGS solve --grid 20x20 --source 1,1 --out ${_cli_out}/staged.npy --png ${_cli_out}/no/such/dir/t.png
+  EXPECT_CODE 2 STDERR_REGEX "^eikon: error: cannot write .*t.png" ABSENT_FILE ${_cli_out}/staged.npy)
 eikon_cli_error("bad time budget" "time budget must be a positive number of seconds" solve --grid 10x10 --source 1,1 --time-budget -1)
 eikon_cli_error("order contradicting a parameter" "--order 1 contradicts --param order=2"
   solve --grid 10x10 --source 1,1 --order 1 --param order=2)
