@@ -12,6 +12,8 @@ add_executable(eikon_tests
   solvers/test_solver_harness.cpp
   solvers/test_solver_params.cpp
   fml/test_experience.cpp
+  fml/test_fml_model.cpp
+  engine/test_distance_transform.cpp
   apps/test_cli_support.cpp
   benchmarks/test_scenarios.cpp)
 target_link_libraries(eikon_tests PRIVATE eikon::solvers eikon::fml eikon::benchmarks eikon_cli Catch2::Catch2)

@@ -1,0 +1,115 @@
+#pragma once
+/// @file
+/// @brief Exact Euclidean distance transform of an N-D dense grid.
+///
+/// Felzenszwalb & Huttenlocher, "Distance Transforms of Sampled Functions",
+/// Theory of Computing 8, 2012: the squared Euclidean distance transform is
+/// separable, and its 1-D form is the lower envelope of parabolas, computed in
+/// linear time. Applied axis by axis it is exact (not an approximation such as
+/// a chamfer or fast-marching distance) and costs O(N · cells) whatever the
+/// distances involved, so dilating by a ball of radius r costs the same for
+/// every r.
+
+#include "eikon/engine/dense_grid.hpp"
+
+#include <cmath>
+#include <limits>
+#include <vector>
+
+namespace eikon::engine {
+
+namespace detail {
+
+/// One line: out[q] = min_p (w²(q−p)² + in[p]) over the finite in[p].
+/// v, z are scratch of at least n and n+1 entries.
+inline void parabolaEnvelope(const double* in, double* out, Index n, double w2, Index* v, double* z) {
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  Index k = -1;
+  for (Index q = 0; q < n; ++q) {
+    if (!(in[q] < inf)) continue;
+    if (k < 0) {
+      k = 0;
+      v[0] = q;
+      z[0] = -inf;
+      z[1] = inf;
+      continue;
+    }
+    double s = 0.0;
+    for (;;) {
+      const Index p = v[k];
+      s = ((in[q] + w2 * static_cast<double>(q) * static_cast<double>(q)) -
+           (in[p] + w2 * static_cast<double>(p) * static_cast<double>(p))) /
+          (2.0 * w2 * static_cast<double>(q - p));
+      if (s > z[k]) break;  // z[0] = -inf ends the loop at k = 0 at the latest
+      --k;
+    }
+    ++k;
+    v[k] = q;
+    z[k] = s;
+    z[k + 1] = inf;
+  }
+  if (k < 0) {
+    for (Index q = 0; q < n; ++q) out[q] = inf;
+    return;
+  }
+  Index j = 0;
+  for (Index q = 0; q < n; ++q) {
+    while (z[j + 1] < static_cast<double>(q)) ++j;
+    const double d = static_cast<double>(q - v[j]);
+    out[q] = w2 * d * d + in[v[j]];
+  }
+}
+
+}  // namespace detail
+
+/// @brief Replaces f by its squared Euclidean distance transform, in world units:
+/// f(x) := min over cells p of (|x − p|² + f(p)), distances between cell
+/// centres with the geometry's per-axis spacing.
+///
+/// With f = 0 on a set S and +inf elsewhere the result is the squared distance
+/// from every cell centre to the nearest centre in S (+inf everywhere if S is
+/// empty). Values must be non-negative or +inf.
+template <int N>
+void squaredDistanceTransform(DenseGrid<double, N>& f) {
+  const auto& layout = f.layout();
+  const auto& shape = layout.shape();
+  const auto& strides = layout.strides();
+  const Index total = layout.indexSpace();
+  Index longest = 0;
+  for (int a = 0; a < N; ++a) longest = std::max(longest, shape[a]);
+  std::vector<double> in(static_cast<std::size_t>(longest)), out(in.size()), z(in.size() + 1);
+  std::vector<Index> v(in.size());
+  double* data = f.data();
+  for (int a = 0; a < N; ++a) {
+    const Index n = shape[a];
+    if (n == 1) continue;
+    const Index stride = strides[a];
+    const Index block = stride * n;  // index distance between consecutive lines' blocks
+    const double w = f.geometry().spacing()[a];
+    const double w2 = w * w;
+    for (Index outer = 0; outer < total; outer += block) {
+      for (Index inner = 0; inner < stride; ++inner) {
+        double* line = data + outer + inner;
+        for (Index q = 0; q < n; ++q) in[static_cast<std::size_t>(q)] = line[q * stride];
+        detail::parabolaEnvelope(in.data(), out.data(), n, w2, v.data(), z.data());
+        for (Index q = 0; q < n; ++q) line[q * stride] = out[static_cast<std::size_t>(q)];
+      }
+    }
+  }
+}
+
+/// @brief Euclidean distance (world units) from every cell centre to the
+/// nearest cell where @p mask is non-zero; +inf everywhere if there is none.
+template <class MaskT, int N>
+DenseGrid<double, N> distanceToMask(const DenseGrid<MaskT, N>& mask) {
+  DenseGrid<double, N> d(mask.layout(), std::numeric_limits<double>::infinity());
+  const Index n = mask.size();
+  for (Index i = 0; i < n; ++i) {
+    if (mask[i] != MaskT{}) d[i] = 0.0;
+  }
+  squaredDistanceTransform(d);
+  for (Index i = 0; i < n; ++i) d[i] = std::sqrt(d[i]);
+  return d;
+}
+
+}  // namespace eikon::engine

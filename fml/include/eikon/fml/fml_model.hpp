@@ -1,0 +1,112 @@
+#pragma once
+/// @file
+/// @brief Fast Marching Learning: a motion model learned from demonstrations.
+///
+/// Gómez, Álvarez, Garrido, Moreno, "Fast Marching-based globally stable
+/// motion learning", Soft Computing 21(10), 2017, Algorithm 1:
+/// demonstrations → cells set to 1 → dilation by a ball of radius aoi →
+/// first wave from the cells outside the tube → velocity F rescaled to
+/// [sat, 1] → obstacles merged by F := min(F_o,sat, F) (§3.2, Eq. 5) → second
+/// wave T from the goal, the centroid of the demonstrations' final points →
+/// reproductions descend T and reach the goal from every reachable start.
+///
+/// Both waves run through the solver registry: any registered solver can be
+/// named, the model never depends on a concrete one.
+
+#include "eikon/engine/dense_grid.hpp"
+#include "eikon/fml/experience.hpp"
+#include "eikon/fml/reproduce.hpp"
+#include "eikon/fml/velocity_map.hpp"
+
+#include <optional>
+#include <string>
+
+namespace eikon::fml {
+
+struct LearnOptions {
+  double aoi = 25.0;  ///< area of influence, cells (the paper's aoi)
+  double sat = 0.1;   ///< velocity away from the demonstrations (the paper's sat), in (0, 1)
+  FirstWave firstWave = FirstWave::Solver;
+  std::string solver = "fmm";  ///< registered solver for both waves
+  solvers::ParamSet solverParams;
+  solvers::SolveOptions solveOptions;
+  /// Distance (world units) over which an obstacle slows the motion down
+  /// (the FM² saturation distance); 0: aoi cells.
+  double obstacleDistance = 0.0;
+};
+
+/// Where the time of a learn went, and what it touched.
+struct LearnReport {
+  double rasteriseSeconds = 0.0;
+  double dilateSeconds = 0.0;
+  double firstWaveSeconds = 0.0;
+  double obstacleSeconds = 0.0;
+  double secondWaveSeconds = 0.0;
+  double seconds = 0.0;  ///< the whole learn: rasterise, dilate, both waves (and obstacles)
+  std::int64_t cells = 0;
+  std::int64_t tubeCells = 0;
+  solvers::SolveReport firstWave;
+  solvers::SolveReport secondWave;
+};
+
+/// @brief A learned motion: velocity map F, arrival field T and the goal.
+/// @tparam N workspace dimension, 2 to 4.
+template <int N>
+class FmlModel {
+ public:
+  using Grid = engine::DenseGrid<double, N>;
+  using Mask = engine::DenseGrid<std::uint8_t, N>;
+
+  /// @brief Learns from @p experience on @p geometry (see makeWorkspace).
+  /// @throw eikon::InvalidArgument on bad options (aoi, sat, solver name or
+  ///        parameters), when no demonstration point lies in the grid, the goal
+  ///        is outside it or in an obstacle, or the tube covers the whole grid.
+  static FmlModel learn(const Experience<N>& experience, const engine::GridGeometry<N>& geometry,
+                        const LearnOptions& options = {}, const Mask* obstacles = nullptr);
+
+  /// @brief Rebuilds a model from a stored demonstration velocity map
+  /// (F before obstacles): merges @p obstacles, if any, and solves T.
+  /// @throw eikon::InvalidArgument as learn, or if a speed is outside [0, 1].
+  FmlModel(Grid demoVelocity, const engine::WorldPoint<N>& goal, const LearnOptions& options,
+           std::optional<Mask> obstacles = std::nullopt);
+
+  /// @brief Replaces the obstacles (nullopt: none) and updates F and T; the
+  /// demonstrations are not needed again.
+  /// @throw eikon::InvalidArgument if the mask's geometry differs or the goal
+  ///        falls in an obstacle.
+  void setObstacles(std::optional<Mask> obstacles);
+
+  /// @brief A reproduction from @p start (world coordinates) to the goal.
+  Reproduction<N> reproduce(const engine::WorldPoint<N>& start, const DescentOptions& options = {}) const;
+
+  const engine::GridGeometry<N>& geometry() const { return demoVelocity_.geometry(); }
+  const engine::WorldPoint<N>& goal() const { return goal_; }
+  engine::Coord<N> goalCell() const { return geometry().nearestCellOf(goal_); }
+  const LearnOptions& options() const { return options_; }
+  /// F from the demonstrations alone, in [sat, 1].
+  const Grid& demoVelocity() const { return demoVelocity_; }
+  /// F with the obstacles merged: what T was solved on.
+  const Grid& velocity() const { return velocity_; }
+  const Grid& arrival() const { return arrival_; }
+  const std::optional<Mask>& obstacles() const { return obstacles_; }
+  const LearnReport& report() const { return report_; }
+  double obstacleDistance() const;
+
+ private:
+  FmlModel(Grid demoVelocity, const engine::WorldPoint<N>& goal, const LearnOptions& options, LearnReport report);
+  void update();  // velocity_ and arrival_ from demoVelocity_ and obstacles_
+
+  Grid demoVelocity_;
+  Grid velocity_;
+  Grid arrival_;
+  std::optional<Mask> obstacles_;
+  engine::WorldPoint<N> goal_;
+  LearnOptions options_;
+  LearnReport report_;
+};
+
+extern template class FmlModel<2>;
+extern template class FmlModel<3>;
+extern template class FmlModel<4>;
+
+}  // namespace eikon::fml

@@ -1,0 +1,84 @@
+#pragma once
+/// @file
+/// @brief Cells a polyline passes through (Gómez et al. 2017, Algorithm 1: the
+/// cells the demonstrations pass through are set to 1).
+///
+/// Consecutive samples are joined by an exact N-D grid traversal
+/// (Amanatides & Woo, "A Fast Voxel Traversal Algorithm for Ray Tracing",
+/// Eurographics 1987): every cell whose region the segment crosses is visited,
+/// so a fast or sparsely sampled demonstration leaves no gap in the tube.
+
+#include "eikon/engine/dense_grid.hpp"
+#include "eikon/fml/experience.hpp"
+
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <limits>
+
+namespace eikon::fml {
+
+/// @brief Calls fn(cell) for every grid cell the segment a–b crosses, from a's
+/// cell to b's, each once, face-connected. Cells are the regions nearest to
+/// each cell centre; cells outside the grid are skipped.
+template <int N, class FnT>
+void forEachCellOnSegment(const engine::GridGeometry<N>& g, const engine::WorldPoint<N>& a,
+                          const engine::WorldPoint<N>& b, FnT&& fn) {
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  // Shift by half a cell so that cell c covers [c, c+1) on every axis.
+  const engine::WorldPoint<N> u = g.continuousCellOf(a).array() + 0.5;
+  const engine::WorldPoint<N> v = g.continuousCellOf(b).array() + 0.5;
+  engine::Coord<N> cell, last, step;
+  std::array<double, N> tMax, tDelta;
+  std::int64_t remaining = 0;
+  for (int k = 0; k < N; ++k) {
+    cell[k] = static_cast<std::int64_t>(std::floor(u[k]));
+    last[k] = static_cast<std::int64_t>(std::floor(v[k]));
+    remaining += std::llabs(last[k] - cell[k]);
+    const double d = v[k] - u[k];
+    step[k] = d > 0 ? 1 : (d < 0 ? -1 : 0);
+    if (step[k] == 0) {
+      tMax[k] = inf;
+      tDelta[k] = inf;
+    } else {
+      const double boundary = step[k] > 0 ? std::floor(u[k]) + 1.0 : std::floor(u[k]);
+      tMax[k] = (boundary - u[k]) / d;
+      tDelta[k] = 1.0 / std::abs(d);
+    }
+  }
+  if (g.contains(cell)) fn(cell);
+  // Each step crosses one face; the count of faces between the end cells bounds
+  // the walk, which keeps rounding at a corner from overshooting b's cell.
+  for (; remaining > 0; --remaining) {
+    int axis = -1;
+    double best = inf;
+    for (int k = 0; k < N; ++k) {
+      if (cell[k] != last[k] && tMax[k] < best) {
+        best = tMax[k];
+        axis = k;
+      }
+    }
+    if (axis < 0) break;
+    cell[axis] += step[axis];
+    tMax[axis] += tDelta[axis];
+    if (g.contains(cell)) fn(cell);
+  }
+}
+
+/// @brief A grid with 1 in every cell a demonstration passes through (consecutive
+/// samples joined by segments) and 0 elsewhere.
+template <int N>
+engine::DenseGrid<std::uint8_t, N> rasteriseDemonstrations(const Experience<N>& experience,
+                                                           const engine::GridGeometry<N>& geometry) {
+  engine::DenseGrid<std::uint8_t, N> mask(geometry, 0);
+  const engine::DenseLayout<N>& layout = mask.layout();
+  for (const Demonstration<N>& demo : experience.demonstrations()) {
+    const auto& pts = demo.points;
+    auto mark = [&](const engine::Coord<N>& c) { mask[layout.indexOf(c)] = 1; };
+    if (pts.size() == 1) forEachCellOnSegment<N>(geometry, pts[0], pts[0], mark);
+    for (std::size_t k = 1; k < pts.size(); ++k) forEachCellOnSegment<N>(geometry, pts[k - 1], pts[k], mark);
+  }
+  return mask;
+}
+
+}  // namespace eikon::fml

@@ -1,0 +1,43 @@
+#pragma once
+/// @file
+/// @brief The grid a motion is learned on: the demonstrations' bounding box
+/// plus a margin (Gómez et al. 2017, Algorithm 1: the workspace is discretised
+/// into a grid, e.g. 250 × 185 cells for the LASA shapes).
+
+#include "eikon/engine/grid_geometry.hpp"
+
+#include <optional>
+#include <utility>
+
+namespace eikon::fml {
+
+/// How to lay a grid over a bounding box. Cells are square (cubic): one
+/// spacing on every axis, so distances and the dilation ball are isotropic.
+template <int N>
+struct WorkspaceSpec {
+  /// Cells per axis. The spacing is the smallest that fits the box plus
+  /// margin inside the grid on every axis; the box is centred on the grid.
+  std::optional<engine::Coord<N>> cells;
+  /// Or: the cell size in world units (cells per axis follow from the box).
+  std::optional<double> cellSize;
+  /// Margin added on every side, in world units; unset: 10 % of the box's
+  /// largest extent (a box of zero extent gets a margin of 1).
+  std::optional<double> margin;
+};
+
+/// @brief The grid geometry covering [lo, hi] plus the margin.
+/// @throw eikon::InvalidArgument if neither or both of cells and cellSize are
+///        given, cells has an axis below 2, cellSize or margin is not finite
+///        and positive (margin may be 0), or the grid would be too large to index.
+template <int N>
+engine::GridGeometry<N> makeWorkspace(const std::pair<engine::WorldPoint<N>, engine::WorldPoint<N>>& bounds,
+                                      const WorkspaceSpec<N>& spec);
+
+extern template engine::GridGeometry<2> makeWorkspace<2>(
+    const std::pair<engine::WorldPoint<2>, engine::WorldPoint<2>>&, const WorkspaceSpec<2>&);
+extern template engine::GridGeometry<3> makeWorkspace<3>(
+    const std::pair<engine::WorldPoint<3>, engine::WorldPoint<3>>&, const WorkspaceSpec<3>&);
+extern template engine::GridGeometry<4> makeWorkspace<4>(
+    const std::pair<engine::WorldPoint<4>, engine::WorldPoint<4>>&, const WorkspaceSpec<4>&);
+
+}  // namespace eikon::fml

@@ -1,0 +1,130 @@
+#include "eikon/fml/fml_model.hpp"
+
+#include "eikon/error.hpp"
+#include "eikon/fml/rasterise.hpp"
+#include "eikon/solvers/solve.hpp"
+
+#include <chrono>
+#include <cmath>
+
+namespace eikon::fml {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double secondsSince(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+}  // namespace
+
+template <int N>
+FmlModel<N>::FmlModel(Grid demoVelocity, const engine::WorldPoint<N>& goal, const LearnOptions& options,
+                      LearnReport report)
+    : demoVelocity_(std::move(demoVelocity)),
+      velocity_(demoVelocity_.layout()),
+      arrival_(demoVelocity_.layout()),
+      goal_(goal),
+      options_(options),
+      report_(report) {}
+
+template <int N>
+FmlModel<N>::FmlModel(Grid demoVelocity, const engine::WorldPoint<N>& goal, const LearnOptions& options,
+                      std::optional<Mask> obstacles)
+    : FmlModel(std::move(demoVelocity), goal, options, LearnReport{}) {
+  checkSaturation(options_.sat);
+  for (double v : demoVelocity_.values()) {
+    if (!(v >= 0.0 && v <= 1.0)) {
+      throw InvalidArgument("a stored velocity map value is " + std::to_string(v) + "; FML velocities lie in [0, 1]");
+    }
+  }
+  report_.cells = demoVelocity_.size();
+  setObstacles(std::move(obstacles));
+}
+
+template <int N>
+FmlModel<N> FmlModel<N>::learn(const Experience<N>& experience, const engine::GridGeometry<N>& geometry,
+                               const LearnOptions& options, const Mask* obstacles) {
+  const auto start = Clock::now();
+  LearnReport report;
+  report.cells = geometry.cellCount();
+  const Mask cells = rasteriseDemonstrations(experience, geometry);
+  report.rasteriseSeconds = secondsSince(start);
+
+  VelocityOptions vo;
+  vo.aoi = options.aoi;
+  vo.sat = options.sat;
+  vo.firstWave = options.firstWave;
+  vo.solver = options.solver;
+  vo.solverParams = options.solverParams;
+  vo.solveOptions = options.solveOptions;
+  VelocityReport vr;
+  Grid demoVelocity = demonstrationVelocity(cells, vo, &vr);
+  report.dilateSeconds = vr.dilateSeconds;
+  report.firstWaveSeconds = vr.firstWaveSeconds;
+  report.tubeCells = vr.tubeCells;
+  report.firstWave = vr.firstWave;
+
+  FmlModel model(std::move(demoVelocity), experience.goal(), options, report);
+  if (obstacles) model.obstacles_ = *obstacles;
+  model.update();
+  model.report_.seconds = secondsSince(start);
+  return model;
+}
+
+template <int N>
+double FmlModel<N>::obstacleDistance() const {
+  if (options_.obstacleDistance > 0) return options_.obstacleDistance;
+  double h = geometry().spacing()[0];
+  for (int a = 1; a < N; ++a) h = std::min(h, geometry().spacing()[a]);
+  return std::max(options_.aoi, 1.0) * h;
+}
+
+template <int N>
+void FmlModel<N>::setObstacles(std::optional<Mask> obstacles) {
+  obstacles_ = std::move(obstacles);
+  update();
+}
+
+template <int N>
+void FmlModel<N>::update() {
+  const engine::GridGeometry<N>& g = geometry();
+  const engine::Coord<N> goalCell = g.nearestCellOf(goal_);
+  if (!g.contains(goalCell)) {
+    throw InvalidArgument("the goal " + engine::toString<N>(goalCell) + " is outside the " +
+                          engine::shapeString<N>(g.shape()) + " workspace grid");
+  }
+  if (!(std::isfinite(options_.obstacleDistance) && options_.obstacleDistance >= 0)) {
+    throw InvalidArgument("obstacle distance must be finite and non-negative");
+  }
+  auto start = Clock::now();
+  velocity_ = demoVelocity_;
+  if (obstacles_) {
+    mergeObstacles(velocity_, *obstacles_, options_.sat, obstacleDistance());
+    if (velocity_.at(goalCell) <= 0) {
+      throw InvalidArgument("the goal " + engine::toString<N>(goalCell) + " lies in an obstacle");
+    }
+  }
+  report_.obstacleSeconds = secondsSince(start);
+  start = Clock::now();
+  solvers::Problem<Grid> problem(velocity_);
+  problem.addSource(goalCell, 0.0);
+  auto solution = solvers::solve(problem, options_.solver, options_.solverParams, options_.solveOptions);
+  arrival_ = std::move(solution.arrival);
+  report_.secondWave = solution.report;
+  report_.secondWaveSeconds = secondsSince(start);
+}
+
+template <int N>
+Reproduction<N> FmlModel<N>::reproduce(const engine::WorldPoint<N>& start, const DescentOptions& options) const {
+  DescentOptions o = options;
+  if (!(o.maxSpeed > 0)) o.maxSpeed = 1.0;  // FML velocities never exceed 1
+  return descend(arrival_, velocity_, goal_, start, o);
+}
+
+template class FmlModel<2>;
+template class FmlModel<3>;
+template class FmlModel<4>;
+
+}  // namespace eikon::fml

@@ -1,0 +1,265 @@
+#include "eikon/fml/reproduce.hpp"
+
+#include "eikon/error.hpp"
+#include "eikon/fml/rasterise.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+namespace eikon::fml {
+
+namespace {
+
+constexpr double inf = std::numeric_limits<double>::infinity();
+// Sufficient decrease: a gradient step of length L must lower T by armijo·L·|∇T|.
+constexpr double armijo = 0.1;
+
+template <int N>
+class Descent {
+ public:
+  Descent(const engine::DenseGrid<double, N>& arrival, const engine::DenseGrid<double, N>& speed)
+      : t_(arrival), f_(speed), g_(arrival.geometry()), layout_(arrival.layout()) {}
+
+  struct Sample {
+    double value = inf;
+    bool valueOk = false;  // every corner with positive weight is reached
+    bool gradOk = false;   // every corner is reached
+    engine::WorldPoint<N> grad = engine::WorldPoint<N>::Zero();
+    engine::Coord<N> lowest{};  // the reached corner cell with the smallest T
+    double lowestValue = inf;
+  };
+
+  // Multilinear interpolation over the 2^N cell centres around p.
+  Sample sample(const engine::WorldPoint<N>& p) const {
+    Sample s;
+    const engine::WorldPoint<N> u = g_.continuousCellOf(p);
+    engine::Coord<N> base;
+    std::array<double, N> frac;
+    for (int a = 0; a < N; ++a) {
+      const double n1 = static_cast<double>(g_.extent(a) - 1);
+      const double ua = std::clamp(u[a], 0.0, n1);
+      base[a] = std::min<std::int64_t>(static_cast<std::int64_t>(std::floor(ua)), g_.extent(a) - 2);
+      frac[a] = ua - static_cast<double>(base[a]);
+    }
+    double value = 0.0;
+    std::array<double, N> dvalue{};
+    s.valueOk = true;
+    s.gradOk = true;
+    for (int corner = 0; corner < (1 << N); ++corner) {
+      engine::Coord<N> c = base;
+      double w = 1.0;
+      std::array<double, N> dw;
+      dw.fill(1.0);
+      for (int a = 0; a < N; ++a) {
+        const bool up = (corner >> a) & 1;
+        c[a] += up ? 1 : 0;
+        const double wa = up ? frac[a] : 1.0 - frac[a];
+        w *= wa;
+        for (int b = 0; b < N; ++b) dw[b] *= (b == a) ? (up ? 1.0 : -1.0) : wa;
+      }
+      const double tc = t_[layout_.indexOf(c)];
+      if (!(tc < inf)) {
+        s.gradOk = false;
+        if (w > 0) s.valueOk = false;
+        continue;
+      }
+      if (tc < s.lowestValue) {
+        s.lowestValue = tc;
+        s.lowest = c;
+      }
+      value += w * tc;
+      for (int a = 0; a < N; ++a) dvalue[a] += dw[a] * tc;
+    }
+    if (s.valueOk) s.value = value;
+    if (s.gradOk) {
+      for (int a = 0; a < N; ++a) s.grad[a] = dvalue[a] / g_.spacing()[a];
+    }
+    return s;
+  }
+
+  bool free(const engine::Coord<N>& c) const { return f_[layout_.indexOf(c)] > 0; }
+
+  // True when the straight segment crosses no obstacle cell.
+  bool clear(const engine::WorldPoint<N>& a, const engine::WorldPoint<N>& b) const {
+    bool ok = true;
+    forEachCellOnSegment<N>(g_, a, b, [&](const engine::Coord<N>& c) { ok = ok && free(c); });
+    return ok;
+  }
+
+  // The reached, free cell of c's 3^N stencil with the smallest T below
+  // `below`, reachable from c in a straight line; false if there is none.
+  bool lowerNeighbour(const engine::Coord<N>& c, double below, bool withCentre, engine::Coord<N>& best) const {
+    double bestValue = below;
+    int count = 1;
+    for (int a = 0; a < N; ++a) count *= 3;
+    bool found = false;
+    for (int code = 0; code < count; ++code) {
+      engine::Coord<N> nb = c;
+      int rest = code;
+      bool centre = true;
+      for (int a = 0; a < N; ++a) {
+        const int d = rest % 3 - 1;
+        rest /= 3;
+        nb[a] += d;
+        centre = centre && d == 0;
+      }
+      if ((centre && !withCentre) || !g_.contains(nb)) continue;
+      const double tn = t_[layout_.indexOf(nb)];
+      if (!(tn < bestValue) || !free(nb)) continue;
+      if (!clear(g_.worldOf(c), g_.worldOf(nb))) continue;
+      bestValue = tn;
+      best = nb;
+      found = true;
+    }
+    return found;
+  }
+
+  // Keeps p within the box of cell centres, where the interpolant is defined.
+  void clampToCentres(engine::WorldPoint<N>& p) const {
+    for (int a = 0; a < N; ++a) {
+      const double hi = g_.origin()[a] + static_cast<double>(g_.extent(a) - 1) * g_.spacing()[a];
+      p[a] = std::clamp(p[a], g_.origin()[a], hi);
+    }
+  }
+
+  const engine::DenseGrid<double, N>& t_;
+  const engine::DenseGrid<double, N>& f_;
+  const engine::GridGeometry<N>& g_;
+  const engine::DenseLayout<N>& layout_;
+};
+
+}  // namespace
+
+template <int N>
+Reproduction<N> descend(const engine::DenseGrid<double, N>& arrival, const engine::DenseGrid<double, N>& speed,
+                        const engine::WorldPoint<N>& goal, const engine::WorldPoint<N>& start,
+                        const DescentOptions& options) {
+  const engine::GridGeometry<N>& g = arrival.geometry();
+  if (!(g == speed.geometry())) throw InvalidArgument("arrival and speed grids have different geometries");
+  for (int a = 0; a < N; ++a) {
+    if (g.extent(a) < 2) throw InvalidArgument("descent needs at least 2 cells on every axis");
+  }
+  if (!goal.allFinite()) throw InvalidArgument("goal has a non-finite coordinate");
+  if (!start.allFinite()) throw InvalidArgument("start has a non-finite coordinate");
+  if (!(options.stepFraction > 0 && options.stepFraction <= 0.5)) {
+    throw InvalidArgument("descent step must lie in (0, 0.5] cells, got " + std::to_string(options.stepFraction));
+  }
+  if (!(std::isfinite(options.goalTolerance) && options.goalTolerance >= 0)) {
+    throw InvalidArgument("goal tolerance must be finite and non-negative");
+  }
+  if (options.maxSteps < 0) throw InvalidArgument("maximum step count must not be negative");
+
+  Descent<N> d(arrival, speed);
+  const auto& layout = arrival.layout();
+  double hMin = g.spacing()[0], hMax = g.spacing()[0];
+  for (int a = 1; a < N; ++a) {
+    hMin = std::min(hMin, g.spacing()[a]);
+    hMax = std::max(hMax, g.spacing()[a]);
+  }
+  const double tolerance = options.goalTolerance > 0 ? options.goalTolerance : hMax;
+  const engine::Coord<N> goalCell = g.nearestCellOf(goal);
+
+  Reproduction<N> r;
+  r.path.push_back(start);
+  const engine::Coord<N> startCell = g.nearestCellOf(start);
+  if (!g.contains(startCell)) {
+    r.status = ReproductionStatus::OutsideWorkspace;
+    return r;
+  }
+  if (!d.free(startCell)) {
+    r.status = ReproductionStatus::InObstacle;
+    return r;
+  }
+  typename Descent<N>::Sample s = d.sample(start);
+  if (!(s.lowestValue < inf)) {
+    r.status = ReproductionStatus::Unreachable;
+    return r;
+  }
+  double potential = s.valueOk ? s.value : s.lowestValue;
+
+  std::int64_t maxSteps = options.maxSteps;
+  if (maxSteps == 0) {
+    double fMax = options.maxSpeed;
+    if (!(fMax > 0)) {
+      for (double v : speed.values()) fMax = std::max(fMax, v);
+    }
+    std::int64_t perimeter = 0;
+    for (int a = 0; a < N; ++a) perimeter += g.extent(a);
+    // Gradient steps lower T by at least armijo·step·|∇T| ≥ armijo·step/F_max.
+    // Accepted steps are at least an eighth of the largest; the bound is generous.
+    const double gradientSteps = potential * fMax / (armijo * options.stepFraction * hMin / 8.0);
+    maxSteps = static_cast<std::int64_t>(std::min(1e12, std::ceil(gradientSteps))) + 10 * perimeter + 100;
+  }
+
+  const double step = options.stepFraction * hMin;
+  engine::WorldPoint<N> p = start;
+  auto finish = [&](bool reached) {
+    r.status = reached ? ReproductionStatus::Reached : ReproductionStatus::StepLimit;
+    if (reached) {
+      r.finalDistance = (p - goal).norm();
+      if (r.finalDistance > 0) r.path.push_back(goal);
+    }
+    for (std::size_t k = 1; k < r.path.size(); ++k) r.length += (r.path[k] - r.path[k - 1]).norm();
+    return r;
+  };
+
+  for (; r.steps < maxSteps; ++r.steps) {
+    if ((p - goal).norm() <= tolerance || g.nearestCellOf(p) == goalCell) return finish(true);
+    bool moved = false;
+    if (s.gradOk) {
+      const double gn = s.grad.norm();
+      if (gn > 0 && std::isfinite(gn)) {
+        for (double len = step; len >= step * 0.25 && !moved; len *= 0.5) {
+          engine::WorldPoint<N> q = p - (len / gn) * s.grad;
+          d.clampToCentres(q);
+          const double moveLen = (q - p).norm();
+          if (moveLen < 0.5 * len) break;  // pushed against the border: let the fallback decide
+          const typename Descent<N>::Sample sq = d.sample(q);
+          if (sq.valueOk && sq.value <= potential - armijo * moveLen * gn) {
+            p = q;
+            s = sq;
+            potential = sq.value;
+            moved = true;
+          }
+        }
+      }
+    }
+    if (!moved) {
+      // Prefer a short move: the lowest cell near p below the potential.
+      // Otherwise the lowest reached corner, whose T is at most the
+      // interpolated value, has a lower neighbour (T is an upwind solution).
+      engine::Coord<N> nb{};
+      const engine::Coord<N> near = g.nearestCellOf(p);
+      if (d.lowerNeighbour(near, potential, true, nb) && d.clear(p, g.worldOf(nb))) {
+        p = g.worldOf(nb);
+      } else {
+        const engine::Coord<N> c = s.lowest;
+        if (c == goalCell) {
+          p = g.worldOf(c);
+          r.path.push_back(p);
+          return finish(true);
+        }
+        if (!d.lowerNeighbour(c, arrival[layout.indexOf(c)], false, nb)) return finish(false);
+        r.path.push_back(g.worldOf(c));
+        p = g.worldOf(nb);
+      }
+      s = d.sample(p);
+      potential = arrival[layout.indexOf(nb)];
+      ++r.fallbacks;
+    }
+    r.path.push_back(p);
+  }
+  return finish(false);
+}
+
+#define EIKON_FML_DESCEND(N)                                                                                       \
+  template Reproduction<N> descend<N>(const engine::DenseGrid<double, N>&, const engine::DenseGrid<double, N>&, \
+                                      const engine::WorldPoint<N>&, const engine::WorldPoint<N>&,                 \
+                                      const DescentOptions&);
+EIKON_FML_DESCEND(2)
+EIKON_FML_DESCEND(3)
+EIKON_FML_DESCEND(4)
+#undef EIKON_FML_DESCEND
+
+}  // namespace eikon::fml

@@ -1,0 +1,72 @@
+#include "eikon/fml/synthetic.hpp"
+
+#include "eikon/error.hpp"
+
+#include <cmath>
+#include <numbers>
+#include <string>
+
+namespace eikon::fml {
+
+namespace {
+
+// splitmix64: the same sequence on every platform, unlike std:: distributions.
+class Sequence {
+ public:
+  explicit Sequence(std::uint64_t seed) : state_(seed) {}
+  double uniform() {  // in [-1, 1)
+    std::uint64_t z = (state_ += 0x9E3779B97F4A7C15ull);
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    z ^= z >> 31;
+    return static_cast<double>(z >> 11) * 0x1.0p-52 - 1.0;
+  }
+
+ private:
+  std::uint64_t state_;
+};
+
+}  // namespace
+
+template <int N>
+Experience<N> syntheticDemonstrations(int count, int samples, std::uint64_t seed) {
+  if (count < 1) throw InvalidArgument("synthetic demonstrations: count must be at least 1, got " + std::to_string(count));
+  if (samples < 2) {
+    throw InvalidArgument("synthetic demonstrations: samples must be at least 2, got " + std::to_string(samples));
+  }
+  Sequence rnd(seed);
+  std::vector<Demonstration<N>> demos;
+  for (int d = 0; d < count; ++d) {
+    engine::WorldPoint<N> start;
+    start[0] = -40.0 + 3.0 * rnd.uniform();
+    start[1] = 30.0 + 3.0 * rnd.uniform();
+    for (int a = 2; a < N; ++a) start[a] = 20.0 + 3.0 * rnd.uniform();
+    const double bend = 12.0 + 2.0 * rnd.uniform();
+    const double phase = 0.2 * rnd.uniform();
+    Demonstration<N> demo;
+    for (int k = 0; k < samples; ++k) {
+      const double s = static_cast<double>(k) / (samples - 1);  // 0 → 1
+      // Eased progress: the motion starts and ends slowly, like a hand.
+      const double e = 0.5 - 0.5 * std::cos(std::numbers::pi * s);
+      engine::WorldPoint<N> p = (1.0 - e) * start;
+      // An S-shaped detour across the straight line, zero at both ends.
+      const double wave = bend * std::sin(2.0 * std::numbers::pi * (e + phase * (1.0 - e) * e)) * (1.0 - e);
+      p[0] += 0.6 * wave;
+      p[1] -= wave;
+      for (int a = 2; a < N; ++a) p[a] += 0.5 * wave * (a % 2 ? 1.0 : -1.0);
+      const double noise = 0.15 * std::sin(std::numbers::pi * s);  // none at the ends
+      for (int a = 0; a < N; ++a) p[a] += noise * rnd.uniform();
+      demo.points.push_back(p);
+      demo.times.push_back(0.01 * k);
+    }
+    demo.points.back().setZero();
+    demos.push_back(std::move(demo));
+  }
+  return Experience<N>(std::move(demos));
+}
+
+template Experience<2> syntheticDemonstrations<2>(int, int, std::uint64_t);
+template Experience<3> syntheticDemonstrations<3>(int, int, std::uint64_t);
+template Experience<4> syntheticDemonstrations<4>(int, int, std::uint64_t);
+
+}  // namespace eikon::fml

@@ -1,0 +1,74 @@
+#include "eikon/fml/workspace.hpp"
+
+#include "eikon/error.hpp"
+
+#include <cmath>
+#include <string>
+
+namespace eikon::fml {
+
+template <int N>
+engine::GridGeometry<N> makeWorkspace(const std::pair<engine::WorldPoint<N>, engine::WorldPoint<N>>& bounds,
+                                      const WorkspaceSpec<N>& spec) {
+  const auto& [lo, hi] = bounds;
+  if (!lo.allFinite() || !hi.allFinite()) throw InvalidArgument("workspace bounds are not finite");
+  if (spec.cells.has_value() == spec.cellSize.has_value()) {
+    throw InvalidArgument("give the workspace grid either as cells per axis or as a cell size, not " +
+                          std::string(spec.cells ? "both" : "neither"));
+  }
+  const engine::WorldPoint<N> extent = hi - lo;
+  for (int a = 0; a < N; ++a) {
+    if (extent[a] < 0) throw InvalidArgument("workspace bounds have lo > hi on axis " + std::to_string(a));
+  }
+  const double largest = extent.maxCoeff();
+  double margin = largest > 0 ? 0.1 * largest : 1.0;
+  if (spec.margin) {
+    if (!(std::isfinite(*spec.margin) && *spec.margin >= 0)) {
+      throw InvalidArgument("workspace margin must be finite and non-negative, got " + std::to_string(*spec.margin));
+    }
+    margin = *spec.margin;
+  }
+  engine::WorldPoint<N> span = extent.array() + 2.0 * margin;
+  if (span.maxCoeff() <= 0) span.setConstant(1.0);  // one point and no margin: a unit box
+
+  engine::Coord<N> shape;
+  double h = 0;
+  if (spec.cells) {
+    for (int a = 0; a < N; ++a) {
+      if ((*spec.cells)[a] < 2) {
+        throw InvalidArgument("workspace grid needs at least 2 cells per axis, axis " + std::to_string(a) +
+                              " has " + std::to_string((*spec.cells)[a]));
+      }
+      h = std::max(h, span[a] / static_cast<double>((*spec.cells)[a] - 1));
+    }
+    shape = *spec.cells;
+  } else {
+    h = *spec.cellSize;
+    if (!(std::isfinite(h) && h > 0)) {
+      throw InvalidArgument("workspace cell size must be finite and positive, got " + std::to_string(h));
+    }
+    for (int a = 0; a < N; ++a) {
+      const double cells = std::ceil(span[a] / h - 1e-9) + 1.0;
+      if (!(cells < 9.0e15)) throw InvalidArgument("workspace cell size " + std::to_string(h) + " is too small");
+      shape[a] = std::max<std::int64_t>(2, static_cast<std::int64_t>(cells));
+    }
+  }
+  if (!(h > 0)) h = 1.0;
+  std::array<double, N> spacing;
+  spacing.fill(h);
+  engine::WorldPoint<N> origin;
+  for (int a = 0; a < N; ++a) {
+    const double covered = h * static_cast<double>(shape[a] - 1);
+    origin[a] = 0.5 * (lo[a] + hi[a]) - 0.5 * covered;
+  }
+  return engine::GridGeometry<N>(shape, spacing, origin);
+}
+
+template engine::GridGeometry<2> makeWorkspace<2>(const std::pair<engine::WorldPoint<2>, engine::WorldPoint<2>>&,
+                                                  const WorkspaceSpec<2>&);
+template engine::GridGeometry<3> makeWorkspace<3>(const std::pair<engine::WorldPoint<3>, engine::WorldPoint<3>>&,
+                                                  const WorkspaceSpec<3>&);
+template engine::GridGeometry<4> makeWorkspace<4>(const std::pair<engine::WorldPoint<4>, engine::WorldPoint<4>>&,
+                                                  const WorkspaceSpec<4>&);
+
+}  // namespace eikon::fml

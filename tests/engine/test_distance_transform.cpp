@@ -1,0 +1,65 @@
+#include "eikon/engine/distance_transform.hpp"
+
+#include "../test_support.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <random>
+
+using namespace eikon;
+using eikon::test::forEachCell;
+
+namespace {
+
+// Brute force: distance from every cell centre to the nearest marked centre.
+template <int N>
+double bruteForce(const engine::DenseGrid<std::uint8_t, N>& mask, const engine::Coord<N>& cell) {
+  double best = test::inf;
+  const auto& g = mask.geometry();
+  forEachCell<N>(g, [&](engine::Index j, const engine::Coord<N>& c) {
+    if (mask[j]) best = std::min(best, (g.worldOf(c) - g.worldOf(cell)).norm());
+  });
+  return best;
+}
+
+template <int N>
+void checkAgainstBruteForce(const engine::GridGeometry<N>& g, double density, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::bernoulli_distribution marked(density);
+  engine::DenseGrid<std::uint8_t, N> mask(g, 0);
+  for (engine::Index i = 0; i < mask.size(); ++i) mask[i] = marked(rng) ? 1 : 0;
+  const auto d = engine::distanceToMask(mask);
+  double worst = 0;
+  forEachCell<N>(g, [&](engine::Index i, const engine::Coord<N>& c) {
+    const double exact = bruteForce<N>(mask, c);
+    if (std::isinf(exact)) {
+      REQUIRE(std::isinf(d[i]));
+    } else {
+      worst = std::max(worst, std::abs(d[i] - exact));
+    }
+  });
+  // The transform is exact: only rounding separates it from the brute force.
+  REQUIRE(worst < 1e-9);
+}
+
+}  // namespace
+
+TEST_CASE("distance transform: exact Euclidean distances in 2-D to 4-D", "[engine][distance]") {
+  checkAgainstBruteForce<2>(engine::GridGeometry<2>({23, 17}), 0.02, 1);
+  checkAgainstBruteForce<2>(engine::GridGeometry<2>({31, 9}, {0.5, 1.7}), 0.05, 2);
+  checkAgainstBruteForce<3>(engine::GridGeometry<3>({9, 11, 7}, {1.0, 0.3, 2.0}), 0.01, 3);
+  checkAgainstBruteForce<4>(engine::GridGeometry<4>({5, 6, 4, 7}, {1.0, 0.7, 1.3, 0.9}), 0.01, 4);
+}
+
+TEST_CASE("distance transform: a single point gives the distance to it, no mark gives +inf", "[engine][distance]") {
+  const engine::GridGeometry<2> g({40, 30}, {0.25, 0.25});
+  engine::DenseGrid<std::uint8_t, 2> mask(g, 0);
+  auto none = engine::distanceToMask(mask);
+  for (double v : none.values()) REQUIRE(std::isinf(v));
+  mask.at({7, 22}) = 1;
+  const auto d = engine::distanceToMask(mask);
+  forEachCell<2>(g, [&](engine::Index i, const engine::Coord<2>& c) {
+    REQUIRE(d[i] == Approx((g.worldOf(c) - g.worldOf({7, 22})).norm()).margin(1e-12));
+  });
+}
