@@ -33,6 +33,71 @@ struct BenchArgs {
   std::string out;
 };
 
+struct ObstacleOptions {
+  std::string file;
+  std::vector<std::string> boxes;
+  std::vector<std::string> balls;
+  double distance = 0.0;  // world units; 0: aoi cells
+  bool any() const { return !file.empty() || !boxes.empty() || !balls.empty(); }
+};
+
+struct LearnArgs {
+  std::string demos;
+  std::string grid;       // "250x185"
+  double cellSize = 0.0;  // or this
+  double margin = -1.0;   // < 0: 10 % of the largest extent
+  double aoi = 25.0;
+  double sat = 0.1;
+  std::string firstWave = "solver";
+  ObstacleOptions obstacles;
+  std::string solver = "fmm";
+  std::vector<std::string> params;
+  int threads = 0;
+  std::string out;
+  bool json = false;
+};
+
+struct ReproduceArgs {
+  std::string model;
+  std::vector<std::string> from;
+  std::string starts;
+  double dt = 0.0;
+  ObstacleOptions obstacles;  // added to the model before reproducing
+  int threads = 0;
+  std::string out;
+  bool json = false;
+};
+
+struct PlanArgs {
+  std::string map;
+  double cellSize = 1.0;
+  std::string start;
+  std::string goal;
+  double sat = 0.2;
+  std::string solver = "fmm";
+  std::string out;
+  bool json = false;
+};
+
+struct LasaArgs {
+  std::string data;
+  std::string grid = "250x185";
+  double aoi = 25.0;
+  double sat = 0.1;
+  std::string firstWave = "solver";
+  std::string solver = "fmm";
+  std::string shapes;  // comma-separated subset; empty: every .mat file
+  int reps = 1;        // learn/reproduce repetitions for the timings (median)
+  std::string out;
+  bool json = false;
+};
+
+int runLearn(const LearnArgs& args);
+int runReproduce(const ReproduceArgs& args);
+int runPlan(const PlanArgs& args);
+int runLasa(const LasaArgs& args);
+int runFmlDemo(const std::string& outDir);
+
 int runSolvers(bool json);
 int runBench(const BenchArgs& args);
 int runSolve(const SolveArgs& args);

@@ -63,8 +63,74 @@ int main(int argc, char** argv) {
   benchCmd->add_option("--out", bench.out, "Write the rows to this .jsonl file instead of stdout");
 
   std::string demoOut = "eikon-demo";
-  CLI::App* demoCmd = app.add_subcommand("demo", "Run the built-in demonstration and write its pictures");
+  bool solverDemo = false;
+  CLI::App* demoCmd = app.add_subcommand("demo", "Learn a motion from built-in demonstrations and write its pictures");
   demoCmd->add_option("--out", demoOut, "Output directory")->capture_default_str();
+  demoCmd->add_flag("--solver-demo", solverDemo, "Run the solver demonstration instead (walls with gaps)");
+
+  auto addObstacles = [](CLI::App* cmd, eikon::apps::ObstacleOptions& o) {
+    cmd->add_option("--obstacles", o.file, "Obstacle map: .png (2-D, stretched over the workspace, dark = occupied) "
+                                           "or .npy occupancy grid of the workspace's shape");
+    cmd->add_option("--box", o.boxes, "Box obstacle in world coordinates x0,y0[,...]:x1,y1[,...] (repeatable)");
+    cmd->add_option("--ball", o.balls, "Ball obstacle in world coordinates cx,cy[,...]:r (repeatable)");
+    cmd->add_option("--obstacle-distance", o.distance,
+                    "Distance over which obstacles slow the motion (world units; default aoi cells)");
+  };
+
+  eikon::apps::LearnArgs learn;
+  CLI::App* learnCmd = app.add_subcommand("learn", "Fast Marching Learning: learn a motion from demonstrations");
+  learnCmd->add_option("--demos", learn.demos, "Demonstrations: CSV (demo,t,<coordinates>) or LASA-format .mat")
+      ->required();
+  learnCmd->add_option("--grid", learn.grid, "Cells per axis, e.g. 250x185 (default 250x185 in 2-D, 96^3, 32^4)");
+  learnCmd->add_option("--cell-size", learn.cellSize, "Or the cell size in world units");
+  learnCmd->add_option("--margin", learn.margin, "Margin around the demonstrations, world units (default 10 %)");
+  learnCmd->add_option("--aoi", learn.aoi, "Area of influence: dilation radius in cells")->capture_default_str();
+  learnCmd->add_option("--sat", learn.sat, "Velocity away from the demonstrations, in (0, 1)")->capture_default_str();
+  learnCmd->add_option("--first-wave", learn.firstWave, "F_p by 'solver' (the paper's FMM) or 'exact' distance transform")
+      ->capture_default_str();
+  addObstacles(learnCmd, learn.obstacles);
+  learnCmd->add_option("--solver", learn.solver, "Solver for both waves (see `eikon solvers`)")->capture_default_str();
+  learnCmd->add_option("--param", learn.params, "Solver parameter key=value (repeatable)");
+  learnCmd->add_option("--threads", learn.threads, "Threads for parallel solvers (0: OpenMP default)");
+  learnCmd->add_option("--out", learn.out, "Model directory (model.json, F.npy, F_demo.npy, T.npy, figure.png)")
+      ->required();
+  learnCmd->add_flag("--json", learn.json, "Print one JSON object (seconds, cells, goal, ...)");
+
+  eikon::apps::ReproduceArgs reproduce;
+  CLI::App* reproduceCmd = app.add_subcommand("reproduce", "Reproduce a learned motion from new starts");
+  reproduceCmd->add_option("--model", reproduce.model, "Model directory written by `eikon learn`")->required();
+  reproduceCmd->add_option("--from", reproduce.from, "Start x,y[,...] in world coordinates (repeatable)");
+  reproduceCmd->add_option("--starts", reproduce.starts, "CSV of starts: a header of coordinate names, one per row");
+  reproduceCmd->add_option("--dt", reproduce.dt, "Time-parametrise with the learned speed, one sample every DT");
+  addObstacles(reproduceCmd, reproduce.obstacles);
+  reproduceCmd->add_option("--threads", reproduce.threads, "Threads for the solve when obstacles are added");
+  reproduceCmd->add_option("--out", reproduce.out, "Write the paths as CSV (start,step,[t,]<coordinates>)");
+  reproduceCmd->add_flag("--json", reproduce.json, "Print one JSON object with a result per start");
+
+  eikon::apps::PlanArgs plan;
+  CLI::App* planCmd = app.add_subcommand("plan", "FM2 path planning on an occupancy map");
+  planCmd->add_option("--map", plan.map, "Occupancy map PNG (dark = occupied; x right, y up)")->required();
+  planCmd->add_option("--cell-size", plan.cellSize, "World units per pixel")->capture_default_str();
+  planCmd->add_option("--start", plan.start, "Start x,y in world coordinates")->required();
+  planCmd->add_option("--goal", plan.goal, "Goal x,y in world coordinates")->required();
+  planCmd->add_option("--sat", plan.sat, "Saturation of the normalised obstacle distance, in (0, 1]")
+      ->capture_default_str();
+  planCmd->add_option("--solver", plan.solver, "Solver (see `eikon solvers`)")->capture_default_str();
+  planCmd->add_option("--out", plan.out, "Directory for path.csv, F.npy, T.npy, figure.png");
+  planCmd->add_flag("--json", plan.json, "Print one JSON object");
+
+  eikon::apps::LasaArgs lasa;
+  CLI::App* lasaCmd = app.add_subcommand("lasa", "FML on every shape of the LASA handwriting data set, with metrics");
+  lasaCmd->add_option("--data", lasa.data, "Folder of LASA .mat files")->required();
+  lasaCmd->add_option("--grid", lasa.grid, "Cells per axis")->capture_default_str();
+  lasaCmd->add_option("--aoi", lasa.aoi, "Area of influence, cells")->capture_default_str();
+  lasaCmd->add_option("--sat", lasa.sat, "Velocity away from the demonstrations")->capture_default_str();
+  lasaCmd->add_option("--first-wave", lasa.firstWave, "'solver' or 'exact'")->capture_default_str();
+  lasaCmd->add_option("--solver", lasa.solver, "Solver for both waves")->capture_default_str();
+  lasaCmd->add_option("--shapes", lasa.shapes, "Only these shapes, comma-separated (file names without .mat)");
+  lasaCmd->add_option("--reps", lasa.reps, "Repetitions for the timings (medians)")->capture_default_str();
+  lasaCmd->add_option("--out", lasa.out, "Directory for the tables (CSV, JSON) and figures")->required();
+  lasaCmd->add_flag("--json", lasa.json, "Print the overall summary as one JSON object");
 
   try {
     app.parse(argc, argv);
@@ -81,7 +147,11 @@ int main(int argc, char** argv) {
   try {
     if (solversCmd->parsed()) return eikon::apps::runSolvers(solversJson);
     if (solveCmd->parsed()) return eikon::apps::runSolve(solve);
-    if (demoCmd->parsed()) return eikon::apps::runDemo(demoOut);
+    if (demoCmd->parsed()) return solverDemo ? eikon::apps::runDemo(demoOut) : eikon::apps::runFmlDemo(demoOut);
+    if (learnCmd->parsed()) return eikon::apps::runLearn(learn);
+    if (reproduceCmd->parsed()) return eikon::apps::runReproduce(reproduce);
+    if (planCmd->parsed()) return eikon::apps::runPlan(plan);
+    if (lasaCmd->parsed()) return eikon::apps::runLasa(lasa);
     if (benchCmd->parsed()) return eikon::apps::runBench(bench);
   } catch (const std::bad_alloc&) {
     return fail("out of memory");

@@ -143,3 +143,27 @@ RgbImage renderArrival(const std::vector<double>& values, const std::vector<doub
 }
 
 }  // namespace eikon::apps
+
+namespace eikon::apps {
+
+GreyImage readPngGrey(const std::string& path) {
+  png_image image{};
+  image.version = PNG_IMAGE_VERSION;
+  if (!png_image_begin_read_from_file(&image, path.c_str())) {
+    throw IoError("cannot read '" + path + "' as PNG: " + std::string(image.message));
+  }
+  image.format = PNG_FORMAT_GRAY;
+  checkPngSize(image.width, image.height);
+  GreyImage out;
+  out.width = static_cast<int>(image.width);
+  out.height = static_cast<int>(image.height);
+  out.pixels.resize(PNG_IMAGE_SIZE(image));
+  if (!png_image_finish_read(&image, nullptr, out.pixels.data(), 0, nullptr)) {
+    const std::string message = image.message;
+    png_image_free(&image);
+    throw IoError("cannot read '" + path + "' as PNG: " + message);
+  }
+  return out;
+}
+
+}  // namespace eikon::apps

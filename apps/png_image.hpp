@@ -32,6 +32,17 @@ void checkPngSize(std::int64_t width, std::int64_t height);
 /// all-or-nothing output). Throws eikon::IoError with libpng's message.
 void writePng(const std::string& path, const RgbImage& image);
 
+/// An 8-bit grey image, rows top to bottom.
+struct GreyImage {
+  int width = 0;
+  int height = 0;
+  std::vector<std::uint8_t> pixels;
+};
+
+/// Reads any PNG as 8-bit grey (libpng's simplified API converts colour and
+/// alpha). Throws eikon::IoError naming the file.
+GreyImage readPngGrey(const std::string& path);
+
 /// A picture of a 2-D arrival field: colour by arrival time, dark iso-lines,
 /// obstacles black, unreached cells grey. values[i * cols + j], i = axis 0
 /// (drawn downwards), j = axis 1 (to the right).

@@ -13,8 +13,10 @@ add_executable(eikon_tests
   solvers/test_solver_params.cpp
   fml/test_experience.cpp
   fml/test_fml_model.cpp
+  fml/test_metrics.cpp
   engine/test_distance_transform.cpp
   apps/test_cli_support.cpp
+  apps/test_figure.cpp
   benchmarks/test_scenarios.cpp)
 target_link_libraries(eikon_tests PRIVATE eikon::solvers eikon::fml eikon::benchmarks eikon_cli Catch2::Catch2)
 eikon_target_options(eikon_tests)

@@ -44,6 +44,37 @@ FmlModel<N>::FmlModel(Grid demoVelocity, const engine::WorldPoint<N>& goal, cons
 }
 
 template <int N>
+FmlModel<N> FmlModel<N>::fromFields(Grid demoVelocity, Grid velocity, Grid arrival, const engine::WorldPoint<N>& goal,
+                                    const LearnOptions& options, std::optional<Mask> obstacles) {
+  checkSaturation(options.sat);
+  const auto& g = demoVelocity.geometry();
+  if (!(velocity.geometry() == g) || !(arrival.geometry() == g) || (obstacles && !(obstacles->geometry() == g))) {
+    throw InvalidArgument("stored model fields have different grids");
+  }
+  for (const Grid* f : {&demoVelocity, &velocity}) {
+    for (double v : f->values()) {
+      if (!(v >= 0.0 && v <= 1.0)) {
+        throw InvalidArgument("a stored velocity value is " + std::to_string(v) + "; FML velocities lie in [0, 1]");
+      }
+    }
+  }
+  for (double t : arrival.values()) {
+    if (!(t >= 0.0)) throw InvalidArgument("a stored arrival value is " + std::to_string(t) + "; T must be >= 0");
+  }
+  const engine::Coord<N> goalCell = g.nearestCellOf(goal);
+  if (!g.contains(goalCell) || arrival.at(goalCell) != 0.0) {
+    throw InvalidArgument("the stored arrival field is not 0 at the goal's cell");
+  }
+  LearnReport report;
+  report.cells = g.cellCount();
+  FmlModel model(std::move(demoVelocity), goal, options, report);
+  model.velocity_ = std::move(velocity);
+  model.arrival_ = std::move(arrival);
+  model.obstacles_ = std::move(obstacles);
+  return model;
+}
+
+template <int N>
 FmlModel<N> FmlModel<N>::learn(const Experience<N>& experience, const engine::GridGeometry<N>& geometry,
                                const LearnOptions& options, const Mask* obstacles) {
   const auto start = Clock::now();

@@ -70,6 +70,13 @@ class FmlModel {
   FmlModel(Grid demoVelocity, const engine::WorldPoint<N>& goal, const LearnOptions& options,
            std::optional<Mask> obstacles = std::nullopt);
 
+  /// @brief A model from stored fields, as written after a learn: no solve.
+  /// @throw eikon::InvalidArgument if the geometries differ, a velocity is
+  ///        outside [0, 1], an arrival value is negative or NaN, or T is not 0
+  ///        at the goal's cell.
+  static FmlModel fromFields(Grid demoVelocity, Grid velocity, Grid arrival, const engine::WorldPoint<N>& goal,
+                             const LearnOptions& options, std::optional<Mask> obstacles = std::nullopt);
+
   /// @brief Replaces the obstacles (nullopt: none) and updates F and T; the
   /// demonstrations are not needed again.
   /// @throw eikon::InvalidArgument if the mask's geometry differs or the goal

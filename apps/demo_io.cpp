@@ -1,0 +1,223 @@
+#include "demo_io.hpp"
+
+#include "eikon/error.hpp"
+
+#include <matio.h>
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <map>
+#include <memory>
+#include <sstream>
+
+namespace eikon::apps {
+
+namespace {
+
+std::vector<std::string> splitCsv(const std::string& line) {
+  std::vector<std::string> fields;
+  std::string field;
+  std::istringstream in(line);
+  while (std::getline(in, field, ',')) {
+    while (!field.empty() && (field.back() == '\r' || field.back() == ' ')) field.pop_back();
+    while (!field.empty() && field.front() == ' ') field.erase(0, 1);
+    fields.push_back(field);
+  }
+  if (!line.empty() && line.back() == ',') fields.emplace_back();
+  return fields;
+}
+
+double parseNumber(const std::string& text, const std::string& where) {
+  if (text.empty()) throw InvalidArgument(where + ": empty field where a number was expected");
+  char* end = nullptr;
+  errno = 0;
+  const double v = std::strtod(text.c_str(), &end);
+  if (end != text.c_str() + text.size() || errno == ERANGE) {
+    throw InvalidArgument(where + ": '" + text + "' is not a number");
+  }
+  if (!std::isfinite(v)) throw InvalidArgument(where + ": '" + text + "' is not finite");
+  return v;
+}
+
+std::ifstream openText(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw IoError("cannot open " + path);
+  return in;
+}
+
+// libmatio reports through a logger; the library must not print, so its
+// messages are dropped and the caller's checks produce the error.
+void quietLog(int, char*) {}
+
+struct MatCloser {
+  void operator()(mat_t* m) const { Mat_Close(m); }
+};
+struct VarFreer {
+  void operator()(matvar_t* v) const { Mat_VarFree(v); }
+};
+
+}  // namespace
+
+std::vector<double> parsePoint(const std::string& text, const std::string& what) {
+  std::vector<double> out;
+  for (const std::string& f : splitCsv(text)) out.push_back(parseNumber(f, what + " '" + text + "'"));
+  if (out.empty()) throw InvalidArgument(what + " is empty");
+  return out;
+}
+
+DemoSet readDemosCsv(const std::string& path) {
+  std::ifstream in = openText(path);
+  std::string line;
+  std::size_t lineNo = 0;
+  while (std::getline(in, line)) {
+    ++lineNo;
+    if (!splitCsv(line).empty()) break;
+  }
+  const std::vector<std::string> header = splitCsv(line);
+  if (header.empty()) throw InvalidArgument(path + ": empty file, expected a header demo,t,<coordinates>");
+  if (header.size() < 4 || header[0] != "demo" || header[1] != "t") {
+    throw InvalidArgument(path + ": header must be demo,t,<2 to 4 coordinate names>, got '" + line + "'");
+  }
+  DemoSet set;
+  set.names.assign(header.begin() + 2, header.end());
+  set.dims = static_cast<int>(set.names.size());
+  if (set.dims > 4) throw InvalidArgument(path + ": " + std::to_string(set.dims) + " coordinates; eikon learns in 2 to 4");
+  std::map<std::string, std::size_t> index;
+  while (std::getline(in, line)) {
+    ++lineNo;
+    const std::vector<std::string> fields = splitCsv(line);
+    if (fields.empty()) continue;
+    const std::string where = path + ":" + std::to_string(lineNo);
+    if (fields.size() != header.size()) {
+      throw InvalidArgument(where + ": " + std::to_string(fields.size()) + " fields, the header has " +
+                            std::to_string(header.size()));
+    }
+    if (fields[0].empty()) throw InvalidArgument(where + ": empty demo label");
+    auto [it, added] = index.try_emplace(fields[0], set.demos.size());
+    if (added) set.demos.emplace_back();
+    DemoSet::Demo& demo = set.demos[it->second];
+    demo.times.push_back(parseNumber(fields[1], where));
+    std::vector<double> p;
+    for (int a = 0; a < set.dims; ++a) p.push_back(parseNumber(fields[static_cast<std::size_t>(a) + 2], where));
+    demo.points.push_back(std::move(p));
+  }
+  if (set.demos.empty()) throw InvalidArgument(path + ": no demonstration rows after the header");
+  return set;
+}
+
+DemoSet readDemosMat(const std::string& path) {
+  Mat_LogInitFunc("eikon", quietLog);
+  std::unique_ptr<mat_t, MatCloser> mat(Mat_Open(path.c_str(), MAT_ACC_RDONLY));
+  if (!mat) throw IoError("cannot open " + path + " as a MATLAB file");
+  std::unique_ptr<matvar_t, VarFreer> demos(Mat_VarRead(mat.get(), "demos"));
+  if (!demos) throw IoError(path + ": no variable 'demos'");
+  if (demos->class_type != MAT_C_CELL) throw IoError(path + ": 'demos' is not a cell array");
+  std::size_t count = 1;
+  for (int r = 0; r < demos->rank; ++r) count *= demos->dims[r];
+  if (count == 0) throw InvalidArgument(path + ": 'demos' is empty");
+  DemoSet set;
+  for (std::size_t k = 0; k < count; ++k) {
+    const std::string which = path + ": demos{" + std::to_string(k + 1) + "}";
+    matvar_t* demo = Mat_VarGetCell(demos.get(), static_cast<int>(k));
+    if (!demo || demo->class_type != MAT_C_STRUCT) throw IoError(which + " is not a struct");
+    matvar_t* pos = Mat_VarGetStructFieldByName(demo, "pos", 0);
+    if (!pos) throw IoError(which + " has no field 'pos'");
+    if (pos->class_type != MAT_C_DOUBLE || pos->rank != 2 || pos->isComplex) {
+      throw IoError(which + ".pos is not a real double matrix");
+    }
+    const std::size_t dims = pos->dims[0], samples = pos->dims[1];
+    if (dims < 2 || dims > 4) throw InvalidArgument(which + ".pos has " + std::to_string(dims) + " rows; expected 2 to 4");
+    if (samples == 0) throw InvalidArgument(which + ".pos has no samples");
+    if (set.dims == 0) set.dims = static_cast<int>(dims);
+    if (static_cast<std::size_t>(set.dims) != dims) throw InvalidArgument(which + ".pos differs in dimension from demos{1}");
+    const auto* p = static_cast<const double*>(pos->data);
+    DemoSet::Demo d;
+    for (std::size_t s = 0; s < samples; ++s) {
+      std::vector<double> point(dims);
+      for (std::size_t a = 0; a < dims; ++a) point[a] = p[a + s * dims];  // column-major
+      d.points.push_back(std::move(point));
+    }
+    if (matvar_t* t = Mat_VarGetStructFieldByName(demo, "t", 0)) {
+      std::size_t n = 1;
+      for (int r = 0; r < t->rank; ++r) n *= t->dims[r];
+      if (t->class_type != MAT_C_DOUBLE || n != samples) {
+        throw InvalidArgument(which + ".t must hold one double per sample (" + std::to_string(samples) + ")");
+      }
+      const auto* tv = static_cast<const double*>(t->data);
+      d.times.assign(tv, tv + n);
+    }
+    set.demos.push_back(std::move(d));
+  }
+  set.names = set.dims == 2 ? std::vector<std::string>{"x", "y"}
+                            : (set.dims == 3 ? std::vector<std::string>{"x", "y", "z"}
+                                             : std::vector<std::string>{"x1", "x2", "x3", "x4"});
+  return set;
+}
+
+DemoSet readDemos(const std::string& path) {
+  if (path.size() >= 4 && path.compare(path.size() - 4, 4, ".mat") == 0) return readDemosMat(path);
+  return readDemosCsv(path);
+}
+
+template <int N>
+fml::Experience<N> toExperience(const DemoSet& set) {
+  if (set.dims != N) {
+    throw InvalidArgument("demonstrations are " + std::to_string(set.dims) + "-D, expected " + std::to_string(N) + "-D");
+  }
+  std::vector<fml::Demonstration<N>> demos;
+  for (const DemoSet::Demo& d : set.demos) {
+    fml::Demonstration<N> out;
+    for (const auto& p : d.points) {
+      engine::WorldPoint<N> w;
+      for (int a = 0; a < N; ++a) w[a] = p[static_cast<std::size_t>(a)];
+      out.points.push_back(w);
+    }
+    out.times = d.times;
+    demos.push_back(std::move(out));
+  }
+  return fml::Experience<N>(std::move(demos));
+}
+
+template fml::Experience<2> toExperience<2>(const DemoSet&);
+template fml::Experience<3> toExperience<3>(const DemoSet&);
+template fml::Experience<4> toExperience<4>(const DemoSet&);
+
+std::vector<std::vector<double>> readPointsCsv(const std::string& path, std::vector<std::string>* names) {
+  std::ifstream in = openText(path);
+  std::string line;
+  std::size_t lineNo = 0;
+  std::vector<std::string> header;
+  while (header.empty() && std::getline(in, line)) {
+    ++lineNo;
+    header = splitCsv(line);
+  }
+  if (header.empty()) throw InvalidArgument(path + ": empty file, expected a header of coordinate names");
+  for (const std::string& h : header) {
+    char* end = nullptr;
+    std::strtod(h.c_str(), &end);
+    if (!h.empty() && end == h.c_str() + h.size()) {
+      throw InvalidArgument(path + ": the first line must name the coordinates, got '" + line + "'");
+    }
+  }
+  if (names) *names = header;
+  std::vector<std::vector<double>> rows;
+  while (std::getline(in, line)) {
+    ++lineNo;
+    const std::vector<std::string> fields = splitCsv(line);
+    if (fields.empty()) continue;
+    const std::string where = path + ":" + std::to_string(lineNo);
+    if (fields.size() != header.size()) {
+      throw InvalidArgument(where + ": " + std::to_string(fields.size()) + " fields, the header has " +
+                            std::to_string(header.size()));
+    }
+    std::vector<double> row;
+    for (const std::string& f : fields) row.push_back(parseNumber(f, where));
+    rows.push_back(std::move(row));
+  }
+  if (rows.empty()) throw InvalidArgument(path + ": no points after the header");
+  return rows;
+}
+
+}  // namespace eikon::apps

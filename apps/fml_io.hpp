@@ -1,0 +1,58 @@
+#pragma once
+// Learned models on disk, obstacle inputs and FML figures for the command line.
+
+#include "eikon/fml/fml_model.hpp"
+#include "eikon/fml/speed_profile.hpp"
+
+#include "figure.hpp"
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace eikon::apps {
+
+/// Obstacles given on the command line, in world coordinates or as files.
+struct ObstacleArgs {
+  std::string file;                ///< .png (2-D, stretched over the workspace) or .npy (grid's shape)
+  std::vector<std::string> boxes;  ///< "x0,y0,..:x1,y1,.."
+  std::vector<std::string> balls;  ///< "cx,cy,..:r"
+  bool any() const { return !file.empty() || !boxes.empty() || !balls.empty(); }
+};
+
+/// The occupancy mask of @p args on @p g (a cell is occupied when its centre is).
+template <int N>
+engine::DenseGrid<std::uint8_t, N> obstacleMask(const ObstacleArgs& args, const engine::GridGeometry<N>& g);
+
+/// What a model directory holds besides the fields.
+template <int N>
+struct StoredModel {
+  fml::FmlModel<N> model;
+  std::vector<std::string> names;
+  std::optional<fml::SpeedProfile<N>> speed;
+};
+
+/// Writes model.json, F.npy, F_demo.npy, T.npy (+ speed.npy, obstacles.npy) as
+/// staged outputs of @p outputs.
+class StagedOutputs;
+template <int N>
+void saveModel(StagedOutputs& outputs, const std::string& dir, const fml::FmlModel<N>& model,
+               const std::vector<std::string>& names, const fml::SpeedProfile<N>* speed);
+
+/// The dimension stored in DIR/model.json; throws eikon::IoError.
+int modelDims(const std::string& dir);
+
+template <int N>
+StoredModel<N> loadModel(const std::string& dir);
+
+/// A 2-D figure like the FML paper's Fig. 3/4: velocity in grey, T contours,
+/// demonstrations, streamlines from a lattice of starts, the goal.
+Figure fmlFigure(const fml::FmlModel<2>& model, const fml::Experience<2>* experience,
+                 const std::vector<std::vector<engine::WorldPoint<2>>>& highlighted, int lattice = 7);
+
+/// Path rows "start,step,[t,]<names>".
+void writePathsCsv(const std::string& path, const std::vector<std::string>& names,
+                   const std::vector<std::vector<std::vector<double>>>& paths,
+                   const std::vector<std::vector<double>>* times);
+
+}  // namespace eikon::apps

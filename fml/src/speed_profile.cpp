@@ -1,0 +1,103 @@
+#include "eikon/fml/speed_profile.hpp"
+
+#include "eikon/error.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+
+namespace eikon::fml {
+
+template <int N>
+SpeedProfile<N> SpeedProfile<N>::fromExperience(const Experience<N>& experience,
+                                                const engine::GridGeometry<N>& geometry) {
+  engine::DenseGrid<double, N> sum(geometry, 0.0);
+  engine::DenseGrid<double, N> count(geometry, 0.0);
+  const auto& layout = sum.layout();
+  for (std::size_t d = 0; d < experience.size(); ++d) {
+    const Demonstration<N>& demo = experience.demonstrations()[d];
+    if (demo.times.empty()) {
+      throw InvalidArgument("demonstration " + std::to_string(d) + " has no time stamps: its speed cannot be learned");
+    }
+    bool any = false;
+    for (std::size_t k = 0; k + 1 < demo.points.size(); ++k) {
+      const double dt = demo.times[k + 1] - demo.times[k];
+      if (!(dt > 0)) continue;
+      const engine::Coord<N> c = geometry.nearestCellOf(demo.points[k]);
+      if (!geometry.contains(c)) continue;
+      const engine::Index i = layout.indexOf(c);
+      sum[i] += (demo.points[k + 1] - demo.points[k]).norm() / dt;
+      count[i] += 1.0;
+      any = true;
+    }
+    if (!any) {
+      throw InvalidArgument("demonstration " + std::to_string(d) + " has no two samples with increasing time");
+    }
+  }
+  for (engine::Index i = 0; i < sum.size(); ++i) {
+    sum[i] = count[i] > 0 ? sum[i] / count[i] : std::numeric_limits<double>::quiet_NaN();
+  }
+  return SpeedProfile(std::move(sum));
+}
+
+template <int N>
+SpeedProfile<N>::SpeedProfile(engine::DenseGrid<double, N> cellSpeeds) : cellSpeeds_(std::move(cellSpeeds)) {
+  const auto& layout = cellSpeeds_.layout();
+  std::vector<double> speeds;
+  for (engine::Index i = 0; i < cellSpeeds_.size(); ++i) {
+    const double v = cellSpeeds_[i];
+    if (std::isnan(v)) continue;
+    if (!(v >= 0 && std::isfinite(v))) throw InvalidArgument("a learned speed is " + std::to_string(v));
+    sampled_.emplace_back(cellSpeeds_.geometry().worldOf(layout.cellOf(i)), v);
+    if (v > 0) speeds.push_back(v);
+  }
+  if (speeds.empty()) throw InvalidArgument("no cell has a positive demonstrated speed");
+  std::nth_element(speeds.begin(), speeds.begin() + static_cast<std::ptrdiff_t>(speeds.size() / 2), speeds.end());
+  floor_ = 0.05 * speeds[speeds.size() / 2];
+}
+
+template <int N>
+double SpeedProfile<N>::speedAt(const engine::WorldPoint<N>& p) const {
+  double best = std::numeric_limits<double>::infinity(), speed = floor_;
+  for (const auto& [centre, v] : sampled_) {
+    const double d = (centre - p).squaredNorm();
+    if (d < best) {
+      best = d;
+      speed = v;
+    }
+  }
+  return std::max(speed, floor_);
+}
+
+template <int N>
+std::vector<std::pair<double, engine::WorldPoint<N>>> SpeedProfile<N>::timeParametrise(
+    const std::vector<engine::WorldPoint<N>>& path, double dt) const {
+  if (!(std::isfinite(dt) && dt > 0)) throw InvalidArgument("dt must be finite and positive, got " + std::to_string(dt));
+  if (path.empty()) throw InvalidArgument("cannot time-parametrise an empty path");
+  // Arrival time at each path point: trapezoidal ∫ ds / v.
+  std::vector<double> t(path.size(), 0.0);
+  double vPrev = speedAt(path[0]);
+  for (std::size_t k = 1; k < path.size(); ++k) {
+    const double v = speedAt(path[k]);
+    t[k] = t[k - 1] + (path[k] - path[k - 1]).norm() * 0.5 * (1.0 / vPrev + 1.0 / v);
+    vPrev = v;
+  }
+  std::vector<std::pair<double, engine::WorldPoint<N>>> out;
+  std::size_t k = 0;
+  for (double time = 0.0; time < t.back(); time += dt) {
+    while (k + 1 < path.size() && t[k + 1] < time) ++k;
+    const double span = t[k + 1] - t[k];
+    const double w = span > 0 ? (time - t[k]) / span : 0.0;
+    out.emplace_back(time, path[k] + w * (path[k + 1] - path[k]));
+    if (out.size() > 100000000) throw InvalidArgument("dt " + std::to_string(dt) + " gives over 1e8 samples");
+  }
+  out.emplace_back(t.back(), path.back());
+  return out;
+}
+
+template class SpeedProfile<2>;
+template class SpeedProfile<3>;
+template class SpeedProfile<4>;
+
+}  // namespace eikon::fml
