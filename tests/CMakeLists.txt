@@ -14,6 +14,9 @@ add_executable(eikon_tests
   fml/test_experience.cpp
   fml/test_fml_model.cpp
   fml/test_metrics.cpp
+  fml/test_fm2_speed.cpp
+  fml/test_lasa.cpp
+  apps/test_demo_io.cpp
   engine/test_distance_transform.cpp
   apps/test_cli_support.cpp
   apps/test_figure.cpp
@@ -21,6 +24,14 @@ add_executable(eikon_tests
 target_link_libraries(eikon_tests PRIVATE eikon::solvers eikon::fml eikon::benchmarks eikon_cli Catch2::Catch2)
 eikon_target_options(eikon_tests)
 catch_discover_tests(eikon_tests TEST_PREFIX "unit: ")
+
+# The real LASA handwriting data is never in the repository (its licence
+# forbids redistribution): the test reads it from beside the checkout, or from
+# -DEIKON_LASA_DIR, and is skipped with a message when it is absent.
+set(EIKON_LASA_DIR "${PROJECT_SOURCE_DIR}/../shared/data/lasa" CACHE PATH "Folder of the LASA handwriting .mat files")
+add_test(NAME "lasa: every reproduction reaches the goal on all 30 shapes" COMMAND eikon_tests "[.lasa]")
+set_tests_properties("lasa: every reproduction reaches the goal on all 30 shapes" PROPERTIES
+  ENVIRONMENT "EIKON_LASA_DIR=${EIKON_LASA_DIR}" SKIP_REGULAR_EXPRESSION "LASA data not found")
 
 # --- The command line, end to end ------------------------------------------
 set(_cli_script ${CMAKE_CURRENT_SOURCE_DIR}/apps/run_cli.cmake)
@@ -75,8 +86,76 @@ if(EIKON_SYSTEM_PYTHON)
   set_tests_properties("bench: plot.py turns rows into figures" PROPERTIES
     SKIP_REGULAR_EXPRESSION "matplotlib is not installed: skipped")
 endif()
-eikon_cli_test("demo writes its picture"
-  ARGS demo --out ${_cli_out}/demo PRESENT_FILE ${_cli_out}/demo/arrival.png STDOUT_REGEX "status +converged")
+eikon_cli_test("demo learns from generated demonstrations and every reproduction reaches the goal"
+  ARGS demo --out ${_cli_out}/demo PRESENT_FILE ${_cli_out}/demo/fml_obstacle.png
+  STDOUT_REGEX "reached the goal 10 of 10 reproductions")
+eikon_cli_test("solver demo writes its picture"
+  ARGS demo --solver-demo --out ${_cli_out}/solver-demo PRESENT_FILE ${_cli_out}/solver-demo/arrival.png
+  STDOUT_REGEX "status +converged")
+
+# --- Fast Marching Learning and FM2 ------------------------------------------
+set(_data ${CMAKE_CURRENT_SOURCE_DIR}/data)
+eikon_cli_test("learn 2-D from CSV writes the model and its figure"
+  ARGS learn --demos ${_data}/demos_2d.csv --grid 120x100 --aoi 10 --out ${_cli_out}/model2 --json
+  JSON_KEYS seconds cells goal tube_cells status PRESENT_FILE ${_cli_out}/model2/figure.png)
+eikon_cli_test("reproduce from a starts file, time-parametrised, reaches the goal from every start"
+  ARGS reproduce --model ${_cli_out}/model2 --starts ${_data}/starts_2d.csv --dt 0.05 --out ${_cli_out}/model2/paths.csv
+       --json
+  STDOUT_REGEX "\"reached\":3" PRESENT_FILE ${_cli_out}/model2/paths.csv)
+eikon_cli_test("reproduce with an added obstacle still reaches the goal"
+  ARGS reproduce --model ${_cli_out}/model2 --from 20,20 --ball 10,12:3 --json STDOUT_REGEX "\"reached\":1,")
+eikon_cli_test("learn with a PNG obstacle map"
+  ARGS learn --demos ${_data}/demos_2d.csv --grid 120x100 --aoi 10 --obstacles ${_data}/map_wall.png --first-wave exact
+       --out ${_cli_out}/model2o --json
+  STDOUT_REGEX "\"status\":\"converged\"")
+eikon_cli_test("learn 4-D from CSV" ARGS learn --demos ${_data}/demos_4d.csv --grid 16x16x16x16 --aoi 3 --solver lsm
+  --threads 2 --out ${_cli_out}/model4 --json STDOUT_REGEX "\"dims\":4")
+eikon_cli_test("reproduce in 4-D reaches the goal"
+  ARGS reproduce --model ${_cli_out}/model4 --from 1,-0.5,0.4,0.5 --json STDOUT_REGEX "\"reached\":1,")
+set_tests_properties("cli: learn 2-D from CSV writes the model and its figure" PROPERTIES FIXTURES_SETUP model2)
+set_tests_properties("cli: learn 4-D from CSV" PROPERTIES FIXTURES_SETUP model4)
+set_tests_properties("cli: reproduce from a starts file, time-parametrised, reaches the goal from every start"
+  "cli: reproduce with an added obstacle still reaches the goal" PROPERTIES FIXTURES_REQUIRED model2)
+set_tests_properties("cli: reproduce in 4-D reaches the goal" PROPERTIES FIXTURES_REQUIRED model4)
+eikon_cli_test("plan: FM2 through the gap of a wall"
+  ARGS plan --map ${_data}/map_wall.png --start 5,5 --goal 60,10 --out ${_cli_out}/plan --json
+  STDOUT_REGEX "\"reached\":true" PRESENT_FILE ${_cli_out}/plan/figure.png)
+eikon_cli_test("lasa on two shapes: tables, figures, every start reaches the goal"
+  ARGS lasa --data ${EIKON_LASA_DIR} --shapes Angle,Multi_Models_1 --out ${_cli_out}/lasa --json
+  JSON_KEYS frechet_mean dtw_sum_mean dtw_per_point_mean sea_mean learn_seconds_median reproduce_seconds_median
+  PRESENT_FILE ${_cli_out}/lasa/Angle.png)
+set_tests_properties("cli: lasa on two shapes: tables, figures, every start reaches the goal" PROPERTIES
+  SKIP_REGULAR_EXPRESSION "LASA data folder .* not found")
+
+macro(eikon_cli_model_error name regex)
+  string(MAKE_C_IDENTIFIER "${name}" _id)
+  set(_bad ${_cli_out}/bad-${_id})
+  eikon_cli_test("error: ${name}" ARGS ${ARGN} --out ${_bad}
+    EXPECT_CODE 2 STDERR_REGEX "^eikon: error: .*${regex}" ABSENT_FILE ${_bad}/model.json)
+endmacro()
+eikon_cli_model_error("demonstrations file missing" "cannot open /nonexistent/demos.csv"
+  learn --demos /nonexistent/demos.csv)
+eikon_cli_model_error("malformed demonstrations" "header must be demo,t" learn --demos ${_data}/starts_2d.csv)
+eikon_cli_model_error("unknown solver for learn" "unknown solver 'nope'" learn --demos ${_data}/demos_2d.csv
+  --grid 60x50 --aoi 5 --solver nope)
+eikon_cli_model_error("sat out of range" "sat must lie in .0, 1." learn --demos ${_data}/demos_2d.csv --sat 1.5)
+eikon_cli_model_error("grid of the wrong dimension" "has 3 axes; the demonstrations are 2-D"
+  learn --demos ${_data}/demos_2d.csv --grid 10x10x10)
+eikon_cli_model_error("aoi covering the workspace" "covers the whole workspace"
+  learn --demos ${_data}/demos_2d.csv --grid 40x30 --aoi 100)
+eikon_cli_model_error("obstacle file of an unknown kind" "must be a .png or an .npy"
+  learn --demos ${_data}/demos_2d.csv --grid 40x30 --aoi 3 --obstacles ${_data}/demos_2d.csv)
+eikon_cli_test("error: reproduce without a model" ARGS reproduce --model /nonexistent/model --from 1,2
+  EXPECT_CODE 2 STDERR_REGEX "^eikon: error: cannot open /nonexistent/model/model.json")
+eikon_cli_test("error: reproduce without a start" ARGS reproduce --model ${_cli_out}/model2
+  EXPECT_CODE 2 STDERR_REGEX "^eikon: error: give a start with --from")
+eikon_cli_test("error: reproduce start of the wrong dimension" ARGS reproduce --model ${_cli_out}/model2 --from 1,2,3
+  EXPECT_CODE 2 STDERR_REGEX "^eikon: error: --from 1,2,3 has 3 coordinates; the model is 2-D")
+set_tests_properties("cli: error: reproduce without a start" "cli: error: reproduce start of the wrong dimension"
+  PROPERTIES FIXTURES_REQUIRED model2)
+eikon_cli_test("error: plan with the goal in a wall"
+  ARGS plan --map ${_data}/map_wall.png --start 5,5 --goal 31,30 --out ${_cli_out}/bad-plan
+  EXPECT_CODE 2 STDERR_REGEX "^eikon: error: goal .31, 30. lies in an obstacle" ABSENT_FILE ${_cli_out}/bad-plan/path.csv)
 
 # Every bad input: one line on stderr, exit code 2, no output file. Each test
 # has its own output path: ctest runs them in parallel.

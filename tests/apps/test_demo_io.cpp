@@ -1,0 +1,65 @@
+#include "demo_io.hpp"
+
+#include "eikon/error.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+using namespace eikon;
+
+namespace {
+
+std::string writeTemp(const std::string& name, const std::string& text) {
+  const auto path = (std::filesystem::temp_directory_path() / ("eikon_test_" + name)).string();
+  std::ofstream(path) << text;
+  return path;
+}
+
+}  // namespace
+
+TEST_CASE("demo files: CSV demonstrations group rows by demo label", "[apps][demo_io]") {
+  const auto path = writeTemp("demos_ok.csv", "demo,t,x,y\n0,0,1,2\n0,0.1,1.5,2.5\nb,0,3,4\n0,0.2,2,3\nb,0.5,0,0\n");
+  const apps::DemoSet set = apps::readDemosCsv(path);
+  REQUIRE(set.dims == 2);
+  REQUIRE(set.names == std::vector<std::string>{"x", "y"});
+  REQUIRE(set.demos.size() == 2);
+  REQUIRE(set.demos[0].points.size() == 3);
+  REQUIRE(set.demos[0].points[2] == std::vector<double>{2, 3});
+  REQUIRE(set.demos[1].times == std::vector<double>{0, 0.5});
+  const auto experience = apps::toExperience<2>(set);
+  REQUIRE(experience.goal()[0] == Approx(1.0));
+  REQUIRE_THROWS_WITH(apps::toExperience<3>(set), Catch::Contains("2-D, expected 3-D"));
+}
+
+TEST_CASE("demo files: malformed CSV files are rejected with the file and line", "[apps][demo_io]") {
+  using Catch::Contains;
+  REQUIRE_THROWS_WITH(apps::readDemosCsv(writeTemp("e1.csv", "")), Contains("empty file"));
+  REQUIRE_THROWS_WITH(apps::readDemosCsv(writeTemp("e2.csv", "id,time,x,y\n0,0,1,2\n")), Contains("header must be demo,t"));
+  REQUIRE_THROWS_WITH(apps::readDemosCsv(writeTemp("e3.csv", "demo,t,x,y\n0,0,1\n")), Contains("e3.csv:2: 3 fields"));
+  REQUIRE_THROWS_WITH(apps::readDemosCsv(writeTemp("e4.csv", "demo,t,x,y\n0,0,1,abc\n")), Contains("'abc' is not a number"));
+  REQUIRE_THROWS_WITH(apps::readDemosCsv(writeTemp("e5.csv", "demo,t,x,y\n0,0,1,nan\n")), Contains("not finite"));
+  REQUIRE_THROWS_WITH(apps::readDemosCsv(writeTemp("e6.csv", "demo,t,x,y\n")), Contains("no demonstration rows"));
+  REQUIRE_THROWS_WITH(apps::readDemosCsv(writeTemp("e7.csv", "demo,t,a,b,c,d,e\n0,0,1,2,3,4,5\n")),
+                      Contains("eikon learns in 2 to 4"));
+  REQUIRE_THROWS_WITH(apps::readDemosCsv("/nonexistent/demos.csv"), Contains("cannot open /nonexistent/demos.csv"));
+  // Time going backwards is caught when the demonstrations are validated.
+  const auto back = apps::readDemosCsv(writeTemp("e8.csv", "demo,t,x,y\n0,1,0,0\n0,0.5,1,1\n"));
+  REQUIRE_THROWS_WITH(apps::toExperience<2>(back), Contains("goes back in time"));
+}
+
+TEST_CASE("demo files: .mat files are read with libmatio, bad ones rejected", "[apps][demo_io]") {
+  REQUIRE_THROWS_AS(apps::readDemosMat(writeTemp("not_a.mat", "this is not a MATLAB file\n")), IoError);
+  REQUIRE_THROWS_WITH(apps::readDemosMat("/nonexistent/x.mat"), Catch::Contains("cannot open"));
+}
+
+TEST_CASE("demo files: start points and point syntax", "[apps][demo_io]") {
+  std::vector<std::string> names;
+  const auto rows = apps::readPointsCsv(writeTemp("starts.csv", "x,y\n1,2\n-3.5,4e1\n"), &names);
+  REQUIRE(names == std::vector<std::string>{"x", "y"});
+  REQUIRE(rows == std::vector<std::vector<double>>{{1, 2}, {-3.5, 40}});
+  REQUIRE_THROWS_WITH(apps::readPointsCsv(writeTemp("s2.csv", "1,2\n3,4\n")), Catch::Contains("name the coordinates"));
+  REQUIRE_THROWS_WITH(apps::parsePoint("1,x", "--from"), Catch::Contains("'x' is not a number"));
+}
