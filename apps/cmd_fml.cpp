@@ -97,6 +97,10 @@ int learnImpl(const LearnArgs& args, const DemoSet& set) {
   o.aoi = args.aoi;
   o.sat = args.sat;
   o.firstWave = parseFirstWave(args.firstWave);
+  if (args.variant != "paper" && args.variant != "authors") {
+    throw InvalidArgument("--variant must be 'paper' or 'authors', got '" + args.variant + "'");
+  }
+  o.variant = args.variant == "authors" ? fml::Variant::Authors : fml::Variant::Paper;
   o.solver = args.solver;
   o.solverParams = joinParams(args.params);
   o.solveOptions.threads = args.threads;

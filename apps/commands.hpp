@@ -49,6 +49,7 @@ struct LearnArgs {
   double aoi = 25.0;
   double sat = 0.1;
   std::string firstWave = "solver";
+  std::string variant = "paper";
   ObstacleOptions obstacles;
   std::string solver = "fmm";
   std::vector<std::string> params;

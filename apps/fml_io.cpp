@@ -166,6 +166,7 @@ void saveModel(StagedOutputs& outputs, const std::string& dir, const fml::FmlMod
   j["solver_params"] = paramString(o.solverParams);
   j["first_wave"] = o.firstWave == fml::FirstWave::Exact ? "exact" : "solver";
   j["obstacle_distance"] = model.obstacleDistance();
+  j["variant"] = o.variant == fml::Variant::Authors ? "authors" : "paper";
   j["learn_seconds"] = model.report().seconds;
   j["speed"] = speed != nullptr;
   j["obstacles"] = model.obstacles().has_value();
@@ -207,6 +208,7 @@ StoredModel<N> loadModel(const std::string& dir) {
     o.solverParams = solvers::ParamSet::parse(j.value("solver_params", std::string()));
     o.firstWave = j.value("first_wave", std::string("solver")) == "exact" ? fml::FirstWave::Exact : fml::FirstWave::Solver;
     o.obstacleDistance = j.value("obstacle_distance", 0.0);
+    o.variant = j.value("variant", std::string("paper")) == "authors" ? fml::Variant::Authors : fml::Variant::Paper;
   } catch (const nlohmann::json::exception& e) {
     throw IoError(file + ": " + e.what());
   }

@@ -88,6 +88,9 @@ int main(int argc, char** argv) {
   learnCmd->add_option("--sat", learn.sat, "Velocity away from the demonstrations, in (0, 1)")->capture_default_str();
   learnCmd->add_option("--first-wave", learn.firstWave, "F_p by 'solver' (the paper's FMM) or 'exact' distance transform")
       ->capture_default_str();
+  learnCmd->add_option("--variant", learn.variant, "Obstacles merged as in the 'paper' (min) or the 'authors' "
+                                                   "MATLAB code (tube velocity added, FM2 joins)")
+      ->capture_default_str();
   addObstacles(learnCmd, learn.obstacles);
   learnCmd->add_option("--solver", learn.solver, "Solver for both waves (see `eikon solvers`)")->capture_default_str();
   learnCmd->add_option("--param", learn.params, "Solver parameter key=value (repeatable)");

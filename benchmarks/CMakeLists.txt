@@ -20,6 +20,10 @@ if(EIKON_BUILD_BENCHMARKS)
   target_link_libraries(fmm_heaps PRIVATE eikon::solvers)
   eikon_target_options(fmm_heaps)
 
+  add_executable(fml_learn fml_learn.cpp)
+  target_link_libraries(fml_learn PRIVATE eikon::fml)
+  eikon_target_options(fml_learn)
+
   find_package(Catch2 2 REQUIRED)
   add_executable(eikon_kernels kernels.cpp)
   target_link_libraries(eikon_kernels PRIVATE eikon::solvers Catch2::Catch2)

@@ -1,6 +1,7 @@
 #include "eikon/fml/fml_model.hpp"
 
 #include "eikon/error.hpp"
+#include "eikon/fml/fm2.hpp"
 #include "eikon/fml/rasterise.hpp"
 #include "eikon/solvers/solve.hpp"
 
@@ -15,6 +16,56 @@ using Clock = std::chrono::steady_clock;
 
 double secondsSince(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+// The authors' code joins consecutive samples by FM² paths; in free space
+// that is the straight segment already rasterised, so only stretches that
+// cross an obstacle (from the last free sample before it to the next free
+// sample after it) are replaced by a path around it.
+template <int N>
+void joinAroundObstacles(engine::DenseGrid<std::uint8_t, N>& cells, const Experience<N>& experience,
+                         const engine::DenseGrid<std::uint8_t, N>& obstacles, const LearnOptions& options) {
+  const auto& g = cells.geometry();
+  const auto& layout = cells.layout();
+  if (!(obstacles.geometry() == g)) throw InvalidArgument("obstacle grid does not match the workspace grid");
+  for (engine::Index i = 0; i < cells.size(); ++i) {
+    if (obstacles[i]) cells[i] = 0;  // a demonstration never marks an obstacle cell
+  }
+  auto freePoint = [&](const engine::WorldPoint<N>& p) {
+    const auto c = g.nearestCellOf(p);
+    return g.contains(c) && !obstacles.at(c);
+  };
+  Fm2Options fo;
+  fo.solver = options.solver;
+  fo.solverParams = options.solverParams;
+  fo.solveOptions = options.solveOptions;
+  for (const auto& demo : experience.demonstrations()) {
+    const auto& pts = demo.points;
+    std::size_t k = 1;
+    while (k < pts.size()) {
+      bool blocked = !freePoint(pts[k]);
+      if (!blocked) {
+        forEachCellOnSegment<N>(g, pts[k - 1], pts[k],
+                                [&](const engine::Coord<N>& c) { blocked = blocked || obstacles.at(c); });
+      }
+      if (!blocked || !freePoint(pts[k - 1])) {
+        ++k;
+        continue;
+      }
+      std::size_t j = k;
+      while (j < pts.size() && !freePoint(pts[j])) ++j;
+      if (j == pts.size()) break;  // the demonstration ends inside an obstacle
+      const auto plan = planFm2<N>(obstacles, pts[k - 1], pts[j], fo);
+      if (plan.path.reached()) {
+        for (std::size_t m = 1; m < plan.path.path.size(); ++m) {
+          forEachCellOnSegment<N>(g, plan.path.path[m - 1], plan.path.path[m], [&](const engine::Coord<N>& c) {
+            if (!obstacles.at(c)) cells[layout.indexOf(c)] = 1;
+          });
+        }
+      }
+      k = j + 1;
+    }
+  }
 }
 
 }  // namespace
@@ -80,7 +131,8 @@ FmlModel<N> FmlModel<N>::learn(const Experience<N>& experience, const engine::Gr
   const auto start = Clock::now();
   LearnReport report;
   report.cells = geometry.cellCount();
-  const Mask cells = rasteriseDemonstrations(experience, geometry);
+  Mask cells = rasteriseDemonstrations(experience, geometry);
+  if (obstacles && options.variant == Variant::Authors) joinAroundObstacles(cells, experience, *obstacles, options);
   report.rasteriseSeconds = secondsSince(start);
 
   VelocityOptions vo;
@@ -131,7 +183,16 @@ void FmlModel<N>::update() {
   }
   auto start = Clock::now();
   velocity_ = demoVelocity_;
-  if (obstacles_) {
+  if (obstacles_ && options_.variant == Variant::Authors) {
+    if (!(obstacles_->geometry() == g)) throw InvalidArgument("obstacle grid does not match the model's grid");
+    const Grid fo = fm2Velocity(*obstacles_, obstacleDistance());
+    for (engine::Index i = 0; i < velocity_.size(); ++i) {
+      velocity_[i] = (*obstacles_)[i] ? 0.0 : std::min(1.0, options_.sat * fo[i] + (demoVelocity_[i] - options_.sat));
+    }
+    if (velocity_.at(goalCell) <= 0) {
+      throw InvalidArgument("the goal " + engine::toString<N>(goalCell) + " lies in an obstacle");
+    }
+  } else if (obstacles_) {
     mergeObstacles(velocity_, *obstacles_, options_.sat, obstacleDistance());
     if (velocity_.at(goalCell) <= 0) {
       throw InvalidArgument("the goal " + engine::toString<N>(goalCell) + " lies in an obstacle");

@@ -289,3 +289,47 @@ TEST_CASE("fml: solvers agree on the learned arrival field", "[fml][model]") {
     for (const auto& demo : experience.demonstrations()) REQUIRE(m.reproduce(demo.points.front()).reached());
   }
 }
+
+TEST_CASE("fml: the authors' variant adds the tube to the obstacle map and joins around obstacles", "[fml][model]") {
+  const auto experience = fml::syntheticDemonstrations<2>(4, 400, 9);
+  fml::WorkspaceSpec<2> spec;
+  spec.cells = engine::Coord<2>{140, 110};
+  const auto g = fml::makeWorkspace<2>(experience.bounds(), spec);
+  fml::LearnOptions paper;
+  paper.aoi = 10;
+  fml::LearnOptions authors = paper;
+  authors.variant = fml::Variant::Authors;
+  // Without obstacles both are the same algorithm.
+  const auto a0 = fml::FmlModel<2>::learn(experience, g, paper);
+  const auto b0 = fml::FmlModel<2>::learn(experience, g, authors);
+  REQUIRE(std::equal(a0.arrival().values().begin(), a0.arrival().values().end(), b0.arrival().values().begin()));
+  // A disc across every demonstration's middle.
+  const auto centre = experience.demonstrations()[0].points[200];
+  engine::DenseGrid<std::uint8_t, 2> disc(g, 0);
+  forEachCell<2>(g, [&](engine::Index i, const engine::Coord<2>& c) {
+    if ((g.worldOf(c) - centre).norm() < 3.0) disc[i] = 1;
+  });
+  const auto a = fml::FmlModel<2>::learn(experience, g, paper, &disc);
+  const auto b = fml::FmlModel<2>::learn(experience, g, authors, &disc);
+  // On the same tube, adding never undercuts the paper's minimum.
+  auto minimum = b.demoVelocity();
+  fml::mergeObstacles(minimum, disc, authors.sat, b.obstacleDistance());
+  std::int64_t faster = 0;
+  forEachCell<2>(g, [&](engine::Index i, const engine::Coord<2>&) {
+    if (disc[i]) {
+      REQUIRE(a.velocity()[i] == 0.0);
+      REQUIRE(b.velocity()[i] == 0.0);
+    } else {
+      REQUIRE(b.velocity()[i] >= minimum[i] - 1e-12);
+      faster += b.velocity()[i] > minimum[i] + 1e-9 ? 1 : 0;
+    }
+  });
+  REQUIRE(faster > 0);
+  for (const auto& demo : experience.demonstrations()) {
+    for (const auto* m : {&a, &b}) {
+      const auto r = m->reproduce(demo.points.front());
+      REQUIRE(r.reached());
+      for (const auto& p : r.path) REQUIRE(disc.at(g.nearestCellOf(p)) == 0);
+    }
+  }
+}

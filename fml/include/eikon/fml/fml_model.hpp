@@ -23,6 +23,17 @@
 
 namespace eikon::fml {
 
+/// How the demonstrations' tube and the obstacles combine.
+enum class Variant {
+  /// The paper (§3.2, Eq. 5): F := min(F_o,sat, F) where F_o,sat < sat; consecutive
+  /// samples joined by straight segments.
+  Paper,
+  /// The authors' MATLAB code: the tube's velocity (F − sat) is added to the
+  /// saturated obstacle map sat · F_o, and consecutive samples whose segment
+  /// crosses an obstacle are joined by an FM² path around it instead.
+  Authors,
+};
+
 struct LearnOptions {
   double aoi = 25.0;  ///< area of influence, cells (the paper's aoi)
   double sat = 0.1;   ///< velocity away from the demonstrations (the paper's sat), in (0, 1)
@@ -33,6 +44,7 @@ struct LearnOptions {
   /// Distance (world units) over which an obstacle slows the motion down
   /// (the FM² saturation distance); 0: aoi cells.
   double obstacleDistance = 0.0;
+  Variant variant = Variant::Paper;
 };
 
 /// Where the time of a learn went, and what it touched.

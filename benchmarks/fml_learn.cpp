@@ -1,0 +1,71 @@
+// Where the time of an FML learn goes, stage by stage, at the paper's LASA
+// settings (250 x 185, aoi 25, sat 0.1) on the project's generated
+// demonstrations (5 x 1000 samples, like a LASA shape). Medians of many reps.
+//   fml_learn [reps] [solver ...]
+#include "eikon/engine/distance_transform.hpp"
+#include "eikon/fml/fml_model.hpp"
+#include "eikon/fml/rasterise.hpp"
+#include "eikon/fml/synthetic.hpp"
+#include "eikon/fml/workspace.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+using namespace eikon;
+
+namespace {
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const int reps = argc > 1 ? std::stoi(argv[1]) : 51;
+  std::vector<std::string> solverNames;
+  for (int k = 2; k < argc; ++k) solverNames.emplace_back(argv[k]);
+  if (solverNames.empty()) solverNames = {"fmm", "ufmm", "lsm"};
+  const auto experience = fml::syntheticDemonstrations<2>(7, 1000, 1);
+  fml::WorkspaceSpec<2> spec;
+  spec.cells = engine::Coord<2>{250, 185};
+  const auto g = fml::makeWorkspace<2>(experience.bounds(), spec);
+  std::printf("%-6s %-7s %9s %9s %9s %9s %9s   (ms, median of %d)\n", "solver", "wave1", "raster", "dilate", "wave1",
+              "wave2", "total", reps);
+  for (const auto& name : solverNames) {
+    for (auto wave : {fml::FirstWave::Solver, fml::FirstWave::Exact}) {
+      fml::LearnOptions o;
+      o.solver = name;
+      o.firstWave = wave;
+      o.solveOptions.threads = 1;
+      std::vector<double> r, d, w1, w2, total;
+      for (int k = 0; k < reps; ++k) {
+        const auto m = fml::FmlModel<2>::learn(experience, g, o);
+        const auto& rep = m.report();
+        r.push_back(rep.rasteriseSeconds);
+        d.push_back(rep.dilateSeconds);
+        w1.push_back(rep.firstWaveSeconds);
+        w2.push_back(rep.secondWaveSeconds);
+        total.push_back(rep.seconds);
+      }
+      std::printf("%-6s %-7s %9.3f %9.3f %9.3f %9.3f %9.3f\n", name.c_str(),
+                  wave == fml::FirstWave::Exact ? "exact" : "solver", median(r) * 1e3, median(d) * 1e3,
+                  median(w1) * 1e3, median(w2) * 1e3, median(total) * 1e3);
+    }
+  }
+  // The distance transform alone, for scale.
+  const auto cells = fml::rasteriseDemonstrations(experience, g);
+  std::vector<double> edt;
+  for (int k = 0; k < reps; ++k) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const auto dist = engine::distanceToMask(cells);
+    edt.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    if (dist[0] < 0) return 1;
+  }
+  std::printf("distance transform of %lld cells: %.3f ms\n", static_cast<long long>(g.cellCount()), median(edt) * 1e3);
+  return 0;
+}
