@@ -2,6 +2,7 @@
 
 #include "eikon/error.hpp"
 
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <string>
@@ -43,6 +44,12 @@ Experience<N> syntheticDemonstrations(int count, int samples, std::uint64_t seed
     for (int a = 2; a < N; ++a) start[a] = 20.0 + 3.0 * rnd.uniform();
     const double bend = 12.0 + 2.0 * rnd.uniform();
     const double phase = 0.2 * rnd.uniform();
+    // Smooth, demonstration-specific wobble (a hand is not jittery): a few
+    // low harmonics per axis, vanishing at both ends.
+    std::array<std::array<double, 3>, N> wobble;
+    for (auto& axis : wobble) {
+      for (double& amplitude : axis) amplitude = 0.8 * rnd.uniform();
+    }
     Demonstration<N> demo;
     for (int k = 0; k < samples; ++k) {
       const double s = static_cast<double>(k) / (samples - 1);  // 0 → 1
@@ -54,8 +61,9 @@ Experience<N> syntheticDemonstrations(int count, int samples, std::uint64_t seed
       p[0] += 0.6 * wave;
       p[1] -= wave;
       for (int a = 2; a < N; ++a) p[a] += 0.5 * wave * (a % 2 ? 1.0 : -1.0);
-      const double noise = 0.15 * std::sin(std::numbers::pi * s);  // none at the ends
-      for (int a = 0; a < N; ++a) p[a] += noise * rnd.uniform();
+      for (int a = 0; a < N; ++a) {
+        for (int h = 0; h < 3; ++h) p[a] += wobble[a][h] * std::sin(std::numbers::pi * (h + 1) * s) * std::sin(std::numbers::pi * s);
+      }
       demo.points.push_back(p);
       demo.times.push_back(0.01 * k);
     }

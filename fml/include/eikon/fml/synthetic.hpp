@@ -2,7 +2,7 @@
 /// @file
 /// @brief Demonstrations the project generates itself, for demos and tests
 /// that need no data files: smooth S-shaped reaching motions from nearby
-/// starts to a common goal at the origin, with a little noise.
+/// starts to a common goal at the origin, with a smooth wobble of their own.
 
 #include "eikon/fml/experience.hpp"
 
