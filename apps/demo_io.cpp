@@ -117,12 +117,23 @@ DemoSet readDemosMat(const std::string& path) {
   std::size_t count = 1;
   for (int r = 0; r < demos->rank; ++r) count *= demos->dims[r];
   if (count == 0) throw InvalidArgument(path + ": 'demos' is empty");
+  // A file-level time step (both formats have one) times bare position matrices.
+  double fileDt = 0.0;
+  if (std::unique_ptr<matvar_t, VarFreer> dt(Mat_VarRead(mat.get(), "dt")); dt) {
+    if (dt->class_type == MAT_C_DOUBLE && dt->data && std::isfinite(*static_cast<const double*>(dt->data))) {
+      fileDt = *static_cast<const double*>(dt->data);
+    }
+  }
   DemoSet set;
   for (std::size_t k = 0; k < count; ++k) {
     const std::string which = path + ": demos{" + std::to_string(k + 1) + "}";
     matvar_t* demo = Mat_VarGetCell(demos.get(), static_cast<int>(k));
-    if (!demo || demo->class_type != MAT_C_STRUCT) throw IoError(which + " is not a struct");
-    matvar_t* pos = Mat_VarGetStructFieldByName(demo, "pos", 0);
+    // LASA 2.0: structs with pos and t; the older SEDS library: bare position matrices.
+    const bool bare = demo && demo->class_type == MAT_C_DOUBLE;
+    if (!demo || (!bare && demo->class_type != MAT_C_STRUCT)) {
+      throw IoError(which + " is neither a struct with 'pos' nor a position matrix");
+    }
+    matvar_t* pos = bare ? demo : Mat_VarGetStructFieldByName(demo, "pos", 0);
     if (!pos) throw IoError(which + " has no field 'pos'");
     if (pos->class_type != MAT_C_DOUBLE || pos->rank != 2 || pos->isComplex) {
       throw IoError(which + ".pos is not a real double matrix");
@@ -139,7 +150,11 @@ DemoSet readDemosMat(const std::string& path) {
       for (std::size_t a = 0; a < dims; ++a) point[a] = p[a + s * dims];  // column-major
       d.points.push_back(std::move(point));
     }
-    if (matvar_t* t = Mat_VarGetStructFieldByName(demo, "t", 0)) {
+    if (bare) {
+      if (fileDt > 0) {
+        for (std::size_t s = 0; s < samples; ++s) d.times.push_back(fileDt * static_cast<double>(s));
+      }
+    } else if (matvar_t* t = Mat_VarGetStructFieldByName(demo, "t", 0)) {
       std::size_t n = 1;
       for (int r = 0; r < t->rank; ++r) n *= t->dims[r];
       if (t->class_type != MAT_C_DOUBLE || n != samples) {

@@ -28,7 +28,9 @@ struct DemoSet {
 DemoSet readDemosCsv(const std::string& path);
 
 /// A LASA-format .mat file: a cell array `demos` of structs with fields `pos`
-/// (dims × T) and `t` (1 × T). Throws eikon::IoError naming the file and what is missing.
+/// (dims × T) and `t` (1 × T), or (the older SEDS library) of bare dims × T
+/// position matrices timed by the file's scalar `dt`. Throws eikon::IoError
+/// naming the file and what is missing.
 DemoSet readDemosMat(const std::string& path);
 
 /// By extension: .mat or (anything else) CSV.
