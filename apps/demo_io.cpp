@@ -112,7 +112,13 @@ DemoSet readDemosMat(const std::string& path) {
   std::unique_ptr<mat_t, MatCloser> mat(Mat_Open(path.c_str(), MAT_ACC_RDONLY));
   if (!mat) throw IoError("cannot open " + path + " as a MATLAB file");
   std::unique_ptr<matvar_t, VarFreer> demos(Mat_VarRead(mat.get(), "demos"));
-  if (!demos) throw IoError(path + ": no variable 'demos'");
+  // The ds-opt toolbox's 3-D sets: a cell array `data` of [positions; velocities].
+  bool stacked = false;
+  if (!demos) {
+    demos.reset(Mat_VarRead(mat.get(), "data"));
+    stacked = true;
+  }
+  if (!demos) throw IoError(path + ": no variable 'demos' (LASA, SEDS) or 'data' (ds-opt)");
   if (demos->class_type != MAT_C_CELL) throw IoError(path + ": 'demos' is not a cell array");
   std::size_t count = 1;
   for (int r = 0; r < demos->rank; ++r) count *= demos->dims[r];
@@ -126,7 +132,7 @@ DemoSet readDemosMat(const std::string& path) {
   }
   DemoSet set;
   for (std::size_t k = 0; k < count; ++k) {
-    const std::string which = path + ": demos{" + std::to_string(k + 1) + "}";
+    const std::string which = path + ": " + (stacked ? "data{" : "demos{") + std::to_string(k + 1) + "}";
     matvar_t* demo = Mat_VarGetCell(demos.get(), static_cast<int>(k));
     // LASA 2.0: structs with pos and t; the older SEDS library: bare position matrices.
     const bool bare = demo && demo->class_type == MAT_C_DOUBLE;
@@ -138,7 +144,11 @@ DemoSet readDemosMat(const std::string& path) {
     if (pos->class_type != MAT_C_DOUBLE || pos->rank != 2 || pos->isComplex) {
       throw IoError(which + ".pos is not a real double matrix");
     }
-    const std::size_t dims = pos->dims[0], samples = pos->dims[1];
+    const std::size_t rows = pos->dims[0], samples = pos->dims[1];
+    if (stacked && (!bare || rows % 2 != 0)) {
+      throw IoError(which + " is not a [positions; velocities] matrix with an even number of rows");
+    }
+    const std::size_t dims = stacked ? rows / 2 : rows;
     if (dims < 2 || dims > 4) throw InvalidArgument(which + ".pos has " + std::to_string(dims) + " rows; expected 2 to 4");
     if (samples == 0) throw InvalidArgument(which + ".pos has no samples");
     if (set.dims == 0) set.dims = static_cast<int>(dims);
@@ -147,7 +157,7 @@ DemoSet readDemosMat(const std::string& path) {
     DemoSet::Demo d;
     for (std::size_t s = 0; s < samples; ++s) {
       std::vector<double> point(dims);
-      for (std::size_t a = 0; a < dims; ++a) point[a] = p[a + s * dims];  // column-major
+      for (std::size_t a = 0; a < dims; ++a) point[a] = p[a + s * rows];  // column-major
       d.points.push_back(std::move(point));
     }
     if (bare) {

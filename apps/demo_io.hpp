@@ -29,7 +29,8 @@ DemoSet readDemosCsv(const std::string& path);
 
 /// A LASA-format .mat file: a cell array `demos` of structs with fields `pos`
 /// (dims × T) and `t` (1 × T), or (the older SEDS library) of bare dims × T
-/// position matrices timed by the file's scalar `dt`. Throws eikon::IoError
+/// position matrices timed by the file's scalar `dt`, or (the ds-opt 3-D sets) a
+/// cell array `data` of [positions; velocities] matrices. Throws eikon::IoError
 /// naming the file and what is missing.
 DemoSet readDemosMat(const std::string& path);
 

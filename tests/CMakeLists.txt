@@ -29,8 +29,8 @@ catch_discover_tests(eikon_tests TEST_PREFIX "unit: ")
 # forbids redistribution): the test reads it from beside the checkout, or from
 # -DEIKON_LASA_DIR, and is skipped with a message when it is absent.
 set(EIKON_LASA_DIR "${PROJECT_SOURCE_DIR}/../shared/data/lasa" CACHE PATH "Folder of the LASA handwriting .mat files")
-add_test(NAME "lasa: every reproduction reaches the goal on all 30 shapes" COMMAND eikon_tests "[.lasa]")
-set_tests_properties("lasa: every reproduction reaches the goal on all 30 shapes" PROPERTIES
+add_test(NAME "lasa: every reproduction reaches the goal on all 30 shapes (and SEDS, KUKA 3-D)" COMMAND eikon_tests "[.lasa]")
+set_tests_properties("lasa: every reproduction reaches the goal on all 30 shapes (and SEDS, KUKA 3-D)" PROPERTIES
   ENVIRONMENT "EIKON_LASA_DIR=${EIKON_LASA_DIR}" SKIP_REGULAR_EXPRESSION "LASA data not found")
 
 # --- The command line, end to end ------------------------------------------

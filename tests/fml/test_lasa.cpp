@@ -70,3 +70,43 @@ TEST_CASE("lasa: every reproduction reaches the goal on every shape, from each d
     }
   }
 }
+
+TEST_CASE("lasa: the older SEDS library and the KUKA 3-D sets are read and every demonstration start reaches the goal",
+          "[.lasa]") {
+  const char* dir = std::getenv("EIKON_LASA_DIR");
+  const std::filesystem::path shared = dir ? std::filesystem::path(dir).parent_path() : std::filesystem::path();
+  if (!dir || !std::filesystem::is_directory(shared / "seds24") || !std::filesystem::is_directory(shared / "kuka3d")) {
+    WARN("LASA data not found (SEDS and KUKA sets beside EIKON_LASA_DIR): skipped");
+    return;
+  }
+  std::size_t sedsFiles = 0, kukaFiles = 0;
+  for (const auto& e : std::filesystem::directory_iterator(shared / "seds24" / "recorded_motions")) {
+    if (e.path().extension() != ".mat") continue;
+    INFO(e.path().string());
+    const auto set = apps::readDemosMat(e.path().string());
+    REQUIRE(set.dims == 2);
+    REQUIRE(!set.demos.front().times.empty());  // timed by the file's dt
+    const auto experience = apps::toExperience<2>(set);
+    fml::WorkspaceSpec<2> spec;
+    spec.cells = engine::Coord<2>{250, 185};
+    const auto model = fml::FmlModel<2>::learn(experience, fml::makeWorkspace<2>(experience.bounds(), spec));
+    for (const auto& demo : experience.demonstrations()) REQUIRE(model.reproduce(demo.points.front()).reached());
+    ++sedsFiles;
+  }
+  REQUIRE(sedsFiles == 24);
+  for (const auto& e : std::filesystem::directory_iterator(shared / "kuka3d")) {
+    if (e.path().extension() != ".mat") continue;
+    INFO(e.path().string());
+    const auto set = apps::readDemosMat(e.path().string());
+    REQUIRE(set.dims == 3);  // the velocity rows are not taken as coordinates
+    const auto experience = apps::toExperience<3>(set);
+    fml::WorkspaceSpec<3> spec;
+    spec.cells = engine::Coord<3>{48, 48, 48};
+    fml::LearnOptions o;
+    o.aoi = 4;
+    const auto model = fml::FmlModel<3>::learn(experience, fml::makeWorkspace<3>(experience.bounds(), spec), o);
+    for (const auto& demo : experience.demonstrations()) REQUIRE(model.reproduce(demo.points.front()).reached());
+    ++kukaFiles;
+  }
+  REQUIRE(kukaFiles == 8);
+}
