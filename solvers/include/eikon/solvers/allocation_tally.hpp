@@ -9,13 +9,29 @@
 #include <algorithm>
 #include <cstddef>
 #include <memory>
+#include <new>
+#include <vector>
 
 namespace eikon::solvers {
 
-/// Bytes currently allocated and the peak, as seen by CountingAllocator.
+/// Bytes currently allocated and the peak, as seen by CountingAllocator,
+/// and a free list of single-node blocks for the duration of one solve.
+///
+/// Node-based heaps (Boost.Heap's mutable heaps keep their handles in a list)
+/// allocate one node per push and free it at the pop; recycling the nodes of
+/// one solve turns those malloc/free pairs into vector pushes and pops.
 struct AllocationTally {
   std::size_t current = 0;
   std::size_t peak = 0;
+  std::size_t blockSize = 0;  ///< node size the free list holds (the first single allocation's)
+  std::vector<void*> freeBlocks;
+
+  AllocationTally() = default;
+  AllocationTally(const AllocationTally&) = delete;
+  AllocationTally& operator=(const AllocationTally&) = delete;
+  ~AllocationTally() {
+    for (void* p : freeBlocks) ::operator delete(p);
+  }
 };
 
 namespace detail {
@@ -47,18 +63,41 @@ class CountingAllocator {
   template <class U>
   CountingAllocator(const CountingAllocator<U>&) noexcept {}  // NOLINT: rebinding is implicit
 
+  static_assert(alignof(T) <= __STDCPP_DEFAULT_NEW_ALIGNMENT__, "over-aligned nodes are not pooled");
+
   T* allocate(std::size_t n) {
-    T* p = std::allocator<T>{}.allocate(n);
-    if (AllocationTally* t = detail::activeTally) {
+    if (n > std::size_t(-1) / sizeof(T)) throw std::bad_array_new_length();
+    AllocationTally* t = detail::activeTally;
+    void* p = nullptr;
+    if (t != nullptr && n == 1 && (t->blockSize == 0 || t->blockSize == sizeof(T))) {
+      t->blockSize = sizeof(T);
+      if (!t->freeBlocks.empty()) {
+        p = t->freeBlocks.back();
+        t->freeBlocks.pop_back();
+      }
+    }
+    if (p == nullptr) p = ::operator new(n * sizeof(T));
+    if (t != nullptr) {
       t->current += n * sizeof(T);
       t->peak = std::max(t->peak, t->current);
     }
-    return p;
+    return static_cast<T*>(p);
   }
 
   void deallocate(T* p, std::size_t n) noexcept {
-    if (AllocationTally* t = detail::activeTally) t->current -= std::min(t->current, n * sizeof(T));
-    std::allocator<T>{}.deallocate(p, n);
+    AllocationTally* t = detail::activeTally;
+    if (t != nullptr) {
+      t->current -= std::min(t->current, n * sizeof(T));
+      if (n == 1 && t->blockSize == sizeof(T)) {
+        try {
+          t->freeBlocks.push_back(p);
+          return;
+        } catch (...) {
+          // No room to recycle it: free it instead.
+        }
+      }
+    }
+    ::operator delete(p);
   }
 
   template <class U>
