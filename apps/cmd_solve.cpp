@@ -5,6 +5,7 @@
 #include "speed_spec.hpp"
 #include "staged_outputs.hpp"
 
+#include "eikon/engine/tiled_grid.hpp"
 #include "eikon/error.hpp"
 #include "eikon/solvers/registry.hpp"
 
@@ -42,17 +43,16 @@ struct ErrorStats {
 
 // Error against T(x) = min_s (value_s + |x - x_s| / F), the exact solution for
 // uniform speed F, over every cell the solve reached.
-template <int N>
-ErrorStats exactError(const engine::DenseGrid<double, N>& arrival, const solvers::Problem<engine::DenseGrid<double, N>>& p,
-                      double speed) {
+template <int N, class GridT>
+ErrorStats exactError(const GridT& arrival, const solvers::Problem<GridT>& p, double speed) {
   const auto& layout = arrival.layout();
   std::vector<engine::WorldPoint<N>> at;
   for (const auto& s : p.sources()) at.push_back(layout.geometry().worldOf(layout.cellOf(s.index)));
   ErrorStats e;
   std::int64_t counted = 0;
-  for (engine::Index i = 0; i < arrival.size(); ++i) {
-    const double t = arrival[i];
-    if (!std::isfinite(t)) continue;
+  layout.forEachIndex([&](engine::Index i) {
+    const double t = arrival.get(i);
+    if (!std::isfinite(t)) return;
     const engine::WorldPoint<N> x = layout.geometry().worldOf(layout.cellOf(i));
     double exact = std::numeric_limits<double>::infinity();
     for (std::size_t k = 0; k < at.size(); ++k) {
@@ -62,15 +62,14 @@ ErrorStats exactError(const engine::DenseGrid<double, N>& arrival, const solvers
     e.maxErr = std::max(e.maxErr, err);
     e.meanErr += err;
     ++counted;
-  }
+  });
   if (counted > 0) e.meanErr /= static_cast<double>(counted);
   return e;
 }
 
 // The 2-D slice through axes 0 and 1 at @p through (the other coordinates fixed).
-template <int N>
-void writeSlicePng(const std::string& path, const engine::DenseGrid<double, N>& arrival,
-                   const engine::DenseGrid<double, N>& speed, engine::Coord<N> through) {
+template <int N, class GridT>
+void writeSlicePng(const std::string& path, const GridT& arrival, const GridT& speed, engine::Coord<N> through) {
   const auto& layout = arrival.layout();
   const std::int64_t rows = layout.shape()[0];
   const std::int64_t cols = layout.shape()[1];
@@ -81,16 +80,37 @@ void writeSlicePng(const std::string& path, const engine::DenseGrid<double, N>& 
       through[0] = i;
       through[1] = j;
       const engine::Index k = layout.indexOf(through);
-      t[i * cols + j] = arrival[k];
-      f[i * cols + j] = speed[k];
+      t[i * cols + j] = arrival.get(k);
+      f[i * cols + j] = speed.get(k);
     }
   }
   writePng(path, renderArrival(t, f, rows, cols));
 }
 
-template <int N>
+// Values in C order over the grid's cells (the .npy layout), whatever the grid's index scheme.
+template <int N, class GridT>
+std::vector<double> denseValues(const GridT& grid) {
+  const engine::DenseLayout<N> dense(grid.geometry());
+  std::vector<double> out(static_cast<std::size_t>(dense.indexSpace()));
+  for (engine::Index i = 0; i < dense.indexSpace(); ++i) out[static_cast<std::size_t>(i)] = grid.get(grid.layout().indexOf(dense.cellOf(i)));
+  return out;
+}
+
+template <int N, class GridT>
+GridT speedGrid(SpeedField<N>&& field) {
+  if constexpr (std::is_same_v<GridT, engine::DenseGrid<double, N>>) {
+    return std::move(field.grid);
+  } else {
+    // Tiles hold only what differs from the first cell's speed (all of a uniform field).
+    GridT tiled(field.grid.geometry(), field.grid[0]);
+    const auto& dense = field.grid.layout();
+    for (engine::Index i = 0; i < dense.indexSpace(); ++i) tiled.set(dense.cellOf(i), field.grid[i]);
+    return tiled;
+  }
+}
+
+template <int N, class Grid>
 int solveIn(const SolveArgs& args, const std::vector<std::int64_t>& shapeVec) {
-  using Grid = engine::DenseGrid<double, N>;
   std::array<double, N> spacing = engine::GridGeometry<N>::unitSpacing();
   if (!args.spacing.empty()) {
     const auto h = parseSpacing(args.spacing, N);
@@ -136,8 +156,10 @@ int solveIn(const SolveArgs& args, const std::vector<std::int64_t>& shapeVec) {
   std::optional<double> timeBudget;
   if (!args.timeBudget.empty()) timeBudget = parseDouble(args.timeBudget, "--time-budget");
 
-  SpeedField<N> speed = makeSpeed<N>(args.speed, geometry);
-  solvers::Problem<Grid> problem(speed.grid);
+  SpeedField<N> field = makeSpeed<N>(args.speed, geometry);
+  const std::optional<double> uniformSpeed = field.uniform;
+  const Grid speed = speedGrid<N, Grid>(std::move(field));
+  solvers::Problem<Grid> problem(speed);
   for (const auto& c : sources) problem.addSource(c);
   for (const auto& c : targets) problem.stopWhenAccepted(c);
   if (timeBudget) problem.setTimeBudget(*timeBudget);
@@ -148,15 +170,15 @@ int solveIn(const SolveArgs& args, const std::vector<std::int64_t>& shapeVec) {
   const solvers::SolveReport report = solver->solve(problem, arrival, options);
 
   std::optional<ErrorStats> err;
-  if (speed.uniform && !problem.sources().empty()) err = exactError<N>(arrival, problem, *speed.uniform);
+  if (uniformSpeed && !problem.sources().empty()) err = exactError<N>(arrival, problem, *uniformSpeed);
 
   StagedOutputs outputs;
-  if (!args.out.empty()) writeNpy(outputs.stage(args.out), shapeVec, arrival.data());
+  if (!args.out.empty()) writeNpy(outputs.stage(args.out), shapeVec, denseValues<N>(arrival).data());
   if (!args.png.empty()) {
     engine::Coord<N> through{};
     for (int a = 0; a < N; ++a) through[a] = geometry.shape()[a] / 2;
     if (!sources.empty()) through = sources.front();
-    writeSlicePng<N>(outputs.stage(args.png), arrival, speed.grid, through);
+    writeSlicePng<N>(outputs.stage(args.png), arrival, speed, through);
   }
   outputs.commit();
 
@@ -178,7 +200,14 @@ int solveIn(const SolveArgs& args, const std::vector<std::int64_t>& shapeVec) {
                         {"updates", report.updates},
                         {"seconds", report.seconds},
                         {"peak_bytes", report.peakBytes},
+                        {"grid_bytes", speed.bytes() + arrival.bytes()},
                         {"rss_peak_bytes", peakRssBytes()}};
+    if constexpr (!std::is_same_v<Grid, engine::DenseGrid<double, N>>) {
+      j["tiled"] = true;
+      j["allocated_tiles"] = arrival.allocatedTiles();
+      j["total_tiles"] = arrival.tileCount();
+      j["speed_allocated_tiles"] = speed.allocatedTiles();
+    }
     if (err) {
       j["max_err"] = err->maxErr;
       j["mean_err"] = err->meanErr;
@@ -208,10 +237,17 @@ int solveIn(const SolveArgs& args, const std::vector<std::int64_t>& shapeVec) {
 int runSolve(const SolveArgs& args) {
   if (args.grid.empty()) throw InvalidArgument("--grid is required, e.g. --grid 1001x1001");
   const auto shape = parseShape(args.grid);
+  if (args.tiled) {
+    switch (shape.size()) {
+      case 2: return solveIn<2, engine::TiledGrid2d>(args, shape);
+      case 3: return solveIn<3, engine::TiledGrid3d>(args, shape);
+      default: return solveIn<4, engine::TiledGrid4d>(args, shape);
+    }
+  }
   switch (shape.size()) {
-    case 2: return solveIn<2>(args, shape);
-    case 3: return solveIn<3>(args, shape);
-    default: return solveIn<4>(args, shape);
+    case 2: return solveIn<2, engine::DenseGrid2d>(args, shape);
+    case 3: return solveIn<3, engine::DenseGrid3d>(args, shape);
+    default: return solveIn<4, engine::DenseGrid4d>(args, shape);
   }
 }
 

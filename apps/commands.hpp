@@ -20,6 +20,7 @@ struct SolveArgs {
   std::vector<std::string> params;
   std::string out;
   std::string png;
+  bool tiled = false;
   bool json = false;
 };
 

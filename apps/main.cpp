@@ -48,6 +48,7 @@ int main(int argc, char** argv) {
   solveCmd->add_option("--out", solve.out, "Write the arrival field as .npy (float64, C order, +inf unreached)");
   solveCmd->add_option("--png", solve.png, "Write a picture of the arrival field (2-D, or the slice "
                                            "through the first source on axes 0 and 1)");
+  solveCmd->add_flag("--tiled", solve.tiled, "Store speed and arrival in tiles allocated where the front writes");
   solveCmd->add_flag("--json", solve.json, "Print the report as one JSON object");
 
   eikon::apps::BenchArgs bench;

@@ -18,6 +18,8 @@ add_executable(eikon_tests
   fml/test_lasa.cpp
   apps/test_demo_io.cpp
   engine/test_distance_transform.cpp
+  engine/test_tiled_grid.cpp
+  solvers/test_tiled_solvers.cpp
   apps/test_cli_support.cpp
   apps/test_figure.cpp
   benchmarks/test_scenarios.cpp)
@@ -66,6 +68,12 @@ eikon_cli_test("solve second order on a checkerboard writes .npy and .png"
   ARGS solve --grid 64x48 --order 2 --speed checker:8:1:10 --source 5,5 --out ${_cli_out}/t.npy
        --png ${_cli_out}/t.png
   STDOUT_REGEX "status +converged" PRESENT_FILE ${_cli_out}/t.png)
+eikon_cli_test("solve on a tiled grid reports its tiles and stays within the first-order bound"
+  ARGS solve --tiled --grid 301x257 --source 150,100 --json
+  JSON_KEYS allocated_tiles total_tiles peak_bytes grid_bytes MAX_ERR_BELOW 1.9)
+eikon_cli_test("solve on a tiled 4-D grid with lsm"
+  ARGS solve --tiled --solver lsm --threads 2 --grid 20x18x22x17 --source 3,4,5,6 --json
+  STDOUT_REGEX "\"dims\":4.*\"status\":\"converged\"")
 eikon_cli_test("solve stops at a target"
   ARGS solve --grid 200x200 --source 10,10 --stop-at 20,20 --json
   STDOUT_REGEX "\"status\":\"stopped_early\".*\"stop_reason\":\"target_reached\"")

@@ -5,7 +5,10 @@
 #include "eikon/fml/rasterise.hpp"
 #include "eikon/solvers/solve.hpp"
 
+#include <algorithm>
 #include <chrono>
+#include <limits>
+#include <type_traits>
 #include <cmath>
 
 namespace eikon::fml {
@@ -70,8 +73,8 @@ void joinAroundObstacles(engine::DenseGrid<std::uint8_t, N>& cells, const Experi
 
 }  // namespace
 
-template <int N>
-FmlModel<N>::FmlModel(Grid demoVelocity, const engine::WorldPoint<N>& goal, const LearnOptions& options,
+template <int N, class GridT>
+FmlModel<N, GridT>::FmlModel(Grid demoVelocity, const engine::WorldPoint<N>& goal, const LearnOptions& options,
                       LearnReport report)
     : demoVelocity_(std::move(demoVelocity)),
       velocity_(demoVelocity_.layout()),
@@ -80,40 +83,41 @@ FmlModel<N>::FmlModel(Grid demoVelocity, const engine::WorldPoint<N>& goal, cons
       options_(options),
       report_(report) {}
 
-template <int N>
-FmlModel<N>::FmlModel(Grid demoVelocity, const engine::WorldPoint<N>& goal, const LearnOptions& options,
+template <int N, class GridT>
+FmlModel<N, GridT>::FmlModel(Grid demoVelocity, const engine::WorldPoint<N>& goal, const LearnOptions& options,
                       std::optional<Mask> obstacles)
     : FmlModel(std::move(demoVelocity), goal, options, LearnReport{}) {
   checkSaturation(options_.sat);
-  for (double v : demoVelocity_.values()) {
+  demoVelocity_.layout().forEachIndex([&](engine::Index i) {
+    const double v = demoVelocity_.get(i);
     if (!(v >= 0.0 && v <= 1.0)) {
       throw InvalidArgument("a stored velocity map value is " + std::to_string(v) + "; FML velocities lie in [0, 1]");
     }
-  }
-  report_.cells = demoVelocity_.size();
+  });
+  report_.cells = demoVelocity_.geometry().cellCount();
   setObstacles(std::move(obstacles));
 }
 
-template <int N>
-FmlModel<N> FmlModel<N>::fromFields(Grid demoVelocity, Grid velocity, Grid arrival, const engine::WorldPoint<N>& goal,
+template <int N, class GridT>
+FmlModel<N, GridT> FmlModel<N, GridT>::fromFields(Grid demoVelocity, Grid velocity, Grid arrival, const engine::WorldPoint<N>& goal,
                                     const LearnOptions& options, std::optional<Mask> obstacles) {
   checkSaturation(options.sat);
   const auto& g = demoVelocity.geometry();
   if (!(velocity.geometry() == g) || !(arrival.geometry() == g) || (obstacles && !(obstacles->geometry() == g))) {
     throw InvalidArgument("stored model fields have different grids");
   }
-  for (const Grid* f : {&demoVelocity, &velocity}) {
-    for (double v : f->values()) {
+  demoVelocity.layout().forEachIndex([&](engine::Index i) {
+    for (const Grid* f : {&demoVelocity, &velocity}) {
+      const double v = f->get(i);
       if (!(v >= 0.0 && v <= 1.0)) {
         throw InvalidArgument("a stored velocity value is " + std::to_string(v) + "; FML velocities lie in [0, 1]");
       }
     }
-  }
-  for (double t : arrival.values()) {
+    const double t = arrival.get(i);
     if (!(t >= 0.0)) throw InvalidArgument("a stored arrival value is " + std::to_string(t) + "; T must be >= 0");
-  }
+  });
   const engine::Coord<N> goalCell = g.nearestCellOf(goal);
-  if (!g.contains(goalCell) || arrival.at(goalCell) != 0.0) {
+  if (!g.contains(goalCell) || (options.fullArrival && arrival.get(arrival.layout().indexOf(goalCell)) != 0.0)) {
     throw InvalidArgument("the stored arrival field is not 0 at the goal's cell");
   }
   LearnReport report;
@@ -125,14 +129,21 @@ FmlModel<N> FmlModel<N>::fromFields(Grid demoVelocity, Grid velocity, Grid arriv
   return model;
 }
 
-template <int N>
-FmlModel<N> FmlModel<N>::learn(const Experience<N>& experience, const engine::GridGeometry<N>& geometry,
+template <int N, class GridT>
+FmlModel<N, GridT> FmlModel<N, GridT>::learn(const Experience<N>& experience, const engine::GridGeometry<N>& geometry,
                                const LearnOptions& options, const Mask* obstacles) {
   const auto start = Clock::now();
   LearnReport report;
   report.cells = geometry.cellCount();
-  Mask cells = rasteriseDemonstrations(experience, geometry);
-  if (obstacles && options.variant == Variant::Authors) joinAroundObstacles(cells, experience, *obstacles, options);
+  Mask cells(geometry, 0);
+  rasteriseInto<N>(cells, experience);
+  if (obstacles && options.variant == Variant::Authors) {
+    if constexpr (std::is_same_v<GridT, engine::DenseGrid<double, N>>) {
+      joinAroundObstacles(cells, experience, *obstacles, options);
+    } else {
+      throw InvalidArgument("the authors' variant joins samples by FM2 paths, which needs a dense grid");
+    }
+  }
   report.rasteriseSeconds = secondsSince(start);
 
   VelocityOptions vo;
@@ -143,7 +154,7 @@ FmlModel<N> FmlModel<N>::learn(const Experience<N>& experience, const engine::Gr
   vo.solverParams = options.solverParams;
   vo.solveOptions = options.solveOptions;
   VelocityReport vr;
-  Grid demoVelocity = demonstrationVelocity(cells, vo, &vr);
+  Grid demoVelocity = demonstrationVelocity<GridT>(cells, vo, &vr);
   report.dilateSeconds = vr.dilateSeconds;
   report.firstWaveSeconds = vr.firstWaveSeconds;
   report.tubeCells = vr.tubeCells;
@@ -156,22 +167,22 @@ FmlModel<N> FmlModel<N>::learn(const Experience<N>& experience, const engine::Gr
   return model;
 }
 
-template <int N>
-double FmlModel<N>::obstacleDistance() const {
+template <int N, class GridT>
+double FmlModel<N, GridT>::obstacleDistance() const {
   if (options_.obstacleDistance > 0) return options_.obstacleDistance;
   double h = geometry().spacing()[0];
   for (int a = 1; a < N; ++a) h = std::min(h, geometry().spacing()[a]);
   return std::max(options_.aoi, 1.0) * h;
 }
 
-template <int N>
-void FmlModel<N>::setObstacles(std::optional<Mask> obstacles) {
+template <int N, class GridT>
+void FmlModel<N, GridT>::setObstacles(std::optional<Mask> obstacles) {
   obstacles_ = std::move(obstacles);
   update();
 }
 
-template <int N>
-void FmlModel<N>::update() {
+template <int N, class GridT>
+void FmlModel<N, GridT>::update() {
   const engine::GridGeometry<N>& g = geometry();
   const engine::Coord<N> goalCell = g.nearestCellOf(goal_);
   if (!g.contains(goalCell)) {
@@ -182,24 +193,31 @@ void FmlModel<N>::update() {
     throw InvalidArgument("obstacle distance must be finite and non-negative");
   }
   auto start = Clock::now();
+  const engine::Index goalIndex = demoVelocity_.layout().indexOf(goalCell);
   velocity_ = demoVelocity_;
   if (obstacles_ && options_.variant == Variant::Authors) {
     if (!(obstacles_->geometry() == g)) throw InvalidArgument("obstacle grid does not match the model's grid");
-    const Grid fo = fm2Velocity(*obstacles_, obstacleDistance());
-    for (engine::Index i = 0; i < velocity_.size(); ++i) {
-      velocity_[i] = (*obstacles_)[i] ? 0.0 : std::min(1.0, options_.sat * fo[i] + (demoVelocity_[i] - options_.sat));
-    }
-    if (velocity_.at(goalCell) <= 0) {
+    const Grid fo = fm2Velocity<GridT>(*obstacles_, obstacleDistance());
+    velocity_.layout().forEachIndex([&](engine::Index i) {
+      velocity_.set(i, obstacles_->get(i) ? 0.0
+                                          : std::min(1.0, options_.sat * fo.get(i) + (demoVelocity_.get(i) - options_.sat)));
+    });
+    if (velocity_.get(goalIndex) <= 0) {
       throw InvalidArgument("the goal " + engine::toString<N>(goalCell) + " lies in an obstacle");
     }
   } else if (obstacles_) {
-    mergeObstacles(velocity_, *obstacles_, options_.sat, obstacleDistance());
-    if (velocity_.at(goalCell) <= 0) {
+    mergeObstacles<GridT>(velocity_, *obstacles_, options_.sat, obstacleDistance());
+    if (velocity_.get(goalIndex) <= 0) {
       throw InvalidArgument("the goal " + engine::toString<N>(goalCell) + " lies in an obstacle");
     }
   }
   report_.obstacleSeconds = secondsSince(start);
   start = Clock::now();
+  if (!options_.fullArrival) {
+    arrival_.fill(std::numeric_limits<double>::infinity());
+    report_.secondWaveSeconds = 0.0;
+    return;
+  }
   solvers::Problem<Grid> problem(velocity_);
   problem.addSource(goalCell, 0.0);
   auto solution = solvers::solve(problem, options_.solver, options_.solverParams, options_.solveOptions);
@@ -208,15 +226,55 @@ void FmlModel<N>::update() {
   report_.secondWaveSeconds = secondsSince(start);
 }
 
-template <int N>
-Reproduction<N> FmlModel<N>::reproduce(const engine::WorldPoint<N>& start, const DescentOptions& options) const {
+template <int N, class GridT>
+Reproduction<N> FmlModel<N, GridT>::reproduce(const engine::WorldPoint<N>& start, const DescentOptions& options) const {
+  if (!options_.fullArrival) return query(start, options);
   DescentOptions o = options;
   if (!(o.maxSpeed > 0)) o.maxSpeed = 1.0;  // FML velocities never exceed 1
   return descend(arrival_, velocity_, goal_, start, o);
 }
 
+template <int N, class GridT>
+Reproduction<N> FmlModel<N, GridT>::query(const engine::WorldPoint<N>& start, const DescentOptions& options,
+                                          QueryReport* report) const {
+  DescentOptions o = options;
+  if (!(o.maxSpeed > 0)) o.maxSpeed = 1.0;
+  const auto& g = geometry();
+  if (!start.allFinite()) throw InvalidArgument("start has a non-finite coordinate");
+  const engine::Coord<N> startCell = g.nearestCellOf(start);
+  solvers::Problem<Grid> problem(velocity_);
+  problem.addSource(goalCell(), 0.0);
+  const bool usable = g.contains(startCell) && velocity_.get(velocity_.layout().indexOf(startCell)) > 0;
+  if (usable) {
+    // The descent from the start moves to lower T only, so it needs the cells
+    // below T(start): final once the start's cell is accepted. The stencil
+    // around the start must be final too, so stop at its corners as well.
+    for (int code = 0; code < (1 << N); ++code) {
+      engine::Coord<N> c = startCell;
+      for (int a = 0; a < N; ++a) c[a] += ((code >> a) & 1) ? 1 : -1;
+      for (int a = 0; a < N; ++a) c[a] = std::clamp<std::int64_t>(c[a], 0, g.extent(a) - 1);
+      if (velocity_.get(velocity_.layout().indexOf(c)) > 0) problem.stopWhenAccepted(c);
+    }
+    problem.stopWhenAccepted(startCell);
+  }
+  auto solution = solvers::solve(problem, options_.solver, options_.solverParams, options_.solveOptions);
+  if (report) {
+    report->wave = solution.report;
+    if constexpr (std::is_same_v<GridT, engine::DenseGrid<double, N>>) {
+      report->touchedFraction = static_cast<double>(solution.report.acceptedCells) / static_cast<double>(g.cellCount());
+    } else {
+      report->touchedFraction =
+          static_cast<double>(solution.arrival.allocatedTiles()) / static_cast<double>(solution.arrival.tileCount());
+    }
+  }
+  return descend(solution.arrival, velocity_, goal_, start, o);
+}
+
 template class FmlModel<2>;
 template class FmlModel<3>;
 template class FmlModel<4>;
+template class FmlModel<2, engine::TiledGrid2d>;
+template class FmlModel<3, engine::TiledGrid3d>;
+template class FmlModel<4, engine::TiledGrid4d>;
 
 }  // namespace eikon::fml

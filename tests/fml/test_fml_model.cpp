@@ -333,3 +333,59 @@ TEST_CASE("fml: the authors' variant adds the tube to the obstacle map and joins
     }
   }
 }
+
+TEMPLATE_TEST_CASE_SIG("fml on tiled grids: the same F and T as on dense grids, and every reproduction reaches the goal",
+                       "[fml][tiled]", ((int N), N), 2, 4) {
+  using Tiled = engine::TiledGrid<double, N>;
+  const auto experience = fml::syntheticDemonstrations<N>(4, 300, 7);
+  fml::WorkspaceSpec<N> spec;
+  engine::Coord<N> cells;
+  cells.fill(N == 2 ? 150 : 24);
+  spec.cells = cells;
+  const auto g = fml::makeWorkspace<N>(experience.bounds(), spec);
+  fml::LearnOptions o;
+  o.aoi = N == 2 ? 12 : 3;
+  for (auto wave : {fml::FirstWave::Solver, fml::FirstWave::Exact}) {
+    o.firstWave = wave;
+    const auto dense = fml::FmlModel<N>::learn(experience, g, o);
+    const auto tiled = fml::FmlModel<N, Tiled>::learn(experience, g, o);
+    std::int64_t differing = 0;
+    test::forEachCell<N>(g, [&](engine::Index i, const engine::Coord<N>& c) {
+      const engine::Index t = tiled.velocity().layout().indexOf(c);
+      differing += dense.velocity()[i] != tiled.velocity().get(t);
+      differing += dense.arrival()[i] != tiled.arrival().get(t);
+    });
+    REQUIRE(differing == 0);
+    // F is stored only where it differs from sat: the tube's tiles.
+    REQUIRE(tiled.velocity().allocatedTiles() < tiled.velocity().tileCount());
+    for (const auto& demo : experience.demonstrations()) {
+      const auto a = dense.reproduce(demo.points.front());
+      const auto b = tiled.reproduce(demo.points.front());
+      REQUIRE(b.reached());
+      REQUIRE(a.path == b.path);
+    }
+  }
+}
+
+TEST_CASE("fml: a query's own early-stopped wave reaches the goal and touches part of the grid", "[fml][tiled]") {
+  using Tiled = engine::TiledGrid<double, 4>;
+  const auto experience = fml::syntheticDemonstrations<4>(4, 300, 21);
+  fml::WorkspaceSpec<4> spec;
+  spec.cells = engine::Coord<4>{24, 24, 24, 24};
+  const auto g = fml::makeWorkspace<4>(experience.bounds(), spec);
+  fml::LearnOptions o;
+  o.aoi = 3;
+  o.fullArrival = false;
+  const auto model = fml::FmlModel<4, Tiled>::learn(experience, g, o);
+  REQUIRE(model.arrival().allocatedTiles() == 0);  // no T until a query asks
+  // A start halfway along a demonstration: its query stops well before the wave covers the grid.
+  const auto& demo = experience.demonstrations()[0].points;
+  fml::QueryReport report;
+  const auto r = model.query(demo[demo.size() / 2], {}, &report);
+  REQUIRE(r.reached());
+  REQUIRE(report.wave.status == solvers::SolveStatus::StoppedEarly);
+  REQUIRE(report.touchedFraction > 0.0);
+  REQUIRE(report.touchedFraction < 0.5);
+  // reproduce() uses the same per-query wave, and the starts of every demonstration reach the goal.
+  for (const auto& d : experience.demonstrations()) REQUIRE(model.reproduce(d.points.front()).reached());
+}

@@ -33,6 +33,13 @@ class DenseLayout {
   /// Number of index slots; for a dense layout, the number of cells.
   Index indexSpace() const { return geometry_.cellCount(); }
 
+  /// Calls fn(index) for every cell (the same loop a tiled layout offers).
+  template <class FnT>
+  void forEachIndex(FnT&& fn) const {
+    const Index n = indexSpace();
+    for (Index i = 0; i < n; ++i) fn(i);
+  }
+
   /// @pre geometry().contains(cell)
   Index indexOf(const Coord<N>& cell) const {
     Index i = 0;

@@ -112,4 +112,71 @@ DenseGrid<double, N> distanceToMask(const DenseGrid<MaskT, N>& mask) {
   return d;
 }
 
+/// @brief Exact distances inside a box of any grid's cells: calls fn(index,
+/// distance) for every cell c of @p layout with lo ≤ c ≤ hi whose distance
+/// (world units) to the nearest cell of the box where marked(index) holds is
+/// at most @p radius. The transform runs on a dense copy of the box only, so a
+/// tiled grid pays for the box, not for the whole grid.
+template <class LayoutT, class MarkedT, class FnT>
+void forEachDistanceInBox(const LayoutT& layout, const Coord<LayoutT::dims>& lo, const Coord<LayoutT::dims>& hi,
+                          MarkedT&& marked, double radius, FnT&& fn) {
+  constexpr int n = LayoutT::dims;
+  Coord<n> extent;
+  for (int a = 0; a < n; ++a) {
+    if (hi[a] < lo[a]) return;
+    extent[a] = hi[a] - lo[a] + 1;
+  }
+  DenseGrid<double, n> d(GridGeometry<n>(extent, layout.geometry().spacing()), std::numeric_limits<double>::infinity());
+  const DenseLayout<n>& box = d.layout();
+  const Index count = box.indexSpace();
+  // Walk the box cell by cell: c is the grid cell of box index k.
+  auto walk = [&](auto&& visit) {
+    Coord<n> c = lo;
+    for (Index k = 0; k < count; ++k) {
+      visit(k, c);
+      for (int a = n - 1; a >= 0; --a) {
+        if (++c[a] <= hi[a]) break;
+        c[a] = lo[a];
+      }
+    }
+  };
+  walk([&](Index k, const Coord<n>& c) {
+    if (marked(layout.indexOf(c))) d[k] = 0.0;
+  });
+  squaredDistanceTransform(d);
+  const double r2 = radius * radius;
+  walk([&](Index k, const Coord<n>& c) {
+    if (d[k] <= r2) fn(layout.indexOf(c), std::sqrt(d[k]));
+  });
+}
+
+/// @brief Calls fn(index, distance) for every cell of @p layout within
+/// @p radius (world units) of a cell where marked(index) holds, with the exact
+/// Euclidean distance; nothing if no cell is marked. Costs a pass over the
+/// grid's cells plus a distance transform of the marked cells' bounding box
+/// grown by the radius.
+template <class LayoutT, class MarkedT, class FnT>
+void forEachCellNear(const LayoutT& layout, MarkedT&& marked, double radius, FnT&& fn) {
+  constexpr int n = LayoutT::dims;
+  Coord<n> lo, hi;
+  lo.fill(std::numeric_limits<Index>::max());
+  hi.fill(-1);
+  layout.forEachIndex([&](Index i) {
+    if (!marked(i)) return;
+    const Coord<n> c = layout.cellOf(i);
+    for (int a = 0; a < n; ++a) {
+      lo[a] = std::min(lo[a], c[a]);
+      hi[a] = std::max(hi[a], c[a]);
+    }
+  });
+  if (hi[0] < 0) return;
+  for (int a = 0; a < n; ++a) {
+    const double cells = std::ceil(radius / layout.geometry().spacing()[a]);
+    const Index grow = cells < 1e15 ? static_cast<Index>(cells) : layout.shape()[a];
+    lo[a] = std::max<Index>(0, lo[a] - grow);
+    hi[a] = std::min<Index>(layout.shape()[a] - 1, hi[a] + grow);
+  }
+  forEachDistanceInBox(layout, lo, hi, marked, radius, fn);
+}
+
 }  // namespace eikon::engine

@@ -14,6 +14,7 @@
 /// named, the model never depends on a concrete one.
 
 #include "eikon/engine/dense_grid.hpp"
+#include "eikon/engine/tiled_grid.hpp"
 #include "eikon/fml/experience.hpp"
 #include "eikon/fml/reproduce.hpp"
 #include "eikon/fml/velocity_map.hpp"
@@ -45,6 +46,16 @@ struct LearnOptions {
   /// (the FM² saturation distance); 0: aoi cells.
   double obstacleDistance = 0.0;
   Variant variant = Variant::Paper;
+  /// Solve T over the whole grid at learn time (figures, many queries). If
+  /// false, every reproduction runs its own second wave, stopped once the
+  /// start's cell is accepted: a query touches a fraction of the grid.
+  bool fullArrival = true;
+};
+
+/// What a query's own second wave did.
+struct QueryReport {
+  solvers::SolveReport wave;
+  double touchedFraction = 0.0;  ///< allocated tiles / tiles (tiled grids), or accepted / cells (dense)
 };
 
 /// Where the time of a learn went, and what it touched.
@@ -63,11 +74,13 @@ struct LearnReport {
 
 /// @brief A learned motion: velocity map F, arrival field T and the goal.
 /// @tparam N workspace dimension, 2 to 4.
-template <int N>
+/// @tparam GridT the field grid: DenseGrid, or TiledGrid to store F only
+///         where the demonstrations and obstacles make it differ from sat.
+template <int N, class GridT = engine::DenseGrid<double, N>>
 class FmlModel {
  public:
-  using Grid = engine::DenseGrid<double, N>;
-  using Mask = engine::DenseGrid<std::uint8_t, N>;
+  using Grid = GridT;
+  using Mask = typename GridT::template Rebind<std::uint8_t>;
 
   /// @brief Learns from @p experience on @p geometry (see makeWorkspace).
   /// @throw eikon::InvalidArgument on bad options (aoi, sat, solver name or
@@ -95,8 +108,15 @@ class FmlModel {
   ///        falls in an obstacle.
   void setObstacles(std::optional<Mask> obstacles);
 
-  /// @brief A reproduction from @p start (world coordinates) to the goal.
+  /// @brief A reproduction from @p start (world coordinates) to the goal: a
+  /// descent of the learned T, or of a query's own early-stopped wave when
+  /// the model was learned without the full T (LearnOptions::fullArrival).
   Reproduction<N> reproduce(const engine::WorldPoint<N>& start, const DescentOptions& options = {}) const;
+
+  /// @brief A reproduction on a second wave of its own, stopped once the
+  /// start's cell is accepted (every cell with a smaller T is final then).
+  Reproduction<N> query(const engine::WorldPoint<N>& start, const DescentOptions& options = {},
+                        QueryReport* report = nullptr) const;
 
   const engine::GridGeometry<N>& geometry() const { return demoVelocity_.geometry(); }
   const engine::WorldPoint<N>& goal() const { return goal_; }
@@ -127,5 +147,8 @@ class FmlModel {
 extern template class FmlModel<2>;
 extern template class FmlModel<3>;
 extern template class FmlModel<4>;
+extern template class FmlModel<2, engine::TiledGrid2d>;
+extern template class FmlModel<3, engine::TiledGrid3d>;
+extern template class FmlModel<4, engine::TiledGrid4d>;
 
 }  // namespace eikon::fml

@@ -65,19 +65,27 @@ void forEachCellOnSegment(const engine::GridGeometry<N>& g, const engine::WorldP
   }
 }
 
-/// @brief A grid with 1 in every cell a demonstration passes through (consecutive
-/// samples joined by segments) and 0 elsewhere.
+/// @brief Sets to 1 every cell of @p mask (any grid kind) a demonstration passes
+/// through, consecutive samples joined by segments.
+template <int N, class MaskT>
+void rasteriseInto(MaskT& mask, const Experience<N>& experience) {
+  const auto& geometry = mask.geometry();
+  const auto& layout = mask.layout();
+  for (const Demonstration<N>& demo : experience.demonstrations()) {
+    const auto& pts = demo.points;
+    auto mark = [&](const engine::Coord<N>& c) { mask.set(layout.indexOf(c), 1); };
+    if (pts.size() == 1) forEachCellOnSegment<N>(geometry, pts[0], pts[0], mark);
+    for (std::size_t k = 1; k < pts.size(); ++k) forEachCellOnSegment<N>(geometry, pts[k - 1], pts[k], mark);
+  }
+}
+
+/// @brief A dense grid with 1 in every cell a demonstration passes through
+/// (consecutive samples joined by segments) and 0 elsewhere.
 template <int N>
 engine::DenseGrid<std::uint8_t, N> rasteriseDemonstrations(const Experience<N>& experience,
                                                            const engine::GridGeometry<N>& geometry) {
   engine::DenseGrid<std::uint8_t, N> mask(geometry, 0);
-  const engine::DenseLayout<N>& layout = mask.layout();
-  for (const Demonstration<N>& demo : experience.demonstrations()) {
-    const auto& pts = demo.points;
-    auto mark = [&](const engine::Coord<N>& c) { mask[layout.indexOf(c)] = 1; };
-    if (pts.size() == 1) forEachCellOnSegment<N>(geometry, pts[0], pts[0], mark);
-    for (std::size_t k = 1; k < pts.size(); ++k) forEachCellOnSegment<N>(geometry, pts[k - 1], pts[k], mark);
-  }
+  rasteriseInto<N>(mask, experience);
   return mask;
 }
 

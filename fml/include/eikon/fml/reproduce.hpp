@@ -20,6 +20,7 @@
 /// arrival field that is not an upwind solution.
 
 #include "eikon/engine/dense_grid.hpp"
+#include "eikon/engine/grid_concept.hpp"
 
 #include <cstdint>
 #include <limits>
@@ -68,24 +69,16 @@ struct Reproduction {
 };
 
 /// @brief Descends @p arrival from @p start to @p goal (the arrival field's source).
-/// @param arrival T from a solve whose only source is the cell nearest @p goal.
+/// @param arrival T from a solve whose only source is the cell nearest @p goal
+///        (or an early-stopped part of it that contains the start's cell).
 /// @param speed the speed that solve used; cells with F = 0 are obstacles.
 /// @throw eikon::InvalidArgument if the grids' geometries differ, an axis has
 ///        fewer than 2 cells, @p start or @p goal is not finite, or an option
 ///        is out of range. An unusable start is a status, not an error.
-template <int N>
-Reproduction<N> descend(const engine::DenseGrid<double, N>& arrival, const engine::DenseGrid<double, N>& speed,
-                        const engine::WorldPoint<N>& goal, const engine::WorldPoint<N>& start,
-                        const DescentOptions& options = {});
-
-extern template Reproduction<2> descend<2>(const engine::DenseGrid<double, 2>&, const engine::DenseGrid<double, 2>&,
-                                           const engine::WorldPoint<2>&, const engine::WorldPoint<2>&,
-                                           const DescentOptions&);
-extern template Reproduction<3> descend<3>(const engine::DenseGrid<double, 3>&, const engine::DenseGrid<double, 3>&,
-                                           const engine::WorldPoint<3>&, const engine::WorldPoint<3>&,
-                                           const DescentOptions&);
-extern template Reproduction<4> descend<4>(const engine::DenseGrid<double, 4>&, const engine::DenseGrid<double, 4>&,
-                                           const engine::WorldPoint<4>&, const engine::WorldPoint<4>&,
-                                           const DescentOptions&);
+template <engine::FieldGrid GridT>
+Reproduction<GridT::dims> descend(const GridT& arrival, const GridT& speed, const engine::WorldPoint<GridT::dims>& goal,
+                                  const engine::WorldPoint<GridT::dims>& start, const DescentOptions& options = {});
 
 }  // namespace eikon::fml
+
+#include "eikon/fml/detail/reproduce_impl.hpp"

@@ -14,6 +14,7 @@
 /// normalised and saturated.
 
 #include "eikon/engine/dense_grid.hpp"
+#include "eikon/engine/grid_concept.hpp"
 #include "eikon/solvers/eikonal_solver.hpp"
 #include "eikon/solvers/param_set.hpp"
 #include "eikon/solvers/solve_report.hpp"
@@ -47,48 +48,48 @@ struct VelocityReport {
   solvers::SolveReport firstWave; ///< the solver's report (FirstWave::Solver)
 };
 
+/// Throws eikon::InvalidArgument unless sat is in (0, 1).
+void checkSaturation(double sat);
+
 /// @brief The demonstration velocity map F in [sat, 1]: 1 on the demonstrations'
 /// medial line, falling linearly with F_p to sat at the tube's edge, sat outside.
+/// Works on dense and tiled grids; on a tiled grid only the tube's tiles are stored.
+/// @tparam GridT the field grid type (DenseGrid or TiledGrid of double).
 /// @param demoCells non-zero where a demonstration passes (rasteriseDemonstrations).
 /// @throw eikon::InvalidArgument if aoi is not finite and ≥ 0, sat is not in
 ///        (0, 1), no cell is marked, the tube covers the whole grid (no cell to
 ///        start the first wave from), or as the solver registry and solve.
+template <engine::FieldGrid GridT>
+GridT demonstrationVelocity(const typename GridT::template Rebind<std::uint8_t>& demoCells,
+                            const VelocityOptions& options, VelocityReport* report = nullptr);
+
+/// The dense-grid form of demonstrationVelocity.
 template <int N>
 engine::DenseGrid<double, N> demonstrationVelocity(const engine::DenseGrid<std::uint8_t, N>& demoCells,
-                                                   const VelocityOptions& options, VelocityReport* report = nullptr);
+                                                   const VelocityOptions& options, VelocityReport* report = nullptr) {
+  return demonstrationVelocity<engine::DenseGrid<double, N>>(demoCells, options, report);
+}
 
 /// @brief The saturated FM² velocity: 0 in obstacle cells, d/distance within
 /// @p distance (world units) of the nearest obstacle cell, 1 beyond (and
 /// everywhere if there is no obstacle).
 /// @throw eikon::InvalidArgument unless distance is finite and > 0.
+template <engine::FieldGrid GridT>
+GridT fm2Velocity(const typename GridT::template Rebind<std::uint8_t>& obstacles, double distance);
+
 template <int N>
-engine::DenseGrid<double, N> fm2Velocity(const engine::DenseGrid<std::uint8_t, N>& obstacles, double distance);
+engine::DenseGrid<double, N> fm2Velocity(const engine::DenseGrid<std::uint8_t, N>& obstacles, double distance) {
+  return fm2Velocity<engine::DenseGrid<double, N>>(obstacles, distance);
+}
 
 /// @brief Eq. 5: F := min(sat · F_o, F) where sat · F_o < sat, with F_o the FM²
 /// velocity of @p obstacles over @p distance. Obstacle cells get F = 0.
 /// @throw eikon::InvalidArgument if the layouts differ, sat is not in (0, 1] or
 ///        distance is not finite and > 0.
-template <int N>
-void mergeObstacles(engine::DenseGrid<double, N>& velocity, const engine::DenseGrid<std::uint8_t, N>& obstacles,
-                    double sat, double distance);
-
-/// Throws eikon::InvalidArgument unless sat is in (0, 1).
-void checkSaturation(double sat);
-
-extern template engine::DenseGrid<double, 2> demonstrationVelocity<2>(const engine::DenseGrid<std::uint8_t, 2>&,
-                                                                      const VelocityOptions&, VelocityReport*);
-extern template engine::DenseGrid<double, 3> demonstrationVelocity<3>(const engine::DenseGrid<std::uint8_t, 3>&,
-                                                                      const VelocityOptions&, VelocityReport*);
-extern template engine::DenseGrid<double, 4> demonstrationVelocity<4>(const engine::DenseGrid<std::uint8_t, 4>&,
-                                                                      const VelocityOptions&, VelocityReport*);
-extern template engine::DenseGrid<double, 2> fm2Velocity<2>(const engine::DenseGrid<std::uint8_t, 2>&, double);
-extern template engine::DenseGrid<double, 3> fm2Velocity<3>(const engine::DenseGrid<std::uint8_t, 3>&, double);
-extern template engine::DenseGrid<double, 4> fm2Velocity<4>(const engine::DenseGrid<std::uint8_t, 4>&, double);
-extern template void mergeObstacles<2>(engine::DenseGrid<double, 2>&, const engine::DenseGrid<std::uint8_t, 2>&,
-                                       double, double);
-extern template void mergeObstacles<3>(engine::DenseGrid<double, 3>&, const engine::DenseGrid<std::uint8_t, 3>&,
-                                       double, double);
-extern template void mergeObstacles<4>(engine::DenseGrid<double, 4>&, const engine::DenseGrid<std::uint8_t, 4>&,
-                                       double, double);
+template <engine::FieldGrid GridT>
+void mergeObstacles(GridT& velocity, const typename GridT::template Rebind<std::uint8_t>& obstacles, double sat,
+                    double distance);
 
 }  // namespace eikon::fml
+
+#include "eikon/fml/detail/velocity_map_impl.hpp"

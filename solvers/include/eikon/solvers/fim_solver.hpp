@@ -56,7 +56,9 @@ class FimSolver final : public EikonalSolver<GridT> {
 
     // Only the serial bookkeeping writes flags; the parallel loops compute values.
     std::vector<std::uint8_t> flag(static_cast<std::size_t>(layout.indexSpace()));
-    for (Index i = 0; i < layout.indexSpace(); ++i) flag[static_cast<std::size_t>(i)] = speed.get(i) > 0 ? Idle : Fixed;
+    // Padding of a tiled layout stays Fixed: no step leads there.
+    std::fill(flag.begin(), flag.end(), std::uint8_t{Fixed});
+    layout.forEachIndex([&](Index i) { flag[static_cast<std::size_t>(i)] = speed.get(i) > 0 ? Idle : Fixed; });
     for (const Source& s : problem.sources()) {
       arrival.set(s.index, static_cast<Value>(std::min(s.value, static_cast<double>(arrival.get(s.index)))));
       flag[static_cast<std::size_t>(s.index)] = Fixed;
@@ -154,7 +156,7 @@ class FimSolver final : public EikonalSolver<GridT> {
     report.updates = updates;
 
     std::int64_t reached = 0;
-    for (Index i = 0; i < layout.indexSpace(); ++i) reached += std::isfinite(static_cast<double>(arrival.get(i)));
+    layout.forEachIndex([&](Index i) { reached += std::isfinite(static_cast<double>(arrival.get(i))); });
     report.acceptedCells = reached;
     report.unreachableCells = context.stats.passable - reached;
     report.status = report.unreachableCells > 0 ? SolveStatus::Unreachable : SolveStatus::Converged;

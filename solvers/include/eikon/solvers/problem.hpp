@@ -150,8 +150,7 @@ ProblemStats validateProblem(const Problem<GridT>& problem, const GridT& arrival
   ProblemStats stats;
   double lo = std::numeric_limits<double>::infinity();
   double hi = 0.0;
-  const Index count = speed.layout().indexSpace();
-  for (Index i = 0; i < count; ++i) {
+  speed.layout().forEachIndex([&](Index i) {
     const double f = static_cast<double>(speed.get(i));
     // One comparison on the common path; the reason is worked out only on failure.
     if ((f >= minimumSpeed && f <= std::numeric_limits<double>::max()) || f == 0.0) {
@@ -160,7 +159,7 @@ ProblemStats validateProblem(const Problem<GridT>& problem, const GridT& arrival
         lo = std::min(lo, f);
         hi = std::max(hi, f);
       }
-      continue;
+      return;
     }
     const std::string cell = engine::toString<n>(speed.layout().cellOf(i));
     if (std::isnan(f)) throw InvalidArgument("speed at cell " + cell + " is NaN");
@@ -170,7 +169,7 @@ ProblemStats validateProblem(const Problem<GridT>& problem, const GridT& arrival
                             "use 0 for an obstacle");
     }
     throw InvalidArgument("speed at cell " + cell + " is negative (" + std::to_string(f) + ")");
-  }
+  });
   for (const Source& s : problem.sources()) {
     if (!(speed.get(s.index) > 0)) {
       throw InvalidArgument("source " + engine::toString<n>(speed.layout().cellOf(s.index)) +

@@ -3,6 +3,7 @@
 /// @brief Run-time creation of solvers by name.
 
 #include "eikon/engine/dense_grid.hpp"
+#include "eikon/engine/tiled_grid.hpp"
 #include "eikon/solvers/eikonal_solver.hpp"
 
 #include <functional>
@@ -21,7 +22,8 @@ template <class... GridTs>
 struct GridList {};
 
 /// The grid types every registered solver is instantiated for.
-using SupportedGrids = GridList<engine::DenseGrid2d, engine::DenseGrid3d, engine::DenseGrid4d>;
+using SupportedGrids = GridList<engine::DenseGrid2d, engine::DenseGrid3d, engine::DenseGrid4d, engine::TiledGrid2d,
+                                engine::TiledGrid3d, engine::TiledGrid4d>;
 
 /// Creates a configured solver for one grid type.
 template <class GridT>
@@ -58,7 +60,7 @@ class Registry {
   template <class GridT>
   std::unique_ptr<EikonalSolver<GridT>> create(std::string_view name, const ParamSet& params = {}) const {
     static_assert(supports<GridT>(SupportedGrids{}),
-                  "solvers are registered for the grids in SupportedGrids only (DenseGrid<double, 2..4>)");
+                  "solvers are registered for the grids in SupportedGrids only (DenseGrid and TiledGrid of double, 2..4-D)");
     const Entry entry = find(name);
     params.checkKnown(entry.info.name, entry.info.params);
     return std::get<SolverFactory<GridT>>(entry.factories)(entry.info, params);

@@ -69,7 +69,7 @@ class SweepingSolver final : public EikonalSolver<GridT> {
     SolveReport report;
     // Cells a sweep never updates: sources (Dirichlet data) and obstacles.
     auto& fixed = fixed_.getUninitialised(layout);
-    for (Index i = 0; i < layout.indexSpace(); ++i) fixed.set(i, speed.get(i) > 0 ? 0 : 1);
+    layout.forEachIndex([&](Index i) { fixed.set(i, speed.get(i) > 0 ? 0 : 1); });
     for (const Source& s : problem.sources()) {
       // A duplicate source keeps the smaller value.
       arrival.set(s.index, static_cast<Value>(std::min(s.value, static_cast<double>(arrival.get(s.index)))));
@@ -154,7 +154,7 @@ class SweepingSolver final : public EikonalSolver<GridT> {
     report.updates = updates;
 
     std::int64_t reached = 0;
-    for (Index i = 0; i < layout.indexSpace(); ++i) reached += std::isfinite(static_cast<double>(arrival.get(i)));
+    layout.forEachIndex([&](Index i) { reached += std::isfinite(static_cast<double>(arrival.get(i))); });
     report.acceptedCells = reached;
     report.unreachableCells = stats.passable - reached;
     report.status = report.unreachableCells > 0 ? SolveStatus::Unreachable : SolveStatus::Converged;

@@ -172,10 +172,9 @@ class UfmmSolver final : public EikonalSolver<GridT> {
     if (report.stopReason != StopReason::None) {
       // Queued values are tentative; clear them so that every finite value is
       // final (sources keep theirs: Dirichlet data).
-      const Index count = layout.indexSpace();
-      for (Index j = 0; j < count; ++j) {
+      layout.forEachIndex([&](Index j) {
         if (state.get(j) == CellState::Narrow) arrival.set(j, static_cast<Value>(inf));
-      }
+      });
       report.status = SolveStatus::StoppedEarly;
     } else {
       report.unreachableCells = stats.passable - report.acceptedCells;

@@ -1,4 +1,5 @@
-#include "eikon/fml/reproduce.hpp"
+#pragma once
+// Implementation of reproduce.hpp: templates over the grid kind.
 
 #include "eikon/error.hpp"
 #include "eikon/fml/rasterise.hpp"
@@ -9,16 +10,18 @@
 
 namespace eikon::fml {
 
-namespace {
 
-constexpr double inf = std::numeric_limits<double>::infinity();
+namespace detail {
+
+inline constexpr double inf = std::numeric_limits<double>::infinity();
 // Sufficient decrease: a gradient step of length L must lower T by armijo·L·|∇T|.
-constexpr double armijo = 0.1;
+inline constexpr double armijo = 0.1;
 
-template <int N>
+template <class GridT>
 class Descent {
  public:
-  Descent(const engine::DenseGrid<double, N>& arrival, const engine::DenseGrid<double, N>& speed)
+  static constexpr int N = GridT::dims;
+  Descent(const GridT& arrival, const GridT& speed)
       : t_(arrival), f_(speed), g_(arrival.geometry()), layout_(arrival.layout()) {}
 
   struct Sample {
@@ -58,7 +61,7 @@ class Descent {
         w *= wa;
         for (int b = 0; b < N; ++b) dw[b] *= (b == a) ? (up ? 1.0 : -1.0) : wa;
       }
-      const double tc = t_[layout_.indexOf(c)];
+      const double tc = t_.get(layout_.indexOf(c));
       if (!(tc < inf)) {
         s.gradOk = false;
         if (w > 0) s.valueOk = false;
@@ -78,7 +81,7 @@ class Descent {
     return s;
   }
 
-  bool free(const engine::Coord<N>& c) const { return f_[layout_.indexOf(c)] > 0; }
+  bool free(const engine::Coord<N>& c) const { return f_.get(layout_.indexOf(c)) > 0; }
 
   // True when the straight segment crosses no obstacle cell.
   bool clear(const engine::WorldPoint<N>& a, const engine::WorldPoint<N>& b) const {
@@ -105,7 +108,7 @@ class Descent {
         centre = centre && d == 0;
       }
       if ((centre && !withCentre) || !g_.contains(nb)) continue;
-      const double tn = t_[layout_.indexOf(nb)];
+      const double tn = t_.get(layout_.indexOf(nb));
       if (!(tn < bestValue) || !free(nb)) continue;
       if (!clear(g_.worldOf(c), g_.worldOf(nb))) continue;
       bestValue = tn;
@@ -123,18 +126,20 @@ class Descent {
     }
   }
 
-  const engine::DenseGrid<double, N>& t_;
-  const engine::DenseGrid<double, N>& f_;
+  const GridT& t_;
+  const GridT& f_;
   const engine::GridGeometry<N>& g_;
-  const engine::DenseLayout<N>& layout_;
+  const typename GridT::LayoutType& layout_;
 };
 
-}  // namespace
+}  // namespace detail
 
-template <int N>
-Reproduction<N> descend(const engine::DenseGrid<double, N>& arrival, const engine::DenseGrid<double, N>& speed,
-                        const engine::WorldPoint<N>& goal, const engine::WorldPoint<N>& start,
-                        const DescentOptions& options) {
+template <engine::FieldGrid GridT>
+Reproduction<GridT::dims> descend(const GridT& arrival, const GridT& speed, const engine::WorldPoint<GridT::dims>& goal,
+                                  const engine::WorldPoint<GridT::dims>& start, const DescentOptions& options) {
+  constexpr int N = GridT::dims;
+  using detail::armijo;
+  using detail::inf;
   const engine::GridGeometry<N>& g = arrival.geometry();
   if (!(g == speed.geometry())) throw InvalidArgument("arrival and speed grids have different geometries");
   for (int a = 0; a < N; ++a) {
@@ -150,7 +155,7 @@ Reproduction<N> descend(const engine::DenseGrid<double, N>& arrival, const engin
   }
   if (options.maxSteps < 0) throw InvalidArgument("maximum step count must not be negative");
 
-  Descent<N> d(arrival, speed);
+  detail::Descent<GridT> d(arrival, speed);
   const auto& layout = arrival.layout();
   double hMin = g.spacing()[0], hMax = g.spacing()[0];
   for (int a = 1; a < N; ++a) {
@@ -171,7 +176,7 @@ Reproduction<N> descend(const engine::DenseGrid<double, N>& arrival, const engin
     r.status = ReproductionStatus::InObstacle;
     return r;
   }
-  typename Descent<N>::Sample s = d.sample(start);
+  typename detail::Descent<GridT>::Sample s = d.sample(start);
   if (!(s.lowestValue < inf)) {
     r.status = ReproductionStatus::Unreachable;
     return r;
@@ -182,7 +187,7 @@ Reproduction<N> descend(const engine::DenseGrid<double, N>& arrival, const engin
   if (maxSteps == 0) {
     double fMax = options.maxSpeed;
     if (!(fMax > 0)) {
-      for (double v : speed.values()) fMax = std::max(fMax, v);
+      speed.layout().forEachIndex([&](engine::Index i) { fMax = std::max(fMax, static_cast<double>(speed.get(i))); });
     }
     std::int64_t perimeter = 0;
     for (int a = 0; a < N; ++a) perimeter += g.extent(a);
@@ -215,7 +220,7 @@ Reproduction<N> descend(const engine::DenseGrid<double, N>& arrival, const engin
           d.clampToCentres(q);
           const double moveLen = (q - p).norm();
           if (moveLen < 0.5 * len) break;  // pushed against the border: let the fallback decide
-          const typename Descent<N>::Sample sq = d.sample(q);
+          const typename detail::Descent<GridT>::Sample sq = d.sample(q);
           if (sq.valueOk && sq.value <= potential - armijo * moveLen * gn) {
             p = q;
             s = sq;
@@ -240,12 +245,12 @@ Reproduction<N> descend(const engine::DenseGrid<double, N>& arrival, const engin
           r.path.push_back(p);
           return finish(true);
         }
-        if (!d.lowerNeighbour(c, arrival[layout.indexOf(c)], false, nb)) return finish(false);
+        if (!d.lowerNeighbour(c, arrival.get(layout.indexOf(c)), false, nb)) return finish(false);
         r.path.push_back(g.worldOf(c));
         p = g.worldOf(nb);
       }
       s = d.sample(p);
-      potential = arrival[layout.indexOf(nb)];
+      potential = arrival.get(layout.indexOf(nb));
       ++r.fallbacks;
     }
     r.path.push_back(p);
@@ -253,13 +258,5 @@ Reproduction<N> descend(const engine::DenseGrid<double, N>& arrival, const engin
   return finish(false);
 }
 
-#define EIKON_FML_DESCEND(N)                                                                                       \
-  template Reproduction<N> descend<N>(const engine::DenseGrid<double, N>&, const engine::DenseGrid<double, N>&, \
-                                      const engine::WorldPoint<N>&, const engine::WorldPoint<N>&,                 \
-                                      const DescentOptions&);
-EIKON_FML_DESCEND(2)
-EIKON_FML_DESCEND(3)
-EIKON_FML_DESCEND(4)
-#undef EIKON_FML_DESCEND
 
 }  // namespace eikon::fml

@@ -1,0 +1,176 @@
+#pragma once
+/// @file
+/// @brief A field stored in tiles allocated on first write; untouched space is one uniform value.
+
+#include "eikon/engine/memory.hpp"
+#include "eikon/engine/tiled_layout.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <concepts>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace eikon::engine {
+
+/// @brief An N-D field in tiles of B^N cells (TiledLayout). A tile is the
+/// grid's uniform value until a value different from it is written there;
+/// then it is allocated and dense. Memory is proportional to the tiles touched.
+///
+/// The same get/set-by-index interface as DenseGrid, so every solver runs on
+/// it unchanged. Writes from several threads are safe when they go to
+/// different cells: a tile is allocated once, by an atomic compare-exchange.
+/// fill() releases every tile.
+///
+/// @tparam T value type.
+/// @tparam N dimensions, 2 to 4.
+/// @tparam Log2T log2 of the tile side.
+template <class T, int N, int Log2T = defaultTileLog2<N>>
+class TiledGrid {
+ public:
+  using value_type = T;
+  using LayoutType = TiledLayout<N, Log2T>;
+  static constexpr int dims = N;
+  template <class U>
+  using Rebind = TiledGrid<U, N, Log2T>;
+
+  explicit TiledGrid(const GridGeometry<N>& geometry, const T& initial = T{})
+      : TiledGrid(LayoutType(geometry), initial) {}
+
+  /// @throw eikon::ResourceError if even the tile table does not fit in memory.
+  explicit TiledGrid(const LayoutType& layout, const T& initial = T{}) : layout_(layout), uniform_(initial) {
+    checkAllocation(static_cast<double>(layout_.tileCount()) * sizeof(std::atomic<T*>),
+                    "the tile table of a " + shapeString<N>(layout_.shape()) + " tiled grid");
+    tiles_ = std::make_unique<std::atomic<T*>[]>(static_cast<std::size_t>(layout_.tileCount()));
+    for (Index t = 0; t < layout_.tileCount(); ++t) tiles_[t].store(nullptr, std::memory_order_relaxed);
+  }
+
+  TiledGrid(const TiledGrid& other) : TiledGrid(other.layout_, other.uniform_) { copyTiles(other); }
+  TiledGrid& operator=(const TiledGrid& other) {
+    if (this != &other) {
+      TiledGrid copy(other);
+      swap(copy);
+    }
+    return *this;
+  }
+  TiledGrid(TiledGrid&& other) noexcept
+      : layout_(other.layout_), uniform_(other.uniform_), tiles_(std::move(other.tiles_)),
+        allocated_(other.allocated_.load()) {
+    other.allocated_ = 0;
+  }
+  TiledGrid& operator=(TiledGrid&& other) noexcept {
+    if (this != &other) {
+      release();
+      layout_ = other.layout_;
+      uniform_ = other.uniform_;
+      tiles_ = std::move(other.tiles_);
+      allocated_ = other.allocated_.load();
+      other.allocated_ = 0;
+    }
+    return *this;
+  }
+  ~TiledGrid() { release(); }
+
+  const LayoutType& layout() const { return layout_; }
+  const GridGeometry<N>& geometry() const { return layout_.geometry(); }
+  Index size() const { return layout_.indexSpace(); }
+
+  T get(Index i) const {
+    const T* tile = tiles_[i >> LayoutType::tileBits].load(std::memory_order_acquire);
+    return tile ? tile[i & (LayoutType::tileCells - 1)] : uniform_;
+  }
+
+  void set(Index i, const T& v) {
+    const Index t = i >> LayoutType::tileBits;
+    T* tile = tiles_[t].load(std::memory_order_acquire);
+    if (!tile) {
+      if constexpr (std::equality_comparable<T>) {
+        if (v == uniform_) return;  // writing the uniform value changes nothing
+      }
+      tile = allocate(t);
+    }
+    tile[i & (LayoutType::tileCells - 1)] = v;
+  }
+
+  T get(const Coord<N>& cell) const { return get(layout_.indexOf(cell)); }
+  void set(const Coord<N>& cell, const T& v) { set(layout_.indexOf(cell), v); }
+
+  /// Every cell becomes @p v; every tile is released.
+  void fill(const T& v) {
+    release();
+    uniform_ = v;
+  }
+
+  /// The value of every unallocated tile.
+  const T& uniformValue() const { return uniform_; }
+  Index tileCount() const { return layout_.tileCount(); }
+  Index allocatedTiles() const { return allocated_.load(std::memory_order_relaxed); }
+  bool isAllocated(Index tile) const { return tiles_[tile].load(std::memory_order_acquire) != nullptr; }
+  /// The allocated tiles, in index order: the work list of a parallel loop.
+  std::vector<Index> allocatedTileList() const {
+    std::vector<Index> list;
+    for (Index t = 0; t < layout_.tileCount(); ++t) {
+      if (isAllocated(t)) list.push_back(t);
+    }
+    return list;
+  }
+  /// Values of an allocated tile (B^N, row-major inside the tile), or nullptr.
+  const T* tileData(Index tile) const { return tiles_[tile].load(std::memory_order_acquire); }
+
+  /// Bytes held: allocated tiles and the tile table.
+  std::size_t bytes() const {
+    return static_cast<std::size_t>(allocatedTiles()) * LayoutType::tileCells * sizeof(T) +
+           static_cast<std::size_t>(layout_.tileCount()) * sizeof(std::atomic<T*>);
+  }
+
+  void swap(TiledGrid& other) noexcept {
+    std::swap(layout_, other.layout_);
+    std::swap(uniform_, other.uniform_);
+    std::swap(tiles_, other.tiles_);
+    const Index a = allocated_.load();
+    allocated_ = other.allocated_.load();
+    other.allocated_ = a;
+  }
+
+ private:
+  T* allocate(Index t) {
+    T* fresh = new T[LayoutType::tileCells];
+    std::fill(fresh, fresh + LayoutType::tileCells, uniform_);
+    T* expected = nullptr;
+    if (tiles_[t].compare_exchange_strong(expected, fresh, std::memory_order_acq_rel)) {
+      allocated_.fetch_add(1, std::memory_order_relaxed);
+      return fresh;
+    }
+    delete[] fresh;  // another thread allocated it first
+    return expected;
+  }
+
+  void copyTiles(const TiledGrid& other) {
+    for (Index t = 0; t < layout_.tileCount(); ++t) {
+      if (const T* src = other.tileData(t)) {
+        T* dst = allocate(t);
+        std::copy(src, src + LayoutType::tileCells, dst);
+      }
+    }
+  }
+
+  void release() {
+    if (!tiles_) return;
+    for (Index t = 0; t < layout_.tileCount(); ++t) {
+      delete[] tiles_[t].exchange(nullptr, std::memory_order_acq_rel);
+    }
+    allocated_ = 0;
+  }
+
+  LayoutType layout_;
+  T uniform_;
+  std::unique_ptr<std::atomic<T*>[]> tiles_;
+  std::atomic<Index> allocated_{0};
+};
+
+using TiledGrid2d = TiledGrid<double, 2>;
+using TiledGrid3d = TiledGrid<double, 3>;
+using TiledGrid4d = TiledGrid<double, 4>;
+
+}  // namespace eikon::engine

@@ -1,0 +1,161 @@
+#pragma once
+// Implementation of velocity_map.hpp: templates over the grid kind.
+
+#include "eikon/engine/distance_transform.hpp"
+#include "eikon/engine/stencil.hpp"
+#include "eikon/error.hpp"
+#include "eikon/solvers/solve.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace eikon::fml {
+
+namespace detail {
+
+inline double secondsSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+inline void checkDistance(double distance) {
+  if (!(std::isfinite(distance) && distance > 0)) {
+    throw InvalidArgument("obstacle influence distance must be finite and positive, got " + std::to_string(distance));
+  }
+}
+
+template <int N>
+double smallestSpacing(const engine::GridGeometry<N>& g) {
+  double h = g.spacing()[0];
+  for (int a = 1; a < N; ++a) h = std::min(h, g.spacing()[a]);
+  return h;
+}
+
+}  // namespace detail
+
+template <engine::FieldGrid GridT>
+GridT demonstrationVelocity(const typename GridT::template Rebind<std::uint8_t>& demoCells,
+                            const VelocityOptions& options, VelocityReport* report) {
+  constexpr int N = GridT::dims;
+  using Mask = typename GridT::template Rebind<std::uint8_t>;
+  if (!(std::isfinite(options.aoi) && options.aoi >= 0)) {
+    throw InvalidArgument("aoi must be a finite, non-negative number of cells, got " + std::to_string(options.aoi));
+  }
+  checkSaturation(options.sat);
+  const auto start = std::chrono::steady_clock::now();
+  const auto& layout = demoCells.layout();
+  const auto& g = layout.geometry();
+  // A hair above aoi·h so that cells at exactly aoi cells are in the ball.
+  const double radius = options.aoi * detail::smallestSpacing<N>(g) * (1.0 + 1e-12);
+
+  // Dilation: the tube is every cell within aoi of a demonstrated cell.
+  Mask tube(layout, 0);
+  std::vector<engine::Index> tubeCells;
+  engine::Coord<N> lo, hi;
+  lo.fill(std::numeric_limits<engine::Index>::max());
+  hi.fill(-1);
+  engine::forEachCellNear(layout, [&](engine::Index i) { return demoCells.get(i) != 0; }, radius,
+                          [&](engine::Index i, double) {
+                            tube.set(i, 1);
+                            tubeCells.push_back(i);
+                          });
+  if (tubeCells.empty()) throw InvalidArgument("no grid cell is on a demonstration");
+  if (static_cast<std::int64_t>(tubeCells.size()) == g.cellCount()) {
+    throw InvalidArgument("the area of influence (aoi = " + std::to_string(options.aoi) +
+                          " cells) covers the whole workspace: no cell lies outside it to start the first wave "
+                          "from; use a smaller aoi or a larger margin");
+  }
+  for (engine::Index i : tubeCells) {
+    const engine::Coord<N> c = layout.cellOf(i);
+    for (int a = 0; a < N; ++a) {
+      lo[a] = std::min(lo[a], c[a]);
+      hi[a] = std::max(hi[a], c[a]);
+    }
+  }
+  const double dilateSeconds = detail::secondsSince(start);
+
+  // F_p: the distance from the outside of the tube, for the tube's cells.
+  const auto waveStart = std::chrono::steady_clock::now();
+  solvers::SolveReport waveReport;
+  std::vector<double> fp(tubeCells.size(), std::numeric_limits<double>::infinity());
+  if (options.firstWave == FirstWave::Exact) {
+    // The nearest outside cell of a tube cell lies in the tube's bounding box
+    // grown by one cell (clamping any outside cell into that box only brings it closer).
+    for (int a = 0; a < N; ++a) {
+      lo[a] = std::max<engine::Index>(0, lo[a] - 1);
+      hi[a] = std::min<engine::Index>(g.shape()[a] - 1, hi[a] + 1);
+    }
+    GridT distance(layout, std::numeric_limits<double>::infinity());
+    engine::forEachDistanceInBox(layout, lo, hi, [&](engine::Index i) { return tube.get(i) == 0; },
+                                 std::numeric_limits<double>::infinity(), [&](engine::Index i, double d) {
+                                   if (tube.get(i)) distance.set(i, d);
+                                 });
+    for (std::size_t k = 0; k < tubeCells.size(); ++k) fp[k] = distance.get(tubeCells[k]);
+  } else {
+    // Only the zero cells touching the tube can be nearest to a tube cell, so
+    // they are the sources and the rest of the outside is closed off: the wave
+    // covers the tube alone.
+    GridT speed(layout, 0.0);
+    for (engine::Index i : tubeCells) speed.set(i, 1.0);
+    solvers::Problem<GridT> problem(speed);
+    for (engine::Index i : tubeCells) {
+      const engine::Coord<N> cell = layout.cellOf(i);
+      engine::forEachFaceNeighbour(layout, i, cell, [&](engine::Index j, const engine::Coord<N>& nb, int, int) {
+        if (tube.get(j) || speed.get(j) > 0) return;
+        speed.set(j, 1.0);
+        problem.addSource(nb, 0.0);
+      });
+    }
+    auto solution = solvers::solve(problem, options.solver, options.solverParams, options.solveOptions);
+    for (std::size_t k = 0; k < tubeCells.size(); ++k) fp[k] = solution.arrival.get(tubeCells[k]);
+    waveReport = solution.report;
+  }
+  double peak = 0.0;
+  for (double v : fp) {
+    if (v < std::numeric_limits<double>::infinity()) peak = std::max(peak, v);
+  }
+  const double sat = options.sat;
+  const double scale = peak > 0 ? (1.0 - sat) / peak : 0.0;
+  GridT field(layout, sat);
+  for (std::size_t k = 0; k < tubeCells.size(); ++k) {
+    if (fp[k] < std::numeric_limits<double>::infinity()) field.set(tubeCells[k], sat + scale * fp[k]);
+  }
+  if (report) {
+    report->dilateSeconds = dilateSeconds;
+    report->firstWaveSeconds = detail::secondsSince(waveStart);
+    report->tubeCells = static_cast<std::int64_t>(tubeCells.size());
+    report->firstWave = waveReport;
+  }
+  return field;
+}
+
+template <engine::FieldGrid GridT>
+GridT fm2Velocity(const typename GridT::template Rebind<std::uint8_t>& obstacles, double distance) {
+  detail::checkDistance(distance);
+  GridT f(obstacles.layout(), 1.0);
+  engine::forEachCellNear(obstacles.layout(), [&](engine::Index i) { return obstacles.get(i) != 0; }, distance,
+                          [&](engine::Index i, double d) { f.set(i, std::min(1.0, d / distance)); });
+  return f;
+}
+
+template <engine::FieldGrid GridT>
+void mergeObstacles(GridT& velocity, const typename GridT::template Rebind<std::uint8_t>& obstacles, double sat,
+                    double distance) {
+  constexpr int N = GridT::dims;
+  if (!(velocity.geometry() == obstacles.geometry())) {
+    throw InvalidArgument("obstacle grid " + engine::shapeString<N>(obstacles.geometry().shape()) +
+                          " does not match the velocity grid " + engine::shapeString<N>(velocity.geometry().shape()));
+  }
+  if (!(sat > 0.0 && sat <= 1.0)) throw InvalidArgument("sat must lie in (0, 1], got " + std::to_string(sat));
+  detail::checkDistance(distance);
+  // Only cells nearer than `distance` have sat · F_o < sat.
+  engine::forEachCellNear(obstacles.layout(), [&](engine::Index i) { return obstacles.get(i) != 0; }, distance,
+                          [&](engine::Index i, double d) {
+                            const double fos = sat * d / distance;
+                            if (fos < sat) velocity.set(i, std::min(static_cast<double>(velocity.get(i)), fos));
+                          });
+}
+
+}  // namespace eikon::fml
