@@ -9,6 +9,7 @@
 #include <atomic>
 #include <concepts>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -56,8 +57,9 @@ class TiledGrid {
   }
   TiledGrid(TiledGrid&& other) noexcept
       : layout_(other.layout_), uniform_(other.uniform_), tiles_(std::move(other.tiles_)),
-        allocated_(other.allocated_.load()) {
+        allocated_(other.allocated_.load()), chunks_(std::move(other.chunks_)), chunkUsed_(other.chunkUsed_) {
     other.allocated_ = 0;
+    other.chunkUsed_ = 0;
   }
   TiledGrid& operator=(TiledGrid&& other) noexcept {
     if (this != &other) {
@@ -66,11 +68,14 @@ class TiledGrid {
       uniform_ = other.uniform_;
       tiles_ = std::move(other.tiles_);
       allocated_ = other.allocated_.load();
+      chunks_ = std::move(other.chunks_);
+      chunkUsed_ = other.chunkUsed_;
       other.allocated_ = 0;
+      other.chunkUsed_ = 0;
     }
     return *this;
   }
-  ~TiledGrid() { release(); }
+  ~TiledGrid() = default;
 
   const LayoutType& layout() const { return layout_; }
   const GridGeometry<N>& geometry() const { return layout_.geometry(); }
@@ -118,9 +123,9 @@ class TiledGrid {
   /// Values of an allocated tile (B^N, row-major inside the tile), or nullptr.
   const T* tileData(Index tile) const { return tiles_[tile].load(std::memory_order_acquire); }
 
-  /// Bytes held: allocated tiles and the tile table.
+  /// Bytes held: the allocated tiles' chunks and the tile table.
   std::size_t bytes() const {
-    return static_cast<std::size_t>(allocatedTiles()) * LayoutType::tileCells * sizeof(T) +
+    return chunks_.size() * static_cast<std::size_t>(chunkTiles * LayoutType::tileCells) * sizeof(T) +
            static_cast<std::size_t>(layout_.tileCount()) * sizeof(std::atomic<T*>);
   }
 
@@ -128,22 +133,36 @@ class TiledGrid {
     std::swap(layout_, other.layout_);
     std::swap(uniform_, other.uniform_);
     std::swap(tiles_, other.tiles_);
+    std::swap(chunks_, other.chunks_);
+    std::swap(chunkUsed_, other.chunkUsed_);
     const Index a = allocated_.load();
     allocated_ = other.allocated_.load();
     other.allocated_ = a;
   }
 
  private:
+  // Tiles come from chunks of several tiles: one malloc per chunk instead of
+  // one per tile, and neighbouring tiles allocated together sit together.
+  static constexpr Index chunkTiles = LayoutType::tileCells >= 4096 ? 4 : 4096 / LayoutType::tileCells * 4;
+
+  T* takeSlot() {
+    std::lock_guard<std::mutex> lock(chunkMutex_);
+    if (chunkUsed_ == chunkTiles || chunks_.empty()) {
+      chunks_.emplace_back(new T[static_cast<std::size_t>(chunkTiles * LayoutType::tileCells)]);  // filled per tile
+      chunkUsed_ = 0;
+    }
+    return chunks_.back().get() + (chunkUsed_++) * LayoutType::tileCells;
+  }
+
   T* allocate(Index t) {
-    T* fresh = new T[LayoutType::tileCells];
+    T* fresh = takeSlot();
     std::fill(fresh, fresh + LayoutType::tileCells, uniform_);
     T* expected = nullptr;
     if (tiles_[t].compare_exchange_strong(expected, fresh, std::memory_order_acq_rel)) {
       allocated_.fetch_add(1, std::memory_order_relaxed);
       return fresh;
     }
-    delete[] fresh;  // another thread allocated it first
-    return expected;
+    return expected;  // another thread allocated it first; the slot stays unused
   }
 
   void copyTiles(const TiledGrid& other) {
@@ -156,10 +175,11 @@ class TiledGrid {
   }
 
   void release() {
-    if (!tiles_) return;
-    for (Index t = 0; t < layout_.tileCount(); ++t) {
-      delete[] tiles_[t].exchange(nullptr, std::memory_order_acq_rel);
+    if (tiles_) {
+      for (Index t = 0; t < layout_.tileCount(); ++t) tiles_[t].store(nullptr, std::memory_order_relaxed);
     }
+    chunks_.clear();
+    chunkUsed_ = 0;
     allocated_ = 0;
   }
 
@@ -167,6 +187,9 @@ class TiledGrid {
   T uniform_;
   std::unique_ptr<std::atomic<T*>[]> tiles_;
   std::atomic<Index> allocated_{0};
+  std::mutex chunkMutex_;
+  std::vector<std::unique_ptr<T[]>> chunks_;
+  Index chunkUsed_ = 0;
 };
 
 using TiledGrid2d = TiledGrid<double, 2>;
