@@ -94,6 +94,20 @@ struct LasaArgs {
   bool json = false;
 };
 
+struct ArmArgs {
+  int grid = 64;
+  int demos = 5;
+  int starts = 20;
+  double aoi = 3.0;
+  std::string solver = "fmm";
+  int threads = 2;
+  bool perQuery = false;
+  bool dense = false;
+  std::string out;
+  bool json = false;
+};
+
+int runArm(const ArmArgs& args);
 int runLearn(const LearnArgs& args);
 int runReproduce(const ReproduceArgs& args);
 int runPlan(const PlanArgs& args);

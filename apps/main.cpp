@@ -136,6 +136,19 @@ int main(int argc, char** argv) {
   lasaCmd->add_option("--out", lasa.out, "Directory for the tables (CSV, JSON) and figures")->required();
   lasaCmd->add_flag("--json", lasa.json, "Print the overall summary as one JSON object");
 
+  eikon::apps::ArmArgs arm;
+  CLI::App* armCmd = app.add_subcommand("arm", "FML in the 4-D joint space of a planar 4-link arm among obstacles");
+  armCmd->add_option("--grid", arm.grid, "Cells per joint axis")->capture_default_str();
+  armCmd->add_option("--demos", arm.demos, "Demonstrations to generate")->capture_default_str();
+  armCmd->add_option("--starts", arm.starts, "New start configurations to reproduce from")->capture_default_str();
+  armCmd->add_option("--aoi", arm.aoi, "Area of influence, cells")->capture_default_str();
+  armCmd->add_option("--solver", arm.solver, "Solver for both waves")->capture_default_str();
+  armCmd->add_option("--threads", arm.threads, "Threads")->capture_default_str();
+  armCmd->add_flag("--dense", arm.dense, "Dense grids instead of tiled ones (to compare)");
+  armCmd->add_flag("--per-query", arm.perQuery, "No full T: each reproduction runs its own early-stopped wave");
+  armCmd->add_option("--out", arm.out, "Directory for arm.png");
+  armCmd->add_flag("--json", arm.json, "Print one JSON object");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -156,6 +169,7 @@ int main(int argc, char** argv) {
     if (reproduceCmd->parsed()) return eikon::apps::runReproduce(reproduce);
     if (planCmd->parsed()) return eikon::apps::runPlan(plan);
     if (lasaCmd->parsed()) return eikon::apps::runLasa(lasa);
+    if (armCmd->parsed()) return eikon::apps::runArm(arm);
     if (benchCmd->parsed()) return eikon::apps::runBench(bench);
   } catch (const std::bad_alloc&) {
     return fail("out of memory");

@@ -125,6 +125,11 @@ set_tests_properties("cli: learn 4-D from CSV" PROPERTIES FIXTURES_SETUP model4)
 set_tests_properties("cli: reproduce from a starts file, time-parametrised, reaches the goal from every start"
   "cli: reproduce with an added obstacle still reaches the goal" PROPERTIES FIXTURES_REQUIRED model2)
 set_tests_properties("cli: reproduce in 4-D reaches the goal" PROPERTIES FIXTURES_REQUIRED model4)
+eikon_cli_test("arm: 4-D joint-space FML on a tiled grid, every new start reaches the goal without collision"
+  ARGS arm --grid 20 --starts 12 --out ${_cli_out}/arm --json
+  STDOUT_REGEX "\"collision_free\":12,.*\"reached\":12," PRESENT_FILE ${_cli_out}/arm/arm.png)
+eikon_cli_test("arm: the same with per-query early-stopped waves"
+  ARGS arm --grid 20 --starts 6 --per-query --json STDOUT_REGEX "\"collision_free\":6,.*\"reached\":6,")
 eikon_cli_test("plan: FM2 through the gap of a wall"
   ARGS plan --map ${_data}/map_wall.png --start 5,5 --goal 60,10 --out ${_cli_out}/plan --json
   STDOUT_REGEX "\"reached\":true" PRESENT_FILE ${_cli_out}/plan/figure.png)

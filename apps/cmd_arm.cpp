@@ -1,0 +1,230 @@
+// eikon arm: FML in the 4-D joint space of a planar 4-link arm among disc
+// obstacles, on a tiled grid; reproductions from new starts, checked for
+// collisions link by link, and a picture of the arm following one of them.
+
+#include "commands.hpp"
+#include "figure.hpp"
+#include "planar_arm.hpp"
+#include "staged_outputs.hpp"
+
+#include "eikon/engine/memory.hpp"
+#include "eikon/error.hpp"
+#include "eikon/fml/fml_model.hpp"
+
+#include <nlohmann/json.hpp>
+#include <sys/resource.h>
+
+#include <chrono>
+#include <type_traits>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <numbers>
+
+namespace eikon::apps {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double secondsSince(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+std::size_t peakRss() {
+  rusage usage{};
+  ::getrusage(RUSAGE_SELF, &usage);
+  return static_cast<std::size_t>(usage.ru_maxrss) * 1024u;
+}
+
+// A reproducible sequence of collision-free start configurations.
+std::vector<PlanarArm::Joints> randomStarts(const PlanarArm& arm, int count, double margin) {
+  std::vector<PlanarArm::Joints> out;
+  std::uint64_t state = 12345;
+  auto next = [&] {
+    std::uint64_t z = (state += 0x9E3779B97F4A7C15ull);
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    return static_cast<double>((z ^ (z >> 31)) >> 11) * 0x1.0p-53;  // [0, 1)
+  };
+  const auto lo = PlanarArm::lower(), hi = PlanarArm::upper();
+  while (static_cast<int>(out.size()) < count) {
+    PlanarArm::Joints q;
+    // Inside the box by a cell or two, where the interpolation is defined.
+    for (int a = 0; a < 4; ++a) q[a] = lo[a] + (0.05 + 0.9 * next()) * (hi[a] - lo[a]);
+    if (!arm.collides(q, margin)) out.push_back(q);
+  }
+  return out;
+}
+
+void drawArm(Figure& fig, const PlanarArm& arm, const PlanarArm::Joints& q, Rgb colour) {
+  const auto p = arm.joints(q);
+  std::vector<std::array<double, 2>> line(p.begin(), p.end());
+  fig.drawPolyline(line, colour, 3);
+  for (const auto& j : p) fig.drawMarker(j, colour, 3);
+}
+
+template <class GridT>
+int armIn(const ArmArgs& args) {
+  using Model = fml::FmlModel<4, GridT>;
+  constexpr bool tiled = !std::is_same_v<GridT, engine::DenseGrid4d>;
+  if (args.grid < 8 || args.grid > 256) throw InvalidArgument("--grid must be 8 to 256 cells per joint");
+  if (args.starts < 1) throw InvalidArgument("--starts must be at least 1");
+  const auto t0 = Clock::now();
+  const ArmScene scene = makeArmScene(args.demos, 3);
+  const PlanarArm& arm = scene.arm;
+  const auto lo = PlanarArm::lower(), hi = PlanarArm::upper();
+  std::array<double, 4> spacing;
+  for (int a = 0; a < 4; ++a) spacing[a] = (hi[a] - lo[a]) / static_cast<double>(args.grid - 1);
+  engine::Coord<4> shape;
+  shape.fill(args.grid);
+  const engine::GridGeometry<4> g(shape, spacing, lo);
+
+  // Joint-space obstacles: configurations whose links come near a disc. The
+  // margin makes the grid's obstacle set cover the true one between cell centres.
+  const auto tObstacles = Clock::now();
+  double hmax = 0;
+  for (double h : spacing) hmax = std::max(hmax, h);
+  const double margin = 0.5 * hmax * (0.35 + 0.3 + 0.2 + 0.15);  // a half-cell joint error moves a link at most this
+  typename Model::Mask obstacles(g, 0);
+  const engine::DenseLayout<4> cells(g);
+  std::int64_t occupied = 0;
+#pragma omp parallel for schedule(static) reduction(+ : occupied) num_threads(args.threads > 0 ? args.threads : 2)
+  for (engine::Index i = 0; i < cells.indexSpace(); ++i) {
+    const engine::Coord<4> c = cells.cellOf(i);
+    if (arm.collides(g.worldOf(c), margin)) {
+      obstacles.set(obstacles.layout().indexOf(c), 1);
+      ++occupied;
+    }
+  }
+  const double obstacleSeconds = secondsSince(tObstacles);
+
+  fml::LearnOptions o;
+  o.aoi = args.aoi;
+  o.sat = 0.1;
+  o.solver = args.solver;
+  o.solveOptions.threads = args.threads;
+  o.fullArrival = !args.perQuery;
+  const Model model = Model::learn(scene.demonstrations, g, o, &obstacles);
+
+  // New starts: random configurations whose cells are free; with the full T
+  // known, those in a free region cut off from the goal (joint limits and
+  // obstacles can split joint space) are counted and replaced.
+  std::vector<PlanarArm::Joints> starts;
+  int cutOff = 0;
+  for (const auto& q : randomStarts(arm, 50 * args.starts, margin)) {
+    if (static_cast<int>(starts.size()) == args.starts) break;
+    const engine::Coord<4> c = g.nearestCellOf(q);
+    if (!args.perQuery && !std::isfinite(model.arrival().get(model.arrival().layout().indexOf(c)))) {
+      ++cutOff;
+      continue;
+    }
+    starts.push_back(q);
+  }
+  const auto tReproduce = Clock::now();
+  std::vector<fml::Reproduction<4>> paths;
+  for (const auto& q : starts) paths.push_back(model.reproduce(q));
+  const double reproduceSeconds = secondsSince(tReproduce);
+  int reached = 0, collisionFree = 0;
+  for (const auto& r : paths) {
+    reached += r.reached() ? 1 : 0;
+    bool free = true;
+    // Check the path densely: every 1/4 of a cell along each segment.
+    for (std::size_t k = 1; k < r.path.size() && free; ++k) {
+      const int sub = 4;
+      for (int s = 0; s <= sub && free; ++s) free = !arm.collides(r.path[k - 1] + (r.path[k] - r.path[k - 1]) * (s / double(sub)));
+    }
+    collisionFree += free ? 1 : 0;
+  }
+  const double totalSeconds = secondsSince(t0);
+
+  if (!args.out.empty()) {
+    std::error_code ec;
+    std::filesystem::create_directories(args.out, ec);
+    if (ec) throw IoError("cannot create " + args.out + ": " + ec.message());
+    StagedOutputs outputs;
+    // Workspace picture: discs, the demonstrations' end-effector traces, and
+    // the arm at 8 instants of the first reproduction, light to dark.
+    const int px = 500;
+    Figure fig(px, px, 1, -1.05, -1.05, 2.1 / (px - 1), 2.1 / (px - 1));
+    for (const Disc& d : arm.obstacles()) fig.drawMarker({d.x, d.y}, colours::black, static_cast<int>(d.r / (2.1 / px)));
+    for (const auto& demo : scene.demonstrations.demonstrations()) {
+      std::vector<std::array<double, 2>> trace;
+      for (const auto& q : demo.points) trace.push_back(arm.endEffector(q));
+      fig.drawPolyline(trace, colours::orange, 2);
+    }
+    std::size_t shown = 0;
+    while (shown + 1 < paths.size() && !paths[shown].reached()) ++shown;
+    const auto& r = paths[shown];
+    std::vector<std::array<double, 2>> trace;
+    for (const auto& q : r.path) trace.push_back(arm.endEffector(q));
+    for (int k = 0; k < 8; ++k) {
+      const std::size_t idx = (r.path.size() - 1) * static_cast<std::size_t>(k) / 7;
+      const auto shade = static_cast<std::uint8_t>(200 - 25 * k);
+      drawArm(fig, arm, r.path[idx], Rgb{shade, shade, 255});
+    }
+    fig.drawPolyline(trace, colours::magenta, 2);
+    fig.drawMarker(arm.endEffector(scene.goal), colours::red, 5);
+    fig.save(outputs.stage(args.out + "/arm.png"));
+    outputs.commit();
+  }
+
+  const auto& rep = model.report();
+  const double learnSeconds = rep.seconds;
+  if (args.json) {
+    nlohmann::json j = {{"grid", args.grid},
+                        {"cells", g.cellCount()},
+                        {"solver", args.solver},
+                        {"threads", args.threads},
+                        {"per_query", args.perQuery},
+                        {"obstacle_fraction", static_cast<double>(occupied) / static_cast<double>(g.cellCount())},
+                        {"obstacle_seconds", obstacleSeconds},
+                        {"learn_seconds", learnSeconds},
+                        {"tube_cells", rep.tubeCells},
+                        {"rasterise_seconds", rep.rasteriseSeconds},
+                        {"dilate_seconds", rep.dilateSeconds},
+                        {"first_wave_seconds", rep.firstWaveSeconds},
+                        {"obstacle_merge_seconds", rep.obstacleSeconds},
+                        {"second_wave_seconds", rep.secondWaveSeconds},
+                        {"tiled", tiled},
+                        {"starts", args.starts},
+                        {"starts_cut_off", cutOff},
+                        {"reached", reached},
+                        {"collision_free", collisionFree},
+                        {"reproduce_seconds", reproduceSeconds},
+                        {"total_seconds", totalSeconds},
+                        {"rss_peak_bytes", peakRss()}};
+    if constexpr (tiled) {
+      j["f_allocated_tiles"] = model.velocity().allocatedTiles();
+      j["t_allocated_tiles"] = model.arrival().allocatedTiles();
+      j["total_tiles"] = model.velocity().tileCount();
+    }
+    std::cout << j.dump() << "\n";
+  } else {
+    std::printf("4-link arm, joint space %d^4 = %lld cells (%s), %.1f %% of it in collision\n", args.grid,
+                static_cast<long long>(g.cellCount()), tiled ? "tiled" : "dense", 100.0 * static_cast<double>(occupied) / static_cast<double>(g.cellCount()));
+    std::printf("  obstacles   %.2f s (collision checks of every cell's links)\n", obstacleSeconds);
+    std::printf("  learn       %.2f s with %s (first wave %.2f s, obstacles %.2f s, second wave %.2f s)\n", learnSeconds,
+                args.solver.c_str(), rep.firstWaveSeconds, rep.obstacleSeconds, rep.secondWaveSeconds);
+    if constexpr (tiled) {
+      std::printf("  tiles       F in %lld, T in %lld of %lld\n", static_cast<long long>(model.velocity().allocatedTiles()),
+                  static_cast<long long>(model.arrival().allocatedTiles()), static_cast<long long>(model.velocity().tileCount()));
+    }
+    std::printf("  reproduce   %d of %d new starts reached the goal, %d collision-free, in %.2f s\n", reached, args.starts,
+                collisionFree, reproduceSeconds);
+    if (cutOff > 0) std::printf("              (%d random starts in free regions cut off from the goal were replaced)\n", cutOff);
+    for (std::size_t k = 0; k < paths.size(); ++k) {
+      if (!paths[k].reached()) std::printf("              start %zu: %s\n", k, std::string(fml::toString(paths[k].status)).c_str());
+    }
+    std::printf("  total       %.2f s, peak memory %s\n", totalSeconds, engine::formatBytes(static_cast<double>(peakRss())).c_str());
+    if (!args.out.empty()) std::printf("wrote %s/arm.png\n", args.out.c_str());
+  }
+  return reached == args.starts && collisionFree == args.starts ? 0 : 1;
+}
+
+}  // namespace
+
+int runArm(const ArmArgs& args) {
+  return args.dense ? armIn<engine::DenseGrid4d>(args) : armIn<engine::TiledGrid4d>(args);
+}
+
+}  // namespace eikon::apps
