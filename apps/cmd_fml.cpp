@@ -16,6 +16,7 @@
 #include <nlohmann/json.hpp>
 
 #include <chrono>
+#include <type_traits>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -89,8 +90,10 @@ fml::WorkspaceSpec<N> workspaceSpec(const std::string& grid, double cellSize, do
   return spec;
 }
 
-template <int N>
+template <int N, class GridT = engine::DenseGrid<double, N>>
 int learnImpl(const LearnArgs& args, const DemoSet& set) {
+  constexpr bool tiled = !std::is_same_v<GridT, engine::DenseGrid<double, N>>;
+  using Model = fml::FmlModel<N, GridT>;
   const fml::Experience<N> experience = toExperience<N>(set);
   const auto g = fml::makeWorkspace<N>(experience.bounds(), workspaceSpec<N>(args.grid, args.cellSize, args.margin));
   fml::LearnOptions o;
@@ -105,17 +108,25 @@ int learnImpl(const LearnArgs& args, const DemoSet& set) {
   o.solverParams = joinParams(args.params);
   o.solveOptions.threads = args.threads;
   o.obstacleDistance = args.obstacles.distance;
-  std::optional<engine::DenseGrid<std::uint8_t, N>> obstacles;
-  if (args.obstacles.any()) obstacles = obstacleMask<N>(obstacleArgs(args.obstacles), g);
-  const fml::FmlModel<N> model = fml::FmlModel<N>::learn(experience, g, o, obstacles ? &*obstacles : nullptr);
+  std::optional<typename Model::Mask> obstacles;
+  if (args.obstacles.any()) {
+    const auto dense = obstacleMask<N>(obstacleArgs(args.obstacles), g);
+    typename Model::Mask m(g, 0);
+    for (engine::Index i = 0; i < dense.size(); ++i) {
+      if (dense[i]) m.set(m.layout().indexOf(dense.layout().cellOf(i)), 1);
+    }
+    obstacles = std::move(m);
+  }
+  const Model model = Model::learn(experience, g, o, obstacles ? &*obstacles : nullptr);
   std::optional<fml::SpeedProfile<N>> speed;
-  bool timed = true;
+  // The learned speed is a dense per-cell table: kept for dense models only.
+  bool timed = !tiled;
   for (const auto& d : experience.demonstrations()) timed = timed && d.times.size() > 1;
   if (timed) speed = fml::SpeedProfile<N>::fromExperience(experience, g);
 
   makeDir(args.out);
   StagedOutputs outputs;
-  saveModel<N>(outputs, args.out, model, set.names, speed ? &*speed : nullptr);
+  saveModel<GridT>(outputs, args.out, model, set.names, speed ? &*speed : nullptr);
   if constexpr (N == 2) {
     std::vector<std::vector<engine::WorldPoint<2>>> reproductions;
     for (const auto& d : experience.demonstrations()) reproductions.push_back(model.reproduce(d.points.front()).path);
@@ -136,7 +147,13 @@ int learnImpl(const LearnArgs& args, const DemoSet& set) {
                         {"goal", toVector(model.goal(), N)},
                         {"solver", o.solver},
                         {"status", solvers::toString(r.secondWave.status)},
+                        {"tiled", tiled},
                         {"out", args.out}};
+    if constexpr (tiled) {
+      j["f_allocated_tiles"] = model.velocity().allocatedTiles();
+      j["t_allocated_tiles"] = model.arrival().allocatedTiles();
+      j["total_tiles"] = model.velocity().tileCount();
+    }
     std::cout << j.dump() << "\n";
   } else {
     std::printf("learned %zu demonstrations on %s cells (%lld in the tube) in %.2f ms; model in %s\n", experience.size(),
@@ -146,19 +163,22 @@ int learnImpl(const LearnArgs& args, const DemoSet& set) {
   return 0;
 }
 
-template <int N>
+template <int N, class GridT = engine::DenseGrid<double, N>>
 int reproduceImpl(const ReproduceArgs& args) {
-  StoredModel<N> stored = loadModel<N>(args.model);
-  fml::FmlModel<N>& model = stored.model;
+  using Model = fml::FmlModel<N, GridT>;
+  StoredModel<GridT> stored = loadModel<GridT>(args.model);
+  Model& model = stored.model;
   if (args.obstacles.any()) {
-    auto mask = obstacleMask<N>(obstacleArgs(args.obstacles), model.geometry());
-    if (model.obstacles()) {
-      for (engine::Index i = 0; i < mask.size(); ++i) mask[i] = mask[i] || (*model.obstacles())[i];
+    const auto dense = obstacleMask<N>(obstacleArgs(args.obstacles), model.geometry());
+    typename Model::Mask mask(model.geometry(), 0);
+    for (engine::Index i = 0; i < dense.size(); ++i) {
+      const engine::Index j = mask.layout().indexOf(dense.layout().cellOf(i));
+      if (dense[i] || (model.obstacles() && model.obstacles()->get(j))) mask.set(j, 1);
     }
     fml::LearnOptions o = model.options();
     if (args.obstacles.distance > 0) o.obstacleDistance = args.obstacles.distance;
     o.solveOptions.threads = args.threads;
-    model = fml::FmlModel<N>(model.demoVelocity(), model.goal(), o, std::move(mask));
+    model = Model(model.demoVelocity(), model.goal(), o, std::move(mask));
   }
   std::vector<engine::WorldPoint<N>> starts;
   for (const auto& f : args.from) starts.push_back(toPoint<N>(parsePoint(f, "--from"), "--from " + f));
@@ -168,7 +188,8 @@ int reproduceImpl(const ReproduceArgs& args) {
   }
   if (starts.empty()) throw InvalidArgument("give a start with --from x,y[,...] or --starts FILE.csv");
   if (args.dt != 0.0 && !stored.speed) {
-    throw InvalidArgument("--dt needs a learned speed: the model's demonstrations had no time stamps");
+    throw InvalidArgument("--dt needs a learned speed: the model's demonstrations had no time stamps, or the model "
+                          "is tiled (its speed is not stored)");
   }
   const auto t0 = Clock::now();
   std::vector<fml::Reproduction<N>> results;
@@ -230,6 +251,14 @@ int reproduceImpl(const ReproduceArgs& args) {
 int runLearn(const LearnArgs& args) {
   if (args.demos.empty()) throw InvalidArgument("--demos FILE is required");
   const DemoSet set = readDemos(args.demos);
+  if (args.tiled) {
+    switch (set.dims) {
+      case 2: return learnImpl<2, engine::TiledGrid2d>(args, set);
+      case 3: return learnImpl<3, engine::TiledGrid3d>(args, set);
+      case 4: return learnImpl<4, engine::TiledGrid4d>(args, set);
+      default: break;
+    }
+  }
   switch (set.dims) {
     case 2: return learnImpl<2>(args, set);
     case 3: return learnImpl<3>(args, set);
@@ -240,7 +269,15 @@ int runLearn(const LearnArgs& args) {
 
 int runReproduce(const ReproduceArgs& args) {
   if (args.model.empty()) throw InvalidArgument("--model DIR is required");
-  switch (modelDims(args.model)) {
+  const int dims = modelDims(args.model);
+  if (modelTiled(args.model)) {
+    switch (dims) {
+      case 2: return reproduceImpl<2, engine::TiledGrid2d>(args);
+      case 3: return reproduceImpl<3, engine::TiledGrid3d>(args);
+      default: return reproduceImpl<4, engine::TiledGrid4d>(args);
+    }
+  }
+  switch (dims) {
     case 2: return reproduceImpl<2>(args);
     case 3: return reproduceImpl<3>(args);
     default: return reproduceImpl<4>(args);

@@ -55,6 +55,7 @@ struct LearnArgs {
   std::string solver = "fmm";
   std::vector<std::string> params;
   int threads = 0;
+  bool tiled = false;
   std::string out;
   bool json = false;
 };

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include <cmath>
+#include <type_traits>
 #include <fstream>
 #include <limits>
 
@@ -39,13 +40,76 @@ std::vector<std::int64_t> npyShape(const engine::GridGeometry<N>& g) {
   return std::vector<std::int64_t>(g.shape().begin(), g.shape().end());
 }
 
-template <int N>
-engine::DenseGrid<double, N> readField(const std::string& path, const engine::GridGeometry<N>& g) {
-  NpyArray a = readNpy(path);
-  if (a.shape != npyShape(g)) throw IoError(path + ": shape does not match the model's grid");
-  engine::DenseGrid<double, N> f(g);
-  std::copy(a.values.begin(), a.values.end(), f.data());
-  return f;
+template <class GridT>
+constexpr bool isTiled = !std::is_same_v<GridT, engine::DenseGrid<typename GridT::value_type, GridT::dims>>;
+
+// A field on disk: NAME.npy (the grid's shape) for dense grids; for tiled
+// grids the allocated tiles only, NAME.tiles.npy (tiles x cells-per-tile, in
+// the tile's own row-major order) and NAME.tile_index.npy, with the uniform
+// value of the rest in model.json.
+template <class GridT>
+void writeField(StagedOutputs& outputs, const std::string& dir, const std::string& name, const GridT& f,
+                nlohmann::json& uniforms) {
+  constexpr int N = GridT::dims;
+  if constexpr (!isTiled<GridT>) {
+    std::vector<double> values(f.values().begin(), f.values().end());
+    writeNpy(outputs.stage(dir + "/" + name + ".npy"), npyShape<N>(f.geometry()), values.data());
+  } else {
+    const auto tiles = f.allocatedTileList();
+    constexpr auto cells = GridT::LayoutType::tileCells;
+    std::vector<double> values, index;
+    values.reserve(tiles.size() * static_cast<std::size_t>(cells));
+    for (engine::Index t : tiles) {
+      const auto* data = f.tileData(t);
+      values.insert(values.end(), data, data + cells);
+      index.push_back(static_cast<double>(t));
+    }
+    writeNpy(outputs.stage(dir + "/" + name + ".tiles.npy"), {static_cast<std::int64_t>(tiles.size()), cells},
+             values.data());
+    writeNpy(outputs.stage(dir + "/" + name + ".tile_index.npy"), {static_cast<std::int64_t>(tiles.size())},
+             index.data());
+    // JSON has no infinity: +inf (an unreached T) is stored as the string "inf".
+    const double u = static_cast<double>(f.uniformValue());
+    uniforms[name] = std::isfinite(u) ? nlohmann::json(u) : nlohmann::json(u > 0 ? "inf" : "-inf");
+  }
+}
+
+template <class GridT>
+GridT readField(const std::string& dir, const std::string& name, const engine::GridGeometry<GridT::dims>& g,
+                const nlohmann::json& uniforms) {
+  if constexpr (!isTiled<GridT>) {
+    const std::string path = dir + "/" + name + ".npy";
+    NpyArray a = readNpy(path);
+    if (a.shape != npyShape<GridT::dims>(g)) throw IoError(path + ": shape does not match the model's grid");
+    GridT f(g);
+    std::copy(a.values.begin(), a.values.end(), f.data());
+    return f;
+  } else {
+    const std::string tilesPath = dir + "/" + name + ".tiles.npy", indexPath = dir + "/" + name + ".tile_index.npy";
+    double uniform = 0;
+    if (uniforms.contains(name) && uniforms[name].is_number()) {
+      uniform = uniforms[name].get<double>();
+    } else if (uniforms.contains(name) && uniforms[name] == "inf") {
+      uniform = std::numeric_limits<double>::infinity();
+    } else {
+      throw IoError(dir + "/model.json: no uniform value for the tiled field " + name);
+    }
+    GridT f(g, uniform);
+    const NpyArray values = readNpy(tilesPath), index = readNpy(indexPath);
+    constexpr auto cells = GridT::LayoutType::tileCells;
+    if (values.shape.size() != 2 || values.shape[1] != cells || index.shape.size() != 1 || index.shape[0] != values.shape[0]) {
+      throw IoError(tilesPath + ": tiles do not match the model's tile size or its tile index");
+    }
+    for (std::size_t k = 0; k < index.values.size(); ++k) {
+      const double t = index.values[k];
+      if (!(t >= 0 && t < static_cast<double>(f.tileCount()) && t == std::floor(t))) {
+        throw IoError(indexPath + ": tile index " + std::to_string(t) + " is outside the grid");
+      }
+      const auto base = static_cast<engine::Index>(t) << GridT::LayoutType::tileBits;
+      for (engine::Index l = 0; l < cells; ++l) f.set(base + l, values.values[k * static_cast<std::size_t>(cells) + static_cast<std::size_t>(l)]);
+    }
+    return f;
+  }
 }
 
 std::vector<double> jsonNumbers(const nlohmann::json& j, const char* key, std::size_t n, const std::string& file) {
@@ -137,18 +201,24 @@ engine::DenseGrid<std::uint8_t, N> obstacleMask(const ObstacleArgs& args, const 
   return mask;
 }
 
-template <int N>
-void saveModel(StagedOutputs& outputs, const std::string& dir, const fml::FmlModel<N>& model,
-               const std::vector<std::string>& names, const fml::SpeedProfile<N>* speed) {
+template <class GridT>
+void saveModel(StagedOutputs& outputs, const std::string& dir, const fml::FmlModel<GridT::dims, GridT>& model,
+               const std::vector<std::string>& names, const fml::SpeedProfile<GridT::dims>* speed) {
+  constexpr int N = GridT::dims;
   const auto& g = model.geometry();
   const auto shape = npyShape(g);
-  writeNpy(outputs.stage(dir + "/F.npy"), shape, model.velocity().data());
-  writeNpy(outputs.stage(dir + "/F_demo.npy"), shape, model.demoVelocity().data());
-  writeNpy(outputs.stage(dir + "/T.npy"), shape, model.arrival().data());
+  nlohmann::json uniforms = nlohmann::json::object();
+  writeField(outputs, dir, "F", model.velocity(), uniforms);
+  writeField(outputs, dir, "F_demo", model.demoVelocity(), uniforms);
+  writeField(outputs, dir, "T", model.arrival(), uniforms);
   if (speed) writeNpy(outputs.stage(dir + "/speed.npy"), shape, speed->cellSpeeds().data());
   if (model.obstacles()) {
-    std::vector<double> occ(model.obstacles()->values().begin(), model.obstacles()->values().end());
-    writeNpy(outputs.stage(dir + "/obstacles.npy"), shape, occ.data());
+    GridT occ(g, 0.0);
+    const auto& m = *model.obstacles();
+    m.layout().forEachIndex([&](engine::Index i) {
+      if (m.get(i)) occ.set(i, 1.0);
+    });
+    writeField(outputs, dir, "obstacles", occ, uniforms);
   }
   const auto& o = model.options();
   nlohmann::json j;
@@ -156,6 +226,11 @@ void saveModel(StagedOutputs& outputs, const std::string& dir, const fml::FmlMod
   j["version"] = 1;
   j["dims"] = N;
   j["grid"] = shape;
+  j["tiled"] = isTiled<GridT>;
+  if constexpr (isTiled<GridT>) {
+    j["tile_side"] = GridT::LayoutType::tileSide;
+    j["uniform"] = uniforms;
+  }
   j["spacing"] = std::vector<double>(g.spacing().begin(), g.spacing().end());
   j["origin"] = std::vector<double>(g.origin().data(), g.origin().data() + N);
   j["goal"] = std::vector<double>(model.goal().data(), model.goal().data() + N);
@@ -185,10 +260,21 @@ int modelDims(const std::string& dir) {
   return dims;
 }
 
-template <int N>
-StoredModel<N> loadModel(const std::string& dir) {
+bool modelTiled(const std::string& dir) { return readJson(dir + "/model.json").value("tiled", false); }
+
+template <class GridT>
+StoredModel<GridT> loadModel(const std::string& dir) {
+  constexpr int N = GridT::dims;
   const std::string file = dir + "/model.json";
   const nlohmann::json j = readJson(file);
+  if (j.value("tiled", false) != isTiled<GridT>) throw IoError(file + ": the model's grid kind differs");
+  if constexpr (isTiled<GridT>) {
+    if (j.value("tile_side", std::int64_t{0}) != GridT::LayoutType::tileSide) {
+      throw IoError(file + ": tile side " + std::to_string(j.value("tile_side", std::int64_t{0})) + " is not this build's " +
+                    std::to_string(GridT::LayoutType::tileSide));
+    }
+  }
+  const nlohmann::json uniforms = j.value("uniform", nlohmann::json::object());
   const auto shapeV = jsonNumbers(j, "grid", N, file);
   const auto spacingV = jsonNumbers(j, "spacing", N, file);
   const auto originV = jsonNumbers(j, "origin", N, file);
@@ -212,16 +298,19 @@ StoredModel<N> loadModel(const std::string& dir) {
   } catch (const nlohmann::json::exception& e) {
     throw IoError(file + ": " + e.what());
   }
-  std::optional<engine::DenseGrid<std::uint8_t, N>> obstacles;
+  using Model = fml::FmlModel<N, GridT>;
+  std::optional<typename Model::Mask> obstacles;
   if (j.value("obstacles", false)) {
-    const auto occ = readField<N>(dir + "/obstacles.npy", g);
-    engine::DenseGrid<std::uint8_t, N> m(g, 0);
-    for (engine::Index i = 0; i < m.size(); ++i) m[i] = occ[i] != 0.0 ? 1 : 0;
+    const auto occ = readField<GridT>(dir, "obstacles", g, uniforms);
+    typename Model::Mask m(g, 0);
+    m.layout().forEachIndex([&](engine::Index i) {
+      if (occ.get(i) != 0.0) m.set(i, 1);
+    });
     obstacles = std::move(m);
   }
-  auto model = fml::FmlModel<N>::fromFields(readField<N>(dir + "/F_demo.npy", g), readField<N>(dir + "/F.npy", g),
-                                            readField<N>(dir + "/T.npy", g), worldPoint<N>(goalV, "goal"), o,
-                                            std::move(obstacles));
+  auto model = Model::fromFields(readField<GridT>(dir, "F_demo", g, uniforms), readField<GridT>(dir, "F", g, uniforms),
+                                 readField<GridT>(dir, "T", g, uniforms), worldPoint<N>(goalV, "goal"), o,
+                                 std::move(obstacles));
   std::vector<std::string> names;
   if (j.contains("coordinates")) names = j["coordinates"].get<std::vector<std::string>>();
   if (names.size() != static_cast<std::size_t>(N)) {
@@ -233,24 +322,34 @@ StoredModel<N> loadModel(const std::string& dir) {
     }
   }
   std::optional<fml::SpeedProfile<N>> speed;
-  if (j.value("speed", false)) speed.emplace(readField<N>(dir + "/speed.npy", g));
-  return StoredModel<N>{std::move(model), std::move(names), std::move(speed)};
+  if (j.value("speed", false)) speed.emplace(readField<engine::DenseGrid<double, N>>(dir, "speed", g, uniforms));
+  return StoredModel<GridT>{std::move(model), std::move(names), std::move(speed)};
 }
 
-Figure fmlFigure(const fml::FmlModel<2>& model, const fml::Experience<2>* experience,
+// Values in C order over the grid's cells, whatever the grid's index scheme.
+template <class GridT>
+std::vector<double> cOrder(const GridT& grid) {
+  const engine::DenseLayout<GridT::dims> dense(grid.geometry());
+  std::vector<double> out(static_cast<std::size_t>(dense.indexSpace()));
+  for (engine::Index i = 0; i < dense.indexSpace(); ++i) {
+    out[static_cast<std::size_t>(i)] = static_cast<double>(grid.get(grid.layout().indexOf(dense.cellOf(i))));
+  }
+  return out;
+}
+
+template <class GridT>
+Figure fmlFigure(const fml::FmlModel<2, GridT>& model, const fml::Experience<2>* experience,
                  const std::vector<std::vector<engine::WorldPoint<2>>>& highlighted, int lattice) {
   const auto& g = model.geometry();
   const std::int64_t rows = g.extent(0), cols = g.extent(1);
   const int ppc = static_cast<int>(std::max<std::int64_t>(1, 900 / std::max(rows, cols)));
   Figure fig(rows, cols, ppc, g.origin()[0], g.origin()[1], g.spacing()[0], g.spacing()[1]);
-  const auto& f = model.velocity().values();
-  fig.drawScalar(std::vector<double>(f.begin(), f.end()), 0.0, 1.0);
+  fig.drawScalar(cOrder(model.velocity()), 0.0, 1.0);
   if (model.obstacles()) {
-    const auto& m = model.obstacles()->values();
+    const auto m = cOrder(*model.obstacles());
     fig.drawObstacles(std::vector<std::uint8_t>(m.begin(), m.end()));
   }
-  const auto& t = model.arrival().values();
-  fig.drawContours(std::vector<double>(t.begin(), t.end()), 20, colours::blue);
+  if (model.options().fullArrival) fig.drawContours(cOrder(model.arrival()), 20, colours::blue);
   auto toPixels = [](const std::vector<engine::WorldPoint<2>>& path) {
     std::vector<std::array<double, 2>> out;
     for (const auto& p : path) out.push_back({p[0], p[1]});
@@ -270,6 +369,11 @@ Figure fmlFigure(const fml::FmlModel<2>& model, const fml::Experience<2>* experi
   fig.drawMarker({model.goal()[0], model.goal()[1]}, colours::red, 4);
   return fig;
 }
+
+template Figure fmlFigure<engine::DenseGrid2d>(const fml::FmlModel<2, engine::DenseGrid2d>&, const fml::Experience<2>*,
+                                               const std::vector<std::vector<engine::WorldPoint<2>>>&, int);
+template Figure fmlFigure<engine::TiledGrid2d>(const fml::FmlModel<2, engine::TiledGrid2d>&, const fml::Experience<2>*,
+                                               const std::vector<std::vector<engine::WorldPoint<2>>>&, int);
 
 void writePathsCsv(const std::string& path, const std::vector<std::string>& names,
                    const std::vector<std::vector<std::vector<double>>>& paths,
@@ -293,9 +397,14 @@ void writePathsCsv(const std::string& path, const std::vector<std::string>& name
 
 #define EIKON_APPS_FML_IO(N)                                                                                     \
   template engine::DenseGrid<std::uint8_t, N> obstacleMask<N>(const ObstacleArgs&, const engine::GridGeometry<N>&); \
-  template void saveModel<N>(StagedOutputs&, const std::string&, const fml::FmlModel<N>&,                       \
-                             const std::vector<std::string>&, const fml::SpeedProfile<N>*);                     \
-  template StoredModel<N> loadModel<N>(const std::string&);
+  template void saveModel<engine::DenseGrid<double, N>>(StagedOutputs&, const std::string&,                        \
+                                                        const fml::FmlModel<N, engine::DenseGrid<double, N>>&,     \
+                                                        const std::vector<std::string>&, const fml::SpeedProfile<N>*); \
+  template void saveModel<engine::TiledGrid<double, N>>(StagedOutputs&, const std::string&,                        \
+                                                        const fml::FmlModel<N, engine::TiledGrid<double, N>>&,     \
+                                                        const std::vector<std::string>&, const fml::SpeedProfile<N>*); \
+  template StoredModel<engine::DenseGrid<double, N>> loadModel<engine::DenseGrid<double, N>>(const std::string&); \
+  template StoredModel<engine::TiledGrid<double, N>> loadModel<engine::TiledGrid<double, N>>(const std::string&);
 EIKON_APPS_FML_IO(2)
 EIKON_APPS_FML_IO(3)
 EIKON_APPS_FML_IO(4)

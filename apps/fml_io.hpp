@@ -25,29 +25,33 @@ template <int N>
 engine::DenseGrid<std::uint8_t, N> obstacleMask(const ObstacleArgs& args, const engine::GridGeometry<N>& g);
 
 /// What a model directory holds besides the fields.
-template <int N>
+template <class GridT>
 struct StoredModel {
-  fml::FmlModel<N> model;
+  fml::FmlModel<GridT::dims, GridT> model;
   std::vector<std::string> names;
-  std::optional<fml::SpeedProfile<N>> speed;
+  std::optional<fml::SpeedProfile<GridT::dims>> speed;
 };
 
-/// Writes model.json, F.npy, F_demo.npy, T.npy (+ speed.npy, obstacles.npy) as
-/// staged outputs of @p outputs.
+/// Writes model.json and the fields F, F_demo, T (+ obstacles, speed) as staged
+/// outputs: .npy of the grid's shape for dense models, the allocated tiles for
+/// tiled ones (NAME.tiles.npy, NAME.tile_index.npy).
 class StagedOutputs;
-template <int N>
-void saveModel(StagedOutputs& outputs, const std::string& dir, const fml::FmlModel<N>& model,
-               const std::vector<std::string>& names, const fml::SpeedProfile<N>* speed);
+template <class GridT>
+void saveModel(StagedOutputs& outputs, const std::string& dir, const fml::FmlModel<GridT::dims, GridT>& model,
+               const std::vector<std::string>& names, const fml::SpeedProfile<GridT::dims>* speed);
 
 /// The dimension stored in DIR/model.json; throws eikon::IoError.
 int modelDims(const std::string& dir);
+/// Whether DIR/model.json describes a tiled model.
+bool modelTiled(const std::string& dir);
 
-template <int N>
-StoredModel<N> loadModel(const std::string& dir);
+template <class GridT>
+StoredModel<GridT> loadModel(const std::string& dir);
 
 /// A 2-D figure like the FML paper's Fig. 3/4: velocity in grey, T contours,
 /// demonstrations, streamlines from a lattice of starts, the goal.
-Figure fmlFigure(const fml::FmlModel<2>& model, const fml::Experience<2>* experience,
+template <class GridT>
+Figure fmlFigure(const fml::FmlModel<2, GridT>& model, const fml::Experience<2>* experience,
                  const std::vector<std::vector<engine::WorldPoint<2>>>& highlighted, int lattice = 7);
 
 /// Path rows "start,step,[t,]<names>".

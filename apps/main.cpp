@@ -96,6 +96,8 @@ int main(int argc, char** argv) {
   learnCmd->add_option("--solver", learn.solver, "Solver for both waves (see `eikon solvers`)")->capture_default_str();
   learnCmd->add_option("--param", learn.params, "Solver parameter key=value (repeatable)");
   learnCmd->add_option("--threads", learn.threads, "Threads for parallel solvers (0: OpenMP default)");
+  learnCmd->add_flag("--tiled", learn.tiled, "Tiled grids: F stored only where it differs from sat; fields written "
+                                             "as their allocated tiles");
   learnCmd->add_option("--out", learn.out, "Model directory (model.json, F.npy, F_demo.npy, T.npy, figure.png)")
       ->required();
   learnCmd->add_flag("--json", learn.json, "Print one JSON object (seconds, cells, goal, ...)");

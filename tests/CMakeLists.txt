@@ -120,6 +120,17 @@ eikon_cli_test("learn 4-D from CSV" ARGS learn --demos ${_data}/demos_4d.csv --g
   --threads 2 --out ${_cli_out}/model4 --json STDOUT_REGEX "\"dims\":4")
 eikon_cli_test("reproduce in 4-D reaches the goal"
   ARGS reproduce --model ${_cli_out}/model4 --from 1,-0.5,0.4,0.5 --json STDOUT_REGEX "\"reached\":1,")
+eikon_cli_test("learn --tiled in 4-D stores F in the tube's tiles and writes the fields as tiles"
+  ARGS learn --tiled --demos ${_data}/demos_4d.csv --grid 24x24x24x24 --aoi 3 --out ${_cli_out}/model4t --json
+  JSON_KEYS f_allocated_tiles t_allocated_tiles total_tiles PRESENT_FILE ${_cli_out}/model4t/T.tiles.npy)
+eikon_cli_test("reproduce from a tiled 4-D model reaches the goal"
+  ARGS reproduce --model ${_cli_out}/model4t --from 1,-0.5,0.4,0.5 --json STDOUT_REGEX "\"reached\":1,")
+eikon_cli_test("error: --dt on a tiled model" ARGS reproduce --model ${_cli_out}/model4t --from 1,-0.5,0.4,0.5 --dt 0.1
+  EXPECT_CODE 2 STDERR_REGEX "^eikon: error: --dt needs a learned speed")
+set_tests_properties("cli: learn --tiled in 4-D stores F in the tube's tiles and writes the fields as tiles"
+  PROPERTIES FIXTURES_SETUP model4t)
+set_tests_properties("cli: reproduce from a tiled 4-D model reaches the goal" "cli: error: --dt on a tiled model"
+  PROPERTIES FIXTURES_REQUIRED model4t)
 set_tests_properties("cli: learn 2-D from CSV writes the model and its figure" PROPERTIES FIXTURES_SETUP model2)
 set_tests_properties("cli: learn 4-D from CSV" PROPERTIES FIXTURES_SETUP model4)
 set_tests_properties("cli: reproduce from a starts file, time-parametrised, reaches the goal from every start"
