@@ -20,6 +20,10 @@ if(EIKON_BUILD_BENCHMARKS)
   target_link_libraries(fmm_heaps PRIVATE eikon::solvers)
   eikon_target_options(fmm_heaps)
 
+  add_executable(tiled_overhead tiled_overhead.cpp)
+  target_link_libraries(tiled_overhead PRIVATE eikon::solvers)
+  eikon_target_options(tiled_overhead)
+
   add_executable(fml_learn fml_learn.cpp)
   target_link_libraries(fml_learn PRIVATE eikon::fml)
   eikon_target_options(fml_learn)

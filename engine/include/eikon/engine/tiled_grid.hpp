@@ -41,10 +41,9 @@ class TiledGrid {
 
   /// @throw eikon::ResourceError if even the tile table does not fit in memory.
   explicit TiledGrid(const LayoutType& layout, const T& initial = T{}) : layout_(layout), uniform_(initial) {
-    checkAllocation(static_cast<double>(layout_.tileCount()) * sizeof(std::atomic<T*>),
+    checkAllocation(static_cast<double>(layout_.tileCount()) * sizeof(T*),
                     "the tile table of a " + shapeString<N>(layout_.shape()) + " tiled grid");
-    tiles_ = std::make_unique<std::atomic<T*>[]>(static_cast<std::size_t>(layout_.tileCount()));
-    for (Index t = 0; t < layout_.tileCount(); ++t) tiles_[t].store(nullptr, std::memory_order_relaxed);
+    tiles_ = std::make_unique<T*[]>(static_cast<std::size_t>(layout_.tileCount()));  // all nullptr
   }
 
   TiledGrid(const TiledGrid& other) : TiledGrid(other.layout_, other.uniform_) { copyTiles(other); }
@@ -57,7 +56,8 @@ class TiledGrid {
   }
   TiledGrid(TiledGrid&& other) noexcept
       : layout_(other.layout_), uniform_(other.uniform_), tiles_(std::move(other.tiles_)),
-        allocated_(other.allocated_.load()), chunks_(std::move(other.chunks_)), chunkUsed_(other.chunkUsed_) {
+        allocated_(other.allocated_.load()), chunks_(std::move(other.chunks_)),
+        spareChunks_(std::move(other.spareChunks_)), chunkUsed_(other.chunkUsed_) {
     other.allocated_ = 0;
     other.chunkUsed_ = 0;
   }
@@ -69,6 +69,7 @@ class TiledGrid {
       tiles_ = std::move(other.tiles_);
       allocated_ = other.allocated_.load();
       chunks_ = std::move(other.chunks_);
+      spareChunks_ = std::move(other.spareChunks_);
       chunkUsed_ = other.chunkUsed_;
       other.allocated_ = 0;
       other.chunkUsed_ = 0;
@@ -82,13 +83,13 @@ class TiledGrid {
   Index size() const { return layout_.indexSpace(); }
 
   T get(Index i) const {
-    const T* tile = tiles_[i >> LayoutType::tileBits].load(std::memory_order_acquire);
+    const T* tile = tiles_[i >> LayoutType::tileBits];
     return tile ? tile[i & (LayoutType::tileCells - 1)] : uniform_;
   }
 
   void set(Index i, const T& v) {
     const Index t = i >> LayoutType::tileBits;
-    T* tile = tiles_[t].load(std::memory_order_acquire);
+    T* tile = tiles_[t];
     if (!tile) {
       if constexpr (std::equality_comparable<T>) {
         if (v == uniform_) return;  // writing the uniform value changes nothing
@@ -101,9 +102,15 @@ class TiledGrid {
   T get(const Coord<N>& cell) const { return get(layout_.indexOf(cell)); }
   void set(const Coord<N>& cell, const T& v) { set(layout_.indexOf(cell), v); }
 
-  /// Every cell becomes @p v; every tile is released.
+  /// Every cell becomes @p v; every tile is released. The memory of released
+  /// tiles is kept for the tiles allocated next (a solver's scratch grid is
+  /// filled before every solve), and freed with the grid.
   void fill(const T& v) {
-    release();
+    if (tiles_) std::fill(tiles_.get(), tiles_.get() + layout_.tileCount(), nullptr);
+    allocated_ = 0;
+    spareChunks_.insert(spareChunks_.end(), std::make_move_iterator(chunks_.begin()), std::make_move_iterator(chunks_.end()));
+    chunks_.clear();
+    chunkUsed_ = 0;
     uniform_ = v;
   }
 
@@ -111,7 +118,7 @@ class TiledGrid {
   const T& uniformValue() const { return uniform_; }
   Index tileCount() const { return layout_.tileCount(); }
   Index allocatedTiles() const { return allocated_.load(std::memory_order_relaxed); }
-  bool isAllocated(Index tile) const { return tiles_[tile].load(std::memory_order_acquire) != nullptr; }
+  bool isAllocated(Index tile) const { return tiles_[tile] != nullptr; }
   /// The allocated tiles, in index order: the work list of a parallel loop.
   std::vector<Index> allocatedTileList() const {
     std::vector<Index> list;
@@ -121,12 +128,12 @@ class TiledGrid {
     return list;
   }
   /// Values of an allocated tile (B^N, row-major inside the tile), or nullptr.
-  const T* tileData(Index tile) const { return tiles_[tile].load(std::memory_order_acquire); }
+  const T* tileData(Index tile) const { return tiles_[tile]; }
 
   /// Bytes held: the allocated tiles' chunks and the tile table.
   std::size_t bytes() const {
-    return chunks_.size() * static_cast<std::size_t>(chunkTiles * LayoutType::tileCells) * sizeof(T) +
-           static_cast<std::size_t>(layout_.tileCount()) * sizeof(std::atomic<T*>);
+    return (chunks_.size() + spareChunks_.size()) * static_cast<std::size_t>(chunkTiles * LayoutType::tileCells) * sizeof(T) +
+           static_cast<std::size_t>(layout_.tileCount()) * sizeof(T*);
   }
 
   void swap(TiledGrid& other) noexcept {
@@ -134,6 +141,7 @@ class TiledGrid {
     std::swap(uniform_, other.uniform_);
     std::swap(tiles_, other.tiles_);
     std::swap(chunks_, other.chunks_);
+    std::swap(spareChunks_, other.spareChunks_);
     std::swap(chunkUsed_, other.chunkUsed_);
     const Index a = allocated_.load();
     allocated_ = other.allocated_.load();
@@ -148,7 +156,12 @@ class TiledGrid {
   T* takeSlot() {
     std::lock_guard<std::mutex> lock(chunkMutex_);
     if (chunkUsed_ == chunkTiles || chunks_.empty()) {
-      chunks_.emplace_back(new T[static_cast<std::size_t>(chunkTiles * LayoutType::tileCells)]);  // filled per tile
+      if (!spareChunks_.empty()) {
+        chunks_.push_back(std::move(spareChunks_.back()));
+        spareChunks_.pop_back();
+      } else {
+        chunks_.emplace_back(new T[static_cast<std::size_t>(chunkTiles * LayoutType::tileCells)]);  // filled per tile
+      }
       chunkUsed_ = 0;
     }
     return chunks_.back().get() + (chunkUsed_++) * LayoutType::tileCells;
@@ -158,7 +171,7 @@ class TiledGrid {
     T* fresh = takeSlot();
     std::fill(fresh, fresh + LayoutType::tileCells, uniform_);
     T* expected = nullptr;
-    if (tiles_[t].compare_exchange_strong(expected, fresh, std::memory_order_acq_rel)) {
+    if (std::atomic_ref<T*>(tiles_[t]).compare_exchange_strong(expected, fresh, std::memory_order_acq_rel)) {
       allocated_.fetch_add(1, std::memory_order_relaxed);
       return fresh;
     }
@@ -176,19 +189,26 @@ class TiledGrid {
 
   void release() {
     if (tiles_) {
-      for (Index t = 0; t < layout_.tileCount(); ++t) tiles_[t].store(nullptr, std::memory_order_relaxed);
+      std::fill(tiles_.get(), tiles_.get() + layout_.tileCount(), nullptr);
     }
     chunks_.clear();
+    spareChunks_.clear();
     chunkUsed_ = 0;
     allocated_ = 0;
   }
 
   LayoutType layout_;
   T uniform_;
-  std::unique_ptr<std::atomic<T*>[]> tiles_;
+  // Plain pointers: reads are ordinary loads (the hot path of every solver);
+  // only allocation is atomic (a compare-exchange through std::atomic_ref).
+  // A reader needs no stronger ordering than the solver's own: a parallel
+  // solver reads a cell another thread wrote only after a barrier, which also
+  // publishes that cell's tile.
+  std::unique_ptr<T*[]> tiles_;
   std::atomic<Index> allocated_{0};
   std::mutex chunkMutex_;
   std::vector<std::unique_ptr<T[]>> chunks_;
+  std::vector<std::unique_ptr<T[]>> spareChunks_;  // released by fill(), reused first
   Index chunkUsed_ = 0;
 };
 
