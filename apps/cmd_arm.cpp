@@ -10,6 +10,8 @@
 #include "eikon/engine/memory.hpp"
 #include "eikon/error.hpp"
 #include "eikon/fml/fml_model.hpp"
+#include "eikon/fml/split_mix.hpp"
+#include "fml_io.hpp"
 
 #include <nlohmann/json.hpp>
 #include <sys/resource.h>
@@ -39,18 +41,12 @@ std::size_t peakRss() {
 // A reproducible sequence of collision-free start configurations.
 std::vector<PlanarArm::Joints> randomStarts(const PlanarArm& arm, int count, double margin) {
   std::vector<PlanarArm::Joints> out;
-  std::uint64_t state = 12345;
-  auto next = [&] {
-    std::uint64_t z = (state += 0x9E3779B97F4A7C15ull);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    return static_cast<double>((z ^ (z >> 31)) >> 11) * 0x1.0p-53;  // [0, 1)
-  };
+  fml::SplitMix64 rnd(12345);
   const auto lo = PlanarArm::lower(), hi = PlanarArm::upper();
   while (static_cast<int>(out.size()) < count) {
     PlanarArm::Joints q;
     // Inside the box by a cell or two, where the interpolation is defined.
-    for (int a = 0; a < 4; ++a) q[a] = lo[a] + (0.05 + 0.9 * next()) * (hi[a] - lo[a]);
+    for (int a = 0; a < 4; ++a) q[a] = lo[a] + (0.05 + 0.9 * rnd.unit()) * (hi[a] - lo[a]);
     if (!arm.collides(q, margin)) out.push_back(q);
   }
   return out;
@@ -193,11 +189,7 @@ int armIn(const ArmArgs& args) {
                         {"reproduce_seconds", reproduceSeconds},
                         {"total_seconds", totalSeconds},
                         {"rss_peak_bytes", peakRss()}};
-    if constexpr (tiled) {
-      j["f_allocated_tiles"] = model.velocity().allocatedTiles();
-      j["t_allocated_tiles"] = model.arrival().allocatedTiles();
-      j["total_tiles"] = model.velocity().tileCount();
-    }
+    addTileCounts(j, model);
     std::cout << j.dump() << "\n";
   } else {
     std::printf("4-link arm, joint space %d^4 = %lld cells (%s), %.1f %% of it in collision\n", args.grid,

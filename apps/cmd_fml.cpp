@@ -149,11 +149,7 @@ int learnImpl(const LearnArgs& args, const DemoSet& set) {
                         {"status", solvers::toString(r.secondWave.status)},
                         {"tiled", tiled},
                         {"out", args.out}};
-    if constexpr (tiled) {
-      j["f_allocated_tiles"] = model.velocity().allocatedTiles();
-      j["t_allocated_tiles"] = model.arrival().allocatedTiles();
-      j["total_tiles"] = model.velocity().tileCount();
-    }
+    addTileCounts(j, model);
     std::cout << j.dump() << "\n";
   } else {
     std::printf("learned %zu demonstrations on %s cells (%lld in the tube) in %.2f ms; model in %s\n", experience.size(),

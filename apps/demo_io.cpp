@@ -41,6 +41,24 @@ double parseNumber(const std::string& text, const std::string& where) {
   return v;
 }
 
+// Calls fn(fields, where) for every non-empty row after the header, each
+// checked to have as many fields as the header.
+template <class FnT>
+void forEachCsvRow(std::istream& in, std::size_t& lineNo, const std::string& path, std::size_t columns, FnT&& fn) {
+  std::string line;
+  while (std::getline(in, line)) {
+    ++lineNo;
+    const std::vector<std::string> fields = splitCsv(line);
+    if (fields.empty()) continue;
+    const std::string where = path + ":" + std::to_string(lineNo);
+    if (fields.size() != columns) {
+      throw InvalidArgument(where + ": " + std::to_string(fields.size()) + " fields, the header has " +
+                            std::to_string(columns));
+    }
+    fn(fields, where);
+  }
+}
+
 std::ifstream openText(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw IoError("cannot open " + path);
@@ -85,15 +103,7 @@ DemoSet readDemosCsv(const std::string& path) {
   set.dims = static_cast<int>(set.names.size());
   if (set.dims > 4) throw InvalidArgument(path + ": " + std::to_string(set.dims) + " coordinates; eikon learns in 2 to 4");
   std::map<std::string, std::size_t> index;
-  while (std::getline(in, line)) {
-    ++lineNo;
-    const std::vector<std::string> fields = splitCsv(line);
-    if (fields.empty()) continue;
-    const std::string where = path + ":" + std::to_string(lineNo);
-    if (fields.size() != header.size()) {
-      throw InvalidArgument(where + ": " + std::to_string(fields.size()) + " fields, the header has " +
-                            std::to_string(header.size()));
-    }
+  forEachCsvRow(in, lineNo, path, header.size(), [&](const std::vector<std::string>& fields, const std::string& where) {
     if (fields[0].empty()) throw InvalidArgument(where + ": empty demo label");
     auto [it, added] = index.try_emplace(fields[0], set.demos.size());
     if (added) set.demos.emplace_back();
@@ -102,7 +112,7 @@ DemoSet readDemosCsv(const std::string& path) {
     std::vector<double> p;
     for (int a = 0; a < set.dims; ++a) p.push_back(parseNumber(fields[static_cast<std::size_t>(a) + 2], where));
     demo.points.push_back(std::move(p));
-  }
+  });
   if (set.demos.empty()) throw InvalidArgument(path + ": no demonstration rows after the header");
   return set;
 }
@@ -228,19 +238,11 @@ std::vector<std::vector<double>> readPointsCsv(const std::string& path, std::vec
   }
   if (names) *names = header;
   std::vector<std::vector<double>> rows;
-  while (std::getline(in, line)) {
-    ++lineNo;
-    const std::vector<std::string> fields = splitCsv(line);
-    if (fields.empty()) continue;
-    const std::string where = path + ":" + std::to_string(lineNo);
-    if (fields.size() != header.size()) {
-      throw InvalidArgument(where + ": " + std::to_string(fields.size()) + " fields, the header has " +
-                            std::to_string(header.size()));
-    }
+  forEachCsvRow(in, lineNo, path, header.size(), [&](const std::vector<std::string>& fields, const std::string& where) {
     std::vector<double> row;
     for (const std::string& f : fields) row.push_back(parseNumber(f, where));
     rows.push_back(std::move(row));
-  }
+  });
   if (rows.empty()) throw InvalidArgument(path + ": no points after the header");
   return rows;
 }

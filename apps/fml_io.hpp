@@ -7,6 +7,7 @@
 #include "figure.hpp"
 
 #include <optional>
+#include <type_traits>
 #include <string>
 #include <vector>
 
@@ -53,6 +54,17 @@ StoredModel<GridT> loadModel(const std::string& dir);
 template <class GridT>
 Figure fmlFigure(const fml::FmlModel<2, GridT>& model, const fml::Experience<2>* experience,
                  const std::vector<std::vector<engine::WorldPoint<2>>>& highlighted, int lattice = 7);
+
+/// For a tiled model: f_allocated_tiles, t_allocated_tiles and total_tiles.
+template <class JsonT, class ModelT>
+void addTileCounts(JsonT& j, const ModelT& model) {
+  using Grid = typename ModelT::Grid;
+  if constexpr (!std::is_same_v<Grid, engine::DenseGrid<typename Grid::value_type, Grid::dims>>) {
+    j["f_allocated_tiles"] = model.velocity().allocatedTiles();
+    j["t_allocated_tiles"] = model.arrival().allocatedTiles();
+    j["total_tiles"] = model.velocity().tileCount();
+  }
+}
 
 /// Path rows "start,step,[t,]<names>".
 void writePathsCsv(const std::string& path, const std::vector<std::string>& names,

@@ -1,6 +1,7 @@
 #include "planar_arm.hpp"
 
 #include "eikon/error.hpp"
+#include "eikon/fml/split_mix.hpp"
 
 #include <Eigen/Dense>
 
@@ -18,22 +19,6 @@ double segmentPointDistance(const PlanarArm::Point& a, const PlanarArm::Point& b
   t = std::clamp(t, 0.0, 1.0);
   return std::hypot(a[0] + t * dx - px, a[1] + t * dy - py);
 }
-
-// splitmix64, as in fml::syntheticDemonstrations: portable and deterministic.
-class Sequence {
- public:
-  explicit Sequence(std::uint64_t seed) : state_(seed) {}
-  double uniform() {
-    std::uint64_t z = (state_ += 0x9E3779B97F4A7C15ull);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    z ^= z >> 31;
-    return static_cast<double>(z >> 11) * 0x1.0p-52 - 1.0;
-  }
-
- private:
-  std::uint64_t state_;
-};
 
 }  // namespace
 
@@ -120,7 +105,7 @@ ArmScene makeArmScene(int count, std::uint64_t seed) {
   if (count < 1) throw InvalidArgument("the arm example needs at least one demonstration");
   // Two discs beside the demonstrated motion: new starts elsewhere must go around them.
   PlanarArm arm({0.35, 0.3, 0.2, 0.15}, {{0.78, 0.52, 0.1}, {-0.5, -0.42, 0.12}});
-  Sequence rnd(seed);
+  fml::SplitMix64 rnd(seed);
   const PlanarArm::Joints goalSeed(1.9, 0.7, 0.6, 0.3);
   const PlanarArm::Joints goal = arm.solveIk({-0.35, 0.6}, goalSeed);
   std::vector<fml::Demonstration<4>> demos;
@@ -128,13 +113,13 @@ ArmScene makeArmScene(int count, std::uint64_t seed) {
   while (static_cast<int>(demos.size()) < count) {
     if (++attempts > 50 * count) throw Error("could not generate collision-free arm demonstrations");
     // Starts below-right of the base, reaching up and left past the discs.
-    const PlanarArm::Joints q0 = arm.solveIk({0.6 + 0.05 * rnd.uniform(), -0.35 + 0.05 * rnd.uniform()},
+    const PlanarArm::Joints q0 = arm.solveIk({0.6 + 0.05 * rnd.symmetric(), -0.35 + 0.05 * rnd.symmetric()},
                                              PlanarArm::Joints(-0.7, 0.5, 0.4, 0.2));
-    const PlanarArm::Point via{0.5 + 0.05 * rnd.uniform(), 0.4 + 0.05 * rnd.uniform()};
+    const PlanarArm::Point via{0.5 + 0.05 * rnd.symmetric(), 0.4 + 0.05 * rnd.symmetric()};
     auto path = arm.reach(q0, via, goal, 300);
     // Smooth noise, none at the ends.
     std::array<double, 4> amp;
-    for (double& x : amp) x = 0.04 * rnd.uniform();
+    for (double& x : amp) x = 0.04 * rnd.symmetric();
     fml::Demonstration<4> demo;
     bool free = true;
     for (std::size_t k = 0; k < path.size(); ++k) {

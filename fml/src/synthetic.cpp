@@ -1,6 +1,7 @@
 #include "eikon/fml/synthetic.hpp"
 
 #include "eikon/error.hpp"
+#include "eikon/fml/split_mix.hpp"
 
 #include <array>
 #include <cmath>
@@ -9,25 +10,6 @@
 
 namespace eikon::fml {
 
-namespace {
-
-// splitmix64: the same sequence on every platform, unlike std:: distributions.
-class Sequence {
- public:
-  explicit Sequence(std::uint64_t seed) : state_(seed) {}
-  double uniform() {  // in [-1, 1)
-    std::uint64_t z = (state_ += 0x9E3779B97F4A7C15ull);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    z ^= z >> 31;
-    return static_cast<double>(z >> 11) * 0x1.0p-52 - 1.0;
-  }
-
- private:
-  std::uint64_t state_;
-};
-
-}  // namespace
 
 template <int N>
 Experience<N> syntheticDemonstrations(int count, int samples, std::uint64_t seed) {
@@ -35,20 +17,20 @@ Experience<N> syntheticDemonstrations(int count, int samples, std::uint64_t seed
   if (samples < 2) {
     throw InvalidArgument("synthetic demonstrations: samples must be at least 2, got " + std::to_string(samples));
   }
-  Sequence rnd(seed);
+  SplitMix64 rnd(seed);
   std::vector<Demonstration<N>> demos;
   for (int d = 0; d < count; ++d) {
     engine::WorldPoint<N> start;
-    start[0] = -40.0 + 3.0 * rnd.uniform();
-    start[1] = 30.0 + 3.0 * rnd.uniform();
-    for (int a = 2; a < N; ++a) start[a] = 20.0 + 3.0 * rnd.uniform();
-    const double bend = 12.0 + 2.0 * rnd.uniform();
-    const double phase = 0.2 * rnd.uniform();
+    start[0] = -40.0 + 3.0 * rnd.symmetric();
+    start[1] = 30.0 + 3.0 * rnd.symmetric();
+    for (int a = 2; a < N; ++a) start[a] = 20.0 + 3.0 * rnd.symmetric();
+    const double bend = 12.0 + 2.0 * rnd.symmetric();
+    const double phase = 0.2 * rnd.symmetric();
     // Smooth, demonstration-specific wobble (a hand is not jittery): a few
     // low harmonics per axis, vanishing at both ends.
     std::array<std::array<double, 3>, N> wobble;
     for (auto& axis : wobble) {
-      for (double& amplitude : axis) amplitude = 0.8 * rnd.uniform();
+      for (double& amplitude : axis) amplitude = 0.8 * rnd.symmetric();
     }
     Demonstration<N> demo;
     for (int k = 0; k < samples; ++k) {
