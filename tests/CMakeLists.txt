@@ -177,6 +177,17 @@ eikon_cli_test("error: reproduce start of the wrong dimension" ARGS reproduce --
   EXPECT_CODE 2 STDERR_REGEX "^eikon: error: --from 1,2,3 has 3 coordinates; the model is 2-D")
 set_tests_properties("cli: error: reproduce without a start" "cli: error: reproduce start of the wrong dimension"
   PROPERTIES FIXTURES_REQUIRED model2)
+eikon_cli_test("error: lasa without its data folder" ARGS lasa --data /nonexistent/lasa --out ${_cli_out}/bad-lasa
+  EXPECT_CODE 2 STDERR_REGEX "^eikon: error: LASA data folder /nonexistent/lasa not found"
+  ABSENT_FILE ${_cli_out}/bad-lasa/summary.csv)
+eikon_cli_test("error: arm grid out of range" ARGS arm --grid 4
+  EXPECT_CODE 2 STDERR_REGEX "^eikon: error: --grid must be 8 to 256 cells per joint")
+eikon_cli_model_error("unknown variant" "--variant must be 'paper' or 'authors'"
+  learn --demos ${_data}/demos_2d.csv --grid 60x50 --aoi 5 --variant foo)
+eikon_cli_model_error("the authors' variant on a tiled grid" "needs a dense grid"
+  learn --tiled --demos ${_data}/demos_2d.csv --grid 60x50 --aoi 5 --variant authors --ball 10,10:2)
+eikon_cli_model_error("malformed obstacle box" "obstacle box '1,2' needs the form A:B"
+  learn --demos ${_data}/demos_2d.csv --grid 60x50 --aoi 5 --box 1,2)
 eikon_cli_test("error: plan with the goal in a wall"
   ARGS plan --map ${_data}/map_wall.png --start 5,5 --goal 31,30 --out ${_cli_out}/bad-plan
   EXPECT_CODE 2 STDERR_REGEX "^eikon: error: goal .31, 30. lies in an obstacle" ABSENT_FILE ${_cli_out}/bad-plan/path.csv)
