@@ -118,7 +118,16 @@ int armIn(const ArmArgs& args) {
   }
   const auto tReproduce = Clock::now();
   std::vector<fml::Reproduction<4>> paths;
-  for (const auto& q : starts) paths.push_back(model.reproduce(q));
+  double touched = 0.0;  // per-query mode: mean fraction of tiles (cells, dense) a query's wave touched
+  for (const auto& q : starts) {
+    if (args.perQuery) {
+      fml::QueryReport qr;
+      paths.push_back(model.query(q, {}, &qr));
+      touched += qr.touchedFraction / static_cast<double>(starts.size());
+    } else {
+      paths.push_back(model.reproduce(q));
+    }
+  }
   const double reproduceSeconds = secondsSince(tReproduce);
   int reached = 0, collisionFree = 0;
   for (const auto& r : paths) {
@@ -184,6 +193,7 @@ int armIn(const ArmArgs& args) {
                         {"tiled", tiled},
                         {"starts", args.starts},
                         {"starts_cut_off", cutOff},
+                        {"query_touched_fraction", touched},
                         {"reached", reached},
                         {"collision_free", collisionFree},
                         {"reproduce_seconds", reproduceSeconds},
@@ -203,6 +213,7 @@ int armIn(const ArmArgs& args) {
     }
     std::printf("  reproduce   %d of %d new starts reached the goal, %d collision-free, in %.2f s\n", reached, args.starts,
                 collisionFree, reproduceSeconds);
+    if (args.perQuery) std::printf("              each query's own wave touched %.1f %% of the grid on average\n", 100 * touched);
     if (cutOff > 0) std::printf("              (%d random starts in free regions cut off from the goal were replaced)\n", cutOff);
     for (std::size_t k = 0; k < paths.size(); ++k) {
       if (!paths[k].reached()) std::printf("              start %zu: %s\n", k, std::string(fml::toString(paths[k].status)).c_str());
