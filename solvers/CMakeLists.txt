@@ -1,3 +1,4 @@
 eikon_add_library(solvers
-  SOURCES src/param_set.cpp src/registry.cpp src/builtin_solvers.cpp
+  SOURCES src/param_set.cpp src/registry.cpp src/builtin_solvers.cpp src/instances_2d.cpp src/instances_3d.cpp
+          src/instances_4d.cpp
   PUBLIC_LINK eikon::engine Boost::headers OpenMP::OpenMP_CXX)

@@ -1,8 +1,4 @@
-#include "eikon/solvers/fim_solver.hpp"
-#include "eikon/solvers/fmm_solver.hpp"
-#include "eikon/solvers/registry.hpp"
-#include "eikon/solvers/sweeping_solver.hpp"
-#include "eikon/solvers/ufmm_solver.hpp"
+#include "builtin_instances.hpp"
 
 namespace eikon::solvers {
 
