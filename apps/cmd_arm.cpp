@@ -190,6 +190,8 @@ int armIn(const ArmArgs& args) {
                         {"first_wave_seconds", rep.firstWaveSeconds},
                         {"obstacle_merge_seconds", rep.obstacleSeconds},
                         {"second_wave_seconds", rep.secondWaveSeconds},
+                        {"second_wave_iterations", rep.secondWave.iterations},
+                        {"second_wave_updates", rep.secondWave.updates},
                         {"tiled", tiled},
                         {"starts", args.starts},
                         {"starts_cut_off", cutOff},

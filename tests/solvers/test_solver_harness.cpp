@@ -436,6 +436,25 @@ TEST_CASE("Every early-stopping solver honours targets, arrival limits and time 
       }
       checkFinalValues(s.arrival);
     }
+    DYNAMIC_SECTION(name << ": arrival limit just below the largest arrival") {
+      // The last cells are left over in the last queue entries (ufmm: the
+      // bucket straddling the limit), so the queue empties without the limit
+      // check at its head ever firing: the solve must still say it stopped.
+      double largest = 0.0;
+      for (Index i = 0; i < reference.arrival.size(); ++i) {
+        if (std::isfinite(reference.arrival[i])) largest = std::max(largest, reference.arrival[i]);
+      }
+      const double limit = largest - 1e-3;
+      Problem<DenseGrid<double, 2>> p(speed);
+      p.addSource({50, 50}).setArrivalLimit(limit);
+      const auto s = run<2>(name, p);
+      CHECK(s.report.status == SolveStatus::StoppedEarly);
+      CHECK(s.report.stopReason == StopReason::ArrivalLimit);
+      for (Index i = 0; i < s.arrival.size(); ++i) {
+        if (std::isfinite(s.arrival[i])) REQUIRE(s.arrival[i] <= limit);
+      }
+      checkFinalValues(s.arrival);
+    }
     DYNAMIC_SECTION(name << ": time budget") {
       const GridGeometry<2> big({301, 301});
       const DenseGrid<double, 2> unit(big, 1.0);

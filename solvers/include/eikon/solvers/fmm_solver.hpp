@@ -18,6 +18,7 @@
 #include "eikon/solvers/eikonal_solver.hpp"
 #include "eikon/solvers/heap_policy.hpp"
 #include "eikon/solvers/local_update.hpp"
+#include "eikon/solvers/march_access.hpp"
 #include "eikon/solvers/scratch.hpp"
 #include "eikon/solvers/stop_tracker.hpp"
 
@@ -30,20 +31,41 @@
 
 namespace eikon::solvers {
 
-/// Per-cell heap handles for mutable heaps (kept between solves; a handle is
-/// written before it is read, so a reused grid needs no reset); nothing for lazy heaps.
+/// Per-key heap handles for mutable heaps (kept between solves; a handle is
+/// written before it is read, so a reused store needs no reset); nothing for
+/// lazy heaps. Dense problems index handles by padded key (a flat array),
+/// others by grid index (a grid of the same kind, tiled for tiled problems).
 template <class GridT, class HeapT, bool LazyT>
 struct HandleStore {
-  using Grid = typename GridT::template Rebind<typename HeapT::handle_type>;
-  Grid& prepare(const typename GridT::LayoutType& layout) { return scratch.getUninitialised(layout); }
-  std::size_t bytes() const { return scratch.bytes(); }
-  Scratch<Grid> scratch;
+  using Handle = typename HeapT::handle_type;
+  struct Flat {
+    Handle get(engine::Index k) const { return (*v)[static_cast<std::size_t>(k)]; }
+    void set(engine::Index k, const Handle& h) { (*v)[static_cast<std::size_t>(k)] = h; }
+    std::vector<Handle>* v;
+  };
+  using Grid = typename GridT::template Rebind<Handle>;
+
+  template <class AccessT>
+  decltype(auto) prepare(const typename GridT::LayoutType& layout, const AccessT& access) {
+    if constexpr (isDenseGrid<GridT>) {
+      if (flat.size() != access.keyCount()) flat.assign(access.keyCount(), Handle{});
+      return Flat{&flat};
+    } else {
+      return static_cast<Grid&>(grid.getUninitialised(layout));
+    }
+  }
+  std::size_t bytes() const { return grid.bytes() + flat.capacity() * sizeof(Handle); }
+  Scratch<Grid> grid;
+  std::vector<Handle> flat;
 };
 
 template <class GridT, class HeapT>
 struct HandleStore<GridT, HeapT, true> {
   struct None {};
-  None prepare(const typename GridT::LayoutType& /*layout*/) { return {}; }
+  template <class AccessT>
+  None prepare(const typename GridT::LayoutType& /*layout*/, const AccessT& /*access*/) {
+    return {};
+  }
   std::size_t bytes() const { return 0; }
 };
 
@@ -66,53 +88,44 @@ class FmmSolver final : public EikonalSolver<GridT> {
 
  protected:
   SolveReport doSolve(const Problem<GridT>& problem, GridT& arrival, const SolveContext& context) override {
-    constexpr int n = GridT::dims;
-    constexpr double inf = std::numeric_limits<double>::infinity();
-    using StateGrid = typename GridT::template Rebind<CellState>;
     constexpr bool lazy = HeapPolicyT::lazy;
+    using Key = typename Access::Key;
 
     const std::int64_t passable = context.stats.passable;
-    const GridT& speed = problem.speed();
-    const auto& layout = speed.layout();
     const StopCondition& stop = problem.stop();
-
-    std::array<double, n> invH2;
-    for (int a = 0; a < n; ++a) invH2[a] = 1.0 / (layout.geometry().spacing()[a] * layout.geometry().spacing()[a]);
-
-    StopTracker tracker(stop, context);
 
     SolveReport report;
     AllocationTally tally;
     const ScopedTally scope(tally);
-    StateGrid& state = state_.get(layout, CellState::Far);
-    auto&& handleGrid = handles_.prepare(layout);
+    Access& acc = access_;
+    acc.begin(problem.speed(), arrival);
+    StopTracker tracker(stop, context, [&](Index i) { return acc.keyOf(i); });
+    auto&& handleStore = handles_.prepare(problem.speed().layout(), acc);
     Heap heap;
 
-    // Insert, or lower a queued value; the arrival grid always holds the
+    // Insert, or lower a queued value; the working values always hold the
     // smallest value offered so far.
-    auto offer = [&](Index j, double t) {
-      if (!(t < static_cast<double>(arrival.get(j)))) return;
-      const bool isSource = state.get(j) == CellState::Fixed;
-      arrival.set(j, static_cast<typename GridT::value_type>(t));
+    auto offer = [&](Key j, double t) {
+      if (!(t < acc.value(j))) return;
+      const CellState sj = acc.state(j);
+      acc.setValue(j, t);
       if constexpr (lazy) {
         heap.push(HeapNode{t, j});
-      } else if (state.get(j) == CellState::Far) {
-        handleGrid.set(j, heap.push(HeapNode{t, j}));
+      } else if (sj == CellState::Far) {
+        handleStore.set(j, heap.push(HeapNode{t, j}));
       } else {
-        heap.increase(handleGrid.get(j), HeapNode{t, j});
+        heap.increase(handleStore.get(j), HeapNode{t, j});
       }
-      if (!isSource) state.set(j, CellState::Narrow);
+      if (sj != CellState::Fixed) acc.setState(j, CellState::Narrow);
     };
 
     // Sources are boundary data: queued with their values, which updates from
     // neighbours never replace (a duplicate source keeps the smaller value).
     for (const Source& s : problem.sources()) {
-      offer(s.index, s.value);
-      state.set(s.index, CellState::Fixed);
+      const Key k = acc.keyOf(s.index);
+      offer(k, s.value);
+      acc.setState(k, CellState::Fixed);
     }
-
-    auto known = [&](Index j) { return state.get(j) == CellState::Frozen; };
-    auto value = [&](Index j) { return static_cast<double>(arrival.get(j)); };
 
     while (!heap.empty()) {
       const HeapNode top = heap.top();
@@ -123,40 +136,30 @@ class FmmSolver final : public EikonalSolver<GridT> {
       heap.pop();
       ++report.iterations;
       if constexpr (lazy) {
-        if (state.get(top.index) == CellState::Frozen) continue;  // a stale duplicate
+        if (acc.state(top.index) == CellState::Frozen) continue;  // a stale duplicate
       }
-      state.set(top.index, CellState::Frozen);
+      acc.setState(top.index, CellState::Frozen);
       ++report.acceptedCells;
       report.stopReason = tracker.onAccepted(top.index, report.acceptedCells);
       if (report.stopReason != StopReason::None) break;
-      const engine::Coord<n> cell = layout.cellOf(top.index);
-      engine::forEachFaceNeighbour(layout, top.index, cell,
-                                   [&](Index j, const engine::Coord<n>& nbCell, int, int) {
-        const CellState sj = state.get(j);
-        if (sj == CellState::Frozen || sj == CellState::Fixed) return;
-        const double f = static_cast<double>(speed.get(j));
-        if (f <= 0.0) return;
+      acc.forEachOpenNeighbour(top.index, [&](const auto& nb) {
         ++report.updates;
-        offer(j, upwindUpdate(layout, j, nbCell, f, invH2, order_, value, known));
+        offer(Access::neighbourKey(nb), acc.update(nb, order_));
       });
     }
 
-    if (report.stopReason != StopReason::None) {
-      // Queued values are tentative; clear them so that every finite value is final.
-      for (const HeapNode& node : heap) {
-        // Keep accepted cells (a lazy heap also holds their stale entries) and
-        // sources (Dirichlet data, final by definition).
-        const CellState sn = state.get(node.index);
-        if (sn != CellState::Frozen && sn != CellState::Fixed) {
-          arrival.set(node.index, static_cast<typename GridT::value_type>(inf));
-        }
-      }
+    const bool stopped = report.stopReason != StopReason::None;
+    // Queued values are tentative: cleared, so that every finite value is final.
+    acc.finish(stopped, [&](auto&& fn) {
+      for (const HeapNode& node : heap) fn(node.index);
+    });
+    if (stopped) {
       report.status = SolveStatus::StoppedEarly;
     } else {
       report.unreachableCells = passable - report.acceptedCells;
       report.status = report.unreachableCells > 0 ? SolveStatus::Unreachable : SolveStatus::Converged;
     }
-    report.peakBytes = state.bytes() + handles_.bytes() + tally.peak;
+    report.peakBytes = acc.bytes() + handles_.bytes() + tally.peak;
     return report;
   }
 
@@ -164,7 +167,8 @@ class FmmSolver final : public EikonalSolver<GridT> {
   using Heap = typename HeapPolicyT::template Heap<HeapNode, HeapNodeCompare, CountingAllocator<HeapNode>>;
   SolverInfo info_;
   int order_;
-  Scratch<typename GridT::template Rebind<CellState>> state_;
+  using Access = MarchAccess<GridT>;
+  Access access_;
   HandleStore<GridT, Heap, HeapPolicyT::lazy> handles_;
 };
 

@@ -14,14 +14,18 @@ namespace eikon::solvers {
 /// read once every 512 accepted cells, so the check costs next to nothing.
 class StopTracker {
  public:
-  StopTracker(const StopCondition& stop, const SolveContext& context)
-      : targets_(stop.targets), budget_(stop.timeBudgetSeconds), context_(&context) {
+  /// @param keyOf maps a target's grid index to the key the solver accepts cells by.
+  template <class KeyFnT>
+  StopTracker(const StopCondition& stop, const SolveContext& context, KeyFnT&& keyOf)
+      : budget_(stop.timeBudgetSeconds), context_(&context) {
+    targets_.reserve(stop.targets.size());
+    for (const Index t : stop.targets) targets_.push_back(keyOf(t));
     std::sort(targets_.begin(), targets_.end());
     targets_.erase(std::unique(targets_.begin(), targets_.end()), targets_.end());
     left_ = targets_.size();
   }
 
-  /// @param index the cell just accepted; @param accepted cells accepted so far.
+  /// @param index the key of the cell just accepted; @param accepted cells accepted so far.
   /// @return the reason to stop now, or StopReason::None.
   StopReason onAccepted(Index index, std::int64_t accepted) {
     if (left_ > 0 && std::binary_search(targets_.begin(), targets_.end(), index) && --left_ == 0) {

@@ -33,6 +33,7 @@
 #include "eikon/solvers/cell_state.hpp"
 #include "eikon/solvers/eikonal_solver.hpp"
 #include "eikon/solvers/local_update.hpp"
+#include "eikon/solvers/march_access.hpp"
 #include "eikon/solvers/scratch.hpp"
 #include "eikon/solvers/stop_tracker.hpp"
 
@@ -62,18 +63,15 @@ class UfmmSolver final : public EikonalSolver<GridT> {
 
  protected:
   SolveReport doSolve(const Problem<GridT>& problem, GridT& arrival, const SolveContext& context) override {
-    using Value = typename GridT::value_type;
-    using StateGrid = typename GridT::template Rebind<CellState>;
-    using Bucket = std::vector<Index, CountingAllocator<Index>>;
+    using Key = typename Access::Key;
+    using Bucket = std::vector<Key, CountingAllocator<Key>>;
     constexpr int n = GridT::dims;
     constexpr double inf = std::numeric_limits<double>::infinity();
     // A cap on the array: beyond it, values wait in the overflow heap.
     constexpr std::int64_t maxBuckets = std::int64_t{1} << 20;
 
     const ProblemStats& stats = context.stats;
-    const GridT& speed = problem.speed();
-    const auto& layout = speed.layout();
-    const auto& h = layout.geometry().spacing();
+    const auto& h = problem.speed().layout().geometry().spacing();
     const StopCondition& stop = problem.stop();
 
     std::array<double, n> invH2;
@@ -87,7 +85,8 @@ class UfmmSolver final : public EikonalSolver<GridT> {
     SolveReport report;
     AllocationTally tally;
     const ScopedTally scope(tally);
-    StateGrid& state = state_.get(layout, CellState::Far);
+    Access& acc = access_;
+    acc.begin(problem.speed(), arrival);
 
     const double delta = width_ / (stats.maxSpeed * std::sqrt(sumInvH2));
     const double span = hMax / stats.minSpeed;
@@ -97,7 +96,7 @@ class UfmmSolver final : public EikonalSolver<GridT> {
     for (const Source& s : problem.sources()) origin = std::min(origin, s.value);
 
     std::vector<Bucket> buckets(static_cast<std::size_t>(bucketCount));
-    using Overflow = std::pair<std::int64_t, Index>;  // (absolute bucket, cell)
+    using Overflow = std::pair<std::int64_t, Key>;  // (absolute bucket, cell)
     std::priority_queue<Overflow, std::vector<Overflow, CountingAllocator<Overflow>>, std::greater<>> overflow;
     std::int64_t current = 0;  // absolute number of the bucket being emptied
     std::int64_t queued = 0;   // entries in the array, stale ones included
@@ -105,7 +104,7 @@ class UfmmSolver final : public EikonalSolver<GridT> {
     auto bucketOf = [&](double t) {
       return std::max(current, static_cast<std::int64_t>(std::floor((t - origin) / delta)));
     };
-    auto enqueue = [&](Index j, double t) {
+    auto enqueue = [&](Key j, double t) {
       const std::int64_t b = bucketOf(t);
       if (b < current + bucketCount) {
         buckets[static_cast<std::size_t>(b % bucketCount)].push_back(j);
@@ -116,20 +115,20 @@ class UfmmSolver final : public EikonalSolver<GridT> {
     };
     // As in fmm: lower a value and (re)queue the cell; a lowered cell's older
     // entry lies in a later bucket and is skipped there, the cell being frozen.
-    auto offer = [&](Index j, double t) {
-      if (!(t < static_cast<double>(arrival.get(j)))) return;
-      arrival.set(j, static_cast<Value>(t));
+    auto offer = [&](Key j, double t) {
+      if (!(t < acc.value(j))) return;
+      acc.setValue(j, t);
       enqueue(j, t);
-      if (state.get(j) != CellState::Fixed) state.set(j, CellState::Narrow);
+      if (acc.state(j) != CellState::Fixed) acc.setState(j, CellState::Narrow);
     };
     for (const Source& s : problem.sources()) {
-      offer(s.index, s.value);
-      state.set(s.index, CellState::Fixed);
+      const Key k = acc.keyOf(s.index);
+      offer(k, s.value);
+      acc.setState(k, CellState::Fixed);
     }
 
-    StopTracker tracker(stop, context);
-    auto known = [&](Index j) { return state.get(j) == CellState::Frozen; };
-    auto value = [&](Index j) { return static_cast<double>(arrival.get(j)); };
+    StopTracker tracker(stop, context, [&](Index i) { return acc.keyOf(i); });
+    std::vector<Key> overLimit;
 
     while (report.stopReason == StopReason::None && (queued > 0 || !overflow.empty())) {
       if (queued == 0) current = overflow.top().first;  // jump over empty space
@@ -145,22 +144,20 @@ class UfmmSolver final : public EikonalSolver<GridT> {
       Bucket& bucket = buckets[static_cast<std::size_t>(current % bucketCount)];
       // FIFO; cells queued into this bucket while it is emptied are taken too.
       for (std::size_t q = 0; q < bucket.size(); ++q) {
-        const Index i = bucket[q];
+        const Key i = bucket[q];
         --queued;
-        if (state.get(i) == CellState::Frozen) continue;
-        if (stop.arrivalLimit && static_cast<double>(arrival.get(i)) > *stop.arrivalLimit) continue;
-        state.set(i, CellState::Frozen);
+        if (acc.state(i) == CellState::Frozen) continue;
+        if (stop.arrivalLimit && acc.value(i) > *stop.arrivalLimit) {
+          overLimit.push_back(i);  // the bucket straddles the limit: left tentative
+          continue;
+        }
+        acc.setState(i, CellState::Frozen);
         ++report.acceptedCells;
         report.stopReason = tracker.onAccepted(i, report.acceptedCells);
         if (report.stopReason != StopReason::None) break;
-        const engine::Coord<n> cell = layout.cellOf(i);
-        engine::forEachFaceNeighbour(layout, i, cell, [&](Index j, const engine::Coord<n>& nbCell, int, int) {
-          const CellState sj = state.get(j);
-          if (sj == CellState::Frozen || sj == CellState::Fixed) return;
-          const double f = static_cast<double>(speed.get(j));
-          if (f <= 0.0) return;
+        acc.forEachOpenNeighbour(i, [&](const auto& nb) {
           ++report.updates;
-          offer(j, upwindUpdate(layout, j, nbCell, f, invH2, 1, value, known));
+          offer(Access::neighbourKey(nb), acc.update(nb, 1));
         });
       }
       if (report.stopReason != StopReason::None) break;
@@ -169,25 +166,32 @@ class UfmmSolver final : public EikonalSolver<GridT> {
       ++report.iterations;  // buckets emptied
     }
 
-    if (report.stopReason != StopReason::None) {
-      // Queued values are tentative; clear them so that every finite value is
-      // final (sources keep theirs: Dirichlet data).
-      layout.forEachIndex([&](Index j) {
-        if (state.get(j) == CellState::Narrow) arrival.set(j, static_cast<Value>(inf));
-      });
+    if (report.stopReason == StopReason::None && !overLimit.empty()) report.stopReason = StopReason::ArrivalLimit;
+    const bool stopped = report.stopReason != StopReason::None;
+    // Queued values are tentative: cleared, so that every finite value is
+    // final (sources keep theirs: Dirichlet data).
+    acc.finish(stopped, [&](auto&& fn) {
+      for (const Bucket& b : buckets) {
+        for (const Key k : b) fn(k);
+      }
+      for (auto o = overflow; !o.empty(); o.pop()) fn(o.top().second);
+      for (const Key k : overLimit) fn(k);
+    });
+    if (stopped) {
       report.status = SolveStatus::StoppedEarly;
     } else {
       report.unreachableCells = stats.passable - report.acceptedCells;
       report.status = report.unreachableCells > 0 ? SolveStatus::Unreachable : SolveStatus::Converged;
     }
-    report.peakBytes = state.bytes() + buckets.capacity() * sizeof(Bucket) + tally.peak;
+    report.peakBytes = acc.bytes() + buckets.capacity() * sizeof(Bucket) + tally.peak;
     return report;
   }
 
  private:
   SolverInfo info_;
   double width_;
-  Scratch<typename GridT::template Rebind<CellState>> state_;
+  using Access = MarchAccess<GridT>;
+  Access access_;
 };
 
 }  // namespace eikon::solvers

@@ -1,0 +1,276 @@
+#pragma once
+/// @file
+/// @brief How the marching solvers (fmm, ufmm) reach cells: two access models
+/// behind one set of calls, so that each solver's loop is written once.
+///
+/// - GenericMarch works on any grid through its layout (cell coordinates,
+///   border checks, the grid's own get/set), with a state grid of the same
+///   kind: tiled problems keep memory proportional to the tiles touched.
+/// - PaddedMarch is the dense fast path. It copies the problem into flat
+///   arrays with a one-cell border ring (arrival +inf, 1/F², state), so that a
+///   neighbour is one add of a constant offset, and the border and obstacles
+///   are one state (`Border`) that is never queued and never known: no
+///   coordinates, divisions or border tests in the hot loop. Keys are padded
+///   indices; padding keeps the lexicographic order of cells, so ties in a
+///   queue ordered by (arrival, key) are broken in the same order as with
+///   plain indices, and both models give bitwise the same field.
+///
+/// Both evaluate the upwind update with the same terms in the same order
+/// (local_update.hpp), which is what makes them agree to the bit.
+
+#include "eikon/engine/dense_grid.hpp"
+#include "eikon/engine/stencil.hpp"
+#include "eikon/solvers/cell_state.hpp"
+#include "eikon/solvers/local_update.hpp"
+#include "eikon/solvers/scratch.hpp"
+
+#include <array>
+#include <cstdint>
+#include <limits>
+#include <type_traits>
+#include <vector>
+
+namespace eikon::solvers {
+
+/// Whether @p GridT is a dense grid (then the marching solvers use PaddedMarch).
+template <class GridT>
+inline constexpr bool isDenseGrid =
+    std::is_same_v<GridT, engine::DenseGrid<typename GridT::value_type, GridT::dims>>;
+
+/// @brief Cell access through the grid's layout; for any grid.
+template <class GridT>
+class GenericMarch {
+ public:
+  static constexpr int n = GridT::dims;
+  using Key = engine::Index;
+  using Layout = typename GridT::LayoutType;
+  using StateGrid = typename GridT::template Rebind<CellState>;
+
+  /// A neighbour with its coordinates, which its update needs.
+  struct Neighbour {
+    Key index;
+    engine::Coord<n> cell;
+  };
+
+  /// Binds the problem; @p arrival holds +inf everywhere.
+  void begin(const GridT& speed, GridT& arrival) {
+    speed_ = &speed;
+    arrival_ = &arrival;
+    layout_ = &speed.layout();
+    state_ = &stateScratch_.get(*layout_, CellState::Far);
+    for (int a = 0; a < n; ++a) {
+      const double h = layout_->geometry().spacing()[a];
+      invH2_[a] = 1.0 / (h * h);
+    }
+  }
+
+  Key keyOf(engine::Index index) const { return index; }
+  CellState state(Key k) const { return state_->get(k); }
+  void setState(Key k, CellState s) { state_->set(k, s); }
+  double value(Key k) const { return static_cast<double>(arrival_->get(k)); }
+  void setValue(Key k, double t) { arrival_->set(k, static_cast<typename GridT::value_type>(t)); }
+
+  /// Calls fn(Neighbour) for each face neighbour that is neither frozen nor a
+  /// source and has positive speed, in axis order, the lower side first.
+  template <class FnT>
+  void forEachOpenNeighbour(Key k, FnT&& fn) const {
+    const engine::Coord<n> cell = layout_->cellOf(k);
+    engine::forEachFaceNeighbour(*layout_, k, cell, [&](engine::Index j, const engine::Coord<n>& nbCell, int, int) {
+      const CellState sj = state_->get(j);
+      if (sj == CellState::Frozen || sj == CellState::Fixed) return;
+      if (!(static_cast<double>(speed_->get(j)) > 0.0)) return;
+      fn(Neighbour{j, nbCell});
+    });
+  }
+  static Key neighbourKey(const Neighbour& nb) { return nb.index; }
+
+  /// The upwind update at @p nb from its frozen neighbours.
+  double update(const Neighbour& nb, int order) const {
+    auto value = [&](engine::Index j) { return static_cast<double>(arrival_->get(j)); };
+    auto known = [&](engine::Index j) { return state_->get(j) == CellState::Frozen; };
+    return upwindUpdate(*layout_, nb.index, nb.cell, static_cast<double>(speed_->get(nb.index)), invH2_, order,
+                        value, known);
+  }
+
+  /// Leaves frozen cells and sources in the arrival grid; with @p clearQueued,
+  /// sets queued (tentative) cells back to +inf. @p forEachQueued(fn) calls
+  /// fn(key) for every key still queued (so an early stop costs the queue's
+  /// size, not the grid's).
+  template <class ForEachQueuedT>
+  void finish(bool clearQueued, ForEachQueuedT&& forEachQueued) {
+    if (!clearQueued) return;
+    constexpr auto inf = std::numeric_limits<typename GridT::value_type>::infinity();
+    forEachQueued([&](Key j) {
+      if (state_->get(j) == CellState::Narrow) arrival_->set(j, inf);
+    });
+  }
+
+  std::size_t bytes() const { return stateScratch_.bytes(); }
+
+ private:
+  const GridT* speed_ = nullptr;
+  GridT* arrival_ = nullptr;
+  const Layout* layout_ = nullptr;
+  StateGrid* state_ = nullptr;
+  std::array<double, n> invH2_{};
+  Scratch<StateGrid> stateScratch_;
+};
+
+/// @brief Dense fast path: flat padded working arrays (see the file comment).
+template <class GridT>
+class PaddedMarch {
+ public:
+  static constexpr int n = GridT::dims;
+  using Key = engine::Index;
+  using Neighbour = Key;
+  /// The border ring and obstacle cells: never queued, never known.
+  static constexpr CellState border = static_cast<CellState>(4);
+
+  void begin(const GridT& speed, GridT& arrival) {
+    constexpr double inf = std::numeric_limits<double>::infinity();
+    arrival_ = &arrival;
+    shape_ = speed.layout().shape();
+    std::int64_t total = 1;
+    for (int a = n - 1; a >= 0; --a) {
+      stride_[a] = total;
+      total *= shape_[a] + 2;
+      const double h = speed.layout().geometry().spacing()[a];
+      invH2_[a] = 1.0 / (h * h);
+    }
+    const auto size = static_cast<std::size_t>(total);
+    t_.assign(size, inf);
+    rhs_.resize(size);
+    state_.assign(size, border);
+    const auto* f = speed.data();
+    forEachRow([&](std::int64_t plain, std::int64_t padded, std::int64_t length) {
+      for (std::int64_t x = 0; x < length; ++x) {
+        const double fx = static_cast<double>(f[plain + x]);
+        // The same expression as upwindUpdate's right-hand side, so the bits agree.
+        rhs_[static_cast<std::size_t>(padded + x)] = 1.0 / (fx * fx);
+        state_[static_cast<std::size_t>(padded + x)] = fx > 0.0 ? CellState::Far : border;
+      }
+    });
+  }
+
+  Key keyOf(engine::Index index) const {
+    Key k = 0;
+    for (int a = 0; a < n - 1; ++a) {
+      const std::int64_t plainStride = plainStride_(a);
+      const std::int64_t c = index / plainStride;
+      index -= c * plainStride;
+      k += (c + 1) * stride_[a];
+    }
+    return k + index + 1;
+  }
+  CellState state(Key k) const { return state_[static_cast<std::size_t>(k)]; }
+  void setState(Key k, CellState s) { state_[static_cast<std::size_t>(k)] = s; }
+  double value(Key k) const { return t_[static_cast<std::size_t>(k)]; }
+  void setValue(Key k, double t) { t_[static_cast<std::size_t>(k)] = t; }
+
+  template <class FnT>
+  void forEachOpenNeighbour(Key k, FnT&& fn) const {
+    const CellState* s = state_.data();
+    for (int a = 0; a < n; ++a) {
+      const Key lo = k - stride_[a];
+      if (s[lo] <= CellState::Narrow) fn(lo);
+      const Key hi = k + stride_[a];
+      if (s[hi] <= CellState::Narrow) fn(hi);
+    }
+  }
+  static Key neighbourKey(Neighbour nb) { return nb; }
+  /// Keys run over [0, keyCount()).
+  std::size_t keyCount() const { return t_.size(); }
+
+  double update(Key j, int order) const {
+    constexpr double inf = std::numeric_limits<double>::infinity();
+    // Loaded first: its line is the one this update is most likely to miss,
+    // and the state tests below branch unpredictably.
+    const double rhs = rhs_[static_cast<std::size_t>(j)];
+    const double* t = t_.data();
+    const CellState* s = state_.data();
+    std::array<UpwindTerm, n> terms;
+    int count = 0;
+    for (int a = 0; a < n; ++a) {
+      const std::int64_t st = stride_[a];
+      double best = inf;
+      std::int64_t side = 0;
+      if (s[j - st] == CellState::Frozen) {
+        best = t[j - st];
+        side = -st;
+      }
+      if (s[j + st] == CellState::Frozen && t[j + st] < best) {
+        best = t[j + st];
+        side = st;
+      }
+      if (side == 0) continue;
+      double termValue = best;
+      double coef = invH2_[a];
+      if (order >= 2) {
+        // The second cell is inside the padded array: the first is a grid cell.
+        const Key j2 = j + 2 * side;
+        if (s[j2] == CellState::Frozen && t[j2] <= best) {
+          termValue = (4.0 * best - t[j2]) / 3.0;
+          coef = 2.25 * invH2_[a];
+        }
+      }
+      terms[count++] = {termValue, coef};
+    }
+    return solveUpwind(terms.data(), count, rhs);
+  }
+
+  /// Copies the working values back; with @p clearQueued, queued cells become +inf.
+  template <class ForEachQueuedT>
+  void finish(bool clearQueued, ForEachQueuedT&& /*forEachQueued*/) {
+    constexpr double inf = std::numeric_limits<double>::infinity();
+    auto* out = arrival_->data();
+    forEachRow([&](std::int64_t plain, std::int64_t padded, std::int64_t length) {
+      for (std::int64_t x = 0; x < length; ++x) {
+        const auto p = static_cast<std::size_t>(padded + x);
+        const bool keep = !clearQueued || state_[p] != CellState::Narrow;
+        out[plain + x] = static_cast<typename GridT::value_type>(keep ? t_[p] : inf);
+      }
+    });
+  }
+
+  std::size_t bytes() const {
+    return t_.capacity() * sizeof(double) + rhs_.capacity() * sizeof(double) + state_.capacity();
+  }
+
+ private:
+  std::int64_t plainStride_(int a) const {
+    std::int64_t s = 1;
+    for (int b = a + 1; b < n; ++b) s *= shape_[b];
+    return s;
+  }
+
+  // fn(first plain index, first padded index, length) for every row along the last axis.
+  template <class FnT>
+  void forEachRow(FnT&& fn) const {
+    engine::Coord<n> c{};
+    const std::int64_t length = shape_[n - 1];
+    std::int64_t plain = 0;
+    while (true) {
+      std::int64_t padded = 1;
+      for (int a = 0; a < n - 1; ++a) padded += (c[a] + 1) * stride_[a];
+      fn(plain, padded, length);
+      plain += length;
+      int a = n - 2;
+      while (a >= 0 && ++c[a] == shape_[a]) c[a--] = 0;
+      if (a < 0) break;
+    }
+  }
+
+  GridT* arrival_ = nullptr;
+  engine::Coord<n> shape_{};
+  std::array<std::int64_t, n> stride_{};
+  std::array<double, n> invH2_{};
+  std::vector<double> t_;
+  std::vector<double> rhs_;
+  std::vector<CellState> state_;
+};
+
+/// The access model the marching solvers use for @p GridT.
+template <class GridT>
+using MarchAccess = std::conditional_t<isDenseGrid<GridT>, PaddedMarch<GridT>, GenericMarch<GridT>>;
+
+}  // namespace eikon::solvers
