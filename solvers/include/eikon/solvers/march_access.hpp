@@ -6,8 +6,8 @@
 /// - GenericMarch works on any grid through its layout (cell coordinates,
 ///   border checks, the grid's own get/set), with a state grid of the same
 ///   kind: tiled problems keep memory proportional to the tiles touched.
-/// - PaddedMarch is the dense fast path. It copies the problem into flat
-///   arrays with a one-cell border ring (arrival +inf, 1/F², state), so that a
+/// - PaddedMarch is the dense fast path. It copies the problem into a flat
+///   array with a one-cell border ring (arrival +inf, 1/F², state), so that a
 ///   neighbour is one add of a constant offset, and the border and obstacles
 ///   are one state (`Border`) that is never queued and never known: no
 ///   coordinates, divisions or border tests in the hot loop. Keys are padded
@@ -116,18 +116,23 @@ class GenericMarch {
   Scratch<StateGrid> stateScratch_;
 };
 
-/// @brief Dense fast path: flat padded working arrays (see the file comment).
+/// @brief Dense fast path: one flat padded array of cells (see the file comment).
+///
+/// A cell is 16 bytes, its arrival and 1/F² side by side, so that reading a
+/// neighbour is one cache line, which matters most in 4-D, where neighbours
+/// along the outer axes are far apart in memory. The state is encoded in the
+/// second word: 1/F² > 0 while the cell can still be updated (Far while its
+/// arrival is +inf, Narrow once finite); negative codes once it never will
+/// be (frozen and source cells no longer need their speed; border and
+/// obstacle cells never had one).
 template <class GridT>
 class PaddedMarch {
  public:
   static constexpr int n = GridT::dims;
   using Key = engine::Index;
   using Neighbour = Key;
-  /// The border ring and obstacle cells: never queued, never known.
-  static constexpr CellState border = static_cast<CellState>(4);
 
   void begin(const GridT& speed, GridT& arrival) {
-    constexpr double inf = std::numeric_limits<double>::infinity();
     arrival_ = &arrival;
     shape_ = speed.layout().shape();
     std::int64_t total = 1;
@@ -137,69 +142,75 @@ class PaddedMarch {
       const double h = speed.layout().geometry().spacing()[a];
       invH2_[a] = 1.0 / (h * h);
     }
-    const auto size = static_cast<std::size_t>(total);
-    t_.assign(size, inf);
-    rhs_.resize(size);
-    state_.assign(size, border);
+    cells_.assign(static_cast<std::size_t>(total), Cell{inf, borderCode});
     const auto* f = speed.data();
+    Cell* cells = cells_.data();
     forEachRow([&](std::int64_t plain, std::int64_t padded, std::int64_t length) {
       for (std::int64_t x = 0; x < length; ++x) {
         const double fx = static_cast<double>(f[plain + x]);
         // The same expression as upwindUpdate's right-hand side, so the bits agree.
-        rhs_[static_cast<std::size_t>(padded + x)] = 1.0 / (fx * fx);
-        state_[static_cast<std::size_t>(padded + x)] = fx > 0.0 ? CellState::Far : border;
+        if (fx > 0.0) cells[padded + x].rhs = 1.0 / (fx * fx);
       }
     });
   }
 
   Key keyOf(engine::Index index) const {
     Key k = 0;
+    std::int64_t plainStride = 1;
+    for (int a = 1; a < n; ++a) plainStride *= shape_[a];
     for (int a = 0; a < n - 1; ++a) {
-      const std::int64_t plainStride = plainStride_(a);
       const std::int64_t c = index / plainStride;
       index -= c * plainStride;
       k += (c + 1) * stride_[a];
+      plainStride /= shape_[a + 1];
     }
     return k + index + 1;
   }
-  CellState state(Key k) const { return state_[static_cast<std::size_t>(k)]; }
-  void setState(Key k, CellState s) { state_[static_cast<std::size_t>(k)] = s; }
-  double value(Key k) const { return t_[static_cast<std::size_t>(k)]; }
-  void setValue(Key k, double t) { t_[static_cast<std::size_t>(k)] = t; }
+
+  CellState state(Key k) const {
+    const Cell& c = cells_[static_cast<std::size_t>(k)];
+    if (c.rhs > 0.0) return c.t < inf ? CellState::Narrow : CellState::Far;
+    if (c.rhs == frozenCode) return CellState::Frozen;
+    if (c.rhs == fixedCode) return CellState::Fixed;
+    return borderState;
+  }
+  /// Narrow is implied by a finite arrival; Frozen and Fixed are written.
+  void setState(Key k, CellState s) {
+    if (s == CellState::Frozen) cells_[static_cast<std::size_t>(k)].rhs = frozenCode;
+    if (s == CellState::Fixed) cells_[static_cast<std::size_t>(k)].rhs = fixedCode;
+  }
+  double value(Key k) const { return cells_[static_cast<std::size_t>(k)].t; }
+  void setValue(Key k, double t) { cells_[static_cast<std::size_t>(k)].t = t; }
 
   template <class FnT>
   void forEachOpenNeighbour(Key k, FnT&& fn) const {
-    const CellState* s = state_.data();
+    const Cell* c = cells_.data();
     for (int a = 0; a < n; ++a) {
       const Key lo = k - stride_[a];
-      if (s[lo] <= CellState::Narrow) fn(lo);
+      if (c[lo].rhs > 0.0) fn(lo);
       const Key hi = k + stride_[a];
-      if (s[hi] <= CellState::Narrow) fn(hi);
+      if (c[hi].rhs > 0.0) fn(hi);
     }
   }
   static Key neighbourKey(Neighbour nb) { return nb; }
   /// Keys run over [0, keyCount()).
-  std::size_t keyCount() const { return t_.size(); }
+  std::size_t keyCount() const { return cells_.size(); }
 
   double update(Key j, int order) const {
-    constexpr double inf = std::numeric_limits<double>::infinity();
-    // Loaded first: its line is the one this update is most likely to miss,
-    // and the state tests below branch unpredictably.
-    const double rhs = rhs_[static_cast<std::size_t>(j)];
-    const double* t = t_.data();
-    const CellState* s = state_.data();
+    const Cell* c = cells_.data();
+    const double rhs = c[j].rhs;
     std::array<UpwindTerm, n> terms;
     int count = 0;
     for (int a = 0; a < n; ++a) {
       const std::int64_t st = stride_[a];
       double best = inf;
       std::int64_t side = 0;
-      if (s[j - st] == CellState::Frozen) {
-        best = t[j - st];
+      if (c[j - st].rhs == frozenCode) {
+        best = c[j - st].t;
         side = -st;
       }
-      if (s[j + st] == CellState::Frozen && t[j + st] < best) {
-        best = t[j + st];
+      if (c[j + st].rhs == frozenCode && c[j + st].t < best) {
+        best = c[j + st].t;
         side = st;
       }
       if (side == 0) continue;
@@ -207,9 +218,9 @@ class PaddedMarch {
       double coef = invH2_[a];
       if (order >= 2) {
         // The second cell is inside the padded array: the first is a grid cell.
-        const Key j2 = j + 2 * side;
-        if (s[j2] == CellState::Frozen && t[j2] <= best) {
-          termValue = (4.0 * best - t[j2]) / 3.0;
+        const Cell& second = c[j + 2 * side];
+        if (second.rhs == frozenCode && second.t <= best) {
+          termValue = (4.0 * best - second.t) / 3.0;
           coef = 2.25 * invH2_[a];
         }
       }
@@ -221,27 +232,31 @@ class PaddedMarch {
   /// Copies the working values back; with @p clearQueued, queued cells become +inf.
   template <class ForEachQueuedT>
   void finish(bool clearQueued, ForEachQueuedT&& /*forEachQueued*/) {
-    constexpr double inf = std::numeric_limits<double>::infinity();
     auto* out = arrival_->data();
+    const Cell* cells = cells_.data();
     forEachRow([&](std::int64_t plain, std::int64_t padded, std::int64_t length) {
       for (std::int64_t x = 0; x < length; ++x) {
-        const auto p = static_cast<std::size_t>(padded + x);
-        const bool keep = !clearQueued || state_[p] != CellState::Narrow;
-        out[plain + x] = static_cast<typename GridT::value_type>(keep ? t_[p] : inf);
+        const Cell& c = cells[padded + x];
+        const bool queued = c.rhs > 0.0 && c.t < inf;
+        out[plain + x] = static_cast<typename GridT::value_type>(clearQueued && queued ? inf : c.t);
       }
     });
   }
 
-  std::size_t bytes() const {
-    return t_.capacity() * sizeof(double) + rhs_.capacity() * sizeof(double) + state_.capacity();
-  }
+  std::size_t bytes() const { return cells_.capacity() * sizeof(Cell); }
 
  private:
-  std::int64_t plainStride_(int a) const {
-    std::int64_t s = 1;
-    for (int b = a + 1; b < n; ++b) s *= shape_[b];
-    return s;
-  }
+  static constexpr double inf = std::numeric_limits<double>::infinity();
+  static constexpr double frozenCode = -1.0;
+  static constexpr double fixedCode = -2.0;
+  static constexpr double borderCode = -inf;
+  /// What state() reports for border and obstacle cells: none of the solvers' states.
+  static constexpr CellState borderState = static_cast<CellState>(4);
+
+  struct Cell {
+    double t;
+    double rhs;
+  };
 
   // fn(first plain index, first padded index, length) for every row along the last axis.
   template <class FnT>
@@ -264,9 +279,7 @@ class PaddedMarch {
   engine::Coord<n> shape_{};
   std::array<std::int64_t, n> stride_{};
   std::array<double, n> invH2_{};
-  std::vector<double> t_;
-  std::vector<double> rhs_;
-  std::vector<CellState> state_;
+  std::vector<Cell> cells_;
 };
 
 /// The access model the marching solvers use for @p GridT.

@@ -96,20 +96,39 @@ GridT demonstrationVelocity(const typename GridT::template Rebind<std::uint8_t>&
   } else {
     // Only the zero cells touching the tube can be nearest to a tube cell, so
     // they are the sources and the rest of the outside is closed off: the wave
-    // covers the tube alone.
-    GridT speed(layout, 0.0);
-    for (engine::Index i : tubeCells) speed.set(i, 1.0);
+    // covers the tube alone. It runs on the tube's bounding box grown by one
+    // cell (which holds those sources), not on the whole grid: the same cells
+    // and updates, so the same values, without the whole-grid passes.
+    engine::Coord<N> boxLo, extent;
+    for (int a = 0; a < N; ++a) {
+      boxLo[a] = std::max<engine::Index>(0, lo[a] - 1);
+      extent[a] = std::min<engine::Index>(g.shape()[a] - 1, hi[a] + 1) - boxLo[a] + 1;
+    }
+    const engine::GridGeometry<N> boxGeometry(extent, g.spacing());
+    GridT speed(boxGeometry, 0.0);
+    const auto& box = speed.layout();
+    auto boxCell = [&](engine::Coord<N> c) {
+      for (int a = 0; a < N; ++a) c[a] -= boxLo[a];
+      return c;
+    };
+    std::vector<engine::Index> tubeInBox(tubeCells.size());
+    for (std::size_t k = 0; k < tubeCells.size(); ++k) {
+      tubeInBox[k] = box.indexOf(boxCell(layout.cellOf(tubeCells[k])));
+      speed.set(tubeInBox[k], 1.0);
+    }
     solvers::Problem<GridT> problem(speed);
     for (engine::Index i : tubeCells) {
       const engine::Coord<N> cell = layout.cellOf(i);
       engine::forEachFaceNeighbour(layout, i, cell, [&](engine::Index j, const engine::Coord<N>& nb, int, int) {
-        if (tube.get(j) || speed.get(j) > 0) return;
-        speed.set(j, 1.0);
-        problem.addSource(nb, 0.0);
+        if (tube.get(j)) return;
+        const engine::Coord<N> b = boxCell(nb);
+        if (speed.get(box.indexOf(b)) > 0) return;
+        speed.set(box.indexOf(b), 1.0);
+        problem.addSource(b, 0.0);
       });
     }
     auto solution = solvers::solve(problem, options.solver, options.solverParams, options.solveOptions);
-    for (std::size_t k = 0; k < tubeCells.size(); ++k) fp[k] = solution.arrival.get(tubeCells[k]);
+    for (std::size_t k = 0; k < tubeCells.size(); ++k) fp[k] = solution.arrival.get(tubeInBox[k]);
     waveReport = solution.report;
   }
   double peak = 0.0;
