@@ -4,6 +4,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <omp.h>
+
 #include <cmath>
 #include <random>
 
@@ -62,4 +64,28 @@ TEST_CASE("distance transform: a single point gives the distance to it, no mark 
   forEachCell<2>(g, [&](engine::Index i, const engine::Coord<2>& c) {
     REQUIRE(d[i] == Approx((g.worldOf(c) - g.worldOf({7, 22})).norm()).margin(1e-12));
   });
+}
+
+TEST_CASE("distance transform: a grid large enough to run in parallel is exact and thread-count independent",
+          "[engine][distance]") {
+  // 24 x 20 x 18 x 16 = 138240 cells: above the size where the lines are shared out.
+  const engine::GridGeometry<4> g({24, 20, 18, 16}, {1.0, 0.8, 1.1, 0.6});
+  std::mt19937 rng(17);
+  std::bernoulli_distribution marked(0.0005);
+  engine::DenseGrid<std::uint8_t, 4> mask(g, 0);
+  for (engine::Index i = 0; i < mask.size(); ++i) mask[i] = marked(rng) ? 1 : 0;
+  const int before = omp_get_max_threads();
+  omp_set_num_threads(1);
+  const auto one = engine::distanceToMask(mask);
+  omp_set_num_threads(2);
+  const auto two = engine::distanceToMask(mask);
+  omp_set_num_threads(before);
+  for (engine::Index i = 0; i < one.size(); ++i) REQUIRE(one[i] == two[i]);
+  // Exact against brute force on a sample of cells.
+  std::uniform_int_distribution<engine::Index> pick(0, mask.size() - 1);
+  const engine::DenseLayout<4> layout(g);
+  for (int k = 0; k < 200; ++k) {
+    const engine::Index i = pick(rng);
+    REQUIRE(two[i] == Approx(bruteForce<4>(mask, layout.cellOf(i))).margin(1e-9));
+  }
 }

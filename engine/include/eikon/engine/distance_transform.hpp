@@ -68,7 +68,9 @@ inline void parabolaEnvelope(const double* in, double* out, Index n, double w2, 
 ///
 /// With f = 0 on a set S and +inf elsewhere the result is the squared distance
 /// from every cell centre to the nearest centre in S (+inf everywhere if S is
-/// empty). Values must be non-negative or +inf.
+/// empty). Values must be non-negative or +inf. Runs its lines on OpenMP's
+/// default number of threads (OMP_NUM_THREADS); lines are independent, so the
+/// result is the same for any count.
 template <int N>
 void squaredDistanceTransform(DenseGrid<double, N>& f) {
   const auto& layout = f.layout();
@@ -77,19 +79,24 @@ void squaredDistanceTransform(DenseGrid<double, N>& f) {
   const Index total = layout.indexSpace();
   Index longest = 0;
   for (int a = 0; a < N; ++a) longest = std::max(longest, shape[a]);
-  std::vector<double> in(static_cast<std::size_t>(longest)), out(in.size()), z(in.size() + 1);
-  std::vector<Index> v(in.size());
   double* data = f.data();
   for (int a = 0; a < N; ++a) {
     const Index n = shape[a];
     if (n == 1) continue;
     const Index stride = strides[a];
     const Index block = stride * n;  // index distance between consecutive lines' blocks
+    const Index lines = total / n;
     const double w = f.geometry().spacing()[a];
     const double w2 = w * w;
-    for (Index outer = 0; outer < total; outer += block) {
-      for (Index inner = 0; inner < stride; ++inner) {
-        double* line = data + outer + inner;
+    // Lines are independent, so threads share them out and the result does not
+    // depend on how many there are. Small grids stay serial (thread start-up).
+#pragma omp parallel if (total > (Index{1} << 16))
+    {
+      std::vector<double> in(static_cast<std::size_t>(longest)), out(in.size()), z(in.size() + 1);
+      std::vector<Index> v(in.size());
+#pragma omp for schedule(static)
+      for (Index l = 0; l < lines; ++l) {
+        double* line = data + (l / stride) * block + l % stride;
         for (Index q = 0; q < n; ++q) in[static_cast<std::size_t>(q)] = line[q * stride];
         detail::parabolaEnvelope(in.data(), out.data(), n, w2, v.data(), z.data());
         for (Index q = 0; q < n; ++q) line[q * stride] = out[static_cast<std::size_t>(q)];

@@ -90,6 +90,36 @@ class BlockSweepPlan {
     }
   }
 
+  /// Calls fn(first index, first cell, step, length) for every row of block
+  /// @p b along the last axis, in direction @p direction: the cells of a row
+  /// are first + k·step (index and last coordinate alike), k < length. The
+  /// rows come in the order forEachCell visits them.
+  template <class LayoutT, class FnT>
+  void forEachRow(const LayoutT& layout, const engine::Coord<N>& b, unsigned direction, FnT&& fn) const {
+    engine::Coord<N> first, last, step;
+    for (int a = 0; a < N; ++a) {
+      const std::int64_t lo = b[a] * side_;
+      const std::int64_t hi = std::min(lo + side_, shape_[a]) - 1;
+      const bool down = (direction >> a) & 1u;
+      first[a] = down ? hi : lo;
+      last[a] = down ? lo : hi;
+      step[a] = down ? -1 : 1;
+    }
+    constexpr int inner = N - 1;
+    const std::int64_t length = (last[inner] - first[inner]) * step[inner] + 1;
+    engine::Coord<N> c = first;
+    while (true) {
+      fn(layout.indexOf(c), c, step[inner], length);
+      int a = inner - 1;
+      while (a >= 0 && c[a] == last[a]) {
+        c[a] = first[a];
+        --a;
+      }
+      if (a < 0) break;
+      c[a] += step[a];
+    }
+  }
+
  private:
   engine::Coord<N> shape_;
   engine::Coord<N> blocks_{};

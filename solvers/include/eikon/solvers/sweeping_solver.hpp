@@ -23,6 +23,7 @@
 #include "eikon/solvers/block_sweep.hpp"
 #include "eikon/solvers/eikonal_solver.hpp"
 #include "eikon/solvers/local_update.hpp"
+#include "eikon/solvers/march_access.hpp"
 #include "eikon/solvers/scratch.hpp"
 
 #include <omp.h>
@@ -69,7 +70,7 @@ class SweepingSolver final : public EikonalSolver<GridT> {
     SolveReport report;
     // Cells a sweep never updates: sources (Dirichlet data) and obstacles.
     auto& fixed = fixed_.getUninitialised(layout);
-    layout.forEachIndex([&](Index i) { fixed.set(i, speed.get(i) > 0 ? 0 : 1); });
+    forEachIndexOn(layout, context.threads, [&](Index i) { fixed.set(i, speed.get(i) > 0 ? 0 : 1); });
     for (const Source& s : problem.sources()) {
       // A duplicate source keeps the smaller value.
       arrival.set(s.index, static_cast<Value>(std::min(s.value, static_cast<double>(arrival.get(s.index)))));
@@ -85,7 +86,8 @@ class SweepingSolver final : public EikonalSolver<GridT> {
     std::vector<std::int32_t> blockStamp;
     engine::Coord<n> blockStrides{};
     if constexpr (LockingT) {
-      cellStamp = &stamps_.get(layout, never);
+      cellStamp = &stamps_.getUninitialised(layout);
+      forEachIndexOn(layout, context.threads, [&](Index i) { cellStamp->set(i, never); });
       for (const Source& s : problem.sources()) cellStamp->set(s.index, -1);
       std::int64_t total = 1;
       for (int a = n - 1; a >= 0; --a) {
@@ -117,6 +119,67 @@ class SweepingSolver final : public EikonalSolver<GridT> {
             if constexpr (LockingT) {
               if (!blockActive(b, blockStamp, blockStrides, plan.blocks(), sweep)) continue;
             }
+            if constexpr (isDenseGrid<GridT>) {
+              // Dense fast path: raw arrays, and the border tests of the outer
+              // axes hoisted out of the row (they are the same for all its cells).
+              // The terms and their order are upwindUpdate's, so the bits agree.
+              const double* f = speed.data();
+              Value* t = arrival.data();
+              const std::uint8_t* fx = fixed.data();
+              std::int32_t* stamp = nullptr;
+              std::size_t bk = 0;
+              if constexpr (LockingT) {
+                stamp = cellStamp->data();
+                for (int a = 0; a < n; ++a) bk += static_cast<std::size_t>(b[a] * blockStrides[a]);
+              }
+              const auto& strides = layout.strides();
+              const auto& shape = layout.shape();
+              plan.forEachRow(layout, b, direction, [&](Index first, const engine::Coord<n>& c0, std::int64_t step,
+                                                         std::int64_t length) {
+                std::array<bool, n> hasLo, hasHi;
+                for (int a = 0; a < n - 1; ++a) {
+                  hasLo[a] = c0[a] > 0;
+                  hasHi[a] = c0[a] + 1 < shape[a];
+                }
+                const std::int64_t lastInner = shape[n - 1] - 1;
+                for (std::int64_t m = 0; m < length; ++m) {
+                  const Index i = first + m * step;
+                  const std::int64_t x = c0[n - 1] + m * step;
+                  if (fx[i] != 0) continue;
+                  hasLo[n - 1] = x > 0;
+                  hasHi[n - 1] = x < lastInner;
+                  if constexpr (LockingT) {
+                    const std::int32_t recent = sweep - 1;
+                    bool any = false;
+                    for (int a = 0; a < n && !any; ++a) {
+                      any = (hasLo[a] && stamp[i - strides[a]] >= recent) || (hasHi[a] && stamp[i + strides[a]] >= recent);
+                    }
+                    if (!any) continue;
+                  }
+                  ++updates;
+                  std::array<UpwindTerm, n> terms;
+                  int count = 0;
+                  for (int a = 0; a < n; ++a) {
+                    double best = std::numeric_limits<double>::infinity();
+                    if (hasLo[a]) best = std::min(best, static_cast<double>(t[i - strides[a]]));
+                    if (hasHi[a] && static_cast<double>(t[i + strides[a]]) < best) best = t[i + strides[a]];
+                    if (best < std::numeric_limits<double>::infinity()) terms[count++] = {best, invH2[a]};
+                  }
+                  const double fi = static_cast<double>(f[i]);
+                  const double tNew = solveUpwind(terms.data(), count, 1.0 / (fi * fi));
+                  const double old = static_cast<double>(t[i]);
+                  if (!(tNew < old)) continue;
+                  t[i] = static_cast<Value>(tNew);
+                  if (old - tNew > tol * tNew) {
+                    ++changed;
+                    if constexpr (LockingT) {
+                      stamp[i] = sweep;
+                      blockStamp[bk] = sweep;
+                    }
+                  }
+                }
+              });
+            } else {
             plan.forEachCell(layout, b, direction, [&](Index i, const engine::Coord<n>& c) {
               if (fixed.get(i) != 0) return;
               if constexpr (LockingT) {
@@ -135,6 +198,7 @@ class SweepingSolver final : public EikonalSolver<GridT> {
                 }
               }
             });
+            }
           }
         }
 #pragma omp atomic
@@ -154,7 +218,14 @@ class SweepingSolver final : public EikonalSolver<GridT> {
     report.updates = updates;
 
     std::int64_t reached = 0;
-    layout.forEachIndex([&](Index i) { reached += std::isfinite(static_cast<double>(arrival.get(i))); });
+    if constexpr (isDenseGrid<GridT>) {
+      const Value* t = arrival.data();
+      const Index total = layout.indexSpace();
+#pragma omp parallel for num_threads(context.threads) reduction(+ : reached) schedule(static)
+      for (Index i = 0; i < total; ++i) reached += std::isfinite(static_cast<double>(t[i]));
+    } else {
+      layout.forEachIndex([&](Index i) { reached += std::isfinite(static_cast<double>(arrival.get(i))); });
+    }
     report.acceptedCells = reached;
     report.unreachableCells = stats.passable - reached;
     report.status = report.unreachableCells > 0 ? SolveStatus::Unreachable : SolveStatus::Converged;
@@ -162,6 +233,20 @@ class SweepingSolver final : public EikonalSolver<GridT> {
   }
 
  private:
+  // The whole-grid passes around the sweeps (they were a third of a 4096^2
+  // solve): parallel on dense grids, where each index is its own cell; tiled
+  // grids allocate tiles on write, so they stay serial.
+  template <class LayoutT, class FnT>
+  static void forEachIndexOn(const LayoutT& layout, int threads, FnT&& fn) {
+    if constexpr (isDenseGrid<GridT>) {
+      const Index total = layout.indexSpace();
+#pragma omp parallel for num_threads(threads) schedule(static)
+      for (Index i = 0; i < total; ++i) fn(i);
+    } else {
+      layout.forEachIndex(fn);
+    }
+  }
+
   std::size_t blockIndex(const engine::Coord<n>& cell, const engine::Coord<n>& strides) const {
     std::int64_t k = 0;
     for (int a = 0; a < n; ++a) k += (cell[a] / block_) * strides[a];
