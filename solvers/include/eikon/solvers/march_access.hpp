@@ -83,6 +83,8 @@ class GenericMarch {
     });
   }
   static Key neighbourKey(const Neighbour& nb) { return nb.index; }
+  /// A hint that @p k will be accepted soon (nothing here).
+  void prefetch(Key /*k*/) const {}
 
   /// The upwind update at @p nb from its frozen neighbours.
   double update(const Neighbour& nb, int order) const {
@@ -193,6 +195,17 @@ class PaddedMarch {
     }
   }
   static Key neighbourKey(Neighbour nb) { return nb; }
+  /// A hint that @p k will be accepted soon: fetches the lines of its face
+  /// neighbours, which its acceptance updates. In 4-D these are far apart and
+  /// the march is bound by memory latency; a queue that knows its next
+  /// entries (ufmm's FIFO buckets) overlaps the misses this way.
+  void prefetch(Key k) const {
+    const Cell* c = cells_.data();
+    for (int a = 0; a < n; ++a) {
+      __builtin_prefetch(c + k - stride_[a], 1);
+      __builtin_prefetch(c + k + stride_[a], 1);
+    }
+  }
   /// Keys run over [0, keyCount()).
   std::size_t keyCount() const { return cells_.size(); }
 

@@ -69,6 +69,8 @@ class UfmmSolver final : public EikonalSolver<GridT> {
     constexpr double inf = std::numeric_limits<double>::infinity();
     // A cap on the array: beyond it, values wait in the overflow heap.
     constexpr std::int64_t maxBuckets = std::int64_t{1} << 20;
+    // How many entries ahead of the one being accepted the bucket prefetches.
+    constexpr std::size_t prefetchAhead = 8;
 
     const ProblemStats& stats = context.stats;
     const auto& h = problem.speed().layout().geometry().spacing();
@@ -145,6 +147,7 @@ class UfmmSolver final : public EikonalSolver<GridT> {
       // FIFO; cells queued into this bucket while it is emptied are taken too.
       for (std::size_t q = 0; q < bucket.size(); ++q) {
         const Key i = bucket[q];
+        if (q + prefetchAhead < bucket.size()) acc.prefetch(bucket[q + prefetchAhead]);
         --queued;
         if (acc.state(i) == CellState::Frozen) continue;
         if (stop.arrivalLimit && acc.value(i) > *stop.arrivalLimit) {
