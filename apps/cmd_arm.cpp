@@ -229,7 +229,10 @@ int armIn(const ArmArgs& args) {
 }  // namespace
 
 int runArm(const ArmArgs& args) {
-  return args.dense ? armIn<engine::DenseGrid4d>(args) : armIn<engine::TiledGrid4d>(args);
+  // Dense marching reads one padded cell array (fastest, ~60 bytes a cell in
+  // all); tiles keep memory to what is touched, which decides beyond 64^4.
+  const bool dense = args.storage == "dense" || (args.storage == "auto" && args.grid <= 64);
+  return dense ? armIn<engine::DenseGrid4d>(args) : armIn<engine::TiledGrid4d>(args);
 }
 
 }  // namespace eikon::apps

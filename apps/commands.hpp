@@ -100,10 +100,10 @@ struct ArmArgs {
   int demos = 5;
   int starts = 20;
   double aoi = 3.0;
-  std::string solver = "fmm";
+  std::string solver = "ufmm";
   int threads = 2;
   bool perQuery = false;
-  bool dense = false;
+  std::string storage = "auto";  // auto | dense | tiled
   std::string out;
   bool json = false;
 };

@@ -146,7 +146,11 @@ int main(int argc, char** argv) {
   armCmd->add_option("--aoi", arm.aoi, "Area of influence, cells")->capture_default_str();
   armCmd->add_option("--solver", arm.solver, "Solver for both waves")->capture_default_str();
   armCmd->add_option("--threads", arm.threads, "Threads")->capture_default_str();
-  armCmd->add_flag("--dense", arm.dense, "Dense grids instead of tiled ones (to compare)");
+  armCmd->add_option("--storage", arm.storage,
+                     "Grid storage: dense, tiled, or auto (dense up to 64^4 cells, where it is faster; tiled "
+                     "beyond, where memory decides)")
+      ->check(CLI::IsMember({"auto", "dense", "tiled"}))
+      ->capture_default_str();
   armCmd->add_flag("--per-query", arm.perQuery, "No full T: each reproduction runs its own early-stopped wave");
   armCmd->add_option("--out", arm.out, "Directory for arm.png");
   armCmd->add_flag("--json", arm.json, "Print one JSON object");

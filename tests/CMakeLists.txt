@@ -137,8 +137,11 @@ set_tests_properties("cli: reproduce from a starts file, time-parametrised, reac
   "cli: reproduce with an added obstacle still reaches the goal" PROPERTIES FIXTURES_REQUIRED model2)
 set_tests_properties("cli: reproduce in 4-D reaches the goal" PROPERTIES FIXTURES_REQUIRED model4)
 eikon_cli_test("arm: 4-D joint-space FML on a tiled grid, every new start reaches the goal without collision"
-  ARGS arm --grid 20 --starts 12 --out ${_cli_out}/arm --json
-  STDOUT_REGEX "\"collision_free\":12,.*\"reached\":12," PRESENT_FILE ${_cli_out}/arm/arm.png)
+  ARGS arm --grid 20 --starts 12 --storage tiled --out ${_cli_out}/arm --json
+  STDOUT_REGEX "\"collision_free\":12,.*\"reached\":12,.*\"tiled\":true" PRESENT_FILE ${_cli_out}/arm/arm.png)
+eikon_cli_test("arm: the default (dense up to 64^4, ufmm) reaches the goal without collision from every start"
+  ARGS arm --grid 20 --starts 12 --json
+  STDOUT_REGEX "\"collision_free\":12,.*\"reached\":12,.*\"solver\":\"ufmm\".*\"tiled\":false")
 eikon_cli_test("arm: the same with per-query early-stopped waves"
   ARGS arm --grid 20 --starts 6 --per-query --json STDOUT_REGEX "\"collision_free\":6,.*\"reached\":6,")
 eikon_cli_test("plan: FM2 through the gap of a wall"
@@ -180,6 +183,8 @@ set_tests_properties("cli: error: reproduce without a start" "cli: error: reprod
 eikon_cli_test("error: lasa without its data folder" ARGS lasa --data /nonexistent/lasa --out ${_cli_out}/bad-lasa
   EXPECT_CODE 2 STDERR_REGEX "^eikon: error: LASA data folder /nonexistent/lasa not found"
   ABSENT_FILE ${_cli_out}/bad-lasa/summary.csv)
+eikon_cli_test("error: arm storage unknown" ARGS arm --grid 20 --storage sparse
+  EXPECT_CODE 2 STDERR_REGEX "--storage: sparse not in")
 eikon_cli_test("error: arm grid out of range" ARGS arm --grid 4
   EXPECT_CODE 2 STDERR_REGEX "^eikon: error: --grid must be 8 to 256 cells per joint")
 eikon_cli_model_error("unknown variant" "--variant must be 'paper' or 'authors'"
