@@ -61,14 +61,7 @@ class BlockSweepPlan {
   template <class LayoutT, class FnT>
   void forEachCell(const LayoutT& layout, const engine::Coord<N>& b, unsigned direction, FnT&& fn) const {
     engine::Coord<N> first, last, step;
-    for (int a = 0; a < N; ++a) {
-      const std::int64_t lo = b[a] * side_;
-      const std::int64_t hi = std::min(lo + side_, shape_[a]) - 1;
-      const bool down = (direction >> a) & 1u;
-      first[a] = down ? hi : lo;
-      last[a] = down ? lo : hi;
-      step[a] = down ? -1 : 1;
-    }
+    span(b, direction, first, last, step);
     engine::Coord<N> c = first;
     constexpr int inner = N - 1;
     while (true) {
@@ -97,14 +90,7 @@ class BlockSweepPlan {
   template <class LayoutT, class FnT>
   void forEachRow(const LayoutT& layout, const engine::Coord<N>& b, unsigned direction, FnT&& fn) const {
     engine::Coord<N> first, last, step;
-    for (int a = 0; a < N; ++a) {
-      const std::int64_t lo = b[a] * side_;
-      const std::int64_t hi = std::min(lo + side_, shape_[a]) - 1;
-      const bool down = (direction >> a) & 1u;
-      first[a] = down ? hi : lo;
-      last[a] = down ? lo : hi;
-      step[a] = down ? -1 : 1;
-    }
+    span(b, direction, first, last, step);
     constexpr int inner = N - 1;
     const std::int64_t length = (last[inner] - first[inner]) * step[inner] + 1;
     engine::Coord<N> c = first;
@@ -121,6 +107,19 @@ class BlockSweepPlan {
   }
 
  private:
+  // Block b's first and last cell and the step per axis, in direction's order.
+  void span(const engine::Coord<N>& b, unsigned direction, engine::Coord<N>& first, engine::Coord<N>& last,
+            engine::Coord<N>& step) const {
+    for (int a = 0; a < N; ++a) {
+      const std::int64_t lo = b[a] * side_;
+      const std::int64_t hi = std::min(lo + side_, shape_[a]) - 1;
+      const bool down = (direction >> a) & 1u;
+      first[a] = down ? hi : lo;
+      last[a] = down ? lo : hi;
+      step[a] = down ? -1 : 1;
+    }
+  }
+
   engine::Coord<N> shape_;
   engine::Coord<N> blocks_{};
   std::int64_t side_;
