@@ -60,27 +60,15 @@ class BlockSweepPlan {
   /// Calls fn(index, cell) for every cell of block @p b, in direction @p direction.
   template <class LayoutT, class FnT>
   void forEachCell(const LayoutT& layout, const engine::Coord<N>& b, unsigned direction, FnT&& fn) const {
-    engine::Coord<N> first, last, step;
-    span(b, direction, first, last, step);
-    engine::Coord<N> c = first;
     constexpr int inner = N - 1;
-    while (true) {
-      engine::Index i = layout.indexOf(c);
-      while (true) {
+    forEachRow(layout, b, direction, [&](engine::Index i, engine::Coord<N> c, std::int64_t step, std::int64_t length) {
+      for (std::int64_t k = 0;; ++k) {
         fn(i, c);
-        if (c[inner] == last[inner]) break;
-        i = layout.step(i, c, inner, static_cast<int>(step[inner]));
-        c[inner] += step[inner];
+        if (k + 1 == length) break;
+        i = layout.step(i, c, inner, static_cast<int>(step));
+        c[inner] += step;
       }
-      c[inner] = first[inner];
-      int a = inner - 1;
-      while (a >= 0 && c[a] == last[a]) {
-        c[a] = first[a];
-        --a;
-      }
-      if (a < 0) break;
-      c[a] += step[a];
-    }
+    });
   }
 
   /// Calls fn(first index, first cell, step, length) for every row of block
