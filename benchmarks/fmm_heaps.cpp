@@ -84,5 +84,6 @@ int main(int argc, char** argv) {
   runScenario<2>("random", {ext(1024), ext(1024)}, true, reps, names);
   runScenario<3>("empty", {ext(128), ext(128), ext(128)}, false, reps, names);
   runScenario<4>("empty", {ext(32), ext(32), ext(32), ext(32)}, false, reps, names);
+  runScenario<4>("random", {ext(32), ext(32), ext(32), ext(32)}, true, reps, names);
   return 0;
 }

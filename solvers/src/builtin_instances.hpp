@@ -17,6 +17,7 @@
   X(FmmSolver<GridT, PairingHeapPolicy>)              \
   X(FmmSolver<GridT, LazyBinaryHeapPolicy>)           \
   X(FmmSolver<GridT, LazyQuaternaryHeapPolicy>)       \
+  X(FmmSolver<GridT, RadixHeapPolicy>)                \
   X(UfmmSolver<GridT>)                                \
   X(SweepingSolver<GridT, false>)                     \
   X(SweepingSolver<GridT, true>)                      \

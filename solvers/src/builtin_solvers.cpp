@@ -20,6 +20,8 @@ template <class GridT>
 using FmmLazyBinary = FmmSolver<GridT, LazyBinaryHeapPolicy>;
 template <class GridT>
 using FmmLazyQuaternary = FmmSolver<GridT, LazyQuaternaryHeapPolicy>;
+template <class GridT>
+using FmmRadix = FmmSolver<GridT, RadixHeapPolicy>;
 
 SolverInfo fmmInfo(std::string name, std::string queue) {
   return SolverInfo{std::move(name), "fast marching (Sethian 1996), " + std::move(queue),
@@ -30,16 +32,19 @@ SolverInfo fmmInfo(std::string name, std::string queue) {
 }  // namespace
 
 void registerBuiltinSolvers(Registry& registry) {
-  // `fmm` uses the heap benchmarks/fmm_heaps found fastest (binary; 4-ary within
-  // 2 %, Fibonacci, pairing and lazy deletion 1.2-2x slower, 2-D to 4-D);
-  // the others stay registered so that the choice can be re-measured.
-  registry.add<FmmBinary>(fmmInfo("fmm", "Boost binary heap with decrease-key"));
+  // `fmm` uses the queue benchmarks/fmm_heaps found fastest: the radix heap,
+  // 0.47-0.80x the Boost binary heap's time from 2-D to 4-D (4-ary within 10 %
+  // of binary; Fibonacci, pairing and lazy Boost heaps 1.1-2.2x slower). Every
+  // variant accepts cells in the same order, so the field is the same; the
+  // others stay registered so that the choice can be re-measured.
+  registry.add<FmmRadix>(fmmInfo("fmm", "radix heap (Ahuja et al. 1990) with lazy deletion"));
   registry.add<FmmBinary>(fmmInfo("fmm-binary", "Boost binary heap with decrease-key"));
   registry.add<FmmQuaternary>(fmmInfo("fmm-4ary", "Boost 4-ary heap with decrease-key"));
   registry.add<FmmFibonacci>(fmmInfo("fmm-fib", "Boost Fibonacci heap"));
   registry.add<FmmPairing>(fmmInfo("fmm-pairing", "Boost pairing heap"));
   registry.add<FmmLazyBinary>(fmmInfo("fmm-lazy-binary", "Boost binary heap with lazy deletion"));
   registry.add<FmmLazyQuaternary>(fmmInfo("fmm-lazy-4ary", "Boost 4-ary heap with lazy deletion"));
+  registry.add<FmmRadix>(fmmInfo("fmm-radix", "radix heap (Ahuja et al. 1990) with lazy deletion"));
   registry.add<UfmmSolver>(SolverInfo{
       "ufmm", "untidy-queue fast marching (Yatziv, Bartesaghi, Sapiro 2006): bucket queue, O(n)",
       SolverTraits{.parallel = false, .exact = false, .order = 1, .earlyStop = true},

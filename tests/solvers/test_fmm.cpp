@@ -1,4 +1,5 @@
 #include "eikon/solvers/fmm_solver.hpp"
+#include "eikon/solvers/radix_heap.hpp"
 #include "eikon/solvers/registry.hpp"
 #include "eikon/solvers/solve.hpp"
 
@@ -6,7 +7,11 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <cmath>
 #include <random>
+#include <set>
+#include <utility>
 
 using namespace eikon;
 using engine::DenseGrid;
@@ -22,10 +27,14 @@ TEST_CASE("Every FMM heap policy accepts cells in the same order and gives the s
   speed.at({10, 10, 10}) = 0.0;
   Problem<DenseGrid<double, 3>> p(speed);
   p.addSource({2, 3, 4}).addSource({25, 20, 15}, 1.5);
-  const auto reference = solvers::solve(p, "fmm-binary");
-  for (const std::string name : {"fmm", "fmm-4ary", "fmm-fib", "fmm-pairing", "fmm-lazy-binary", "fmm-lazy-4ary"}) {
-    DYNAMIC_SECTION(name) {
-      const auto s = solvers::solve(p, name);
+  const int order = GENERATE(1, 2);
+  solvers::ParamSet params;
+  params.set("order", std::to_string(order));
+  const auto reference = solvers::solve(p, "fmm-binary", params);
+  for (const std::string name :
+       {"fmm", "fmm-4ary", "fmm-fib", "fmm-pairing", "fmm-lazy-binary", "fmm-lazy-4ary", "fmm-radix"}) {
+    DYNAMIC_SECTION(name << " order " << order) {
+      const auto s = solvers::solve(p, name, params);
       CHECK(s.report.acceptedCells == reference.report.acceptedCells);
       bool identical = true;
       for (engine::Index i = 0; i < s.arrival.size(); ++i) {
@@ -35,6 +44,69 @@ TEST_CASE("Every FMM heap policy accepts cells in the same order and gives the s
       CHECK(identical);
     }
   }
+}
+
+TEST_CASE("The radix heap pops in (value, index) order, keys below its last minimum included", "[solvers][fmm]") {
+  using Node = solvers::HeapNode;
+  solvers::RadixHeap<std::allocator<Node>> heap;
+  std::multiset<std::pair<double, engine::Index>> reference;  // what a total-order heap would hold
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> step(0.0, 3.0);
+  std::uniform_int_distribution<engine::Index> index(0, 40);  // small: many equal values and indices
+  std::bernoulli_distribution below(0.05);
+  double last = 0.0;
+  auto push = [&](double v, engine::Index i) {
+    heap.push(Node{v, i});
+    reference.emplace(v + 0.0, i);
+  };
+  push(-0.0, 3);  // -0.0 orders as +0.0
+  push(0.0, 1);
+  std::size_t popped = 0;
+  for (int round = 0; round < 4000; ++round) {
+    // Mostly monotone keys, as marching gives; sometimes one below the last
+    // minimum (the second-order update can propose one), sometimes a tie.
+    const int pushes = round % 3 == 0 ? 3 : 1;
+    for (int k = 0; k < pushes; ++k) {
+      const double v = below(rng) ? last * 0.5 : std::floor((last + step(rng)) * 4.0) / 4.0;
+      push(v, index(rng));
+    }
+    const int pops = round % 5 == 0 ? 0 : 2;
+    for (int k = 0; k < pops && !reference.empty(); ++k) {
+      REQUIRE_FALSE(heap.empty());
+      const Node top = heap.top();
+      const auto expected = *reference.begin();
+      reference.erase(reference.begin());
+      REQUIRE(top.value == expected.first);
+      REQUIRE(top.index == expected.second);
+      heap.pop();
+      last = top.value;
+      ++popped;
+    }
+    REQUIRE(heap.size() == reference.size());
+  }
+  std::vector<std::pair<double, engine::Index>> left;
+  heap.forEach([&](const Node& n) { left.emplace_back(n.value + 0.0, n.index); });
+  std::sort(left.begin(), left.end());
+  CHECK(left == std::vector<std::pair<double, engine::Index>>(reference.begin(), reference.end()));
+  CHECK(popped > 3000);
+}
+
+TEST_CASE("The radix heap's filtered top drops dead entries and reports when none is live", "[solvers][fmm]") {
+  using Node = solvers::HeapNode;
+  solvers::RadixHeap<std::allocator<Node>> heap;
+  for (engine::Index i = 0; i < 100; ++i) heap.push(Node{1.0 + static_cast<double>(i % 10), i});
+  auto odd = [](const Node& n) { return n.index % 2 == 1; };
+  std::vector<engine::Index> seen;
+  while (const Node* top = heap.top(odd)) {
+    seen.push_back(top->index);
+    heap.pop();
+  }
+  CHECK(heap.empty());
+  REQUIRE(seen.size() == 50);
+  // Live entries still come out in (value, index) order: value 1 + i % 10 for odd i.
+  CHECK(std::is_sorted(seen.begin(), seen.end(), [](engine::Index a, engine::Index b) {
+    return std::pair(a % 10, a) < std::pair(b % 10, b);
+  }));
 }
 
 TEST_CASE("FMM reports its work and the scratch it allocated", "[solvers][fmm]") {

@@ -19,6 +19,7 @@
 #include "eikon/solvers/heap_policy.hpp"
 #include "eikon/solvers/local_update.hpp"
 #include "eikon/solvers/march_access.hpp"
+#include "eikon/solvers/radix_heap.hpp"
 #include "eikon/solvers/scratch.hpp"
 #include "eikon/solvers/stop_tracker.hpp"
 
@@ -128,7 +129,14 @@ class FmmSolver final : public EikonalSolver<GridT> {
     }
 
     while (!heap.empty()) {
-      const HeapNode top = heap.top();
+      HeapNode top;
+      if constexpr (requires { heap.top([](const HeapNode&) { return true; }); }) {
+        const HeapNode* live = heap.top([&](const HeapNode& n) { return acc.state(n.index) != CellState::Frozen; });
+        if (live == nullptr) break;
+        top = *live;
+      } else {
+        top = heap.top();
+      }
       if (stop.arrivalLimit && top.value > *stop.arrivalLimit) {
         report.stopReason = StopReason::ArrivalLimit;
         break;
@@ -151,7 +159,11 @@ class FmmSolver final : public EikonalSolver<GridT> {
     const bool stopped = report.stopReason != StopReason::None;
     // Queued values are tentative: cleared, so that every finite value is final.
     acc.finish(stopped, [&](auto&& fn) {
-      for (const HeapNode& node : heap) fn(node.index);
+      if constexpr (requires { heap.forEach([](const HeapNode&) {}); }) {
+        heap.forEach([&](const HeapNode& node) { fn(node.index); });
+      } else {
+        for (const HeapNode& node : heap) fn(node.index);
+      }
     });
     if (stopped) {
       report.status = SolveStatus::StoppedEarly;
