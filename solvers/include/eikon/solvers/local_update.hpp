@@ -43,7 +43,7 @@ struct UpwindTerm {
 /// @param count number of terms (at most the grid dimension).
 /// @param rhs 1/F², > 0.
 /// @return the solution, or +inf if @p count is 0.
-inline double solveUpwind(UpwindTerm* terms, int count, double rhs) {
+[[gnu::always_inline]] inline double solveUpwind(UpwindTerm* terms, int count, double rhs) {
   if (count == 0) return std::numeric_limits<double>::infinity();
   for (int k = 1; k < count; ++k) {
     const UpwindTerm key = terms[k];
@@ -56,12 +56,17 @@ inline double solveUpwind(UpwindTerm* terms, int count, double rhs) {
   }
   const double v0 = terms[0].value;
   double a = terms[0].coef;
+  // The one-term solution's square: comparing it with d² decides whether the
+  // next term joins without a square root, so a cell solved from one axis, or
+  // from two in 2-D, pays for a single one.
+  const double q = rhs / a;
+  if (count == 1 || q <= (terms[1].value - v0) * (terms[1].value - v0)) return v0 + std::sqrt(q);
   double b = 0.0;  // Σ c·d with d = v - v0
   double c = 0.0;  // Σ c·d²
-  double s = std::sqrt(rhs / a);
+  double s = 0.0;
   for (int k = 1; k < count; ++k) {
     const double d = terms[k].value - v0;
-    if (s <= d) break;
+    if (k > 1 && s <= d) break;
     a += terms[k].coef;
     b += terms[k].coef * d;
     c += terms[k].coef * d * d;
