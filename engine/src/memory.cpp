@@ -2,12 +2,42 @@
 
 #include "eikon/error.hpp"
 
+#include "eikon/engine/large_page_allocator.hpp"
+
+#include <sys/mman.h>
 #include <unistd.h>
+
+#include <cstdlib>
 
 #include <cstdio>
 #include <string>
 
 namespace eikon::engine {
+
+namespace {
+constexpr std::size_t hugePage = std::size_t{2} << 20;
+std::size_t roundedToHugePages(std::size_t bytes) { return (bytes + hugePage - 1) / hugePage * hugePage; }
+}  // namespace
+
+void* allocateLarge(std::size_t bytes) {
+  if (bytes < largePageThreshold) return ::operator new(bytes);
+  const std::size_t size = roundedToHugePages(bytes);
+  void* p = std::aligned_alloc(hugePage, size);
+  if (p == nullptr) throw std::bad_alloc();
+#ifdef MADV_HUGEPAGE
+  // A hint: refused (EINVAL when THP is compiled out), the block still works.
+  (void)::madvise(p, size, MADV_HUGEPAGE);
+#endif
+  return p;
+}
+
+void deallocateLarge(void* p, std::size_t bytes) noexcept {
+  if (bytes < largePageThreshold) {
+    ::operator delete(p);
+  } else {
+    std::free(p);  // NOLINT: aligned_alloc's block
+  }
+}
 
 std::size_t physicalMemoryBytes() {
   const long pages = ::sysconf(_SC_PHYS_PAGES);

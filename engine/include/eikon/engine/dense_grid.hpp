@@ -3,6 +3,7 @@
 /// @brief A field stored densely, one value per cell.
 
 #include "eikon/engine/dense_layout.hpp"
+#include "eikon/engine/large_page_allocator.hpp"
 #include "eikon/engine/memory.hpp"
 
 #include <algorithm>
@@ -78,7 +79,7 @@ class DenseGrid {
   }
 
   LayoutType layout_;
-  std::vector<T> values_;
+  std::vector<T, LargePageAllocator<T>> values_;
 };
 
 using DenseGrid2d = DenseGrid<double, 2>;

@@ -292,7 +292,7 @@ class PaddedMarch {
   engine::Coord<n> shape_{};
   std::array<std::int64_t, n> stride_{};
   std::array<double, n> invH2_{};
-  std::vector<Cell> cells_;
+  std::vector<Cell, engine::LargePageAllocator<Cell>> cells_;
 };
 
 /// The access model the marching solvers use for @p GridT.

@@ -1,0 +1,46 @@
+#pragma once
+/// @file
+/// @brief An allocator that asks the kernel for transparent huge pages for large blocks.
+///
+/// A 4-D grid's neighbours along the outer axes lie megabytes apart, so with
+/// 4 KiB pages nearly every stencil access of a marching front misses the TLB,
+/// and a fresh 100 MiB field takes 25 600 page faults. Blocks of at least
+/// `largePageThreshold` bytes are therefore 2 MiB-aligned and advised
+/// MADV_HUGEPAGE (Linux; a hint the kernel may ignore, e.g. when transparent
+/// huge pages are disabled). Smaller blocks come from operator new.
+
+#include <cstddef>
+#include <new>
+
+namespace eikon::engine {
+
+/// Blocks from this size up are huge-page candidates.
+inline constexpr std::size_t largePageThreshold = std::size_t{8} << 20;
+
+/// @throw std::bad_alloc if the memory cannot be had.
+void* allocateLarge(std::size_t bytes);
+/// Frees a block from allocateLarge of the same @p bytes.
+void deallocateLarge(void* p, std::size_t bytes) noexcept;
+
+/// A stateless std::allocator replacement over allocateLarge.
+template <class T>
+class LargePageAllocator {
+ public:
+  using value_type = T;
+  LargePageAllocator() noexcept = default;
+  template <class U>
+  LargePageAllocator(const LargePageAllocator<U>& /*other*/) noexcept {}  // NOLINT: rebinding must be implicit
+
+  T* allocate(std::size_t n) {
+    if (n > static_cast<std::size_t>(-1) / sizeof(T)) throw std::bad_alloc();
+    return static_cast<T*>(allocateLarge(n * sizeof(T)));
+  }
+  void deallocate(T* p, std::size_t n) noexcept { deallocateLarge(p, n * sizeof(T)); }
+
+  template <class U>
+  bool operator==(const LargePageAllocator<U>& /*other*/) const noexcept {
+    return true;
+  }
+};
+
+}  // namespace eikon::engine
