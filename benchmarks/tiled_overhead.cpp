@@ -2,7 +2,7 @@
 // it cannot save anything. Per solver: the first solve (tiles allocated and
 // first touched inside it) and the steady state of repeated solves with one
 // solver and one arrival grid (a planner's loop), medians of interleaved reps.
-//   tiled_overhead [reps] [size2d] [size4d]
+//   tiled_overhead [reps] [size2d] [size4d] [size3d]
 #include "eikon/engine/tiled_grid.hpp"
 #include "eikon/solvers/registry.hpp"
 
@@ -66,7 +66,9 @@ int main(int argc, char** argv) {
   const int reps = argc > 1 ? std::stoi(argv[1]) : 5;
   const std::int64_t n2 = argc > 2 ? std::stoll(argv[2]) : 2048;
   const std::int64_t n4 = argc > 3 ? std::stoll(argv[3]) : 40;
+  const std::int64_t n3 = argc > 4 ? std::stoll(argv[4]) : 128;
   compare<2>({n2, n2}, reps);
+  compare<3>({n3, n3, n3}, reps);
   compare<4>({n4, n4, n4, n4}, reps);
   return 0;
 }
