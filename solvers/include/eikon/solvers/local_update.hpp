@@ -56,25 +56,29 @@ struct UpwindTerm {
   }
   const double v0 = terms[0].value;
   double a = terms[0].coef;
-  // The one-term solution's square: comparing it with d² decides whether the
-  // next term joins without a square root, so a cell solved from one axis, or
-  // from two in 2-D, pays for a single one.
-  const double q = rhs / a;
-  if (count == 1 || q <= (terms[1].value - v0) * (terms[1].value - v0)) return v0 + std::sqrt(q);
-  double b = 0.0;  // Σ c·d with d = v - v0
-  double c = 0.0;  // Σ c·d²
-  double s = 0.0;
+  // Whether a term joins is decided on numerators (s = num / a <= d iff
+  // num <= a d, a > 0), so the only division on the way is the last one: a
+  // cell solved from one axis pays one division and one square root, a cell
+  // solved from k axes k square roots and one division.
+  if (count == 1) return v0 + std::sqrt(rhs / a);
+  {
+    const double d1 = terms[1].value - v0;
+    if (rhs <= a * d1 * d1) return v0 + std::sqrt(rhs / a);
+  }
+  double b = 0.0;    // Σ c·d with d = v - v0
+  double c = 0.0;    // Σ c·d²
+  double num = 0.0;  // a · s
   for (int k = 1; k < count; ++k) {
     const double d = terms[k].value - v0;
-    if (k > 1 && s <= d) break;
+    if (k > 1 && num <= a * d) break;
     a += terms[k].coef;
     b += terms[k].coef * d;
     c += terms[k].coef * d * d;
     // a s² - 2 b s + (c - rhs) = 0, larger root.
     const double disc = b * b - a * (c - rhs);
-    s = (b + std::sqrt(disc > 0.0 ? disc : 0.0)) / a;
+    num = b + std::sqrt(disc > 0.0 ? disc : 0.0);
   }
-  return v0 + s;
+  return v0 + num / a;
 }
 
 /// @brief The upwind update of one cell from its known neighbours.
