@@ -152,7 +152,7 @@ eikon_cli_test("lasa on two shapes: tables, figures, every start reaches the goa
   JSON_KEYS frechet_mean dtw_sum_mean dtw_per_point_mean sea_mean learn_seconds_median reproduce_seconds_median
   PRESENT_FILE ${_cli_out}/lasa/Angle.png)
 set_tests_properties("cli: lasa on two shapes: tables, figures, every start reaches the goal" PROPERTIES
-  SKIP_REGULAR_EXPRESSION "LASA data folder .* not found")
+  SKIP_REGULAR_EXPRESSION "LASA[ \t\r\n]+data[ \t\r\n]+folder[ \t\r\n]+.*[ \t\r\n]+not[ \t\r\n]+found")
 
 macro(eikon_cli_model_error name regex)
   string(MAKE_C_IDENTIFIER "${name}" _id)
