@@ -1,6 +1,7 @@
 #pragma once
 /// @file
-/// @brief Fast marching with a Boost.Heap priority queue.
+/// @brief Fast marching; the priority queue a policy (a Boost.Heap of
+/// heap_policy.hpp, or the radix heap of radix_heap.hpp that `fmm` uses).
 ///
 /// Sethian, "A fast marching level set method for monotonically advancing
 /// fronts", PNAS 93(4), 1996; Tsitsiklis, "Efficient algorithms for globally
@@ -9,7 +10,9 @@
 /// Contract: cells are accepted in increasing arrival order; a cell's value is
 /// computed from accepted (frozen) neighbours only, with the upwind update of
 /// local_update.hpp, so the result is the exact solution of the discrete
-/// upwind scheme (trait `exact`). O(n log n) for n reached cells.
+/// upwind scheme (trait `exact`). O(n log n) for n reached cells with a
+/// comparison heap; with the radix heap O(n · 128) at worst, and in practice
+/// a few moves per entry. Every policy gives the same acceptance order.
 /// Parameters: `order` (1 or 2, default 1).
 
 #include "eikon/engine/stencil.hpp"
