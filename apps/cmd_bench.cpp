@@ -20,6 +20,7 @@ int runBench(const BenchArgs& args) {
   config.threads.clear();
   for (const auto& t : split(args.threads, ',')) config.threads.push_back(static_cast<int>(parseInt(t, "--threads")));
   config.reps = args.reps;
+  config.params = args.params;
   config = benchmarks::expandConfig(config);  // all names checked before any solve
 
   StagedOutputs outputs;

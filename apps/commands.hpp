@@ -31,6 +31,7 @@ struct BenchArgs {
   std::string solvers = "fmm,ufmm,fsm";
   std::string threads = "1,2";
   int reps = 3;
+  std::vector<std::string> params;
   std::string out;
 };
 

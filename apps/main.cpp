@@ -61,6 +61,7 @@ int main(int argc, char** argv) {
   benchCmd->add_option("--solvers", bench.solvers, "Solver names, comma-separated, or all")->capture_default_str();
   benchCmd->add_option("--threads", bench.threads, "Thread counts, comma-separated")->capture_default_str();
   benchCmd->add_option("--reps", bench.reps, "Solves per row (the row reports the median)")->capture_default_str();
+  benchCmd->add_option("--param", bench.params, "Solver parameter key=value for every solver of the run (repeatable)");
   benchCmd->add_option("--out", bench.out, "Write the rows to this .jsonl file instead of stdout");
 
   std::string demoOut = "eikon-demo";

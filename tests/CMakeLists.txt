@@ -80,7 +80,10 @@ eikon_cli_test("solve stops at a target"
 eikon_cli_test("bench smoke: one row with every field"
   ARGS bench --scenario checker --dims 2 --sizes 32 --solvers fmm --threads 1 --reps 1
   JSON_KEYS scenario solver dims grid cells threads seconds seconds_min seconds_max sweeps max_err mean_err
-            peak_bytes cpu cores compiler revision)
+            peak_bytes params cpu cores compiler revision)
+eikon_cli_test("bench --param reaches the solver and the row"
+  ARGS bench --scenario empty --dims 3 --sizes 24 --solvers lsm --threads 1 --reps 1 --param block=4
+  STDOUT_REGEX "\"params\":{\"block\":\"4\"}")
 # plot.py needs Debian's python3-matplotlib (scripts/install-deps --bench), which
 # belongs to the system interpreter; the test is skipped without it.
 find_program(EIKON_SYSTEM_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
@@ -212,6 +215,10 @@ eikon_cli_error("negative speed" "speed at cell .0, 0. is negative" solve --grid
 eikon_cli_error("NaN speed" "speed at cell .0, 0. is NaN" solve --grid 10x10 --source 1,1 --speed uniform:nan)
 eikon_cli_error("non-finite checker speed" "checker speeds must be finite" solve --grid 10x10 --source 1,1 --speed checker:2:nan:1)
 eikon_cli_error("bench with an unknown scenario" "unknown scenario 'nope'" bench --scenario nope --sizes 32)
+eikon_cli_error("bench with a parameter a solver does not declare" "solver 'fmm' has no parameter 'block'"
+  bench --scenario empty --sizes 32 --solvers lsm,fmm --param block=8)
+eikon_cli_error("bench with a parameter out of range" "block=1 is outside"
+  bench --scenario empty --sizes 32 --solvers lsm --param block=1)
 eikon_cli_error("speed file of the wrong shape" "has shape 64x48 but the grid is 10x10"
   solve --grid 10x10 --source 1,1 --speed ${_cli_out}/t.npy)
 eikon_cli_error("missing speed file" "cannot open" solve --grid 10x10 --source 1,1 --speed ${_cli_out}/none.npy)

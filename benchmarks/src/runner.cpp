@@ -50,6 +50,15 @@ Errors errorsAgainst(const GridT& t, ExactFnT&& exact) {
   return e;
 }
 
+solvers::ParamSet paramsOf(const BenchConfig& config) {
+  solvers::ParamSet params;
+  for (const auto& text : config.params) {
+    const solvers::ParamSet parsed = solvers::ParamSet::parse(text);
+    for (const auto& [k, v] : parsed.values()) params.set(k, v);
+  }
+  return params;
+}
+
 template <int N>
 void runDims(const BenchConfig& config, const MachineInfo& machine, const std::function<void(const nlohmann::json&)>& row,
              const std::function<void(std::string_view)>& progress) {
@@ -76,8 +85,11 @@ void runDims(const BenchConfig& config, const MachineInfo& machine, const std::f
         return best;
       };
       Grid arrival(instance.speed.layout());
+      const solvers::ParamSet params = paramsOf(config);
+      nlohmann::json paramsJson = nlohmann::json::object();
+      for (const auto& [k, v] : params.values()) paramsJson[k] = v;
       for (const auto& name : config.solvers) {
-        auto solver = solvers::Registry::global().create<Grid>(name);
+        auto solver = solvers::Registry::global().create<Grid>(name, params);
         for (const int threads : config.threads) {
           solvers::SolveOptions options;
           options.threads = threads;
@@ -108,6 +120,7 @@ void runDims(const BenchConfig& config, const MachineInfo& machine, const std::f
                               {"mean_err", finiteOrNull(err.meanErr)},
                               {"reference", reference ? "fmm" : "exact"},
                               {"peak_bytes", report.peakBytes},
+                              {"params", paramsJson},
                               {"cpu", machine.cpu},
                               {"cores", machine.cores},
                               {"compiler", machine.compiler},
@@ -180,7 +193,10 @@ BenchConfig expandConfig(BenchConfig config) {
       throw InvalidArgument("scenario '" + s + "' is not defined in " + std::to_string(config.dims) + "-D");
     }
   }
-  for (const auto& s : config.solvers) solvers::Registry::global().info(s);  // throws for unknown names
+  // Unknown names, undeclared parameters and values out of range throw here,
+  // before any solve: constructing a solver checks its parameters.
+  const solvers::ParamSet params = paramsOf(config);
+  for (const auto& s : config.solvers) solvers::Registry::global().create<engine::DenseGrid2d>(s, params);
   for (const auto n : config.sizes) {
     if (n < 16) throw InvalidArgument("--sizes start at 16 cells a side, not " + std::to_string(n));
   }

@@ -24,6 +24,9 @@ struct BenchConfig {
   std::vector<std::string> solvers;    ///< registered names, or "all"
   std::vector<int> threads{1};
   int reps = 3;                        ///< solves per row; the row reports their median
+  /// Solver parameters ("key=value" each), given to every solver of the run;
+  /// a solver that does not declare one is an error (before any solve).
+  std::vector<std::string> params;
 };
 
 /// Facts about the machine and build, written into every row.
@@ -47,7 +50,8 @@ BenchConfig expandConfig(BenchConfig config);
 /// sweeps (iterations), updates, max_err, mean_err (absolute, in the units of
 /// T, against `reference`: "exact" where the scenario's solution is known,
 /// otherwise "fmm", the first-order fast marching field on the same grid),
-/// peak_bytes, and the machine facts cpu, cores, compiler, revision.
+/// peak_bytes, params (the key=value pairs given, an object), and the machine
+/// facts cpu, cores, compiler, revision.
 void runBenchmarks(const BenchConfig& config, const std::function<void(const nlohmann::json&)>& row,
                    const std::function<void(std::string_view)>& progress);
 
