@@ -17,7 +17,9 @@
 /// `exact`). Values are final only at convergence, so neither supports stop
 /// conditions. Parameters: `tolerance` (largest relative change of a sweep that
 /// ends the solve, default 1e-12), `block` (cells per block side, default 64 in
-/// 2-D, 16 in 3-D, 8 in 4-D).
+/// 2-D, 16 in 3-D or 32 when every extent is at least 256, 8 in 4-D: on 256³,
+/// lsm with 2 threads at 32 took 0.91x (unit speed), 0.955x (sine) and 0.96x
+/// (barriers) the time at 16, medians of three runs; on 128³ 16 was faster).
 
 #include "eikon/solvers/allocation_tally.hpp"
 #include "eikon/solvers/block_sweep.hpp"
@@ -28,6 +30,7 @@
 
 #include <omp.h>
 
+#include <algorithm>
 #include <chrono>
 #include <climits>
 #include <cstdint>
@@ -47,14 +50,15 @@ class SweepingSolver final : public EikonalSolver<GridT> {
 
   static std::vector<ParamSpec> paramSpecs() {
     return {{"tolerance", "1e-12", "a sweep whose largest relative change is at most this ends the solve"},
-            {"block", "64 (2-D), 16 (3-D), 8 (4-D)", "cells per block side of the parallel ordering"}};
+            {"block", "64 (2-D), 16 (3-D; 32 when every extent is >= 256), 8 (4-D)",
+             "cells per block side of the parallel ordering"}};
   }
 
   /// @throw eikon::InvalidArgument if `tolerance` is outside [0, 0.1] or `block` outside [2, 4096].
   SweepingSolver(SolverInfo info, const ParamSet& params)
       : info_(std::move(info)),
         tolerance_(params.getDouble("tolerance", 1e-12, 0.0, 0.1)),
-        block_(params.getInt("block", defaultBlock, 2, 4096)) {}
+        block_(params.has("block") ? params.getInt("block", defaultBlock, 2, 4096) : 0) {}
 
   const SolverInfo& info() const override { return info_; }
 
@@ -78,7 +82,8 @@ class SweepingSolver final : public EikonalSolver<GridT> {
     }
     report.peakBytes = fixed.bytes();
 
-    const BlockSweepPlan<n> plan(layout.shape(), block_);
+    const std::int64_t block = blockFor(layout.shape());
+    const BlockSweepPlan<n> plan(layout.shape(), block);
     // Locking: the sweep in which each cell (and each block) last changed.
     constexpr std::int32_t never = INT32_MIN / 2;
     using StampGrid = typename GridT::template Rebind<std::int32_t>;
@@ -95,7 +100,7 @@ class SweepingSolver final : public EikonalSolver<GridT> {
         total *= plan.blocks()[a];
       }
       blockStamp.assign(static_cast<std::size_t>(total), never);
-      for (const Source& s : problem.sources()) blockStamp[blockIndex(layout.cellOf(s.index), blockStrides)] = -1;
+      for (const Source& s : problem.sources()) blockStamp[blockIndex(layout.cellOf(s.index), blockStrides, block)] = -1;
       report.peakBytes += cellStamp->bytes() + blockStamp.size() * sizeof(std::int32_t);
     }
 
@@ -194,7 +199,7 @@ class SweepingSolver final : public EikonalSolver<GridT> {
                 ++changed;
                 if constexpr (LockingT) {
                   cellStamp->set(i, sweep);
-                  blockStamp[blockIndex(c, blockStrides)] = sweep;
+                  blockStamp[blockIndex(c, blockStrides, block)] = sweep;
                 }
               }
             });
@@ -247,9 +252,18 @@ class SweepingSolver final : public EikonalSolver<GridT> {
     }
   }
 
-  std::size_t blockIndex(const engine::Coord<n>& cell, const engine::Coord<n>& strides) const {
+  // The block side: the parameter if given, else the default for the grid.
+  std::int64_t blockFor(const engine::Coord<n>& shape) const {
+    if (block_ > 0) return block_;
+    if constexpr (n == 3) {
+      if (*std::min_element(shape.begin(), shape.end()) >= 256) return 32;
+    }
+    return defaultBlock;
+  }
+
+  static std::size_t blockIndex(const engine::Coord<n>& cell, const engine::Coord<n>& strides, std::int64_t block) {
     std::int64_t k = 0;
-    for (int a = 0; a < n; ++a) k += (cell[a] / block_) * strides[a];
+    for (int a = 0; a < n; ++a) k += (cell[a] / block) * strides[a];
     return static_cast<std::size_t>(k);
   }
 
@@ -279,7 +293,7 @@ class SweepingSolver final : public EikonalSolver<GridT> {
 
   SolverInfo info_;
   double tolerance_;
-  std::int64_t block_;
+  std::int64_t block_;  // 0: blockFor's default
   Scratch<typename GridT::template Rebind<std::uint8_t>> fixed_;
   Scratch<typename GridT::template Rebind<std::int32_t>> stamps_;
 };
