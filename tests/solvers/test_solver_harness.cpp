@@ -423,8 +423,9 @@ TEST_CASE("Every early-stopping solver honours targets, arrival limits and time 
       CHECK(std::isfinite(s.arrival.at({50, 80})));
       checkFinalValues(s.arrival);
     }
-    DYNAMIC_SECTION(name << ": arrival limit") {
-      const double limit = 15.0;
+    // A solve from the centre with an arrival limit: stopped for it, nothing
+    // above it; with reachedBelow, every cell the reference puts below it reached.
+    auto checkArrivalLimit = [&](double limit, bool reachedBelow) {
       Problem<DenseGrid<double, 2>> p(speed);
       p.addSource({50, 50}).setArrivalLimit(limit);
       const auto s = run<2>(name, p);
@@ -432,10 +433,11 @@ TEST_CASE("Every early-stopping solver honours targets, arrival limits and time 
       CHECK(s.report.stopReason == StopReason::ArrivalLimit);
       for (Index i = 0; i < s.arrival.size(); ++i) {
         if (std::isfinite(s.arrival[i])) REQUIRE(s.arrival[i] <= limit);
-        if (reference.arrival[i] < limit - 1e-9) REQUIRE(std::isfinite(s.arrival[i]));
+        if (reachedBelow && reference.arrival[i] < limit - 1e-9) REQUIRE(std::isfinite(s.arrival[i]));
       }
       checkFinalValues(s.arrival);
-    }
+    };
+    DYNAMIC_SECTION(name << ": arrival limit") { checkArrivalLimit(15.0, true); }
     DYNAMIC_SECTION(name << ": arrival limit just below the largest arrival") {
       // The last cells are left over in the last queue entries (ufmm: the
       // bucket straddling the limit), so the queue empties without the limit
@@ -444,16 +446,7 @@ TEST_CASE("Every early-stopping solver honours targets, arrival limits and time 
       for (Index i = 0; i < reference.arrival.size(); ++i) {
         if (std::isfinite(reference.arrival[i])) largest = std::max(largest, reference.arrival[i]);
       }
-      const double limit = largest - 1e-3;
-      Problem<DenseGrid<double, 2>> p(speed);
-      p.addSource({50, 50}).setArrivalLimit(limit);
-      const auto s = run<2>(name, p);
-      CHECK(s.report.status == SolveStatus::StoppedEarly);
-      CHECK(s.report.stopReason == StopReason::ArrivalLimit);
-      for (Index i = 0; i < s.arrival.size(); ++i) {
-        if (std::isfinite(s.arrival[i])) REQUIRE(s.arrival[i] <= limit);
-      }
-      checkFinalValues(s.arrival);
+      checkArrivalLimit(largest - 1e-3, false);
     }
     DYNAMIC_SECTION(name << ": time budget") {
       const GridGeometry<2> big({301, 301});
