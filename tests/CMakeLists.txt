@@ -20,6 +20,7 @@ add_executable(eikon_tests
   engine/test_distance_transform.cpp
   engine/test_tiled_grid.cpp
   solvers/test_tiled_solvers.cpp
+  solvers/test_sweeping.cpp
   apps/test_cli_support.cpp
   apps/test_figure.cpp
   benchmarks/test_scenarios.cpp)

@@ -14,6 +14,7 @@
 
 #include "eikon/engine/coord.hpp"
 
+#include <algorithm>
 #include <span>
 #include <vector>
 
@@ -85,6 +86,42 @@ class BlockSweepPlan {
     while (true) {
       fn(layout.indexOf(c), c, step[inner], length);
       int a = inner - 1;
+      while (a >= 0 && c[a] == last[a]) {
+        c[a] = first[a];
+        --a;
+      }
+      if (a < 0) break;
+      c[a] += step[a];
+    }
+  }
+
+  /// Calls fn(first index, first cell, row step, rows, step, length) for
+  /// every strip of block @p b: up to @p stripRows consecutive rows along the
+  /// second-last axis (row k starts at first cell + k·row step on that axis),
+  /// each row of @p length cells along the last axis in steps of @p step. The
+  /// strips come in the order forEachRow visits their rows. A caller may
+  /// visit a strip's cells by anti-diagonals (row k's cell m after row k-1's
+  /// cell m and row k's cell m-1): every face neighbour then comes in the same
+  /// relative order as in forEachCell, so a Gauss–Seidel sweep gives the same
+  /// bits, while the cells of one diagonal are independent.
+  template <class LayoutT, class FnT>
+  void forEachStrip(const LayoutT& layout, const engine::Coord<N>& b, unsigned direction, std::int64_t stripRows,
+                    FnT&& fn) const {
+    static_assert(N >= 2);
+    engine::Coord<N> first, last, step;
+    span(b, direction, first, last, step);
+    constexpr int inner = N - 1;
+    constexpr int outer = N - 2;
+    const std::int64_t length = (last[inner] - first[inner]) * step[inner] + 1;
+    const std::int64_t rows = (last[outer] - first[outer]) * step[outer] + 1;
+    engine::Coord<N> c = first;
+    while (true) {
+      for (std::int64_t r0 = 0; r0 < rows; r0 += stripRows) {
+        engine::Coord<N> cs = c;
+        cs[outer] = first[outer] + r0 * step[outer];
+        fn(layout.indexOf(cs), cs, step[outer], std::min(stripRows, rows - r0), step[inner], length);
+      }
+      int a = outer - 1;
       while (a >= 0 && c[a] == last[a]) {
         c[a] = first[a];
         --a;

@@ -7,12 +7,21 @@
 ///   alternating orderings until a sweep changes no value by more than the
 ///   tolerance.
 /// - `lsm`: Bak, McLaughlin, Renzi, "Some improvements for the fast sweeping
-///   method", SIAM J. Sci. Comput. 32(5), 2010: the same sweeps, skipping every
-///   cell none of whose neighbours changed since the cell was last visited
-///   (and every block none of whose cells or face-adjacent blocks did).
+///   method", SIAM J. Sci. Comput. 32(5), 2010: the same sweeps, visiting only
+///   cells unlocked since their last visit. A cell whose value changes unlocks
+///   just the neighbours that could use the new value (those with a larger
+///   value: an upwind update depends only on smaller ones, and values only
+///   decrease), so a skipped update could not have changed anything and lsm
+///   reaches fsm's fixed point. Blocks without an unlocked cell are skipped,
+///   and the solve ends when no cell is unlocked (no confirming sweep). On a
+///   2-D point source that is 1.25 updates a cell in 4 sweeps (unlocking every
+///   neighbour: 2.25 in 5); 3-D 1.9 in 8, 4-D 3.9 in 16.
 ///
 /// Both are parallel by block-hyperplanes (block_sweep.hpp), so the field is
-/// bitwise identical for any number of threads. Both converge to the exact
+/// bitwise identical for any number of threads. Inside a block, strips of 8
+/// rows go by anti-diagonals: the same bits as row order (every neighbour pair
+/// keeps its order), but independent updates in flight instead of a chain in
+/// which each waits for the one before it. Both converge to the exact
 /// solution of the first-order discrete scheme, up to the tolerance (trait
 /// `exact`). Values are final only at convergence, so neither supports stop
 /// conditions. Parameters: `tolerance` (largest relative change of a sweep that
@@ -31,6 +40,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <climits>
 #include <cstdint>
@@ -72,42 +82,52 @@ class SweepingSolver final : public EikonalSolver<GridT> {
     for (int a = 0; a < n; ++a) invH2[a] = 1.0 / (layout.geometry().spacing()[a] * layout.geometry().spacing()[a]);
 
     SolveReport report;
-    // Cells a sweep never updates: sources (Dirichlet data) and obstacles.
-    auto& fixed = fixed_.getUninitialised(layout);
-    forEachIndexOn(layout, context.threads, [&](Index i) { fixed.set(i, speed.get(i) > 0 ? 0 : 1); });
+    const std::int64_t block = blockFor(layout.shape());
+    const BlockSweepPlan<n> plan(layout.shape(), block);
+    // Per cell: free, fixed (sources - Dirichlet data - and obstacles: a sweep
+    // never updates them), and for lsm pending (a neighbour it could use
+    // changed since its last visit).
+    auto& state = state_.getUninitialised(layout);
+    forEachIndexOn(layout, context.threads, [&](Index i) { state.set(i, speed.get(i) > 0 ? freeCell : fixedCell); });
     for (const Source& s : problem.sources()) {
       // A duplicate source keeps the smaller value.
       arrival.set(s.index, static_cast<Value>(std::min(s.value, static_cast<double>(arrival.get(s.index)))));
-      fixed.set(s.index, 1);
+      state.set(s.index, fixedCell);
     }
-    report.peakBytes = fixed.bytes();
+    report.peakBytes = state.bytes();
 
-    const std::int64_t block = blockFor(layout.shape());
-    const BlockSweepPlan<n> plan(layout.shape(), block);
-    // Locking: the sweep in which each cell (and each block) last changed.
-    constexpr std::int32_t never = INT32_MIN / 2;
-    using StampGrid = typename GridT::template Rebind<std::int32_t>;
-    StampGrid* cellStamp = nullptr;
-    std::vector<std::int32_t> blockStamp;
+    // lsm: a block is visited only while it holds a pending cell.
+    std::vector<std::uint8_t> blockPending;
     engine::Coord<n> blockStrides{};
     if constexpr (LockingT) {
-      cellStamp = &stamps_.getUninitialised(layout);
-      forEachIndexOn(layout, context.threads, [&](Index i) { cellStamp->set(i, never); });
-      for (const Source& s : problem.sources()) cellStamp->set(s.index, -1);
       std::int64_t total = 1;
       for (int a = n - 1; a >= 0; --a) {
         blockStrides[a] = total;
         total *= plan.blocks()[a];
       }
-      blockStamp.assign(static_cast<std::size_t>(total), never);
-      for (const Source& s : problem.sources()) blockStamp[blockIndex(layout.cellOf(s.index), blockStrides, block)] = -1;
-      report.peakBytes += cellStamp->bytes() + blockStamp.size() * sizeof(std::int32_t);
+      blockPending.assign(static_cast<std::size_t>(total), 0);
+      for (const Source& s : problem.sources()) {
+        const engine::Coord<n> c = layout.cellOf(s.index);
+        for (int a = 0; a < n; ++a) {
+          for (int d = -1; d <= 1; d += 2) {
+            if (c[a] + d < 0 || c[a] + d >= layout.shape()[a]) continue;
+            engine::Coord<n> cj = c;
+            cj[a] += d;
+            const Index j = layout.indexOf(cj);
+            if (state.get(j) != freeCell) continue;
+            state.set(j, pendingCell);
+            blockPending[blockIndex(cj, blockStrides, block)] = 1;
+          }
+        }
+      }
+      report.peakBytes += blockPending.size();
     }
 
     auto value = [&](Index j) { return static_cast<double>(arrival.get(j)); };
     auto always = [](Index) { return true; };
     const double tol = tolerance_;
     std::int64_t changedInSweep = 0;
+    bool anyPending = false;
     std::int64_t updates = 0;
     int sweeps = 0;
 
@@ -121,95 +141,164 @@ class SweepingSolver final : public EikonalSolver<GridT> {
 #pragma omp for schedule(dynamic, 1)
           for (std::size_t q = 0; q < blocks.size(); ++q) {
             const engine::Coord<n> b = plan.oriented(blocks[q], direction);
+            std::size_t bk = 0;
+            // The block's cell range, to tell a neighbour in another block.
+            engine::Coord<n> lo, hi;
             if constexpr (LockingT) {
-              if (!blockActive(b, blockStamp, blockStrides, plan.blocks(), sweep)) continue;
+              for (int a = 0; a < n; ++a) bk += static_cast<std::size_t>(b[a] * blockStrides[a]);
+              if (blockPending[bk] == 0) continue;
+              blockPending[bk] = 0;
+              for (int a = 0; a < n; ++a) {
+                lo[a] = b[a] * block;
+                hi[a] = std::min(lo[a] + block, layout.shape()[a]) - 1;
+              }
             }
+            // Bak et al.'s unlocking, restricted to the neighbours that can use
+            // the new value: a neighbour j with T_j <= T_i cannot (an upwind
+            // update depends only on smaller values, and values only
+            // decrease), so it stays locked. A pending neighbour in this block
+            // that the sweep has passed (upstream on its axis) keeps the block
+            // pending; one in another block marks that block. Blocks sharing a
+            // hyperplane share no face, so only idempotent stores of 1 race.
+            bool stillPending = false;
+            auto unlock = [&](auto&& stateAt, auto&& markCell, Index j, double tNew, double tj, bool otherBlock,
+                              std::size_t otherBk, bool upstream) {
+              if (stateAt(j) != freeCell || !(tNew < tj)) return;
+              markCell(j);
+              if (otherBlock) {
+                std::atomic_ref<std::uint8_t>(blockPending[otherBk]).store(1, std::memory_order_relaxed);
+              } else if (upstream) {
+                stillPending = true;
+              }
+            };
             if constexpr (isDenseGrid<GridT>) {
               // Dense fast path: raw arrays, and the border tests of the outer
               // axes hoisted out of the row (they are the same for all its cells).
               // The terms and their order are upwindUpdate's, so the bits agree.
               const double* f = speed.data();
               Value* t = arrival.data();
-              const std::uint8_t* fx = fixed.data();
-              std::int32_t* stamp = nullptr;
-              std::size_t bk = 0;
-              if constexpr (LockingT) {
-                stamp = cellStamp->data();
-                for (int a = 0; a < n; ++a) bk += static_cast<std::size_t>(b[a] * blockStrides[a]);
-              }
+              std::uint8_t* st = state.data();
               const auto& strides = layout.strides();
               const auto& shape = layout.shape();
-              plan.forEachRow(layout, b, direction, [&](Index first, const engine::Coord<n>& c0, std::int64_t step,
-                                                         std::int64_t length) {
-                std::array<bool, n> hasLo, hasHi;
-                for (int a = 0; a < n - 1; ++a) {
-                  hasLo[a] = c0[a] > 0;
-                  hasHi[a] = c0[a] + 1 < shape[a];
+              auto stateAt = [st](Index j) { return st[j]; };
+              auto markCell = [st](Index j) {
+                std::atomic_ref<std::uint8_t>(st[j]).store(pendingCell, std::memory_order_relaxed);
+              };
+              // One cell: x its coordinate on the last axis, y on the second-last.
+              auto visit = [&](Index i, std::int64_t x, std::int64_t y, const engine::Coord<n>& c0) {
+                if constexpr (LockingT) {
+                  if (st[i] != pendingCell) return;
+                  st[i] = freeCell;
+                } else {
+                  if (st[i] != freeCell) return;
                 }
-                const std::int64_t lastInner = shape[n - 1] - 1;
-                for (std::int64_t m = 0; m < length; ++m) {
-                  const Index i = first + m * step;
-                  const std::int64_t x = c0[n - 1] + m * step;
-                  if (fx[i] != 0) continue;
-                  hasLo[n - 1] = x > 0;
-                  hasHi[n - 1] = x < lastInner;
-                  if constexpr (LockingT) {
-                    const std::int32_t recent = sweep - 1;
-                    bool any = false;
-                    for (int a = 0; a < n && !any; ++a) {
-                      any = (hasLo[a] && stamp[i - strides[a]] >= recent) || (hasHi[a] && stamp[i + strides[a]] >= recent);
-                    }
-                    if (!any) continue;
-                  }
-                  ++updates;
-                  std::array<UpwindTerm, n> terms;
-                  int count = 0;
+                ++updates;
+                std::array<UpwindTerm, n> terms;
+                int count = 0;
+                auto coordOf = [&](int a) { return a == n - 1 ? x : a == n - 2 ? y : c0[a]; };
+                for (int a = 0; a < n; ++a) {
+                  const std::int64_t ca = coordOf(a);
+                  double best = std::numeric_limits<double>::infinity();
+                  if (ca > 0) best = std::min(best, static_cast<double>(t[i - strides[a]]));
+                  if (ca + 1 < shape[a] && static_cast<double>(t[i + strides[a]]) < best) best = t[i + strides[a]];
+                  if (best < std::numeric_limits<double>::infinity()) terms[count++] = {best, invH2[a]};
+                }
+                const double fi = static_cast<double>(f[i]);
+                const double tNew = solveUpwind(terms.data(), count, 1.0 / (fi * fi));
+                const double old = static_cast<double>(t[i]);
+                if (!(tNew < old)) return;
+                t[i] = static_cast<Value>(tNew);
+                if (!(old - tNew > tol * tNew)) return;
+                ++changed;
+                if constexpr (LockingT) {
+                  const double stored = static_cast<double>(t[i]);
                   for (int a = 0; a < n; ++a) {
-                    double best = std::numeric_limits<double>::infinity();
-                    if (hasLo[a]) best = std::min(best, static_cast<double>(t[i - strides[a]]));
-                    if (hasHi[a] && static_cast<double>(t[i + strides[a]]) < best) best = t[i + strides[a]];
-                    if (best < std::numeric_limits<double>::infinity()) terms[count++] = {best, invH2[a]};
+                    const std::int64_t ca = coordOf(a);
+                    const bool down = (direction >> a) & 1u;
+                    if (ca > 0) {
+                      const Index j = i - strides[a];
+                      unlock(stateAt, markCell, j, stored, static_cast<double>(t[j]), ca == lo[a],
+                             bk - static_cast<std::size_t>(blockStrides[a]), !down);
+                    }
+                    if (ca + 1 < shape[a]) {
+                      const Index j = i + strides[a];
+                      unlock(stateAt, markCell, j, stored, static_cast<double>(t[j]), ca == hi[a],
+                             bk + static_cast<std::size_t>(blockStrides[a]), down);
+                    }
                   }
-                  const double fi = static_cast<double>(f[i]);
-                  const double tNew = solveUpwind(terms.data(), count, 1.0 / (fi * fi));
-                  const double old = static_cast<double>(t[i]);
-                  if (!(tNew < old)) continue;
-                  t[i] = static_cast<Value>(tNew);
-                  if (old - tNew > tol * tNew) {
-                    ++changed;
-                    if constexpr (LockingT) {
-                      stamp[i] = sweep;
-                      blockStamp[bk] = sweep;
+                }
+              };
+              // Strips of rows by anti-diagonals: in row order each update waits
+              // for the one before it (its upwind neighbour); the cells of a
+              // diagonal are independent, so their updates overlap in the core.
+              constexpr std::int64_t stripRows = 8;
+              const Index rowStride = strides[n - 2];
+              plan.forEachStrip(layout, b, direction, stripRows,
+                                [&](Index first, const engine::Coord<n>& c0, std::int64_t rowStep, std::int64_t rows,
+                                    std::int64_t step, std::int64_t length) {
+                                  const Index rowDelta = rowStep * rowStride;
+                                  for (std::int64_t d = 0; d < rows + length - 1; ++d) {
+                                    const std::int64_t kLo = std::max<std::int64_t>(0, d - (length - 1));
+                                    const std::int64_t kHi = std::min(rows - 1, d);
+                                    for (std::int64_t r = kLo; r <= kHi; ++r) {
+                                      const std::int64_t m = d - r;
+                                      visit(first + r * rowDelta + m * step, c0[n - 1] + m * step,
+                                            c0[n - 2] + r * rowStep, c0);
+                                    }
+                                  }
+                                });
+            } else {
+              const auto& shape = layout.shape();
+              auto stateAt = [&state](Index j) { return state.get(j); };
+              auto markCell = [&state](Index j) { state.set(j, pendingCell); };
+              plan.forEachCell(layout, b, direction, [&](Index i, const engine::Coord<n>& c) {
+                if constexpr (LockingT) {
+                  if (state.get(i) != pendingCell) return;
+                  state.set(i, freeCell);
+                } else {
+                  if (state.get(i) != freeCell) return;
+                }
+                ++updates;
+                const double t = upwindUpdate(layout, i, c, static_cast<double>(speed.get(i)), invH2, 1, value, always);
+                const double old = static_cast<double>(arrival.get(i));
+                if (!(t < old)) return;
+                arrival.set(i, static_cast<Value>(t));
+                if (old - t > tol * t) {
+                  ++changed;
+                  if constexpr (LockingT) {
+                    const double stored = static_cast<double>(arrival.get(i));
+                    for (int a = 0; a < n; ++a) {
+                      const bool down = (direction >> a) & 1u;
+                      if (c[a] > 0) {
+                        const Index j = layout.step(i, c, a, -1);
+                        unlock(stateAt, markCell, j, stored, value(j), c[a] == lo[a],
+                               bk - static_cast<std::size_t>(blockStrides[a]), !down);
+                      }
+                      if (c[a] + 1 < shape[a]) {
+                        const Index j = layout.step(i, c, a, +1);
+                        unlock(stateAt, markCell, j, stored, value(j), c[a] == hi[a],
+                               bk + static_cast<std::size_t>(blockStrides[a]), down);
+                      }
                     }
                   }
                 }
               });
-            } else {
-            plan.forEachCell(layout, b, direction, [&](Index i, const engine::Coord<n>& c) {
-              if (fixed.get(i) != 0) return;
-              if constexpr (LockingT) {
-                if (!neighbourChanged(layout, *cellStamp, i, c, sweep)) return;
-              }
-              ++updates;
-              const double t = upwindUpdate(layout, i, c, static_cast<double>(speed.get(i)), invH2, 1, value, always);
-              const double old = static_cast<double>(arrival.get(i));
-              if (!(t < old)) return;
-              arrival.set(i, static_cast<Value>(t));
-              if (old - t > tol * t) {
-                ++changed;
-                if constexpr (LockingT) {
-                  cellStamp->set(i, sweep);
-                  blockStamp[blockIndex(c, blockStrides, block)] = sweep;
-                }
-              }
-            });
+            }
+            if constexpr (LockingT) {
+              if (stillPending) blockPending[bk] = 1;
             }
           }
         }
 #pragma omp atomic
         changedInSweep += changed;
 #pragma omp barrier
-        const bool done = changedInSweep == 0;
+        if constexpr (LockingT) {
+          // lsm ends when no cell is pending: every cell is then consistent
+          // with its neighbours, so no confirming sweep is needed.
+#pragma omp single
+          anyPending = std::find(blockPending.begin(), blockPending.end(), std::uint8_t{1}) != blockPending.end();
+        }
+        const bool done = LockingT ? !anyPending : changedInSweep == 0;
 #pragma omp barrier
 #pragma omp single
         {
@@ -267,35 +356,13 @@ class SweepingSolver final : public EikonalSolver<GridT> {
     return static_cast<std::size_t>(k);
   }
 
-  // A block needs a visit if it or a face-adjacent block changed since the last sweep.
-  static bool blockActive(const engine::Coord<n>& b, const std::vector<std::int32_t>& stamps,
-                          const engine::Coord<n>& strides, const engine::Coord<n>& blocks, int sweep) {
-    std::int64_t k = 0;
-    for (int a = 0; a < n; ++a) k += b[a] * strides[a];
-    if (stamps[static_cast<std::size_t>(k)] >= sweep - 1) return true;
-    for (int a = 0; a < n; ++a) {
-      if (b[a] > 0 && stamps[static_cast<std::size_t>(k - strides[a])] >= sweep - 1) return true;
-      if (b[a] + 1 < blocks[a] && stamps[static_cast<std::size_t>(k + strides[a])] >= sweep - 1) return true;
-    }
-    return false;
-  }
-
-  template <class LayoutT, class StampGridT>
-  static bool neighbourChanged(const LayoutT& layout, const StampGridT& stamps, Index i, const engine::Coord<n>& c,
-                               int sweep) {
-    const auto& shape = layout.shape();
-    for (int a = 0; a < n; ++a) {
-      if (c[a] > 0 && stamps.get(layout.step(i, c, a, -1)) >= sweep - 1) return true;
-      if (c[a] + 1 < shape[a] && stamps.get(layout.step(i, c, a, +1)) >= sweep - 1) return true;
-    }
-    return false;
-  }
-
   SolverInfo info_;
   double tolerance_;
   std::int64_t block_;  // 0: blockFor's default
-  Scratch<typename GridT::template Rebind<std::uint8_t>> fixed_;
-  Scratch<typename GridT::template Rebind<std::int32_t>> stamps_;
+  static constexpr std::uint8_t freeCell = 0;
+  static constexpr std::uint8_t pendingCell = 1;
+  static constexpr std::uint8_t fixedCell = 2;
+  Scratch<typename GridT::template Rebind<std::uint8_t>> state_;
 };
 
 }  // namespace eikon::solvers
