@@ -71,9 +71,18 @@ class EikonalSolver {
                             std::to_string(options.threads));
     }
     if (!traits().earlyStop) rejectStopConditions(problem, name());
-    context.stats = validateProblem(problem, arrival);
     if (traits().parallel) context.threads = options.threads > 0 ? options.threads : omp_get_max_threads();
-    arrival.fill(std::numeric_limits<typename GridT::value_type>::infinity());
+    context.stats = validateProblem(problem, arrival, context.threads);
+    constexpr auto inf = std::numeric_limits<typename GridT::value_type>::infinity();
+    if constexpr (requires { arrival.data(); }) {
+      // As much memory as a sweep writes: in parallel where the solver is.
+      auto* t = arrival.data();
+      const engine::Index total = arrival.layout().indexSpace();
+#pragma omp parallel for num_threads(context.threads) schedule(static)
+      for (engine::Index i = 0; i < total; ++i) t[i] = inf;
+    } else {
+      arrival.fill(inf);
+    }
     SolveReport report;
     if (problem.sources().empty()) {
       report.status = SolveStatus::NoSources;

@@ -136,7 +136,7 @@ inline constexpr double minimumSpeed = 1e-150;
 ///        source or stop target lies on an obstacle, or if @p arrival is the
 ///        speed grid itself or does not have its layout.
 template <engine::FieldGrid GridT>
-ProblemStats validateProblem(const Problem<GridT>& problem, const GridT& arrival) {
+ProblemStats validateProblem(const Problem<GridT>& problem, const GridT& arrival, int threads = 1) {
   constexpr int n = GridT::dims;
   const GridT& speed = problem.speed();
   if (&arrival == &speed) {
@@ -147,20 +147,11 @@ ProblemStats validateProblem(const Problem<GridT>& problem, const GridT& arrival
                           " does not match the speed grid " +
                           engine::shapeString<n>(speed.geometry().shape()));
   }
-  ProblemStats stats;
-  double lo = std::numeric_limits<double>::infinity();
-  double hi = 0.0;
-  speed.layout().forEachIndex([&](Index i) {
-    const double f = static_cast<double>(speed.get(i));
-    // One comparison on the common path; the reason is worked out only on failure.
-    if ((f >= minimumSpeed && f <= std::numeric_limits<double>::max()) || f == 0.0) {
-      if (f > 0.0) {
-        ++stats.passable;
-        lo = std::min(lo, f);
-        hi = std::max(hi, f);
-      }
-      return;
-    }
+  // One comparison on the common path; the reason is worked out only on failure.
+  auto acceptable = [](double f) {
+    return (f >= minimumSpeed && f <= std::numeric_limits<double>::max()) || f == 0.0;
+  };
+  auto reject = [&](Index i, double f) {
     const std::string cell = engine::toString<n>(speed.layout().cellOf(i));
     if (std::isnan(f)) throw InvalidArgument("speed at cell " + cell + " is NaN");
     if (std::isinf(f) && f > 0) throw InvalidArgument("speed at cell " + cell + " is infinite");
@@ -169,7 +160,42 @@ ProblemStats validateProblem(const Problem<GridT>& problem, const GridT& arrival
                             "use 0 for an obstacle");
     }
     throw InvalidArgument("speed at cell " + cell + " is negative (" + std::to_string(f) + ")");
-  });
+  };
+  ProblemStats stats;
+  double lo = std::numeric_limits<double>::infinity();
+  double hi = 0.0;
+  if constexpr (requires { speed.data(); }) {
+    // Dense: every index is a cell; a parallel scan (it reads as much memory
+    // as a sweep), reporting the first bad cell in index order like the serial one.
+    const auto* f = speed.data();
+    const Index total = speed.layout().indexSpace();
+    Index firstBad = total;
+    std::int64_t passable = 0;
+#pragma omp parallel for num_threads(threads) schedule(static) reduction(+ : passable) reduction(min : lo, firstBad) \
+    reduction(max : hi)
+    for (Index i = 0; i < total; ++i) {
+      const double v = static_cast<double>(f[i]);
+      if (!acceptable(v)) {
+        firstBad = std::min(firstBad, i);
+      } else if (v > 0.0) {
+        ++passable;
+        lo = std::min(lo, v);
+        hi = std::max(hi, v);
+      }
+    }
+    if (firstBad < total) reject(firstBad, static_cast<double>(f[firstBad]));
+    stats.passable = passable;
+  } else {
+    speed.layout().forEachIndex([&](Index i) {
+      const double f = static_cast<double>(speed.get(i));
+      if (!acceptable(f)) reject(i, f);
+      if (f > 0.0) {
+        ++stats.passable;
+        lo = std::min(lo, f);
+        hi = std::max(hi, f);
+      }
+    });
+  }
   for (const Source& s : problem.sources()) {
     if (!(speed.get(s.index) > 0)) {
       throw InvalidArgument("source " + engine::toString<n>(speed.layout().cellOf(s.index)) +

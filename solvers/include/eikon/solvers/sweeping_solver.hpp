@@ -131,7 +131,10 @@ class SweepingSolver final : public EikonalSolver<GridT> {
     std::int64_t updates = 0;
     int sweeps = 0;
 
-#pragma omp parallel num_threads(context.threads) reduction(+ : updates)
+    // Cells that became finite (values only decrease, so each does once), and
+    // the sources: the reached count without another pass over the grid.
+    std::int64_t reachedNow = 0;
+#pragma omp parallel num_threads(context.threads) reduction(+ : updates, reachedNow)
     {
       for (int sweep = 0;; ++sweep) {
         const unsigned direction = static_cast<unsigned>(sweep) % (1u << n);
@@ -208,6 +211,7 @@ class SweepingSolver final : public EikonalSolver<GridT> {
                 const double old = static_cast<double>(t[i]);
                 if (!(tNew < old)) return;
                 t[i] = static_cast<Value>(tNew);
+                reachedNow += old == std::numeric_limits<double>::infinity();
                 if (!(old - tNew > tol * tNew)) return;
                 ++changed;
                 if constexpr (LockingT) {
@@ -263,6 +267,7 @@ class SweepingSolver final : public EikonalSolver<GridT> {
                 const double old = static_cast<double>(arrival.get(i));
                 if (!(t < old)) return;
                 arrival.set(i, static_cast<Value>(t));
+                reachedNow += old == std::numeric_limits<double>::infinity();
                 if (old - t > tol * t) {
                   ++changed;
                   if constexpr (LockingT) {
@@ -311,15 +316,13 @@ class SweepingSolver final : public EikonalSolver<GridT> {
     report.iterations = sweeps;
     report.updates = updates;
 
-    std::int64_t reached = 0;
-    if constexpr (isDenseGrid<GridT>) {
-      const Value* t = arrival.data();
-      const Index total = layout.indexSpace();
-#pragma omp parallel for num_threads(context.threads) reduction(+ : reached) schedule(static)
-      for (Index i = 0; i < total; ++i) reached += std::isfinite(static_cast<double>(t[i]));
-    } else {
-      layout.forEachIndex([&](Index i) { reached += std::isfinite(static_cast<double>(arrival.get(i))); });
+    std::vector<Index> sourceCells;
+    for (const Source& src : problem.sources()) {
+      if (std::isfinite(static_cast<double>(arrival.get(src.index)))) sourceCells.push_back(src.index);
     }
+    std::sort(sourceCells.begin(), sourceCells.end());
+    const std::int64_t reached =
+        reachedNow + (std::unique(sourceCells.begin(), sourceCells.end()) - sourceCells.begin());
     report.acceptedCells = reached;
     report.unreachableCells = stats.passable - reached;
     report.status = report.unreachableCells > 0 ? SolveStatus::Unreachable : SolveStatus::Converged;
