@@ -26,9 +26,11 @@
 /// `exact`). Values are final only at convergence, so neither supports stop
 /// conditions. Parameters: `tolerance` (largest relative change of a sweep that
 /// ends the solve, default 1e-12), `block` (cells per block side, default 64 in
-/// 2-D, 16 in 3-D or 32 when every extent is at least 256, 8 in 4-D: on 256³,
-/// lsm with 2 threads at 32 took 0.91x (unit speed), 0.955x (sine) and 0.96x
-/// (barriers) the time at 16, medians of three runs; on 128³ 16 was faster).
+/// 2-D; 16 in 3-D, 32 when every extent is at least 256; 8 in 4-D, 12 when
+/// every extent is at least 36). On 256³, lsm with 2 threads at 32 took 0.91x
+/// (unit speed), 0.955x (sine) and 0.96x (barriers) the time at 16, medians of
+/// three runs; on 128³ 16 was faster. In 4-D, 12 took 0.92x the time at 8 on
+/// 48⁴ and 0.94x (unit), 0.96x (barriers, sine) on 36⁴; on 24⁴ 8 was faster.
 
 #include "eikon/solvers/allocation_tally.hpp"
 #include "eikon/solvers/block_sweep.hpp"
@@ -60,7 +62,7 @@ class SweepingSolver final : public EikonalSolver<GridT> {
 
   static std::vector<ParamSpec> paramSpecs() {
     return {{"tolerance", "1e-12", "a sweep whose largest relative change is at most this ends the solve"},
-            {"block", "64 (2-D), 16 (3-D; 32 when every extent is >= 256), 8 (4-D)",
+            {"block", "64 (2-D), 16 (3-D; 32 when every extent is >= 256), 8 (4-D; 12 when every extent is >= 36)",
              "cells per block side of the parallel ordering"}};
   }
 
@@ -349,6 +351,9 @@ class SweepingSolver final : public EikonalSolver<GridT> {
     if (block_ > 0) return block_;
     if constexpr (n == 3) {
       if (*std::min_element(shape.begin(), shape.end()) >= 256) return 32;
+    }
+    if constexpr (n == 4) {
+      if (*std::min_element(shape.begin(), shape.end()) >= 36) return 12;
     }
     return defaultBlock;
   }
