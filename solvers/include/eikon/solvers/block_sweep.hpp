@@ -85,13 +85,7 @@ class BlockSweepPlan {
     engine::Coord<N> c = first;
     while (true) {
       fn(layout.indexOf(c), c, step[inner], length);
-      int a = inner - 1;
-      while (a >= 0 && c[a] == last[a]) {
-        c[a] = first[a];
-        --a;
-      }
-      if (a < 0) break;
-      c[a] += step[a];
+      if (!advance(c, first, last, step, inner - 1)) break;
     }
   }
 
@@ -121,17 +115,25 @@ class BlockSweepPlan {
         cs[outer] = first[outer] + r0 * step[outer];
         fn(layout.indexOf(cs), cs, step[outer], std::min(stripRows, rows - r0), step[inner], length);
       }
-      int a = outer - 1;
-      while (a >= 0 && c[a] == last[a]) {
-        c[a] = first[a];
-        --a;
-      }
-      if (a < 0) break;
-      c[a] += step[a];
+      if (!advance(c, first, last, step, outer - 1)) break;
     }
   }
 
  private:
+  // Steps c to the next cell over axes 0..top (top fastest) between first and
+  // last; false once every one of them has passed its last cell.
+  static bool advance(engine::Coord<N>& c, const engine::Coord<N>& first, const engine::Coord<N>& last,
+                      const engine::Coord<N>& step, int top) {
+    int a = top;
+    while (a >= 0 && c[a] == last[a]) {
+      c[a] = first[a];
+      --a;
+    }
+    if (a < 0) return false;
+    c[a] += step[a];
+    return true;
+  }
+
   // Block b's first and last cell and the step per axis, in direction's order.
   void span(const engine::Coord<N>& b, unsigned direction, engine::Coord<N>& first, engine::Coord<N>& last,
             engine::Coord<N>& step) const {
