@@ -97,7 +97,8 @@ int armIn(const ArmArgs& args) {
   fml::LearnOptions o;
   o.aoi = args.aoi;
   o.sat = 0.1;
-  o.solver = args.solver;
+  const std::string solver = args.solver != "auto" ? args.solver : args.perQuery ? "ufmm" : "pufmm";
+  o.solver = solver;
   o.solveOptions.threads = args.threads;
   o.fullArrival = !args.perQuery;
   const Model model = Model::learn(scene.demonstrations, g, o, &obstacles);
@@ -178,7 +179,7 @@ int armIn(const ArmArgs& args) {
   if (args.json) {
     nlohmann::json j = {{"grid", args.grid},
                         {"cells", g.cellCount()},
-                        {"solver", args.solver},
+                        {"solver", solver},
                         {"threads", args.threads},
                         {"per_query", args.perQuery},
                         {"obstacle_fraction", static_cast<double>(occupied) / static_cast<double>(g.cellCount())},
@@ -208,7 +209,7 @@ int armIn(const ArmArgs& args) {
                 static_cast<long long>(g.cellCount()), tiled ? "tiled" : "dense", 100.0 * static_cast<double>(occupied) / static_cast<double>(g.cellCount()));
     std::printf("  obstacles   %.2f s (collision checks of every cell's links)\n", obstacleSeconds);
     std::printf("  learn       %.2f s with %s (first wave %.2f s, obstacles %.2f s, second wave %.2f s)\n", learnSeconds,
-                args.solver.c_str(), rep.firstWaveSeconds, rep.obstacleSeconds, rep.secondWaveSeconds);
+                solver.c_str(), rep.firstWaveSeconds, rep.obstacleSeconds, rep.secondWaveSeconds);
     if constexpr (tiled) {
       std::printf("  tiles       F in %lld, T in %lld of %lld\n", static_cast<long long>(model.velocity().allocatedTiles()),
                   static_cast<long long>(model.arrival().allocatedTiles()), static_cast<long long>(model.velocity().tileCount()));

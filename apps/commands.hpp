@@ -101,7 +101,7 @@ struct ArmArgs {
   int demos = 5;
   int starts = 20;
   double aoi = 3.0;
-  std::string solver = "ufmm";
+  std::string solver = "auto";  // pufmm for a full field, ufmm for per-query waves
   int threads = 2;
   bool perQuery = false;
   std::string storage = "auto";  // auto | dense | tiled

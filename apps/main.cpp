@@ -145,7 +145,10 @@ int main(int argc, char** argv) {
   armCmd->add_option("--demos", arm.demos, "Demonstrations to generate")->capture_default_str();
   armCmd->add_option("--starts", arm.starts, "New start configurations to reproduce from")->capture_default_str();
   armCmd->add_option("--aoi", arm.aoi, "Area of influence, cells")->capture_default_str();
-  armCmd->add_option("--solver", arm.solver, "Solver for both waves")->capture_default_str();
+  armCmd->add_option("--solver", arm.solver,
+                     "Solver for both waves; auto: pufmm for the full field, ufmm with --per-query (its waves "
+                     "stop early, which pufmm does not)")
+      ->capture_default_str();
   armCmd->add_option("--threads", arm.threads, "Threads")->capture_default_str();
   armCmd->add_option("--storage", arm.storage,
                      "Grid storage: dense, tiled, or auto (dense up to 64^4 cells, where it is faster; tiled "

@@ -21,6 +21,7 @@ add_executable(eikon_tests
   engine/test_tiled_grid.cpp
   solvers/test_tiled_solvers.cpp
   solvers/test_sweeping.cpp
+  solvers/test_split_ufmm.cpp
   apps/test_cli_support.cpp
   apps/test_figure.cpp
   benchmarks/test_scenarios.cpp)
@@ -143,11 +144,15 @@ set_tests_properties("cli: reproduce in 4-D reaches the goal" PROPERTIES FIXTURE
 eikon_cli_test("arm: 4-D joint-space FML on a tiled grid, every new start reaches the goal without collision"
   ARGS arm --grid 20 --starts 12 --storage tiled --out ${_cli_out}/arm --json
   STDOUT_REGEX "\"collision_free\":12,.*\"reached\":12,.*\"tiled\":true" PRESENT_FILE ${_cli_out}/arm/arm.png)
-eikon_cli_test("arm: the default (dense up to 64^4, ufmm) reaches the goal without collision from every start"
+eikon_cli_test("arm: the default (dense up to 64^4, pufmm) reaches the goal without collision from every start"
   ARGS arm --grid 20 --starts 12 --json
-  STDOUT_REGEX "\"collision_free\":12,.*\"reached\":12,.*\"solver\":\"ufmm\".*\"tiled\":false")
-eikon_cli_test("arm: the same with per-query early-stopped waves"
-  ARGS arm --grid 20 --starts 6 --per-query --json STDOUT_REGEX "\"collision_free\":6,.*\"reached\":6,")
+  STDOUT_REGEX "\"collision_free\":12,.*\"reached\":12,.*\"solver\":\"pufmm\".*\"tiled\":false")
+eikon_cli_test("arm: the same with per-query early-stopped waves (ufmm by default)"
+  ARGS arm --grid 20 --starts 6 --per-query --json
+  STDOUT_REGEX "\"collision_free\":6,.*\"reached\":6,.*\"solver\":\"ufmm\"")
+eikon_cli_test("arm: tiled storage with pufmm"
+  ARGS arm --grid 20 --starts 6 --storage tiled --solver pufmm --json
+  STDOUT_REGEX "\"collision_free\":6,.*\"reached\":6,.*\"solver\":\"pufmm\".*\"tiled\":true")
 eikon_cli_test("plan: FM2 through the gap of a wall"
   ARGS plan --map ${_data}/map_wall.png --start 5,5 --goal 60,10 --out ${_cli_out}/plan --json
   STDOUT_REGEX "\"reached\":true" PRESENT_FILE ${_cli_out}/plan/figure.png)

@@ -7,6 +7,7 @@
 #include "eikon/solvers/fim_solver.hpp"
 #include "eikon/solvers/fmm_solver.hpp"
 #include "eikon/solvers/registry.hpp"
+#include "eikon/solvers/split_ufmm_solver.hpp"
 #include "eikon/solvers/sweeping_solver.hpp"
 #include "eikon/solvers/ufmm_solver.hpp"
 
@@ -19,6 +20,7 @@
   X(FmmSolver<GridT, LazyQuaternaryHeapPolicy>)       \
   X(FmmSolver<GridT, RadixHeapPolicy>)                \
   X(UfmmSolver<GridT>)                                \
+  X(SplitUfmmSolver<GridT>)                           \
   X(SweepingSolver<GridT, false>)                     \
   X(SweepingSolver<GridT, true>)                      \
   X(FimSolver<GridT>)

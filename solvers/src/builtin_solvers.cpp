@@ -49,6 +49,10 @@ void registerBuiltinSolvers(Registry& registry) {
       "ufmm", "untidy-queue fast marching (Yatziv, Bartesaghi, Sapiro 2006): bucket queue, O(n)",
       SolverTraits{.parallel = false, .exact = false, .order = 1, .earlyStop = true},
       UfmmSolver<engine::DenseGrid2d>::paramSpecs()});
+  registry.add<SplitUfmmSolver>(SolverInfo{
+      "pufmm", "ufmm on two halves of the grid at once, bucket by bucket (domain decomposition), 2 threads",
+      SolverTraits{.parallel = true, .exact = false, .order = 1, .earlyStop = false},
+      SplitUfmmSolver<engine::DenseGrid2d>::paramSpecs()});
   const SolverTraits sweeping{.parallel = true, .exact = true, .order = 1, .earlyStop = false};
   registry.add<Fsm>(SolverInfo{"fsm", "fast sweeping (Zhao 2005), parallel by block-hyperplanes (Detrixhe et al. 2013)",
                                sweeping, Fsm<engine::DenseGrid2d>::paramSpecs()});

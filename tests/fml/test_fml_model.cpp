@@ -275,7 +275,7 @@ TEST_CASE("fml: solvers agree on the learned arrival field", "[fml][model]") {
   fml::LearnOptions o;
   o.aoi = 10;
   const auto reference = fml::FmlModel<2>::learn(experience, g, o);
-  for (const char* name : {"lsm", "fsm", "fim", "ufmm"}) {
+  for (const char* name : {"lsm", "fsm", "fim", "ufmm", "pufmm"}) {
     fml::LearnOptions other = o;
     other.solver = name;
     const auto m = fml::FmlModel<2>::learn(experience, g, other);
@@ -284,8 +284,9 @@ TEST_CASE("fml: solvers agree on the learned arrival field", "[fml][model]") {
       worst = std::max(worst, std::abs(m.arrival()[i] - reference.arrival()[i]) / std::max(1.0, reference.arrival()[i]));
     }
     INFO(name);
-    // Exact solvers converge to the same discrete solution; ufmm's untidy queue stays within 1 %.
-    REQUIRE(worst < (std::string(name) == "ufmm" ? 1e-2 : 1e-6));
+    // Exact solvers converge to the same discrete solution; the untidy queues stay within 1 %.
+    const bool untidy = std::string(name) == "ufmm" || std::string(name) == "pufmm";
+    REQUIRE(worst < (untidy ? 1e-2 : 1e-6));
     for (const auto& demo : experience.demonstrations()) REQUIRE(m.reproduce(demo.points.front()).reached());
   }
 }

@@ -82,6 +82,22 @@ class GenericMarch {
       fn(Neighbour{j, nbCell});
     });
   }
+  /// Calls fn(Neighbour) for every face neighbour inside the grid, in axis
+  /// order, the lower side first, whatever its state (see open()).
+  template <class FnT>
+  void forEachNeighbour(Key k, FnT&& fn) const {
+    const engine::Coord<n> cell = layout_->cellOf(k);
+    engine::forEachFaceNeighbour(*layout_, k, cell, [&](engine::Index j, const engine::Coord<n>& nbCell, int, int) {
+      fn(Neighbour{j, nbCell});
+    });
+  }
+  /// Whether forEachOpenNeighbour would pass @p nb.
+  bool open(const Neighbour& nb) const {
+    const CellState sj = state_->get(nb.index);
+    return sj != CellState::Frozen && sj != CellState::Fixed && static_cast<double>(speed_->get(nb.index)) > 0.0;
+  }
+  /// The cell's coordinate on the first (outermost) axis.
+  std::int64_t outerCoord(Key k) const { return layout_->cellOf(k)[0]; }
   static Key neighbourKey(const Neighbour& nb) { return nb.index; }
   /// A hint that @p k will be accepted soon (nothing here).
   void prefetch(Key /*k*/) const {}
@@ -194,6 +210,19 @@ class PaddedMarch {
       if (c[hi].rhs > 0.0) fn(hi);
     }
   }
+  /// Calls fn(key) for all 2N face neighbours, border ring included (open() is false there).
+  template <class FnT>
+  void forEachNeighbour(Key k, FnT&& fn) const {
+    for (int a = 0; a < n; ++a) {
+      fn(k - stride_[a]);
+      fn(k + stride_[a]);
+    }
+  }
+  /// Whether forEachOpenNeighbour would pass @p nb.
+  bool open(Neighbour nb) const { return cells_[static_cast<std::size_t>(nb)].rhs > 0.0; }
+  /// The first key of the cells at coordinate @p c0 (0 ≤ c0 ≤ extent) on the
+  /// first axis: keys are ordered by that coordinate first.
+  Key outerKey(std::int64_t c0) const { return (c0 + 1) * stride_[0]; }
   static Key neighbourKey(Neighbour nb) { return nb; }
   /// A hint that @p k will be accepted soon: fetches the lines of its face
   /// neighbours, which its acceptance updates. In 4-D these are far apart and

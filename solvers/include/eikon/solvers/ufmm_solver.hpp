@@ -34,6 +34,7 @@
 #include "eikon/solvers/eikonal_solver.hpp"
 #include "eikon/solvers/local_update.hpp"
 #include "eikon/solvers/march_access.hpp"
+#include "eikon/solvers/untidy_buckets.hpp"
 #include "eikon/solvers/scratch.hpp"
 #include "eikon/solvers/stop_tracker.hpp"
 
@@ -51,13 +52,11 @@ namespace eikon::solvers {
 template <engine::FieldGrid GridT>
 class UfmmSolver final : public EikonalSolver<GridT> {
  public:
-  static std::vector<ParamSpec> paramSpecs() {
-    return {{"width", "0.5", "bucket width as a multiple of 1/(F_max sqrt(sum 1/h^2)); smaller is more accurate"}};
-  }
+  static std::vector<ParamSpec> paramSpecs() { return UntidyBuckets::paramSpecs(); }
 
   /// @throw eikon::InvalidArgument if `width` is not in [1e-3, 100].
   UfmmSolver(SolverInfo info, const ParamSet& params)
-      : info_(std::move(info)), width_(params.getDouble("width", 0.5, 1e-3, 100.0)) {}
+      : info_(std::move(info)), width_(UntidyBuckets::widthOf(params)) {}
 
   const SolverInfo& info() const override { return info_; }
 
@@ -65,24 +64,11 @@ class UfmmSolver final : public EikonalSolver<GridT> {
   SolveReport doSolve(const Problem<GridT>& problem, GridT& arrival, const SolveContext& context) override {
     using Key = typename Access::Key;
     using Bucket = std::vector<Key, CountingAllocator<Key>>;
-    constexpr int n = GridT::dims;
-    constexpr double inf = std::numeric_limits<double>::infinity();
-    // A cap on the array: beyond it, values wait in the overflow heap.
-    constexpr std::int64_t maxBuckets = std::int64_t{1} << 20;
     // How many entries ahead of the one being accepted the bucket prefetches.
     constexpr std::size_t prefetchAhead = 8;
 
     const ProblemStats& stats = context.stats;
-    const auto& h = problem.speed().layout().geometry().spacing();
     const StopCondition& stop = problem.stop();
-
-    std::array<double, n> invH2;
-    double sumInvH2 = 0.0;
-    for (int a = 0; a < n; ++a) {
-      invH2[a] = 1.0 / (h[a] * h[a]);
-      sumInvH2 += invH2[a];
-    }
-    const double hMax = *std::max_element(h.begin(), h.end());
 
     SolveReport report;
     AllocationTally tally;
@@ -90,12 +76,10 @@ class UfmmSolver final : public EikonalSolver<GridT> {
     Access& acc = access_;
     acc.begin(problem.speed(), arrival);
 
-    const double delta = width_ / (stats.maxSpeed * std::sqrt(sumInvH2));
-    const double span = hMax / stats.minSpeed;
-    const std::int64_t bucketCount =
-        std::min<std::int64_t>(maxBuckets, static_cast<std::int64_t>(std::ceil(span / delta)) + 2);
-    double origin = inf;
-    for (const Source& s : problem.sources()) origin = std::min(origin, s.value);
+    const UntidyBuckets geometry = UntidyBuckets::of(problem, stats, width_);
+    const double delta = geometry.delta;
+    const std::int64_t bucketCount = geometry.count;
+    const double origin = geometry.origin;
 
     std::vector<Bucket> buckets(static_cast<std::size_t>(bucketCount));
     using Overflow = std::pair<std::int64_t, Key>;  // (absolute bucket, cell)
@@ -103,11 +87,8 @@ class UfmmSolver final : public EikonalSolver<GridT> {
     std::int64_t current = 0;  // absolute number of the bucket being emptied
     std::int64_t queued = 0;   // entries in the array, stale ones included
 
-    auto bucketOf = [&](double t) {
-      return std::max(current, static_cast<std::int64_t>(std::floor((t - origin) / delta)));
-    };
     auto enqueue = [&](Key j, double t) {
-      const std::int64_t b = bucketOf(t);
+      const std::int64_t b = geometry.bucketOf(t, current);
       if (b < current + bucketCount) {
         buckets[static_cast<std::size_t>(b % bucketCount)].push_back(j);
         ++queued;

@@ -1,0 +1,270 @@
+#pragma once
+/// @file
+/// @brief `pufmm`: untidy-queue fast marching on two halves of the grid at once.
+///
+/// The queue of Yatziv, Bartesaghi, Sapiro, "O(N) implementation of the fast
+/// marching algorithm", J. Comput. Phys. 212(2), 2006 (see ufmm_solver.hpp),
+/// run bucket-synchronously on a fixed domain decomposition: the grid is cut
+/// in two halves across its first axis, each with its own bucket array, and
+/// both halves empty the same bucket at once, one thread each. A half's
+/// interior cells are touched by its own thread only. The two layers at the
+/// cut (whose updates read the other half) are updated between the halves'
+/// passes, serially and in a fixed order; a bucket is done when neither half
+/// has anything left in it. The decomposition does not depend on the thread
+/// count, so the field is bitwise the same for 1 and 2 threads.
+///
+/// Contract: as `ufmm` (a cell may be accepted before another whose value is
+/// up to the bucket width δ smaller, the same error bound: only the order
+/// inside a bucket differs), first order; no stop conditions (the halves
+/// would have to agree on where to stop). Parameter `width` as in `ufmm`.
+/// It pays where a march is bound by memory latency, as in 4-D, and where the
+/// front lies in both halves for most of the solve.
+
+#include "eikon/solvers/cell_state.hpp"
+#include "eikon/solvers/eikonal_solver.hpp"
+#include "eikon/solvers/march_access.hpp"
+#include "eikon/solvers/untidy_buckets.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <queue>
+#include <utility>
+#include <vector>
+
+namespace eikon::solvers {
+
+/// @brief Bucket-synchronous untidy-queue fast marching on two halves of the grid.
+template <engine::FieldGrid GridT>
+class SplitUfmmSolver final : public EikonalSolver<GridT> {
+ public:
+  static std::vector<ParamSpec> paramSpecs() { return UntidyBuckets::paramSpecs(); }
+
+  /// @throw eikon::InvalidArgument if `width` is not in [1e-3, 100].
+  SplitUfmmSolver(SolverInfo info, const ParamSet& params)
+      : info_(std::move(info)), width_(UntidyBuckets::widthOf(params)) {}
+
+  const SolverInfo& info() const override { return info_; }
+
+ protected:
+  SolveReport doSolve(const Problem<GridT>& problem, GridT& arrival, const SolveContext& context) override {
+    using Key = typename Access::Key;
+    using Neighbour = typename Access::Neighbour;
+    // Plain allocators: both threads fill these, and a vector's capacity never
+    // shrinks, so the capacities at the end are the peak.
+    using Bucket = std::vector<Key>;
+    using Overflow = std::pair<std::int64_t, Key>;  // (absolute bucket, cell)
+    constexpr std::size_t prefetchAhead = 8;
+
+    const ProblemStats& stats = context.stats;
+    const auto& layout = problem.speed().layout();
+
+    SolveReport report;
+    Access& acc = access_;
+    acc.begin(problem.speed(), arrival);
+
+    const UntidyBuckets geometry = UntidyBuckets::of(problem, stats, width_);  // ufmm's
+    const std::int64_t bucketCount = geometry.count;
+
+    // The cut: half 0 holds first-axis coordinates below `cut`. Zone 2 is the
+    // two layers beside it (c0 = cut - 1 and cut). Below 4 layers, no cut.
+    const std::int64_t extent0 = layout.shape()[0];
+    const std::int64_t cut = extent0 >= 4 ? extent0 / 2 : extent0;
+    auto outer = [&](Key k) {
+      if constexpr (isDenseGrid<GridT>) {
+        return k;  // keys are ordered by the first coordinate: compare keys with outerKey
+      } else {
+        return acc.outerCoord(k);
+      }
+    };
+    auto bound = [&](std::int64_t c0) {
+      if constexpr (isDenseGrid<GridT>) {
+        return acc.outerKey(c0);
+      } else {
+        return c0;
+      }
+    };
+    const auto zoneLow = cut < extent0 ? bound(cut - 1) : std::numeric_limits<std::int64_t>::max();
+    const auto zoneMid = cut < extent0 ? bound(cut) : std::numeric_limits<std::int64_t>::max();
+    const auto zoneHigh = cut < extent0 ? bound(cut + 1) : std::numeric_limits<std::int64_t>::max();
+    auto zoneOf = [&](Key k) {
+      const auto o = outer(k);
+      return o < zoneLow ? 0 : o < zoneHigh ? 2 : 1;
+    };
+    auto ownerOf = [&](Key k) { return outer(k) < zoneMid ? 0 : 1; };
+
+    struct Half {
+      std::vector<Bucket> buckets;
+      struct Heap : std::priority_queue<Overflow, std::vector<Overflow>, std::greater<>> {
+        std::size_t capacity() const { return this->c.capacity(); }
+      } overflow;
+      std::int64_t queued = 0;  // entries in the array, stale ones included
+      std::size_t read = 0;     // entries of the current bucket already taken
+      std::vector<Neighbour> outbox;  // neighbours in zone 2
+      std::int64_t accepted = 0;
+      std::int64_t updates = 0;
+    };
+    std::array<Half, 2> halves;
+    for (Half& half : halves) half.buckets.resize(static_cast<std::size_t>(bucketCount));
+    std::int64_t current = 0;
+
+    auto enqueue = [&](Half& half, Key j, double t) {
+      const std::int64_t b = geometry.bucketOf(t, current);
+      if (b < current + bucketCount) {
+        half.buckets[static_cast<std::size_t>(b % bucketCount)].push_back(j);
+        ++half.queued;
+      } else {
+        half.overflow.push({b, j});
+      }
+    };
+    auto offer = [&](Half& half, Key j, double t) {
+      if (!(t < acc.value(j))) return;
+      acc.setValue(j, t);
+      enqueue(half, j, t);
+      if (acc.state(j) != CellState::Fixed) acc.setState(j, CellState::Narrow);
+    };
+    for (const Source& s : problem.sources()) {
+      const Key k = acc.keyOf(s.index);
+      offer(halves[static_cast<std::size_t>(ownerOf(k))], k, s.value);
+      acc.setState(k, CellState::Fixed);
+    }
+
+    // A half's pass over the current bucket: its own cells only. A zone-2
+    // cell's neighbours, and any neighbour in zone 2, wait in the outbox.
+    auto pass = [&](Half& half) {
+      Bucket& bucket = half.buckets[static_cast<std::size_t>(current % bucketCount)];
+      for (std::size_t q = half.read; q < bucket.size(); ++q) {
+        const Key i = bucket[q];
+        if (q + prefetchAhead < bucket.size()) acc.prefetch(bucket[q + prefetchAhead]);
+        --half.queued;
+        if (acc.state(i) == CellState::Frozen) continue;
+        acc.setState(i, CellState::Frozen);
+        ++half.accepted;
+        if (zoneOf(i) == 2) {
+          acc.forEachNeighbour(i, [&](const Neighbour& nb) { half.outbox.push_back(nb); });
+          continue;
+        }
+        acc.forEachOpenNeighbour(i, [&](const Neighbour& nb) {
+          const Key j = Access::neighbourKey(nb);
+          if (zoneOf(j) == 2) {
+            half.outbox.push_back(nb);
+            return;
+          }
+          ++half.updates;
+          offer(half, j, acc.update(nb, 1));
+        });
+      }
+      half.read = bucket.size();
+    };
+    // Between passes, one thread: the updates across the cut, half 0's first.
+    auto exchange = [&] {
+      for (Half& from : halves) {
+        for (const Neighbour& nb : from.outbox) {
+          if (!acc.open(nb)) continue;
+          const Key j = Access::neighbourKey(nb);
+          ++from.updates;
+          offer(halves[static_cast<std::size_t>(ownerOf(j))], j, acc.update(nb, 1));
+        }
+        from.outbox.clear();
+      }
+    };
+
+    auto currentBucket = [&](Half& half) -> Bucket& {
+      return half.buckets[static_cast<std::size_t>(current % bucketCount)];
+    };
+    // Moves on to the next bucket holding anything (one thread): empty buckets
+    // cost no barrier, which matters where the front is thin (a maze).
+    bool started = false;
+    bool done = false;
+    auto nextBucket = [&] {
+      if (started) {
+        for (Half& half : halves) currentBucket(half).clear();
+        ++current;
+        ++report.iterations;  // buckets emptied
+      }
+      started = true;
+      while (true) {
+        if (halves[0].queued + halves[1].queued == 0) {
+          std::int64_t next = std::numeric_limits<std::int64_t>::max();
+          for (const Half& half : halves) {
+            if (!half.overflow.empty()) next = std::min(next, half.overflow.top().first);
+          }
+          if (next == std::numeric_limits<std::int64_t>::max()) {
+            done = true;
+            return;
+          }
+          current = next;  // jump over empty space
+        }
+        for (Half& half : halves) {
+          while (!half.overflow.empty() && half.overflow.top().first < current + bucketCount) {
+            half.buckets[static_cast<std::size_t>(half.overflow.top().first % bucketCount)].push_back(
+                half.overflow.top().second);
+            ++half.queued;
+            half.overflow.pop();
+          }
+          half.read = 0;
+        }
+        if (!currentBucket(halves[0]).empty() || !currentBucket(halves[1]).empty()) return;
+        ++current;
+        ++report.iterations;
+      }
+    };
+
+    auto step = [&] {
+      exchange();
+      bool left = false;
+      for (Half& half : halves) left = left || half.read < currentBucket(half).size();
+      return left;
+    };
+    bool more = false;
+#pragma omp parallel num_threads(std::min(context.threads, 2))
+    {
+      while (true) {
+        // One thread runs the buckets that only one half has work in (a thin
+        // front costs no barriers then); a bucket both halves hold is passed
+        // in parallel. Either way the same passes in the same order: the same bits.
+#pragma omp single
+        while (true) {
+          nextBucket();
+          if (done || (!currentBucket(halves[0]).empty() && !currentBucket(halves[1]).empty())) break;
+          do {
+            for (Half& half : halves) pass(half);
+          } while (step());
+        }
+        if (done) break;
+        while (true) {
+#pragma omp for schedule(static, 1)
+          for (int p = 0; p < 2; ++p) pass(halves[static_cast<std::size_t>(p)]);
+#pragma omp single
+          more = step();
+          if (!more) break;
+        }
+      }
+    }
+
+    acc.finish(false, [](auto&&) {});
+    std::size_t queueBytes = 0;
+    for (const Half& half : halves) {
+      report.acceptedCells += half.accepted;
+      report.updates += half.updates;
+      queueBytes += half.buckets.capacity() * sizeof(Bucket) + half.overflow.capacity() * sizeof(Overflow) +
+                    half.outbox.capacity() * sizeof(Neighbour);
+      for (const Bucket& b : half.buckets) queueBytes += b.capacity() * sizeof(Key);
+    }
+    report.unreachableCells = stats.passable - report.acceptedCells;
+    report.status = report.unreachableCells > 0 ? SolveStatus::Unreachable : SolveStatus::Converged;
+    report.peakBytes = acc.bytes() + queueBytes;
+    return report;
+  }
+
+ private:
+  using Access = MarchAccess<GridT>;
+  SolverInfo info_;
+  double width_;
+  Access access_;
+};
+
+}  // namespace eikon::solvers

@@ -1,0 +1,55 @@
+#pragma once
+/// @file
+/// @brief The bucket array of the untidy priority queue (Yatziv, Bartesaghi,
+/// Sapiro 2006), shared by `ufmm` and `pufmm`: its width, its length and the
+/// `width` parameter. The contract and its derivation are in ufmm_solver.hpp.
+
+#include "eikon/solvers/param_set.hpp"
+#include "eikon/solvers/problem.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+namespace eikon::solvers {
+
+/// @brief Width, count and origin of the buckets for one problem.
+struct UntidyBuckets {
+  double delta = 1.0;       ///< bucket width δ
+  std::int64_t count = 1;   ///< buckets in the circular array
+  double origin = 0.0;      ///< the smallest source value: bucket 0 starts there
+
+  /// A cap on the array: beyond it, values wait in an overflow heap.
+  static constexpr std::int64_t maxBuckets = std::int64_t{1} << 20;
+
+  static std::vector<ParamSpec> paramSpecs() {
+    return {{"width", "0.5", "bucket width as a multiple of 1/(F_max sqrt(sum 1/h^2)); smaller is more accurate"}};
+  }
+  /// @throw eikon::InvalidArgument if `width` is not in [1e-3, 100].
+  static double widthOf(const ParamSet& params) { return params.getDouble("width", 0.5, 1e-3, 100.0); }
+
+  /// δ = width / (F_max sqrt(Σ 1/h²)); enough buckets for h_max / F_min.
+  template <class GridT>
+  static UntidyBuckets of(const Problem<GridT>& problem, const ProblemStats& stats, double width) {
+    const auto& h = problem.speed().layout().geometry().spacing();
+    double sumInvH2 = 0.0;
+    for (const double ha : h) sumInvH2 += 1.0 / (ha * ha);
+    const double hMax = *std::max_element(h.begin(), h.end());
+    UntidyBuckets b;
+    b.delta = width / (stats.maxSpeed * std::sqrt(sumInvH2));
+    const double span = hMax / stats.minSpeed;
+    b.count = std::min<std::int64_t>(maxBuckets, static_cast<std::int64_t>(std::ceil(span / b.delta)) + 2);
+    b.origin = std::numeric_limits<double>::infinity();
+    for (const Source& s : problem.sources()) b.origin = std::min(b.origin, s.value);
+    return b;
+  }
+
+  /// The absolute bucket of value @p t, never before @p current.
+  std::int64_t bucketOf(double t, std::int64_t current) const {
+    return std::max(current, static_cast<std::int64_t>(std::floor((t - origin) / delta)));
+  }
+};
+
+}  // namespace eikon::solvers
