@@ -7,7 +7,7 @@ cd "$(dirname "$0")/.."
 out=${1:-benchmarks/results}
 mkdir -p "$out"
 E=./build/apps/eikon
-S=fmm,ufmm,fsm,lsm,fim
+S=fmm,ufmm,pufmm,fsm,lsm,fim
 rows="$out/full.jsonl"
 : > "$rows"
 # 2-D: the cheap scenarios with 3 reps up to 4096^2, the hard ones (where

@@ -18,7 +18,12 @@
 /// inside a bucket differs), first order; no stop conditions (the halves
 /// would have to agree on where to stop). Parameter `width` as in `ufmm`.
 /// It pays where a march is bound by memory latency, as in 4-D, and where the
-/// front lies in both halves for most of the solve.
+/// front lies in both halves for most of the solve: against ufmm on one thread,
+/// same run, random U[1,10] 2048² 0.35 → 0.21 s, 128³ 0.42 → 0.25 s, 36⁴
+/// 0.62 → 0.33 s, unit 48⁴ 1.63 → 0.94 s, the 64⁴ FML arm's second wave
+/// 7.1–7.7 → 3.8–5.0 s. A thin front in one half (a 2-D maze) runs on one
+/// thread at about ufmm's time. The two threads meet at every bucket both
+/// halves hold, so a host that takes one of them away costs the most here.
 
 #include "eikon/solvers/cell_state.hpp"
 #include "eikon/solvers/eikonal_solver.hpp"
