@@ -177,9 +177,9 @@ class SweepingSolver final : public EikonalSolver<GridT> {
               }
             };
             if constexpr (isDenseGrid<GridT>) {
-              // Dense fast path: raw arrays, and the border tests of the outer
-              // axes hoisted out of the row (they are the same for all its cells).
-              // The terms and their order are upwindUpdate's, so the bits agree.
+              // Dense fast path: raw arrays and coordinates from the strip walk
+              // (no index-to-cell maths). The terms and their order are
+              // upwindUpdate's, so the bits agree with the generic path below.
               const double* f = speed.data();
               Value* t = arrival.data();
               std::uint8_t* st = state.data();
