@@ -25,13 +25,16 @@ using FmmRadix = FmmSolver<GridT, RadixHeapPolicy>;
 
 SolverInfo fmmInfo(std::string name, std::string queue) {
   return SolverInfo{std::move(name), "fast marching (Sethian 1996), " + std::move(queue),
-                    SolverTraits{.parallel = false, .exact = true, .order = 2, .earlyStop = true},
+                    SolverTraits{.parallel = false, .exact = true, .order = 2, .earlyStop = true, .scratchBytesPerCell = 40},
                     FmmSolver<engine::DenseGrid2d, BinaryHeapPolicy>::paramSpecs()};
 }
 
 }  // namespace
 
 void registerBuiltinSolvers(Registry& registry) {
+  // Scratch estimates (bytes a cell) are the peaks `eikon solve --json`
+  // reports on random speeds from 2-D to 4-D (fmm 17-35, ufmm/pufmm 16-24,
+  // fim 2-9, lsm 1), rounded up.
   // `fmm` uses the queue benchmarks/fmm_heaps found fastest: the radix heap,
   // 0.47-0.80x the Boost binary heap's time from 2-D to 4-D (4-ary within 10 %
   // of binary; Fibonacci, pairing and lazy Boost heaps 1.1-2.2x slower). Every
@@ -47,19 +50,22 @@ void registerBuiltinSolvers(Registry& registry) {
   registry.add<FmmRadix>(fmmInfo("fmm-radix", "radix heap (Ahuja et al. 1990) with lazy deletion"));
   registry.add<UfmmSolver>(SolverInfo{
       "ufmm", "untidy-queue fast marching (Yatziv, Bartesaghi, Sapiro 2006): bucket queue, O(n)",
-      SolverTraits{.parallel = false, .exact = false, .order = 1, .earlyStop = true},
+      SolverTraits{.parallel = false, .exact = false, .order = 1, .earlyStop = true, .scratchBytesPerCell = 32},
       UfmmSolver<engine::DenseGrid2d>::paramSpecs()});
   registry.add<SplitUfmmSolver>(SolverInfo{
       "pufmm", "ufmm on two halves of the grid at once, bucket by bucket (domain decomposition), 2 threads",
-      SolverTraits{.parallel = true, .exact = false, .order = 1, .earlyStop = false},
+      SolverTraits{.parallel = true, .exact = false, .order = 1, .earlyStop = false, .scratchBytesPerCell = 32},
       SplitUfmmSolver<engine::DenseGrid2d>::paramSpecs()});
-  const SolverTraits sweeping{.parallel = true, .exact = true, .order = 1, .earlyStop = false};
+  // Sweepers keep a state byte (lsm) or nothing; fim's active list peaks near 9 B a cell in 4-D.
+  const SolverTraits sweeping{.parallel = true, .exact = true, .order = 1, .earlyStop = false, .scratchBytesPerCell = 2};
+  SolverTraits fim = sweeping;
+  fim.scratchBytesPerCell = 16;
   registry.add<Fsm>(SolverInfo{"fsm", "fast sweeping (Zhao 2005), parallel by block-hyperplanes (Detrixhe et al. 2013)",
                                sweeping, Fsm<engine::DenseGrid2d>::paramSpecs()});
   registry.add<Lsm>(SolverInfo{"lsm", "locking sweeping (Bak, McLaughlin, Renzi 2010), parallel by block-hyperplanes",
                                sweeping, Lsm<engine::DenseGrid2d>::paramSpecs()});
   registry.add<FimSolver>(SolverInfo{"fim", "fast iterative method (Jeong, Whitaker 2008), Jacobi updates of an active list",
-                                     sweeping, FimSolver<engine::DenseGrid2d>::paramSpecs()});
+                                     fim, FimSolver<engine::DenseGrid2d>::paramSpecs()});
 }
 
 }  // namespace eikon::solvers

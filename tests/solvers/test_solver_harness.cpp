@@ -514,13 +514,16 @@ TEST_CASE("Every solver rejects bad speeds, sources on obstacles and mismatched 
       speed.at({3, 4}) = -0.5;
       CHECK_THROWS_WITH(attempt(speed), Contains("speed at cell (3, 4) is negative"));
       speed.at({3, 4}) = test::inf;
-      CHECK_THROWS_WITH(attempt(speed), Contains("speed at cell (3, 4) is infinite"));
+      CHECK_THROWS_WITH(attempt(speed), Contains("speed at cell (3, 4) is inf; supported speeds are 0"));
+      speed.at({3, 4}) = 1e155;  // 1/F² underflowed: every cell arrived at 0 or was "unreachable"
+      CHECK_THROWS_WITH(attempt(speed), Contains("speed at cell (3, 4) is 1e+155; supported speeds are 0 (an obstacle) "
+                                                 "and [1e-50, 1e+50]"));
       speed.at({3, 4}) = 1.0;
       speed.at({1, 1}) = 0.0;
       CHECK_THROWS_WITH(attempt(speed), Contains("source (1, 1) lies on an obstacle"));
       speed.at({1, 1}) = 1.0;
       speed.at({3, 4}) = 1e-200;
-      CHECK_THROWS_WITH(attempt(speed), Contains("speed at cell (3, 4) is below the smallest supported speed"));
+      CHECK_THROWS_WITH(attempt(speed), Contains("speed at cell (3, 4) is 1e-200; supported speeds"));
       speed.at({3, 4}) = 1.0;
       DenseGrid<double, 2> wrong(GridGeometry<2>({12, 10}));
       Problem<DenseGrid<double, 2>> p(speed);
@@ -529,7 +532,10 @@ TEST_CASE("Every solver rejects bad speeds, sources on obstacles and mismatched 
       CHECK_THROWS_WITH(solver->solve(p, speed), Contains("the arrival grid is the speed grid"));
       solvers::SolveOptions negative;
       negative.threads = -1;
-      CHECK_THROWS_WITH(solver->solve(p, arrival, negative), Contains("thread count must be 0"));
+      CHECK_THROWS_WITH(solver->solve(p, arrival, negative), Contains("thread count is -1; it must lie in [0, 256]"));
+      solvers::SolveOptions tooMany;
+      tooMany.threads = solvers::maxThreads + 1;
+      CHECK_THROWS_WITH(solver->solve(p, arrival, tooMany), Contains("thread count is 257"));
       CHECK_NOTHROW(solver->solve(p, arrival));
       if (solver->traits().earlyStop) {
         speed.at({6, 6}) = 0.0;
@@ -549,7 +555,7 @@ TEST_CASE("Problems reject sources and targets outside the grid", "[harness][err
   Problem<DenseGrid<double, 3>> p(speed);
   CHECK_THROWS_WITH(p.addSource({4, 0, 0}), Contains("source (4, 0, 0) is outside the 4x5x6 grid"));
   CHECK_THROWS_WITH(p.addSource({0, -1, 0}), Contains("outside"));
-  CHECK_THROWS_WITH(p.addSource({0, 0, 0}, std::nan("")), Contains("non-finite value"));
+  CHECK_THROWS_WITH(p.addSource({0, 0, 0}, std::nan("")), Contains("the value of source (0, 0, 0) is nan; it must lie in [-1e+100, 1e+100]"));
   CHECK_THROWS_WITH(p.stopWhenAccepted({0, 5, 0}), Contains("stop target (0, 5, 0) is outside"));
   CHECK_THROWS_WITH(p.setTimeBudget(0.0), Contains("positive number of seconds"));
   CHECK_THROWS_WITH(p.setArrivalLimit(std::nan("")), Contains("NaN"));

@@ -3,8 +3,10 @@
 /// @brief Shape, spacing and placement of an N-D grid in world coordinates.
 
 #include "eikon/engine/coord.hpp"
+#include "eikon/engine/ranges.hpp"
 #include "eikon/error.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -27,10 +29,11 @@ class GridGeometry {
   static constexpr int dims = N;
 
   /// @param shape cells per axis, each at least 1.
-  /// @param spacing cell size per axis, each finite and > 0.
-  /// @param origin world position of the centre of cell (0, ..., 0).
-  /// @throw eikon::InvalidArgument on a non-positive extent or spacing, a
-  ///        non-finite origin, or a cell count that overflows a 64-bit index.
+  /// @param spacing cell size per axis, each in [minSpacing, maxSpacing] (ranges.hpp).
+  /// @param origin world position of the centre of cell (0, ..., 0), each
+  ///        coordinate within ±maxCoordinate.
+  /// @throw eikon::InvalidArgument on an extent below 1, a spacing or origin
+  ///        out of range, or a cell count that overflows a 64-bit index.
   explicit GridGeometry(const Coord<N>& shape, const std::array<double, N>& spacing = unitSpacing(),
                         const WorldPoint<N>& origin = WorldPoint<N>::Zero())
       : shape_(shape), spacing_(spacing), origin_(origin) {
@@ -40,13 +43,8 @@ class GridGeometry {
         throw InvalidArgument("grid extent along axis " + std::to_string(a) + " is " +
                               std::to_string(shape_[a]) + "; every axis needs at least 1 cell");
       }
-      if (!(std::isfinite(spacing_[a]) && spacing_[a] > 0.0)) {
-        throw InvalidArgument("grid spacing along axis " + std::to_string(a) + " is " +
-                              std::to_string(spacing_[a]) + "; it must be finite and positive");
-      }
-      if (!std::isfinite(origin_[a])) {
-        throw InvalidArgument("grid origin along axis " + std::to_string(a) + " is not finite");
-      }
+      if (!isSpacing(spacing_[a])) requireSpacing(spacing_[a], "grid spacing along axis " + std::to_string(a));
+      if (!isCoordinate(origin_[a])) requireCoordinate(origin_[a], "grid origin along axis " + std::to_string(a));
       if (cellCount_ > std::numeric_limits<Index>::max() / shape_[a]) {
         throw InvalidArgument("grid " + shapeString<N>(shape_) +
                               " has more cells than a 64-bit index can address");
@@ -88,11 +86,18 @@ class GridGeometry {
     return c;
   }
 
-  /// The cell whose centre is nearest to @p point; it may lie outside the grid.
+  /// The cell whose centre is nearest to @p point; it may lie outside the
+  /// grid. Far-away (or non-finite) points give a cell far outside it: the
+  /// coordinates are clamped to ±2^62 before rounding, since llround of a
+  /// value beyond the 64-bit range is undefined.
   Coord<N> nearestCellOf(const WorldPoint<N>& point) const {
+    constexpr double far = 4611686018427387904.0;  // 2^62
     const WorldPoint<N> c = continuousCellOf(point);
     Coord<N> cell;
-    for (int a = 0; a < N; ++a) cell[a] = static_cast<std::int64_t>(std::llround(c[a]));
+    for (int a = 0; a < N; ++a) {
+      const double x = std::isnan(c[a]) ? far : std::clamp(c[a], -far, far);
+      cell[a] = static_cast<std::int64_t>(std::llround(x));
+    }
     return cell;
   }
 

@@ -9,15 +9,28 @@
 #include <omp.h>
 
 #include <chrono>
+#include <cstdint>
 #include <limits>
 #include <string>
 #include <string_view>
 
 namespace eikon::solvers {
 
+/// The most threads a solve may ask for: far above the cores of any machine
+/// eikon is meant for, low enough that the OpenMP runtime can always start them.
+inline constexpr int maxThreads = 256;
+
+/// @brief The one check of a thread count (0: the OpenMP default), shared by
+/// the solvers, FML and the command line.
+/// @param what names the value's origin ("--threads", "thread count").
+/// @throw eikon::InvalidArgument unless 0 <= threads <= maxThreads.
+inline int checkThreads(std::int64_t threads, std::string_view what = "thread count") {
+  return static_cast<int>(engine::requireInRange(threads, 0, maxThreads, what));
+}
+
 /// Run-time options of one solve.
 struct SolveOptions {
-  /// Threads for parallel solvers; 0 = the OpenMP default. Serial solvers ignore it.
+  /// Threads for parallel solvers, 0 to maxThreads; 0 = the OpenMP default. Serial solvers ignore it.
   int threads = 0;
 };
 
@@ -62,14 +75,11 @@ class EikonalSolver {
   /// @return how the solve ended (SolveReport); `seconds` covers the checks too.
   /// @throw eikon::InvalidArgument for bad speeds, sources or targets on
   ///        obstacles, a mismatched or aliased arrival grid (validateProblem), a
-  ///        negative thread count, or stop conditions a solver without
+  ///        thread count outside [0, maxThreads], or stop conditions a solver without
   ///        `earlyStop` cannot honour.
   SolveReport solve(const Problem<GridT>& problem, GridT& arrival, const SolveOptions& options = {}) {
     SolveContext context{{}, std::chrono::steady_clock::now(), 1};
-    if (options.threads < 0) {
-      throw InvalidArgument("thread count must be 0 (the OpenMP default) or positive, got " +
-                            std::to_string(options.threads));
-    }
+    checkThreads(options.threads);
     if (!traits().earlyStop) rejectStopConditions(problem, name());
     if (traits().parallel) context.threads = options.threads > 0 ? options.threads : omp_get_max_threads();
     context.stats = validateProblem(problem, arrival, context.threads);

@@ -3,6 +3,7 @@
 /// @brief An Eikonal problem: speed field, sources, stop conditions.
 
 #include "eikon/engine/coord.hpp"
+#include "eikon/engine/ranges.hpp"
 #include "eikon/error.hpp"
 #include "eikon/engine/grid_concept.hpp"
 
@@ -24,6 +25,14 @@ struct Source {
   Index index = 0;
   double value = 0.0;
 };
+
+/// Supported speeds: 0 (an obstacle) or within [minimumSpeed, maximumSpeed].
+/// With spacings in [engine::minSpacing, engine::maxSpacing] this keeps every
+/// product the upwind update forms within [1e-200, 1e200] (see ranges.hpp).
+inline constexpr double minimumSpeed = 1e-50;
+inline constexpr double maximumSpeed = 1e50;
+/// Supported source values: within ±maxSourceValue.
+inline constexpr double maxSourceValue = 1e100;
 
 /// @brief Conditions that end a solve before it converges. Solvers whose
 /// traits say `earlyStop` honour them; the others throw if any is set.
@@ -66,11 +75,13 @@ class Problem {
   const typename GridT::LayoutType& layout() const { return speed_->layout(); }
 
   /// @brief Adds a source cell with initial arrival @p value.
-  /// @throw eikon::InvalidArgument if @p cell is outside the grid or @p value is not finite.
+  /// @throw eikon::InvalidArgument if @p cell is outside the grid or @p value
+  ///        is not within ±maxSourceValue.
   Problem& addSource(const CoordType& cell, double value = 0.0) {
     requireInside(cell, "source");
-    if (!std::isfinite(value)) {
-      throw InvalidArgument("source " + engine::toString<dims>(cell) + " has a non-finite value");
+    if (!(std::abs(value) <= maxSourceValue)) {
+      engine::requireInRange(value, -maxSourceValue, maxSourceValue,
+                             "the value of source " + engine::toString<dims>(cell));
     }
     sources_.push_back({layout().indexOf(cell), value});
     return *this;
@@ -90,7 +101,7 @@ class Problem {
   Problem& setTimeBudget(double seconds) {
     if (!(std::isfinite(seconds) && seconds > 0.0)) {
       throw InvalidArgument("time budget must be a positive number of seconds, got " +
-                            std::to_string(seconds));
+                            engine::exactString(seconds));
     }
     stop_.timeBudgetSeconds = seconds;
     return *this;
@@ -126,13 +137,10 @@ struct ProblemStats {
   double maxSpeed = 0.0;      ///< largest F
 };
 
-/// Positive speeds below this are rejected: 1/F² would overflow to +inf.
-inline constexpr double minimumSpeed = 1e-150;
-
 /// @brief The checks every solver makes before it starts (EikonalSolver::solve
 /// runs them for every solver).
-/// @throw eikon::InvalidArgument if a speed is NaN, negative, infinite or a
-///        positive value below minimumSpeed (naming the first such cell), if a
+/// @throw eikon::InvalidArgument if a speed is neither 0 nor within
+///        [minimumSpeed, maximumSpeed] (naming the first such cell and its exact value), if a
 ///        source or stop target lies on an obstacle, or if @p arrival is the
 ///        speed grid itself or does not have its layout.
 template <engine::FieldGrid GridT>
@@ -149,17 +157,15 @@ ProblemStats validateProblem(const Problem<GridT>& problem, const GridT& arrival
   }
   // One comparison on the common path; the reason is worked out only on failure.
   auto acceptable = [](double f) {
-    return (f >= minimumSpeed && f <= std::numeric_limits<double>::max()) || f == 0.0;
+    return (f >= minimumSpeed && f <= maximumSpeed) || f == 0.0;
   };
   auto reject = [&](Index i, double f) {
-    const std::string cell = engine::toString<n>(speed.layout().cellOf(i));
-    if (std::isnan(f)) throw InvalidArgument("speed at cell " + cell + " is NaN");
-    if (std::isinf(f) && f > 0) throw InvalidArgument("speed at cell " + cell + " is infinite");
-    if (f > 0) {
-      throw InvalidArgument("speed at cell " + cell + " is below the smallest supported speed 1e-150; "
-                            "use 0 for an obstacle");
-    }
-    throw InvalidArgument("speed at cell " + cell + " is negative (" + std::to_string(f) + ")");
+    const std::string where = "speed at cell " + engine::toString<n>(speed.layout().cellOf(i));
+    const std::string supported = "; supported speeds are 0 (an obstacle) and " +
+                                  engine::rangeString(minimumSpeed, maximumSpeed);
+    if (std::isnan(f)) throw InvalidArgument(where + " is NaN" + supported);
+    if (f < 0) throw InvalidArgument(where + " is negative (" + engine::exactString(f) + ")" + supported);
+    throw InvalidArgument(where + " is " + engine::exactString(f) + supported);
   };
   ProblemStats stats;
   double lo = std::numeric_limits<double>::infinity();

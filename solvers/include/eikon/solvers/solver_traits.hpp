@@ -16,6 +16,10 @@ struct SolverTraits {
                           ///< (false: an approximation of it, such as an untidy queue)
   int order = 1;          ///< highest order of accuracy it offers
   bool earlyStop = true;  ///< honours target cells, time budgets and arrival limits
+  /// Scratch the solver allocates per cell of a dense grid (padded copies,
+  /// queues, state bytes), beyond the speed and arrival grids: an upper
+  /// estimate from the peak the allocation tally measures, for the memory guard.
+  double scratchBytesPerCell = 0.0;
 };
 
 /// @brief A registered solver: what `eikon solvers` lists.

@@ -30,7 +30,14 @@ struct UntidyBuckets {
   /// @throw eikon::InvalidArgument if `width` is not in [1e-3, 100].
   static double widthOf(const ParamSet& params) { return params.getDouble("width", 0.5, 1e-3, 100.0); }
 
+  /// Absolute bucket numbers stay below this, so that no bucket arithmetic overflows.
+  static constexpr double maxAbsoluteBucket = 4611686018427387904.0;  // 2^62
+
   /// δ = width / (F_max sqrt(Σ 1/h²)); enough buckets for h_max / F_min.
+  /// @throw eikon::InvalidArgument when the largest possible arrival, counted
+  ///        in buckets (passable cells × h_max/F_min / δ, about cells × the speed
+  ///        contrast F_max/F_min), exceeds 2^62: the queue cannot number its
+  ///        buckets, while fmm has no such limit.
   template <class GridT>
   static UntidyBuckets of(const Problem<GridT>& problem, const ProblemStats& stats, double width) {
     const auto& h = problem.speed().layout().geometry().spacing();
@@ -40,9 +47,24 @@ struct UntidyBuckets {
     UntidyBuckets b;
     b.delta = width / (stats.maxSpeed * std::sqrt(sumInvH2));
     const double span = hMax / stats.minSpeed;
-    b.count = std::min<std::int64_t>(maxBuckets, static_cast<std::int64_t>(std::ceil(span / b.delta)) + 2);
+    // In double first: span / δ can exceed what an int64 holds.
+    const double needed = std::ceil(span / b.delta) + 2;
+    b.count = needed < static_cast<double>(maxBuckets) ? static_cast<std::int64_t>(needed) : maxBuckets;
     b.origin = std::numeric_limits<double>::infinity();
-    for (const Source& s : problem.sources()) b.origin = std::min(b.origin, s.value);
+    double highest = -std::numeric_limits<double>::infinity();
+    for (const Source& s : problem.sources()) {
+      b.origin = std::min(b.origin, s.value);
+      highest = std::max(highest, s.value);
+    }
+    if (!problem.sources().empty()) {
+      const double reach = ((highest - b.origin) + static_cast<double>(stats.passable) * span) / b.delta;
+      if (!(reach < maxAbsoluteBucket)) {
+        throw InvalidArgument("the untidy queue (ufmm, pufmm) cannot number the buckets this problem needs (about " +
+                              engine::exactString(reach) + " for a speed contrast F_max/F_min = " +
+                              engine::exactString(stats.maxSpeed / stats.minSpeed) + " over " +
+                              std::to_string(stats.passable) + " cells; at most 2^62): use fmm");
+      }
+    }
     return b;
   }
 
