@@ -1,5 +1,6 @@
 #include "eikon/fml/experience.hpp"
 
+#include "eikon/engine/ranges.hpp"
 #include "eikon/error.hpp"
 
 #include <cmath>
@@ -16,8 +17,11 @@ Experience<N>::Experience(std::vector<Demonstration<N>> demonstrations)
     const std::string name = "demonstration " + std::to_string(d);
     if (demo.points.empty()) throw InvalidArgument(name + " has no points");
     for (std::size_t k = 0; k < demo.points.size(); ++k) {
-      if (!demo.points[k].allFinite()) {
-        throw InvalidArgument(name + ", point " + std::to_string(k) + " has a non-finite coordinate");
+      for (int a = 0; a < N; ++a) {
+        if (!engine::isCoordinate(demo.points[k][a])) {
+          engine::requireCoordinate(demo.points[k][a], name + ", point " + std::to_string(k) + ", coordinate " +
+                                                           std::to_string(a));
+        }
       }
     }
     if (demo.times.empty()) continue;

@@ -88,12 +88,7 @@ FmlModel<N, GridT>::FmlModel(Grid demoVelocity, const engine::WorldPoint<N>& goa
                       std::optional<Mask> obstacles)
     : FmlModel(std::move(demoVelocity), goal, options, LearnReport{}) {
   checkSaturation(options_.sat);
-  demoVelocity_.layout().forEachIndex([&](engine::Index i) {
-    const double v = demoVelocity_.get(i);
-    if (!(v >= 0.0 && v <= 1.0)) {
-      throw InvalidArgument("a stored velocity map value is " + std::to_string(v) + "; FML velocities lie in [0, 1]");
-    }
-  });
+  requireFieldInRange(demoVelocity_, options_.sat, 1.0, "the demonstration velocity F_demo");
   report_.cells = demoVelocity_.geometry().cellCount();
   setObstacles(std::move(obstacles));
 }
@@ -106,16 +101,9 @@ FmlModel<N, GridT> FmlModel<N, GridT>::fromFields(Grid demoVelocity, Grid veloci
   if (!(velocity.geometry() == g) || !(arrival.geometry() == g) || (obstacles && !(obstacles->geometry() == g))) {
     throw InvalidArgument("stored model fields have different grids");
   }
-  demoVelocity.layout().forEachIndex([&](engine::Index i) {
-    for (const Grid* f : {&demoVelocity, &velocity}) {
-      const double v = f->get(i);
-      if (!(v >= 0.0 && v <= 1.0)) {
-        throw InvalidArgument("a stored velocity value is " + std::to_string(v) + "; FML velocities lie in [0, 1]");
-      }
-    }
-    const double t = arrival.get(i);
-    if (!(t >= 0.0)) throw InvalidArgument("a stored arrival value is " + std::to_string(t) + "; T must be >= 0");
-  });
+  requireFieldInRange(demoVelocity, options.sat, 1.0, "the demonstration velocity F_demo");
+  requireFieldInRange(velocity, 0.0, 1.0, "the velocity F");
+  requireFieldInRange(arrival, 0.0, std::numeric_limits<double>::infinity(), "the arrival field T");
   const engine::Coord<N> goalCell = g.nearestCellOf(goal);
   if (!g.contains(goalCell) || (options.fullArrival && arrival.get(arrival.layout().indexOf(goalCell)) != 0.0)) {
     throw InvalidArgument("the stored arrival field is not 0 at the goal's cell");

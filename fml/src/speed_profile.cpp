@@ -1,5 +1,6 @@
 #include "eikon/fml/speed_profile.hpp"
 
+#include "eikon/engine/ranges.hpp"
 #include "eikon/error.hpp"
 
 #include <algorithm>
@@ -73,7 +74,7 @@ double SpeedProfile<N>::speedAt(const engine::WorldPoint<N>& p) const {
 template <int N>
 std::vector<std::pair<double, engine::WorldPoint<N>>> SpeedProfile<N>::timeParametrise(
     const std::vector<engine::WorldPoint<N>>& path, double dt) const {
-  if (!(std::isfinite(dt) && dt > 0)) throw InvalidArgument("dt must be finite and positive, got " + std::to_string(dt));
+  if (!(std::isfinite(dt) && dt > 0)) throw InvalidArgument("dt must be finite and positive, got " + engine::exactString(dt));
   if (path.empty()) throw InvalidArgument("cannot time-parametrise an empty path");
   // Arrival time at each path point: trapezoidal ∫ ds / v.
   std::vector<double> t(path.size(), 0.0);
@@ -83,14 +84,23 @@ std::vector<std::pair<double, engine::WorldPoint<N>>> SpeedProfile<N>::timeParam
     t[k] = t[k - 1] + (path[k] - path[k - 1]).norm() * 0.5 * (1.0 / vPrev + 1.0 / v);
     vPrev = v;
   }
+  // Counted before anything is allocated; time = i dt, so that a dt below
+  // the duration's rounding step cannot stall the loop.
+  const double samples = std::ceil(t.back() / dt);
+  if (!(samples <= static_cast<double>(maxSamples))) {
+    throw InvalidArgument("dt " + engine::exactString(dt) + " gives " + engine::exactString(samples) +
+                          " samples along a path of duration " + engine::exactString(t.back()) + "; at most " +
+                          std::to_string(maxSamples) + ": use a larger dt");
+  }
   std::vector<std::pair<double, engine::WorldPoint<N>>> out;
+  out.reserve(static_cast<std::size_t>(samples) + 1);
   std::size_t k = 0;
-  for (double time = 0.0; time < t.back(); time += dt) {
+  for (std::int64_t i = 0; static_cast<double>(i) * dt < t.back(); ++i) {
+    const double time = static_cast<double>(i) * dt;
     while (k + 1 < path.size() && t[k + 1] < time) ++k;
     const double span = t[k + 1] - t[k];
     const double w = span > 0 ? (time - t[k]) / span : 0.0;
     out.emplace_back(time, path[k] + w * (path[k + 1] - path[k]));
-    if (out.size() > 100000000) throw InvalidArgument("dt " + std::to_string(dt) + " gives over 1e8 samples");
   }
   out.emplace_back(t.back(), path.back());
   return out;

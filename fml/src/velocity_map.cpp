@@ -1,14 +1,26 @@
 #include "eikon/fml/velocity_map.hpp"
 
+#include "eikon/engine/ranges.hpp"
 #include "eikon/error.hpp"
 
 #include <string>
 
 namespace eikon::fml {
 
-void checkSaturation(double sat) {
-  if (!(sat > 0.0 && sat < 1.0)) {
-    throw InvalidArgument("sat must lie in (0, 1), got " + std::to_string(sat));
+double checkAoi(double aoi, std::string_view what) { return engine::requireInRange(aoi, 0.0, maxAoi, what); }
+
+double checkObstacleDistance(double distance, std::string_view what) {
+  if (!(distance > 0.0 && distance <= engine::maxCoordinate)) {
+    throw InvalidArgument(std::string(what) + " is " + engine::exactString(distance) + "; it must lie in (0, " +
+                          engine::exactString(engine::maxCoordinate) + "]");
+  }
+  return distance;
+}
+
+void checkSaturation(double sat, std::string_view what) {
+  if (!(sat >= minSaturation && sat < 1.0)) {
+    throw InvalidArgument(std::string(what) + " is " + engine::exactString(sat) + "; it must lie in [" +
+                          engine::exactString(minSaturation) + ", 1)");
   }
 }
 

@@ -1,11 +1,16 @@
 #include "eikon/fml/workspace.hpp"
 
+#include "eikon/engine/ranges.hpp"
 #include "eikon/error.hpp"
 
 #include <cmath>
 #include <string>
 
 namespace eikon::fml {
+
+double checkMargin(double margin, std::string_view what) {
+  return engine::requireInRange(margin, 0.0, engine::maxCoordinate, what);
+}
 
 template <int N>
 engine::GridGeometry<N> makeWorkspace(const std::pair<engine::WorldPoint<N>, engine::WorldPoint<N>>& bounds,
@@ -23,10 +28,7 @@ engine::GridGeometry<N> makeWorkspace(const std::pair<engine::WorldPoint<N>, eng
   const double largest = extent.maxCoeff();
   double margin = largest > 0 ? 0.1 * largest : 1.0;
   if (spec.margin) {
-    if (!(std::isfinite(*spec.margin) && *spec.margin >= 0)) {
-      throw InvalidArgument("workspace margin must be finite and non-negative, got " + std::to_string(*spec.margin));
-    }
-    margin = *spec.margin;
+    margin = checkMargin(*spec.margin);
   }
   engine::WorldPoint<N> span = extent.array() + 2.0 * margin;
   if (span.maxCoeff() <= 0) span.setConstant(1.0);  // one point and no margin: a unit box
@@ -43,13 +45,13 @@ engine::GridGeometry<N> makeWorkspace(const std::pair<engine::WorldPoint<N>, eng
     }
     shape = *spec.cells;
   } else {
-    h = *spec.cellSize;
-    if (!(std::isfinite(h) && h > 0)) {
-      throw InvalidArgument("workspace cell size must be finite and positive, got " + std::to_string(h));
-    }
+    h = engine::requireSpacing(*spec.cellSize, "workspace cell size");
     for (int a = 0; a < N; ++a) {
       const double cells = std::ceil(span[a] / h - 1e-9) + 1.0;
-      if (!(cells < 9.0e15)) throw InvalidArgument("workspace cell size " + std::to_string(h) + " is too small");
+      if (!(cells < 9.0e15)) {
+        throw InvalidArgument("workspace cell size " + engine::exactString(h) + " is too small: " +
+                              engine::exactString(cells) + " cells along axis " + std::to_string(a));
+      }
       shape[a] = std::max<std::int64_t>(2, static_cast<std::int64_t>(cells));
     }
   }

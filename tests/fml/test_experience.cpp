@@ -27,7 +27,7 @@ TEST_CASE("Empty or malformed demonstrations are rejected by name", "[fml][exper
   CHECK_THROWS_WITH(fml::Experience<2>({}), Contains("no demonstrations"));
   CHECK_THROWS_WITH(fml::Experience<2>({{{P2(0, 0)}, {}}, {{}, {}}}), Contains("demonstration 1 has no points"));
   CHECK_THROWS_WITH(fml::Experience<2>({{{P2(0, 0), P2(std::nan(""), 0)}, {}}}),
-                    Contains("demonstration 0, point 1 has a non-finite coordinate"));
+                    Contains("demonstration 0, point 1, coordinate 0 is nan; it must lie in [-1e+100, 1e+100]"));
   CHECK_THROWS_WITH(fml::Experience<2>({{{P2(0, 0), P2(1, 0)}, {0.0}}}), Contains("2 points but 1 time stamps"));
   CHECK_THROWS_WITH(fml::Experience<2>({{{P2(0, 0), P2(1, 0)}, {1.0, 0.5}}}),
                     Contains("time stamp 1 goes back in time"));

@@ -142,7 +142,7 @@ TEST_CASE("velocity map: sat outside the tube, 1 on its medial line, exact ball 
   }
   fml::VelocityOptions bad = o;
   bad.sat = 1.0;
-  REQUIRE_THROWS_WITH(fml::demonstrationVelocity(cells, bad), Catch::Contains("sat must lie in (0, 1)"));
+  REQUIRE_THROWS_WITH(fml::demonstrationVelocity(cells, bad), Catch::Contains("sat is 1; it must lie in [1e-06, 1)"));
   bad = o;
   bad.aoi = -1;
   REQUIRE_THROWS_WITH(fml::demonstrationVelocity(cells, bad), Catch::Contains("aoi"));

@@ -19,10 +19,30 @@
 #include "eikon/fml/reproduce.hpp"
 #include "eikon/fml/velocity_map.hpp"
 
+#include "eikon/engine/ranges.hpp"
+
 #include <optional>
 #include <string>
+#include <string_view>
 
 namespace eikon::fml {
+
+/// @brief The one range check of a model's field, shared by learning and the
+/// model loader: every value of @p field lies in [@p lo, @p hi] (NaN never does).
+/// @param what names the field and where it came from ("F", "M/F.npy").
+/// @throw eikon::InvalidArgument naming @p what, the first cell outside (in
+///        index order) and its exact value.
+template <class GridT>
+void requireFieldInRange(const GridT& field, double lo, double hi, std::string_view what) {
+  field.layout().forEachIndex([&](engine::Index i) {
+    const double v = static_cast<double>(field.get(i));
+    if (!(v >= lo && v <= hi)) {
+      throw InvalidArgument(std::string(what) + ": the value at cell " +
+                            engine::toString<GridT::dims>(field.layout().cellOf(i)) + " is " + engine::exactString(v) +
+                            "; it must lie in " + engine::rangeString(lo, hi));
+    }
+  });
+}
 
 /// How the demonstrations' tube and the obstacles combine.
 enum class Variant {
@@ -91,14 +111,14 @@ class FmlModel {
 
   /// @brief Rebuilds a model from a stored demonstration velocity map
   /// (F before obstacles): merges @p obstacles, if any, and solves T.
-  /// @throw eikon::InvalidArgument as learn, or if a speed is outside [0, 1].
+  /// @throw eikon::InvalidArgument as learn, or if a speed is outside [sat, 1].
   FmlModel(Grid demoVelocity, const engine::WorldPoint<N>& goal, const LearnOptions& options,
            std::optional<Mask> obstacles = std::nullopt);
 
   /// @brief A model from stored fields, as written after a learn: no solve.
-  /// @throw eikon::InvalidArgument if the geometries differ, a velocity is
-  ///        outside [0, 1], an arrival value is negative or NaN, or T is not 0
-  ///        at the goal's cell.
+  /// @throw eikon::InvalidArgument if the geometries differ, F_demo is outside
+  ///        [sat, 1], F outside [0, 1], T negative or NaN, or T is not 0 at the
+  ///        goal's cell.
   static FmlModel fromFields(Grid demoVelocity, Grid velocity, Grid arrival, const engine::WorldPoint<N>& goal,
                              const LearnOptions& options, std::optional<Mask> obstacles = std::nullopt);
 

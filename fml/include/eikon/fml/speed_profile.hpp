@@ -34,8 +34,12 @@ class SpeedProfile {
   /// would never arrive).
   double speedAt(const engine::WorldPoint<N>& p) const;
 
+  /// The most samples one time-parametrised path may have.
+  static constexpr std::int64_t maxSamples = 1000000;
+
   /// @brief (t, x) samples every @p dt along @p path, the last at the path's end.
-  /// @throw eikon::InvalidArgument unless dt is finite and > 0 and the path is not empty.
+  /// @throw eikon::InvalidArgument unless dt is finite and > 0, the path is not
+  ///        empty and it gives at most maxSamples samples (counted before allocating).
   std::vector<std::pair<double, engine::WorldPoint<N>>> timeParametrise(const std::vector<engine::WorldPoint<N>>& path,
                                                                         double dt) const;
 

@@ -21,6 +21,7 @@
 
 #include <cstdint>
 #include <string>
+#include <string_view>
 
 namespace eikon::fml {
 
@@ -48,8 +49,26 @@ struct VelocityReport {
   solvers::SolveReport firstWave; ///< the solver's report (FirstWave::Solver)
 };
 
-/// Throws eikon::InvalidArgument unless sat is in (0, 1).
-void checkSaturation(double sat);
+/// The smallest supported sat: below it the speed contrast 1/sat makes the
+/// second wave's arrival times span more than the solvers resolve well.
+inline constexpr double minSaturation = 1e-6;
+
+/// The largest supported aoi, in cells.
+inline constexpr double maxAoi = 10000.0;
+
+/// @brief The one check of aoi (cells), shared by learning, the CLI and the model loader.
+/// @throw eikon::InvalidArgument unless aoi is in [0, maxAoi], printing it exactly.
+double checkAoi(double aoi, std::string_view what = "aoi");
+
+/// @brief The one check of an obstacle influence distance (world units): in
+/// (0, engine::maxCoordinate].
+/// @throw eikon::InvalidArgument naming @p what and the exact value.
+double checkObstacleDistance(double distance, std::string_view what = "obstacle influence distance");
+
+/// @brief The one check of sat, shared by learning, the CLI and the model loader.
+/// @param what names the value's origin ("sat", "--sat", "M/model.json field 'sat'").
+/// @throw eikon::InvalidArgument unless sat is in [minSaturation, 1), printing it exactly.
+void checkSaturation(double sat, std::string_view what = "sat");
 
 /// @brief The demonstration velocity map F in [sat, 1]: 1 on the demonstrations'
 /// medial line, falling linearly with F_p to sat at the tube's edge, sat outside.

@@ -7,6 +7,7 @@
 #include "eikon/engine/grid_geometry.hpp"
 
 #include <optional>
+#include <string_view>
 #include <utility>
 
 namespace eikon::fml {
@@ -24,6 +25,10 @@ struct WorkspaceSpec {
   /// largest extent (a box of zero extent gets a margin of 1).
   std::optional<double> margin;
 };
+
+/// @brief The one check of a workspace margin (world units): in [0, engine::maxCoordinate].
+/// @throw eikon::InvalidArgument naming @p what and the exact value.
+double checkMargin(double margin, std::string_view what = "workspace margin");
 
 /// @brief The grid geometry covering [lo, hi] plus the margin.
 /// @throw eikon::InvalidArgument if neither or both of cells and cellSize are

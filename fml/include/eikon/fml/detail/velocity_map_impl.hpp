@@ -2,10 +2,12 @@
 // Implementation of velocity_map.hpp: templates over the grid kind.
 
 #include "eikon/engine/distance_transform.hpp"
+#include "eikon/engine/ranges.hpp"
 #include "eikon/engine/stencil.hpp"
 #include "eikon/error.hpp"
 #include "eikon/solvers/solve.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -20,11 +22,7 @@ inline double secondsSince(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-inline void checkDistance(double distance) {
-  if (!(std::isfinite(distance) && distance > 0)) {
-    throw InvalidArgument("obstacle influence distance must be finite and positive, got " + std::to_string(distance));
-  }
-}
+inline void checkDistance(double distance) { checkObstacleDistance(distance); }
 
 template <int N>
 double smallestSpacing(const engine::GridGeometry<N>& g) {
@@ -40,9 +38,7 @@ GridT demonstrationVelocity(const typename GridT::template Rebind<std::uint8_t>&
                             const VelocityOptions& options, VelocityReport* report) {
   constexpr int N = GridT::dims;
   using Mask = typename GridT::template Rebind<std::uint8_t>;
-  if (!(std::isfinite(options.aoi) && options.aoi >= 0)) {
-    throw InvalidArgument("aoi must be a finite, non-negative number of cells, got " + std::to_string(options.aoi));
-  }
+  checkAoi(options.aoi);
   checkSaturation(options.sat);
   const auto start = std::chrono::steady_clock::now();
   const auto& layout = demoCells.layout();
@@ -136,10 +132,14 @@ GridT demonstrationVelocity(const typename GridT::template Rebind<std::uint8_t>&
     if (v < std::numeric_limits<double>::infinity()) peak = std::max(peak, v);
   }
   const double sat = options.sat;
-  const double scale = peak > 0 ? (1.0 - sat) / peak : 0.0;
+  // sat + (1 - sat) F_p / peak can round to 1 + 2^-52 at the peak (JShape,
+  // Line: a model the loader then refused): clamped, F stays in [sat, 1].
   GridT field(layout, sat);
   for (std::size_t k = 0; k < tubeCells.size(); ++k) {
-    if (fp[k] < std::numeric_limits<double>::infinity()) field.set(tubeCells[k], sat + scale * fp[k]);
+    if (fp[k] < std::numeric_limits<double>::infinity()) {
+      const double ratio = peak > 0 ? fp[k] / peak : 0.0;
+      field.set(tubeCells[k], std::clamp(sat + (1.0 - sat) * ratio, sat, 1.0));
+    }
   }
   if (report) {
     report->dilateSeconds = dilateSeconds;
@@ -167,7 +167,7 @@ void mergeObstacles(GridT& velocity, const typename GridT::template Rebind<std::
     throw InvalidArgument("obstacle grid " + engine::shapeString<N>(obstacles.geometry().shape()) +
                           " does not match the velocity grid " + engine::shapeString<N>(velocity.geometry().shape()));
   }
-  if (!(sat > 0.0 && sat <= 1.0)) throw InvalidArgument("sat must lie in (0, 1], got " + std::to_string(sat));
+  if (!(sat > 0.0 && sat <= 1.0)) throw InvalidArgument("sat is " + engine::exactString(sat) + "; it must lie in (0, 1]");
   detail::checkDistance(distance);
   // Only cells nearer than `distance` have sat · F_o < sat.
   engine::forEachCellNear(obstacles.layout(), [&](engine::Index i) { return obstacles.get(i) != 0; }, distance,
