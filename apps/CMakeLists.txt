@@ -8,7 +8,7 @@ pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio)
 # The subcommands live in an internal library so that the test suite can
 # exercise the file formats and value parsers directly. It is not installed.
 add_library(eikon_cli STATIC
-  cmd_solvers.cpp cmd_solve.cpp cmd_bench.cpp cli_parse.cpp speed_spec.cpp npy_io.cpp png_image.cpp staged_outputs.cpp
+  cmd_solvers.cpp cmd_solve.cpp cmd_bench.cpp cli_parse.cpp speed_spec.cpp npy_io.cpp png_image.cpp staged_outputs.cpp input_file.cpp
   figure.cpp demo_io.cpp fml_io.cpp cmd_fml.cpp cmd_lasa.cpp planar_arm.cpp cmd_arm.cpp)
 target_include_directories(eikon_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(eikon_cli

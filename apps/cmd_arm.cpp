@@ -8,6 +8,8 @@
 #include "staged_outputs.hpp"
 
 #include "eikon/engine/memory.hpp"
+#include "eikon/engine/ranges.hpp"
+#include "eikon/solvers/eikonal_solver.hpp"
 #include "eikon/error.hpp"
 #include "eikon/fml/fml_model.hpp"
 #include "eikon/fml/split_mix.hpp"
@@ -27,6 +29,11 @@
 namespace eikon::apps {
 
 namespace {
+
+// Bounds on the generated work: each start and demonstration costs a
+// reproduction or a planned path, and the command should end in minutes.
+constexpr std::int64_t maxArmStarts = 10000;
+constexpr std::int64_t maxArmDemos = 100;
 
 using Clock = std::chrono::steady_clock;
 
@@ -63,8 +70,17 @@ template <class GridT>
 int armIn(const ArmArgs& args) {
   using Model = fml::FmlModel<4, GridT>;
   constexpr bool tiled = !std::is_same_v<GridT, engine::DenseGrid4d>;
-  if (args.grid < 8 || args.grid > 256) throw InvalidArgument("--grid must be 8 to 256 cells per joint");
-  if (args.starts < 1) throw InvalidArgument("--starts must be at least 1");
+  engine::requireInRange(args.grid, 8, 256, "--grid (cells per joint)");
+  engine::requireInRange(args.starts, 1, maxArmStarts, "--starts");
+  engine::requireInRange(args.demos, 1, maxArmDemos, "--demos");
+  const int threads = solvers::checkThreads(args.threads, "--threads");
+  // The output is checked before the work.
+  StagedOutputs outputs;
+  std::string picture;
+  if (!args.out.empty()) {
+    outputs.ensureDirectory(args.out);
+    picture = outputs.stage(args.out + "/arm.png");
+  }
   const auto t0 = Clock::now();
   const ArmScene scene = makeArmScene(args.demos, 3);
   const PlanarArm& arm = scene.arm;
@@ -84,7 +100,7 @@ int armIn(const ArmArgs& args) {
   typename Model::Mask obstacles(g, 0);
   const engine::DenseLayout<4> cells(g);
   std::int64_t occupied = 0;
-#pragma omp parallel for schedule(static) reduction(+ : occupied) num_threads(args.threads > 0 ? args.threads : 2)
+#pragma omp parallel for schedule(static) reduction(+ : occupied) num_threads(threads > 0 ? threads : 2)
   for (engine::Index i = 0; i < cells.indexSpace(); ++i) {
     const engine::Coord<4> c = cells.cellOf(i);
     if (arm.collides(g.worldOf(c), margin)) {
@@ -144,10 +160,7 @@ int armIn(const ArmArgs& args) {
   const double totalSeconds = secondsSince(t0);
 
   if (!args.out.empty()) {
-    std::error_code ec;
-    std::filesystem::create_directories(args.out, ec);
-    if (ec) throw IoError("cannot create " + args.out + ": " + ec.message());
-    StagedOutputs outputs;
+
     // Workspace picture: discs, the demonstrations' end-effector traces, and
     // the arm at 8 instants of the first reproduction, light to dark.
     const int px = 500;
@@ -170,7 +183,7 @@ int armIn(const ArmArgs& args) {
     }
     fig.drawPolyline(trace, colours::magenta, 2);
     fig.drawMarker(arm.endEffector(scene.goal), colours::red, 5);
-    fig.save(outputs.stage(args.out + "/arm.png"));
+    fig.save(picture);
     outputs.commit();
   }
 

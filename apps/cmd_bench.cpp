@@ -5,6 +5,7 @@
 #include "eikon/benchmarks/runner.hpp"
 #include "eikon/benchmarks/scenario.hpp"
 #include "eikon/error.hpp"
+#include "eikon/solvers/eikonal_solver.hpp"
 
 #include <fstream>
 #include <iostream>
@@ -18,7 +19,7 @@ int runBench(const BenchArgs& args) {
   for (const auto& s : split(args.sizes, ',')) config.sizes.push_back(parseInt(s, "--sizes"));
   config.solvers = split(args.solvers, ',');
   config.threads.clear();
-  for (const auto& t : split(args.threads, ',')) config.threads.push_back(static_cast<int>(parseInt(t, "--threads")));
+  for (const auto& t : split(args.threads, ',')) config.threads.push_back(solvers::checkThreads(parseInt(t, "--threads"), "--threads"));
   config.reps = args.reps;
   config.params = args.params;
   config = benchmarks::expandConfig(config);  // all names checked before any solve

@@ -8,6 +8,7 @@
 #include "png_image.hpp"
 #include "staged_outputs.hpp"
 
+#include "eikon/engine/ranges.hpp"
 #include "eikon/error.hpp"
 #include "eikon/fml/fm2.hpp"
 #include "eikon/fml/synthetic.hpp"
@@ -28,13 +29,6 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 double secondsSince(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
-
-void makeDir(const std::string& dir) {
-  if (dir.empty()) throw InvalidArgument("--out DIR is required");
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec) throw IoError("cannot create " + dir + ": " + ec.message());
-}
 
 fml::FirstWave parseFirstWave(const std::string& s) {
   if (s == "solver") return fml::FirstWave::Solver;
@@ -67,9 +61,10 @@ engine::WorldPoint<N> toPoint(const std::vector<double>& v, const std::string& w
 std::vector<double> toVector(const auto& p, int n) { return std::vector<double>(p.data(), p.data() + n); }
 
 template <int N>
-fml::WorkspaceSpec<N> workspaceSpec(const std::string& grid, double cellSize, double margin) {
+fml::WorkspaceSpec<N> workspaceSpec(const std::string& grid, std::optional<double> cellSize,
+                                    std::optional<double> margin) {
   fml::WorkspaceSpec<N> spec;
-  if (!grid.empty() && cellSize > 0) throw InvalidArgument("give --grid or --cell-size, not both");
+  if (!grid.empty() && cellSize) throw InvalidArgument("give --grid or --cell-size, not both");
   if (!grid.empty()) {
     const auto shape = parseShape(grid);
     if (shape.size() != static_cast<std::size_t>(N)) {
@@ -79,14 +74,14 @@ fml::WorkspaceSpec<N> workspaceSpec(const std::string& grid, double cellSize, do
     engine::Coord<N> c;
     for (int a = 0; a < N; ++a) c[a] = shape[static_cast<std::size_t>(a)];
     spec.cells = c;
-  } else if (cellSize > 0) {
-    spec.cellSize = cellSize;
+  } else if (cellSize) {
+    spec.cellSize = engine::requireSpacing(*cellSize, "--cell-size");
   } else {
     engine::Coord<N> c;
     c.fill(N == 2 ? 250 : (N == 3 ? 96 : 32));
     spec.cells = c;
   }
-  if (margin >= 0) spec.margin = margin;
+  if (margin) spec.margin = fml::checkMargin(*margin, "--margin");
   return spec;
 }
 
@@ -94,6 +89,16 @@ template <int N, class GridT = engine::DenseGrid<double, N>>
 int learnImpl(const LearnArgs& args, const DemoSet& set) {
   constexpr bool tiled = !std::is_same_v<GridT, engine::DenseGrid<double, N>>;
   using Model = fml::FmlModel<N, GridT>;
+  // The output is checked before the work: a directory that is not a model
+  // (nor empty) is refused, and the new model is built beside it.
+  StagedOutputs outputs;
+  outputs.stageDirectory(args.out, isModelEntry, isModelDirectory);
+  fml::checkAoi(args.aoi, "--aoi");
+  fml::checkSaturation(args.sat, "--sat");
+  if (args.obstacles.distance) fml::checkObstacleDistance(*args.obstacles.distance, "--obstacle-distance");
+  if (!args.obstacles.any() && args.obstacles.distance) {
+    throw InvalidArgument("--obstacle-distance needs obstacles (--obstacles, --box or --ball)");
+  }
   const fml::Experience<N> experience = toExperience<N>(set);
   const auto g = fml::makeWorkspace<N>(experience.bounds(), workspaceSpec<N>(args.grid, args.cellSize, args.margin));
   fml::LearnOptions o;
@@ -106,8 +111,8 @@ int learnImpl(const LearnArgs& args, const DemoSet& set) {
   o.variant = args.variant == "authors" ? fml::Variant::Authors : fml::Variant::Paper;
   o.solver = args.solver;
   o.solverParams = joinParams(args.params);
-  o.solveOptions.threads = args.threads;
-  o.obstacleDistance = args.obstacles.distance;
+  o.solveOptions.threads = solvers::checkThreads(args.threads, "--threads");
+  o.obstacleDistance = args.obstacles.distance.value_or(0.0);
   std::optional<typename Model::Mask> obstacles;
   if (args.obstacles.any()) {
     const auto dense = obstacleMask<N>(obstacleArgs(args.obstacles), g);
@@ -124,8 +129,6 @@ int learnImpl(const LearnArgs& args, const DemoSet& set) {
   for (const auto& d : experience.demonstrations()) timed = timed && d.times.size() > 1;
   if (timed) speed = fml::SpeedProfile<N>::fromExperience(experience, g);
 
-  makeDir(args.out);
-  StagedOutputs outputs;
   saveModel<GridT>(outputs, args.out, model, set.names, speed ? &*speed : nullptr);
   if constexpr (N == 2) {
     std::vector<std::vector<engine::WorldPoint<2>>> reproductions;
@@ -162,6 +165,11 @@ int learnImpl(const LearnArgs& args, const DemoSet& set) {
 template <int N, class GridT = engine::DenseGrid<double, N>>
 int reproduceImpl(const ReproduceArgs& args) {
   using Model = fml::FmlModel<N, GridT>;
+  if (args.obstacles.distance) fml::checkObstacleDistance(*args.obstacles.distance, "--obstacle-distance");
+  if (!args.obstacles.any() && args.obstacles.distance) {
+    throw InvalidArgument("--obstacle-distance needs obstacles (--obstacles, --box or --ball)");
+  }
+  const int threads = solvers::checkThreads(args.threads, "--threads");
   StoredModel<GridT> stored = loadModel<GridT>(args.model);
   Model& model = stored.model;
   if (args.obstacles.any()) {
@@ -172,8 +180,8 @@ int reproduceImpl(const ReproduceArgs& args) {
       if (dense[i] || (model.obstacles() && model.obstacles()->get(j))) mask.set(j, 1);
     }
     fml::LearnOptions o = model.options();
-    if (args.obstacles.distance > 0) o.obstacleDistance = args.obstacles.distance;
-    o.solveOptions.threads = args.threads;
+    if (args.obstacles.distance) o.obstacleDistance = *args.obstacles.distance;
+    o.solveOptions.threads = threads;
     model = Model(model.demoVelocity(), model.goal(), o, std::move(mask));
   }
   std::vector<engine::WorldPoint<N>> starts;
@@ -301,8 +309,8 @@ int runPlan(const PlanArgs& args) {
   const auto goal = toPoint<2>(parsePoint(args.goal, "--goal"), "--goal");
   const fml::Fm2Plan<2> plan = fml::planFm2<2>(mask, start, goal, o);
   if (!args.out.empty()) {
-    makeDir(args.out);
     StagedOutputs outputs;
+    outputs.ensureDirectory(args.out);
     std::vector<std::vector<std::vector<double>>> paths(1);
     for (const auto& p : plan.path.path) paths[0].push_back(toVector(p, 2));
     writePathsCsv(outputs.stage(args.out + "/path.csv"), {"x", "y"}, paths, nullptr);
@@ -349,8 +357,8 @@ int runFmlDemo(const std::string& outDir) {
   for (engine::Index i = 0; i < disc.size(); ++i) {
     if ((g.worldOf(disc.layout().cellOf(i)) - mid).norm() < 4.0) disc[i] = 1;
   }
-  makeDir(outDir);
   StagedOutputs outputs;
+  outputs.ensureDirectory(outDir);
   std::vector<std::vector<engine::WorldPoint<2>>> paths;
   std::size_t reached = 0, total = 0;
   const auto t0 = Clock::now();

@@ -7,6 +7,7 @@
 #include "fml_io.hpp"
 #include "staged_outputs.hpp"
 
+#include "eikon/engine/ranges.hpp"
 #include "eikon/error.hpp"
 #include "eikon/fml/metrics.hpp"
 #include "eikon/fml/workspace.hpp"
@@ -18,6 +19,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <iostream>
 #include <set>
 
@@ -51,10 +53,17 @@ int runLasa(const LasaArgs& args) {
   if (args.data.empty()) throw InvalidArgument("--data DIR is required");
   if (!fs::is_directory(args.data)) throw IoError("LASA data folder " + args.data + " not found");
   if (args.out.empty()) throw InvalidArgument("--out DIR is required");
-  if (args.reps < 1) throw InvalidArgument("--reps must be at least 1");
+  engine::requireInRange(args.reps, 1, 1000, "--reps");
   std::set<std::string> wanted;
-  for (const auto& s : split(args.shapes, ',')) {
-    if (!s.empty()) wanted.insert(s);
+  if (!args.shapes.empty()) {
+    for (const auto& s : split(args.shapes, ',')) {
+      if (s.empty()) throw InvalidArgument("--shapes '" + args.shapes + "' has an empty name");
+      if (!fs::is_regular_file(fs::path(args.data) / (s + ".mat"))) {
+        throw InvalidArgument("--shapes names '" + s + "', but " + (fs::path(args.data) / (s + ".mat")).string() +
+                              " is not a file");
+      }
+      wanted.insert(s);
+    }
   }
   std::vector<fs::path> files;
   for (const auto& e : fs::directory_iterator(args.data)) {
@@ -64,9 +73,6 @@ int runLasa(const LasaArgs& args) {
   }
   std::sort(files.begin(), files.end());
   if (files.empty()) throw IoError("no LASA .mat file found in " + args.data);
-  std::error_code ec;
-  fs::create_directories(args.out, ec);
-  if (ec) throw IoError("cannot create " + args.out + ": " + ec.message());
 
   const auto shape = parseShape(args.grid);
   if (shape.size() != 2) throw InvalidArgument("--grid must be 2-D for LASA, got " + args.grid);
@@ -82,8 +88,10 @@ int runLasa(const LasaArgs& args) {
   }
 
   StagedOutputs outputs;
+  outputs.ensureDirectory(args.out);
+  const std::string summaryPath = outputs.stage(args.out + "/summary.csv");
   nlohmann::json shapesJson = nlohmann::json::array();
-  std::ofstream summary(outputs.stage(args.out + "/summary.csv"));
+  std::ostringstream summary;
   summary << "shape,demos,reached,lattice_reached,lattice,frechet_mean,dtw_sum_mean,dtw_per_point_mean,sea_mean,"
              "final_distance_max,learn_seconds,reproduce_seconds\n";
   std::vector<double> allFrechet, allDtw, allDtwPoint, allSea, allLearn, allReproduce;
@@ -102,7 +110,8 @@ int runLasa(const LasaArgs& args) {
       model.emplace(fml::FmlModel<2>::learn(experience, g, o));
       learnTimes.push_back(model->report().seconds);
     }
-    std::ofstream rows(outputs.stage(args.out + "/" + name + ".csv"));
+    const std::string rowsPath = outputs.stage(args.out + "/" + name + ".csv");
+    std::ostringstream rows;
     rows << "demo,reached,frechet,dtw_sum,dtw_per_point,sea,final_distance,length,steps,reproduce_seconds\n";
     nlohmann::json demosJson = nlohmann::json::array();
     std::vector<double> frechet, dtwSum, dtwPoint, sea, finals, reproduceTimes;
@@ -163,7 +172,8 @@ int runLasa(const LasaArgs& args) {
                                 {"reproduce_seconds", reproduceSeconds},
                                 {"grid", shape},
                                 {"demonstrations", demosJson}};
-    std::ofstream(outputs.stage(args.out + "/" + name + ".json")) << shapeJson.dump(2) << "\n";
+    writeFileChecked(rowsPath, rows.str());
+    writeFileChecked(outputs.stage(args.out + "/" + name + ".json"), shapeJson.dump(2) + "\n");
     shapeJson.erase("demonstrations");
     shapesJson.push_back(shapeJson);
     summary << name << "," << experience.size() << "," << reached << "," << latticeReached << "," << lattice * lattice
@@ -204,9 +214,9 @@ int runLasa(const LasaArgs& args) {
                                   {"solver", args.solver},
                                   {"first_wave", args.firstWave},
                                   {"resampled_points", resampled}};
-  std::ofstream(outputs.stage(args.out + "/summary.json")) << nlohmann::json{{"overall", overall}, {"shapes", shapesJson}}.dump(2)
-                                                          << "\n";
-  summary.close();
+  writeFileChecked(outputs.stage(args.out + "/summary.json"),
+                   nlohmann::json{{"overall", overall}, {"shapes", shapesJson}}.dump(2) + "\n");
+  writeFileChecked(summaryPath, summary.str());
   outputs.commit();
   if (args.json) {
     std::cout << overall.dump() << "\n";

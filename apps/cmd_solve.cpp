@@ -7,6 +7,8 @@
 
 #include "eikon/engine/tiled_grid.hpp"
 #include "eikon/error.hpp"
+#include "eikon/engine/memory.hpp"
+#include "eikon/solvers/solve.hpp"
 #include "eikon/solvers/registry.hpp"
 
 #include <nlohmann/json.hpp>
@@ -144,7 +146,7 @@ int solveIn(const SolveArgs& args, const std::vector<std::int64_t>& shapeVec) {
   for (const auto& s : args.sources) sources.push_back(toCoord<N>(parseCell(s, N, "--source")));
   std::vector<engine::Coord<N>> targets;
   for (const auto& s : args.stopAt) targets.push_back(toCoord<N>(parseCell(s, N, "--stop-at")));
-  if (args.threads < 0) throw InvalidArgument("--threads must be 0 (default) or positive");
+  solvers::checkThreads(args.threads, "--threads");
   for (const auto& c : sources) {
     if (!geometry.contains(c)) {
       throw InvalidArgument("source " + engine::toString<N>(c) + " is outside the " +
@@ -156,6 +158,19 @@ int solveIn(const SolveArgs& args, const std::vector<std::int64_t>& shapeVec) {
   std::optional<double> timeBudget;
   if (!args.timeBudget.empty()) timeBudget = parseDouble(args.timeBudget, "--time-budget");
 
+  // Outputs are staged (and refused if they name a directory, a link, a
+  // device) before the solve, and the whole job is weighed before any grid exists.
+  StagedOutputs outputs;
+  if (!args.outDir.empty()) outputs.ensureDirectory(args.outDir);
+  const std::string npyPath = args.out.empty() ? std::string() : outputs.stage(args.out);
+  const std::string pngPath = args.png.empty() ? std::string() : outputs.stage(args.png);
+  constexpr bool tiled = !std::is_same_v<Grid, engine::DenseGrid<double, N>>;
+  const double cells = static_cast<double>(geometry.cellCount());
+  // The speed is generated dense (a tiled run converts it), and .npy output copies the field.
+  const double extra = (tiled ? 16.0 : 0.0) * cells + (args.out.empty() ? 0.0 : 8.0 * cells);
+  engine::checkAllocation(solvers::estimateSolveBytes(info, geometry) + extra,
+                          "solving the " + engine::shapeString<N>(geometry.shape()) + " grid with " + info.name +
+                              " (speed, arrival, the solver's scratch and the outputs)");
   SpeedField<N> field = makeSpeed<N>(args.speed, geometry);
   const std::optional<double> uniformSpeed = field.uniform;
   const Grid speed = speedGrid<N, Grid>(std::move(field));
@@ -172,13 +187,12 @@ int solveIn(const SolveArgs& args, const std::vector<std::int64_t>& shapeVec) {
   std::optional<ErrorStats> err;
   if (uniformSpeed && !problem.sources().empty()) err = exactError<N>(arrival, problem, *uniformSpeed);
 
-  StagedOutputs outputs;
-  if (!args.out.empty()) writeNpy(outputs.stage(args.out), shapeVec, denseValues<N>(arrival).data());
+  if (!args.out.empty()) writeNpy(npyPath, shapeVec, denseValues<N>(arrival).data());
   if (!args.png.empty()) {
     engine::Coord<N> through{};
     for (int a = 0; a < N; ++a) through[a] = geometry.shape()[a] / 2;
     if (!sources.empty()) through = sources.front();
-    writeSlicePng<N>(outputs.stage(args.png), arrival, speed, through);
+    writeSlicePng<N>(pngPath, arrival, speed, through);
   }
   outputs.commit();
 
@@ -259,9 +273,7 @@ int runDemo(const std::string& outDir) {
   args.speed = "walls:3";
   args.out = outDir + "/arrival.npy";
   args.png = outDir + "/arrival.png";
-  std::error_code ec;
-  std::filesystem::create_directories(outDir, ec);
-  if (ec) throw IoError("cannot create directory '" + outDir + "': " + ec.message());
+  args.outDir = outDir;
   std::printf("eikon demo: fast marching on an 801x801 grid with three walls, each with a gap\n\n");
   return runSolve(args);
 }

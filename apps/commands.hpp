@@ -2,6 +2,7 @@
 // The eikon subcommands. Each returns the process exit code and throws
 // eikon::Error (or std::exception) for main to turn into one line on stderr.
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -20,6 +21,7 @@ struct SolveArgs {
   std::vector<std::string> params;
   std::string out;
   std::string png;
+  std::string outDir;  // created (and removed on failure) for the outputs: the solver demo's folder
   bool tiled = false;
   bool json = false;
 };
@@ -39,15 +41,15 @@ struct ObstacleOptions {
   std::string file;
   std::vector<std::string> boxes;
   std::vector<std::string> balls;
-  double distance = 0.0;  // world units; 0: aoi cells
+  std::optional<double> distance;  // world units; unset: aoi cells
   bool any() const { return !file.empty() || !boxes.empty() || !balls.empty(); }
 };
 
 struct LearnArgs {
   std::string demos;
   std::string grid;       // "250x185"
-  double cellSize = 0.0;  // or this
-  double margin = -1.0;   // < 0: 10 % of the largest extent
+  std::optional<double> cellSize;  // or this
+  std::optional<double> margin;    // unset: 10 % of the largest extent
   double aoi = 25.0;
   double sat = 0.1;
   std::string firstWave = "solver";

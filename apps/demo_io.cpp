@@ -1,4 +1,5 @@
 #include "demo_io.hpp"
+#include "input_file.hpp"
 
 #include "eikon/error.hpp"
 
@@ -86,6 +87,7 @@ std::vector<double> parsePoint(const std::string& text, const std::string& what)
 }
 
 DemoSet readDemosCsv(const std::string& path) {
+  requireInputFile(path, maxTextInputBytes, "demonstrations");
   std::ifstream in = openText(path);
   std::string line;
   std::size_t lineNo = 0;
@@ -118,6 +120,7 @@ DemoSet readDemosCsv(const std::string& path) {
 }
 
 DemoSet readDemosMat(const std::string& path) {
+  requireInputFile(path, maxTextInputBytes, "demonstrations");
   Mat_LogInitFunc("eikon", quietLog);
   std::unique_ptr<mat_t, MatCloser> mat(Mat_Open(path.c_str(), MAT_ACC_RDONLY));
   if (!mat) throw IoError("cannot open " + path + " as a MATLAB file");
@@ -220,6 +223,7 @@ template fml::Experience<3> toExperience<3>(const DemoSet&);
 template fml::Experience<4> toExperience<4>(const DemoSet&);
 
 std::vector<std::vector<double>> readPointsCsv(const std::string& path, std::vector<std::string>* names) {
+  requireInputFile(path, maxTextInputBytes, "points");
   std::ifstream in = openText(path);
   std::string line;
   std::size_t lineNo = 0;

@@ -1,17 +1,21 @@
 #include "fml_io.hpp"
+#include "input_file.hpp"
 
 #include "demo_io.hpp"
 #include "npy_io.hpp"
 #include "png_image.hpp"
 #include "staged_outputs.hpp"
 
+#include "eikon/engine/ranges.hpp"
 #include "eikon/error.hpp"
+#include "eikon/solvers/registry.hpp"
 
 #include <nlohmann/json.hpp>
 
 #include <cmath>
 #include <type_traits>
 #include <fstream>
+#include <sstream>
 #include <limits>
 
 namespace eikon::apps {
@@ -74,13 +78,21 @@ void writeField(StagedOutputs& outputs, const std::string& dir, const std::strin
   }
 }
 
+// The file a field is read from, for messages.
+template <class GridT>
+std::string fieldPath(const std::string& dir, const std::string& name) {
+  return dir + "/" + name + (isTiled<GridT> ? ".tiles.npy" : ".npy");
+}
+
 template <class GridT>
 GridT readField(const std::string& dir, const std::string& name, const engine::GridGeometry<GridT::dims>& g,
                 const nlohmann::json& uniforms) {
   if constexpr (!isTiled<GridT>) {
     const std::string path = dir + "/" + name + ".npy";
     NpyArray a = readNpy(path);
-    if (a.shape != npyShape<GridT::dims>(g)) throw IoError(path + ": shape does not match the model's grid");
+    if (a.shape != npyShape<GridT::dims>(g)) {
+      throw IoError(path + ": its shape does not match the model's grid " + engine::shapeString<GridT::dims>(g.shape()));
+    }
     GridT f(g);
     std::copy(a.values.begin(), a.values.end(), f.data());
     return f;
@@ -92,7 +104,8 @@ GridT readField(const std::string& dir, const std::string& name, const engine::G
     } else if (uniforms.contains(name) && uniforms[name] == "inf") {
       uniform = std::numeric_limits<double>::infinity();
     } else {
-      throw IoError(dir + "/model.json: no uniform value for the tiled field " + name);
+      throw IoError(dir + "/model.json field 'uniform': no uniform value (a number or \"inf\") for the tiled field " +
+                    name);
     }
     GridT f(g, uniform);
     const NpyArray values = readNpy(tilesPath), index = readNpy(indexPath);
@@ -100,10 +113,15 @@ GridT readField(const std::string& dir, const std::string& name, const engine::G
     if (values.shape.size() != 2 || values.shape[1] != cells || index.shape.size() != 1 || index.shape[0] != values.shape[0]) {
       throw IoError(tilesPath + ": tiles do not match the model's tile size or its tile index");
     }
+    std::vector<std::uint8_t> seen(static_cast<std::size_t>(f.tileCount()), 0);
     for (std::size_t k = 0; k < index.values.size(); ++k) {
       const double t = index.values[k];
       if (!(t >= 0 && t < static_cast<double>(f.tileCount()) && t == std::floor(t))) {
-        throw IoError(indexPath + ": tile index " + std::to_string(t) + " is outside the grid");
+        throw IoError(indexPath + ": entry " + std::to_string(k) + " is " + engine::exactString(t) +
+                      ", not a tile of the grid (0 to " + std::to_string(f.tileCount() - 1) + ")");
+      }
+      if (seen[static_cast<std::size_t>(t)]++) {
+        throw IoError(indexPath + ": tile " + engine::exactString(t) + " is listed twice (entry " + std::to_string(k) + ")");
       }
       const auto base = static_cast<engine::Index>(t) << GridT::LayoutType::tileBits;
       for (engine::Index l = 0; l < cells; ++l) f.set(base + l, values.values[k * static_cast<std::size_t>(cells) + static_cast<std::size_t>(l)]);
@@ -112,19 +130,85 @@ GridT readField(const std::string& dir, const std::string& name, const engine::G
   }
 }
 
-std::vector<double> jsonNumbers(const nlohmann::json& j, const char* key, std::size_t n, const std::string& file) {
-  if (!j.contains(key) || !j[key].is_array() || j[key].size() != n) {
-    throw IoError(file + ": '" + key + "' must be an array of " + std::to_string(n) + " numbers");
+// Typed access to model.json: every missing field or wrong type is an
+// IoError naming the file and the field (never a raw nlohmann exception).
+class ModelJson {
+ public:
+  ModelJson(const nlohmann::json& j, std::string file) : j_(j), file_(std::move(file)) {
+    if (!j_.is_object()) fail("", "is not a JSON object");
   }
-  std::vector<double> out;
-  for (const auto& v : j[key]) {
-    if (!v.is_number()) throw IoError(file + ": '" + key + "' must hold numbers");
-    out.push_back(v.get<double>());
+  const std::string& file() const { return file_; }
+  std::string field(const std::string& key) const { return file_ + " field '" + key + "'"; }
+  [[noreturn]] void fail(const std::string& key, const std::string& problem) const {
+    throw IoError(key.empty() ? file_ + ": " + problem : field(key) + " " + problem);
   }
-  return out;
-}
+  bool has(const std::string& key) const { return j_.contains(key); }
+  const nlohmann::json& at(const std::string& key) const {
+    if (!j_.contains(key)) fail(key, "is missing");
+    return j_[key];
+  }
+  double number(const std::string& key) const {
+    const auto& v = at(key);
+    if (!v.is_number()) fail(key, "must be a number, not " + v.dump());
+    return v.get<double>();
+  }
+  std::string string(const std::string& key, const std::string& fallback) const {
+    if (!has(key)) return fallback;
+    const auto& v = at(key);
+    if (!v.is_string()) fail(key, "must be a string, not " + v.dump());
+    return v.get<std::string>();
+  }
+  std::string choice(const std::string& key, const std::string& fallback, std::initializer_list<const char*> allowed) const {
+    const std::string v = string(key, fallback);
+    std::string list;
+    for (const char* a : allowed) {
+      if (v == a) return v;
+      list += list.empty() ? "" : ", ";
+      list += a;
+    }
+    fail(key, "is '" + v + "'; it must be one of " + list);
+  }
+  bool boolean(const std::string& key, bool fallback) const {
+    if (!has(key)) return fallback;
+    const auto& v = at(key);
+    if (!v.is_boolean()) fail(key, "must be true or false, not " + v.dump());
+    return v.get<bool>();
+  }
+  std::int64_t integer(const std::string& key, std::int64_t lo, std::int64_t hi) const {
+    return integerValue(at(key), key, lo, hi);
+  }
+  std::vector<double> numbers(const std::string& key, std::size_t n) const {
+    const auto& v = at(key);
+    if (!v.is_array() || v.size() != n) fail(key, "must be an array of " + std::to_string(n) + " numbers, not " + v.dump());
+    std::vector<double> out;
+    for (const auto& x : v) {
+      if (!x.is_number()) fail(key, "must hold numbers, not " + x.dump());
+      out.push_back(x.get<double>());
+    }
+    return out;
+  }
+  std::vector<std::int64_t> integers(const std::string& key, std::size_t n, std::int64_t lo, std::int64_t hi) const {
+    const auto& v = at(key);
+    if (!v.is_array() || v.size() != n) fail(key, "must be an array of " + std::to_string(n) + " integers, not " + v.dump());
+    std::vector<std::int64_t> out;
+    for (const auto& x : v) out.push_back(integerValue(x, key, lo, hi));
+    return out;
+  }
+
+ private:
+  std::int64_t integerValue(const nlohmann::json& v, const std::string& key, std::int64_t lo, std::int64_t hi) const {
+    if (!v.is_number_integer()) fail(key, "must hold integers, not " + v.dump());
+    const auto x = v.is_number_unsigned() && v.get<std::uint64_t>() > static_cast<std::uint64_t>(hi)
+                       ? hi + 1
+                       : v.get<std::int64_t>();
+    return engine::requireInRange(x, lo, hi, field(key));
+  }
+  const nlohmann::json& j_;
+  std::string file_;
+};
 
 nlohmann::json readJson(const std::string& file) {
+  requireInputFile(file, maxJsonInputBytes, "model");
   std::ifstream in(file);
   if (!in) throw IoError("cannot open " + file + " (is the folder a learned model?)");
   try {
@@ -245,84 +329,146 @@ void saveModel(StagedOutputs& outputs, const std::string& dir, const fml::FmlMod
   j["learn_seconds"] = model.report().seconds;
   j["speed"] = speed != nullptr;
   j["obstacles"] = model.obstacles().has_value();
-  std::ofstream out(outputs.stage(dir + "/model.json"));
-  out << j.dump(2) << "\n";
-  if (!out) throw IoError("cannot write " + dir + "/model.json");
+  writeFileChecked(outputs.stage(dir + "/model.json"), j.dump(2) + "\n");
 }
+
+namespace {
+
+ModelJson checkedModelJson(const nlohmann::json& j, const std::string& file) {
+  ModelJson m(j, file);
+  if (m.string("format", "") != "eikon-fml-model") m.fail("format", "is not \"eikon-fml-model\": not an eikon FML model");
+  m.integer("version", 1, 1);
+  return m;
+}
+
+}  // namespace
 
 int modelDims(const std::string& dir) {
   const std::string file = dir + "/model.json";
   const nlohmann::json j = readJson(file);
-  if (!j.contains("format") || j["format"] != "eikon-fml-model") throw IoError(file + ": not an eikon FML model");
-  if (!j.contains("dims") || !j["dims"].is_number_integer()) throw IoError(file + ": 'dims' is missing");
-  const int dims = j["dims"].get<int>();
-  if (dims < 2 || dims > 4) throw IoError(file + ": dims " + std::to_string(dims) + " is not 2, 3 or 4");
-  return dims;
+  return static_cast<int>(checkedModelJson(j, file).integer("dims", 2, 4));
 }
 
-bool modelTiled(const std::string& dir) { return readJson(dir + "/model.json").value("tiled", false); }
+bool modelTiled(const std::string& dir) {
+  const std::string file = dir + "/model.json";
+  const nlohmann::json j = readJson(file);
+  return checkedModelJson(j, file).boolean("tiled", false);
+}
+
+bool isModelEntry(const std::string& name) {
+  if (name == "model.json" || name == "figure.png") return true;
+  for (const char* field : {"F", "F_demo", "T", "obstacles", "speed"}) {
+    for (const char* suffix : {".npy", ".tiles.npy", ".tile_index.npy"}) {
+      if (name == std::string(field) + suffix) return true;
+    }
+  }
+  return false;
+}
+
+bool isModelDirectory(const std::string& dir) {
+  try {
+    (void)modelDims(dir);
+    return true;
+  } catch (const Error&) {
+    return false;
+  }
+}
 
 template <class GridT>
 StoredModel<GridT> loadModel(const std::string& dir) {
   constexpr int N = GridT::dims;
   const std::string file = dir + "/model.json";
-  const nlohmann::json j = readJson(file);
-  if (j.value("tiled", false) != isTiled<GridT>) throw IoError(file + ": the model's grid kind differs");
+  const nlohmann::json json = readJson(file);
+  const ModelJson j = checkedModelJson(json, file);
+  if (j.integer("dims", 2, 4) != N) j.fail("dims", "is not " + std::to_string(N));
+  if (j.boolean("tiled", false) != isTiled<GridT>) j.fail("tiled", "differs from the grid kind asked for");
+  nlohmann::json uniforms = nlohmann::json::object();
   if constexpr (isTiled<GridT>) {
-    if (j.value("tile_side", std::int64_t{0}) != GridT::LayoutType::tileSide) {
-      throw IoError(file + ": tile side " + std::to_string(j.value("tile_side", std::int64_t{0})) + " is not this build's " +
-                    std::to_string(GridT::LayoutType::tileSide));
-    }
+    const auto side = GridT::LayoutType::tileSide;
+    j.integer("tile_side", side, side);
+    uniforms = j.at("uniform");
+    if (!uniforms.is_object()) j.fail("uniform", "must be an object");
   }
-  const nlohmann::json uniforms = j.value("uniform", nlohmann::json::object());
-  const auto shapeV = jsonNumbers(j, "grid", N, file);
-  const auto spacingV = jsonNumbers(j, "spacing", N, file);
-  const auto originV = jsonNumbers(j, "origin", N, file);
-  const auto goalV = jsonNumbers(j, "goal", N, file);
+  const auto shapeV = j.integers("grid", N, 1, std::numeric_limits<std::int32_t>::max());
+  const auto spacingV = j.numbers("spacing", N);
+  const auto originV = j.numbers("origin", N);
+  const auto goalV = j.numbers("goal", N);
   engine::Coord<N> shape;
   std::array<double, N> spacing;
   for (int a = 0; a < N; ++a) {
-    shape[a] = static_cast<std::int64_t>(shapeV[static_cast<std::size_t>(a)]);
-    spacing[a] = spacingV[static_cast<std::size_t>(a)];
+    shape[a] = shapeV[static_cast<std::size_t>(a)];
+    spacing[a] = engine::requireSpacing(spacingV[static_cast<std::size_t>(a)], j.field("spacing"));
+    engine::requireCoordinate(originV[static_cast<std::size_t>(a)], j.field("origin"));
+    engine::requireCoordinate(goalV[static_cast<std::size_t>(a)], j.field("goal"));
   }
   const engine::GridGeometry<N> g(shape, spacing, worldPoint<N>(originV, "origin"));
   fml::LearnOptions o;
+  o.aoi = fml::checkAoi(j.number("aoi"), j.field("aoi"));
+  o.sat = j.number("sat");
+  fml::checkSaturation(o.sat, j.field("sat"));
+  o.solver = j.string("solver", "");
   try {
-    o.aoi = j.at("aoi").get<double>();
-    o.sat = j.at("sat").get<double>();
-    o.solver = j.at("solver").get<std::string>();
-    o.solverParams = solvers::ParamSet::parse(j.value("solver_params", std::string()));
-    o.firstWave = j.value("first_wave", std::string("solver")) == "exact" ? fml::FirstWave::Exact : fml::FirstWave::Solver;
-    o.obstacleDistance = j.value("obstacle_distance", 0.0);
-    o.variant = j.value("variant", std::string("paper")) == "authors" ? fml::Variant::Authors : fml::Variant::Paper;
-  } catch (const nlohmann::json::exception& e) {
-    throw IoError(file + ": " + e.what());
+    o.solverParams = solvers::ParamSet::parse(j.string("solver_params", ""));
+    (void)solvers::Registry::global().create<GridT>(o.solver, o.solverParams);  // a known solver, known parameters
+  } catch (const InvalidArgument& e) {
+    throw IoError(j.field("solver") + " / 'solver_params': " + e.what());
   }
-  using Model = fml::FmlModel<N, GridT>;
-  std::optional<typename Model::Mask> obstacles;
-  if (j.value("obstacles", false)) {
-    const auto occ = readField<GridT>(dir, "obstacles", g, uniforms);
-    typename Model::Mask m(g, 0);
-    m.layout().forEachIndex([&](engine::Index i) {
-      if (occ.get(i) != 0.0) m.set(i, 1);
-    });
-    obstacles = std::move(m);
-  }
-  auto model = Model::fromFields(readField<GridT>(dir, "F_demo", g, uniforms), readField<GridT>(dir, "F", g, uniforms),
-                                 readField<GridT>(dir, "T", g, uniforms), worldPoint<N>(goalV, "goal"), o,
-                                 std::move(obstacles));
+  o.firstWave = j.choice("first_wave", "solver", {"solver", "exact"}) == "exact" ? fml::FirstWave::Exact
+                                                                                  : fml::FirstWave::Solver;
+  o.obstacleDistance = j.has("obstacle_distance") ? j.number("obstacle_distance") : 0.0;
+  if (o.obstacleDistance != 0.0) fml::checkObstacleDistance(o.obstacleDistance, j.field("obstacle_distance"));
+  o.variant = j.choice("variant", "paper", {"paper", "authors"}) == "authors" ? fml::Variant::Authors : fml::Variant::Paper;
   std::vector<std::string> names;
-  if (j.contains("coordinates")) names = j["coordinates"].get<std::vector<std::string>>();
-  if (names.size() != static_cast<std::size_t>(N)) {
-    names.clear();
+  if (j.has("coordinates")) {
+    const auto& c = j.at("coordinates");
+    if (!c.is_array() || c.size() != static_cast<std::size_t>(N)) j.fail("coordinates", "must be an array of " + std::to_string(N) + " names");
+    for (const auto& n : c) {
+      if (!n.is_string()) j.fail("coordinates", "must hold strings, not " + n.dump());
+      names.push_back(n.get<std::string>());
+    }
+  } else {
     for (int a = 0; a < N; ++a) {
       std::string n = "x";
       n += std::to_string(a + 1);
       names.push_back(std::move(n));
     }
   }
+
+  // Each field is checked against its range as it is read, naming its file.
+  auto field = [&](const char* name, double lo, double hi) {
+    GridT f = readField<GridT>(dir, name, g, uniforms);
+    fml::requireFieldInRange(f, lo, hi, fieldPath<GridT>(dir, name));
+    return f;
+  };
+  using Model = fml::FmlModel<N, GridT>;
+  std::optional<typename Model::Mask> obstacles;
+  if (j.boolean("obstacles", false)) {
+    const GridT occ = field("obstacles", 0.0, 1.0);
+    typename Model::Mask m(g, 0);
+    m.layout().forEachIndex([&](engine::Index i) {
+      if (occ.get(i) != 0.0) m.set(i, 1);
+    });
+    obstacles = std::move(m);
+  }
+  GridT demo = field("F_demo", o.sat, 1.0);
+  GridT velocity = field("F", 0.0, 1.0);
+  GridT arrival = field("T", 0.0, std::numeric_limits<double>::infinity());
+  auto model = [&] {
+    try {
+      return Model::fromFields(std::move(demo), std::move(velocity), std::move(arrival), worldPoint<N>(goalV, "goal"), o,
+                               std::move(obstacles));
+    } catch (const InvalidArgument& e) {
+      throw IoError(dir + ": " + e.what());
+    }
+  }();
   std::optional<fml::SpeedProfile<N>> speed;
-  if (j.value("speed", false)) speed.emplace(readField<engine::DenseGrid<double, N>>(dir, "speed", g, uniforms));
+  if (j.boolean("speed", false)) {
+    try {
+      speed.emplace(readField<engine::DenseGrid<double, N>>(dir, "speed", g, uniforms));
+    } catch (const InvalidArgument& e) {
+      throw IoError(dir + "/speed.npy: " + e.what());
+    }
+  }
   return StoredModel<GridT>{std::move(model), std::move(names), std::move(speed)};
 }
 
@@ -378,7 +524,7 @@ template Figure fmlFigure<engine::TiledGrid2d>(const fml::FmlModel<2, engine::Ti
 void writePathsCsv(const std::string& path, const std::vector<std::string>& names,
                    const std::vector<std::vector<std::vector<double>>>& paths,
                    const std::vector<std::vector<double>>* times) {
-  std::ofstream out(path);
+  std::ostringstream out;
   out.precision(17);
   out << "start,step";
   if (times) out << ",t";
@@ -392,7 +538,7 @@ void writePathsCsv(const std::string& path, const std::vector<std::string>& name
       out << "\n";
     }
   }
-  if (!out) throw IoError("cannot write " + path);
+  writeFileChecked(path, out.str());
 }
 
 #define EIKON_APPS_FML_IO(N)                                                                                     \

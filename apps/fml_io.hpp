@@ -43,9 +43,18 @@ void saveModel(StagedOutputs& outputs, const std::string& dir, const fml::FmlMod
 
 /// The dimension stored in DIR/model.json; throws eikon::IoError.
 int modelDims(const std::string& dir);
-/// Whether DIR/model.json describes a tiled model.
+/// Whether DIR/model.json describes a tiled model; throws eikon::IoError.
 bool modelTiled(const std::string& dir);
+/// Whether a file name is one a model directory holds (model.json, figure.png, the fields).
+bool isModelEntry(const std::string& name);
+/// Whether DIR holds an eikon model (its model.json says so).
+bool isModelDirectory(const std::string& dir);
 
+/// @brief Reads a model directory written by saveModel. Every field of
+/// model.json is type- and range-checked (the same checks as learning), every
+/// field file against its range (F_demo in [sat, 1], F and obstacles in [0, 1],
+/// T >= 0), the solver and its parameters against the registry.
+/// @throw eikon::IoError / eikon::InvalidArgument naming the file, the field and the value.
 template <class GridT>
 StoredModel<GridT> loadModel(const std::string& dir);
 

@@ -2,6 +2,7 @@
 
 #include "commands.hpp"
 #include "speed_spec.hpp"
+#include "staged_outputs.hpp"
 
 #include "eikon/error.hpp"
 
@@ -23,8 +24,15 @@ int fail(std::string message) {
 
 }  // namespace
 
+// A file or directory option given as '' would otherwise read as "not given".
+const CLI::Validator nonEmpty(
+    [](std::string& value) { return value.empty() ? std::string("an empty name is not a file") : std::string(); },
+    "PATH", "non-empty");
+
 int main(int argc, char** argv) {
   using eikon::apps::SolveArgs;
+  // From the start, an interrupt removes staged outputs and exits 128 + signal.
+  eikon::apps::StagedOutputs::installSignalCleanup();
   CLI::App app{"eikon: Eikonal solvers and Fast Marching Learning", "eikon"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "eikon 0.1.0");
@@ -45,9 +53,9 @@ int main(int argc, char** argv) {
   solveCmd->add_option("--stop-at", solve.stopAt, "Stop once this cell i,j[,...] is accepted (repeatable)");
   solveCmd->add_option("--time-budget", solve.timeBudget, "Stop after this many seconds (marching solvers)");
   solveCmd->add_option("--param", solve.params, "Solver parameter key=value (repeatable)");
-  solveCmd->add_option("--out", solve.out, "Write the arrival field as .npy (float64, C order, +inf unreached)");
+  solveCmd->add_option("--out", solve.out, "Write the arrival field as .npy (float64, C order, +inf unreached)")->check(nonEmpty);
   solveCmd->add_option("--png", solve.png, "Write a picture of the arrival field (2-D, or the slice "
-                                           "through the first source on axes 0 and 1)");
+                                           "through the first source on axes 0 and 1)")->check(nonEmpty);
   solveCmd->add_flag("--tiled", solve.tiled, "Store speed and arrival in tiles allocated where the front writes");
   solveCmd->add_flag("--json", solve.json, "Print the report as one JSON object");
 
@@ -62,17 +70,17 @@ int main(int argc, char** argv) {
   benchCmd->add_option("--threads", bench.threads, "Thread counts, comma-separated")->capture_default_str();
   benchCmd->add_option("--reps", bench.reps, "Solves per row (the row reports the median)")->capture_default_str();
   benchCmd->add_option("--param", bench.params, "Solver parameter key=value for every solver of the run (repeatable)");
-  benchCmd->add_option("--out", bench.out, "Write the rows to this .jsonl file instead of stdout");
+  benchCmd->add_option("--out", bench.out, "Write the rows to this .jsonl file instead of stdout")->check(nonEmpty);
 
   std::string demoOut = "eikon-demo";
   bool solverDemo = false;
   CLI::App* demoCmd = app.add_subcommand("demo", "Learn a motion from built-in demonstrations and write its pictures");
-  demoCmd->add_option("--out", demoOut, "Output directory")->capture_default_str();
+  demoCmd->add_option("--out", demoOut, "Output directory")->check(nonEmpty)->capture_default_str();
   demoCmd->add_flag("--solver-demo", solverDemo, "Run the solver demonstration instead (walls with gaps)");
 
   auto addObstacles = [](CLI::App* cmd, eikon::apps::ObstacleOptions& o) {
     cmd->add_option("--obstacles", o.file, "Obstacle map: .png (2-D, stretched over the workspace, dark = occupied) "
-                                           "or .npy occupancy grid of the workspace's shape");
+                                           "or .npy occupancy grid of the workspace's shape")->check(nonEmpty);
     cmd->add_option("--box", o.boxes, "Box obstacle in world coordinates x0,y0[,...]:x1,y1[,...] (repeatable)");
     cmd->add_option("--ball", o.balls, "Ball obstacle in world coordinates cx,cy[,...]:r (repeatable)");
     cmd->add_option("--obstacle-distance", o.distance,
@@ -81,7 +89,7 @@ int main(int argc, char** argv) {
 
   eikon::apps::LearnArgs learn;
   CLI::App* learnCmd = app.add_subcommand("learn", "Fast Marching Learning: learn a motion from demonstrations");
-  learnCmd->add_option("--demos", learn.demos, "Demonstrations: CSV (demo,t,<coordinates>) or LASA-format .mat")
+  learnCmd->add_option("--demos", learn.demos, "Demonstrations: CSV (demo,t,<coordinates>) or LASA-format .mat")->check(nonEmpty)
       ->required();
   learnCmd->add_option("--grid", learn.grid, "Cells per axis, e.g. 250x185 (default 250x185 in 2-D, 96^3, 32^4)");
   learnCmd->add_option("--cell-size", learn.cellSize, "Or the cell size in world units");
@@ -99,36 +107,36 @@ int main(int argc, char** argv) {
   learnCmd->add_option("--threads", learn.threads, "Threads for parallel solvers (0: OpenMP default)");
   learnCmd->add_flag("--tiled", learn.tiled, "Tiled grids: F stored only where it differs from sat; fields written "
                                              "as their allocated tiles");
-  learnCmd->add_option("--out", learn.out, "Model directory (model.json, F.npy, F_demo.npy, T.npy, figure.png)")
+  learnCmd->add_option("--out", learn.out, "Model directory (model.json, F.npy, F_demo.npy, T.npy, figure.png)")->check(nonEmpty)
       ->required();
   learnCmd->add_flag("--json", learn.json, "Print one JSON object (seconds, cells, goal, ...)");
 
   eikon::apps::ReproduceArgs reproduce;
   CLI::App* reproduceCmd = app.add_subcommand("reproduce", "Reproduce a learned motion from new starts");
-  reproduceCmd->add_option("--model", reproduce.model, "Model directory written by `eikon learn`")->required();
+  reproduceCmd->add_option("--model", reproduce.model, "Model directory written by `eikon learn`")->check(nonEmpty)->required();
   reproduceCmd->add_option("--from", reproduce.from, "Start x,y[,...] in world coordinates (repeatable)");
-  reproduceCmd->add_option("--starts", reproduce.starts, "CSV of starts: a header of coordinate names, one per row");
+  reproduceCmd->add_option("--starts", reproduce.starts, "CSV of starts: a header of coordinate names, one per row")->check(nonEmpty);
   reproduceCmd->add_option("--dt", reproduce.dt, "Time-parametrise with the learned speed, one sample every DT");
   addObstacles(reproduceCmd, reproduce.obstacles);
   reproduceCmd->add_option("--threads", reproduce.threads, "Threads for the solve when obstacles are added");
-  reproduceCmd->add_option("--out", reproduce.out, "Write the paths as CSV (start,step,[t,]<coordinates>)");
+  reproduceCmd->add_option("--out", reproduce.out, "Write the paths as CSV (start,step,[t,]<coordinates>)")->check(nonEmpty);
   reproduceCmd->add_flag("--json", reproduce.json, "Print one JSON object with a result per start");
 
   eikon::apps::PlanArgs plan;
   CLI::App* planCmd = app.add_subcommand("plan", "FM2 path planning on an occupancy map");
-  planCmd->add_option("--map", plan.map, "Occupancy map PNG (dark = occupied; x right, y up)")->required();
+  planCmd->add_option("--map", plan.map, "Occupancy map PNG (dark = occupied; x right, y up)")->check(nonEmpty)->required();
   planCmd->add_option("--cell-size", plan.cellSize, "World units per pixel")->capture_default_str();
   planCmd->add_option("--start", plan.start, "Start x,y in world coordinates")->required();
   planCmd->add_option("--goal", plan.goal, "Goal x,y in world coordinates")->required();
   planCmd->add_option("--sat", plan.sat, "Saturation of the normalised obstacle distance, in (0, 1]")
       ->capture_default_str();
   planCmd->add_option("--solver", plan.solver, "Solver (see `eikon solvers`)")->capture_default_str();
-  planCmd->add_option("--out", plan.out, "Directory for path.csv, F.npy, T.npy, figure.png");
+  planCmd->add_option("--out", plan.out, "Directory for path.csv, F.npy, T.npy, figure.png")->check(nonEmpty);
   planCmd->add_flag("--json", plan.json, "Print one JSON object");
 
   eikon::apps::LasaArgs lasa;
   CLI::App* lasaCmd = app.add_subcommand("lasa", "FML on every shape of the LASA handwriting data set, with metrics");
-  lasaCmd->add_option("--data", lasa.data, "Folder of LASA .mat files")->required();
+  lasaCmd->add_option("--data", lasa.data, "Folder of LASA .mat files")->check(nonEmpty)->required();
   lasaCmd->add_option("--grid", lasa.grid, "Cells per axis")->capture_default_str();
   lasaCmd->add_option("--aoi", lasa.aoi, "Area of influence, cells")->capture_default_str();
   lasaCmd->add_option("--sat", lasa.sat, "Velocity away from the demonstrations")->capture_default_str();
@@ -136,7 +144,7 @@ int main(int argc, char** argv) {
   lasaCmd->add_option("--solver", lasa.solver, "Solver for both waves")->capture_default_str();
   lasaCmd->add_option("--shapes", lasa.shapes, "Only these shapes, comma-separated (file names without .mat)");
   lasaCmd->add_option("--reps", lasa.reps, "Repetitions for the timings (medians)")->capture_default_str();
-  lasaCmd->add_option("--out", lasa.out, "Directory for the tables (CSV, JSON) and figures")->required();
+  lasaCmd->add_option("--out", lasa.out, "Directory for the tables (CSV, JSON) and figures")->check(nonEmpty)->required();
   lasaCmd->add_flag("--json", lasa.json, "Print the overall summary as one JSON object");
 
   eikon::apps::ArmArgs arm;
@@ -156,7 +164,7 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"auto", "dense", "tiled"}))
       ->capture_default_str();
   armCmd->add_flag("--per-query", arm.perQuery, "No full T: each reproduction runs its own early-stopped wave");
-  armCmd->add_option("--out", arm.out, "Directory for arm.png");
+  armCmd->add_option("--out", arm.out, "Directory for arm.png")->check(nonEmpty);
   armCmd->add_flag("--json", arm.json, "Print one JSON object");
 
   try {

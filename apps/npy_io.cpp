@@ -1,4 +1,5 @@
 #include "npy_io.hpp"
+#include "input_file.hpp"
 
 #include "eikon/error.hpp"
 
@@ -26,6 +27,7 @@ NpyArray toArray(xt::detail::npy_file& file) {
 }  // namespace
 
 NpyArray readNpy(const std::string& path) {
+  requireInputFile(path, maxArrayInputBytes, ".npy array");
   std::ifstream stream(path, std::ios::binary);
   if (!stream) throw IoError("cannot open '" + path + "'");
   try {

@@ -1,4 +1,5 @@
 #include "png_image.hpp"
+#include "input_file.hpp"
 
 #include "eikon/error.hpp"
 
@@ -147,6 +148,7 @@ RgbImage renderArrival(const std::vector<double>& values, const std::vector<doub
 namespace eikon::apps {
 
 GreyImage readPngGrey(const std::string& path) {
+  requireInputFile(path, maxTextInputBytes, "PNG map");
   png_image image{};
   image.version = PNG_IMAGE_VERSION;
   if (!png_image_begin_read_from_file(&image, path.c_str())) {

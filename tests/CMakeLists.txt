@@ -174,7 +174,9 @@ eikon_cli_model_error("demonstrations file missing" "cannot open /nonexistent/de
 eikon_cli_model_error("malformed demonstrations" "header must be demo,t" learn --demos ${_data}/starts_2d.csv)
 eikon_cli_model_error("unknown solver for learn" "unknown solver 'nope'" learn --demos ${_data}/demos_2d.csv
   --grid 60x50 --aoi 5 --solver nope)
-eikon_cli_model_error("sat out of range" "sat must lie in .0, 1." learn --demos ${_data}/demos_2d.csv --sat 1.5)
+eikon_cli_model_error("sat out of range" "--sat is 1.5; it must lie in .1e-06, 1." learn --demos ${_data}/demos_2d.csv --sat 1.5)
+eikon_cli_model_error("sat below the supported range" "--sat is 1e-300; it must lie in .1e-06, 1."
+  learn --demos ${_data}/demos_2d.csv --sat 1e-300)
 eikon_cli_model_error("grid of the wrong dimension" "has 3 axes; the demonstrations are 2-D"
   learn --demos ${_data}/demos_2d.csv --grid 10x10x10)
 eikon_cli_model_error("aoi covering the workspace" "covers the whole workspace"
@@ -195,7 +197,7 @@ eikon_cli_test("error: lasa without its data folder" ARGS lasa --data /nonexiste
 eikon_cli_test("error: arm storage unknown" ARGS arm --grid 20 --storage sparse
   EXPECT_CODE 2 STDERR_REGEX "--storage: sparse not in")
 eikon_cli_test("error: arm grid out of range" ARGS arm --grid 4
-  EXPECT_CODE 2 STDERR_REGEX "^eikon: error: --grid must be 8 to 256 cells per joint")
+  EXPECT_CODE 2 STDERR_REGEX "^eikon: error: --grid .cells per joint. is 4; it must lie in .8, 256.")
 eikon_cli_model_error("unknown variant" "--variant must be 'paper' or 'authors'"
   learn --demos ${_data}/demos_2d.csv --grid 60x50 --aoi 5 --variant foo)
 eikon_cli_model_error("the authors' variant on a tiled grid" "needs a dense grid"
