@@ -28,6 +28,10 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+// Starts per reproduce call: each runs a descent (and, on a model without the
+// full T, a wave of its own); far above any data set's demonstrations.
+constexpr std::size_t maxStarts = 100000;
+
 double secondsSince(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
 fml::FirstWave parseFirstWave(const std::string& s) {
@@ -190,7 +194,23 @@ int reproduceImpl(const ReproduceArgs& args) {
     std::vector<std::string> names;
     for (const auto& row : readPointsCsv(args.starts, &names)) starts.push_back(toPoint<N>(row, args.starts + " row"));
   }
-  if (starts.empty()) throw InvalidArgument("give a start with --from x,y[,...] or --starts FILE.csv");
+  if (!args.demos.empty()) {
+    const DemoSet set = readDemos(args.demos);
+    if (set.dims != N) {
+      throw InvalidArgument(args.demos + ": " + std::to_string(set.dims) + "-D demonstrations; the model is " +
+                            std::to_string(N) + "-D");
+    }
+    for (const auto& d : set.demos) {
+      if (!d.points.empty()) starts.push_back(toPoint<N>(d.points.front(), args.demos + " demonstration start"));
+    }
+  }
+  if (starts.empty()) {
+    throw InvalidArgument("give a start with --from x,y[,...], --starts FILE.csv or --demos FILE");
+  }
+  if (starts.size() > maxStarts) {
+    throw InvalidArgument("reproduce was given " + std::to_string(starts.size()) + " starts; at most " +
+                          std::to_string(maxStarts) + " per call");
+  }
   if (args.dt != 0.0 && !stored.speed) {
     throw InvalidArgument("--dt needs a learned speed: the model's demonstrations had no time stamps, or the model "
                           "is tiled (its speed is not stored)");

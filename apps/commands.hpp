@@ -67,6 +67,7 @@ struct ReproduceArgs {
   std::string model;
   std::vector<std::string> from;
   std::string starts;
+  std::string demos;  // reproduce from the first point of each demonstration in this file
   double dt = 0.0;
   ObstacleOptions obstacles;  // added to the model before reproducing
   int threads = 0;

@@ -116,6 +116,9 @@ int main(int argc, char** argv) {
   reproduceCmd->add_option("--model", reproduce.model, "Model directory written by `eikon learn`")->check(nonEmpty)->required();
   reproduceCmd->add_option("--from", reproduce.from, "Start x,y[,...] in world coordinates (repeatable)");
   reproduceCmd->add_option("--starts", reproduce.starts, "CSV of starts: a header of coordinate names, one per row")->check(nonEmpty);
+  reproduceCmd->add_option("--demos", reproduce.demos,
+                           "Also start from the first point of every demonstration in this file (CSV or .mat)")
+      ->check(nonEmpty);
   reproduceCmd->add_option("--dt", reproduce.dt, "Time-parametrise with the learned speed, one sample every DT");
   addObstacles(reproduceCmd, reproduce.obstacles);
   reproduceCmd->add_option("--threads", reproduce.threads, "Threads for the solve when obstacles are added");
@@ -192,7 +195,7 @@ int main(int argc, char** argv) {
   } catch (const std::bad_alloc&) {
     return fail("out of memory");
   } catch (const std::exception& e) {
-    return fail(e.what());
+    return fail(eikon::apps::StagedOutputs::withFinalNames(e.what()));
   }
   return fail("no command given");
 }

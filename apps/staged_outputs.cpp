@@ -7,7 +7,9 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
+#include <mutex>
 #include <cerrno>
 #include <chrono>
 #include <cstdlib>
@@ -75,6 +77,16 @@ constexpr int cleanupSignals[] = {SIGINT, SIGTERM, SIGHUP};
 
 std::string errnoText() { return std::strerror(errno); }
 
+// Staged path -> the user's path, for messages; kept after the outputs are
+// gone, since the message is printed once the stack has unwound.
+std::mutex namesMutex;
+std::vector<std::pair<std::string, std::string>> stagedNames;
+
+void rememberName(const std::string& staged, const std::string& final) {
+  const std::lock_guard<std::mutex> lock(namesMutex);
+  stagedNames.emplace_back(staged, final);
+}
+
 // What an existing non-regular target is, for the refusal; empty if it is a
 // regular file or absent.
 std::string otherKind(const std::string& path, bool* exists) {
@@ -126,6 +138,19 @@ void StagedOutputs::installSignalCleanup() {
 
 StagedOutputs::StagedOutputs() { installSignalCleanup(); }
 
+std::string StagedOutputs::withFinalNames(std::string message) {
+  const std::lock_guard<std::mutex> lock(namesMutex);
+  // Longest first: a staged directory's path is a prefix of its files' paths.
+  auto names = stagedNames;
+  std::sort(names.begin(), names.end(), [](const auto& a, const auto& b) { return a.first.size() > b.first.size(); });
+  for (const auto& [staged, final] : names) {
+    for (std::size_t at = message.find(staged); at != std::string::npos; at = message.find(staged, at + final.size())) {
+      message.replace(at, staged.size(), final);
+    }
+  }
+  return message;
+}
+
 StagedOutputs::~StagedOutputs() {
   if (committed_) return;
   for (const File& f : files_) {
@@ -171,6 +196,7 @@ std::string StagedOutputs::stage(const std::string& finalPath) {
       if (fd < 0) throw IoError("cannot write '" + finalPath + "': " + errnoText());
       ::close(fd);
       claimSlot(staged, false);
+      rememberName(staged, finalPath);
       files_.push_back({std::string(), staged});  // renamed with its directory
       return staged;
     }
@@ -182,6 +208,7 @@ std::string StagedOutputs::stage(const std::string& finalPath) {
   }
   const std::string staged = uniqueSibling(finalPath, "eikon", false);
   claimSlot(staged, false);
+  rememberName(staged, finalPath);
   files_.push_back({finalPath, staged});
   return staged;
 }
@@ -204,6 +231,7 @@ void StagedOutputs::stageDirectory(const std::string& dir, std::function<bool(co
   }
   const std::string staged = uniqueSibling(final, "eikon", true);
   claimSlot(staged, true);
+  rememberName(staged, final);
   dirs_.push_back({final, staged, std::move(ownsEntry)});
 }
 

@@ -66,6 +66,10 @@ class StagedOutputs {
   /// Installs the SIGINT/SIGTERM/SIGHUP handlers (idempotent).
   static void installSignalCleanup();
 
+  /// @p message with every staged path this process made replaced by its
+  /// target's path: a writer's error names the file the user asked for.
+  static std::string withFinalNames(std::string message);
+
  private:
   struct File {
     std::string final, staged;

@@ -251,6 +251,32 @@ eikon_cli_error("order contradicting a parameter" "--order 1 contradicts --param
 eikon_cli_error("stop condition for a sweeping solver" "solver 'fsm' does not support stop conditions"
   solve --solver fsm --grid 10x10 --source 1,1 --stop-at 5,5)
 
+# --- Faults and hostile input: all-or-nothing outputs, interrupts, limits ------
+foreach(_case rename-failure-keeps-earlier-outputs full-disk-leaves-the-old-model full-disk-reproduce-writes-nothing
+        interrupt-removes-staged-outputs no-foreign-file-replaced relearn-keeps-user-files inputs-must-be-regular-files
+        corrupted-model-is-refused corrupted-tiled-model-is-refused unbounded-work-is-refused values-are-not-ignored
+        extreme-values-are-refused)
+  add_test(NAME "cli: hardening: ${_case}"
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/hardening.sh $<TARGET_FILE:eikon> ${_data} ${_cli_out} ${_case})
+  set_tests_properties("cli: hardening: ${_case}" PROPERTIES TIMEOUT 300)
+endforeach()
+
+# --- The main workflow on real data, through the files ------------------------
+# learn with the defaults, then reproduce in a new process from every
+# demonstration's start: LASA (30 shapes), SEDS (24), KUKA 3-D (8); dense and
+# tiled models, both variants. Skipped with a message without ../shared/data.
+set(EIKON_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH "Folder of the real demonstration data sets")
+foreach(_set lasa seds kuka)
+  foreach(_storage dense tiled)
+    foreach(_variant paper authors)
+      set(_name "round trip: ${_set} ${_storage} ${_variant}: learn, write, read back, every demonstration start reaches the goal")
+      add_test(NAME "${_name}" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/round_trip.sh $<TARGET_FILE:eikon>
+        ${_cli_out} ${EIKON_DATA_DIR} ${_set} ${_storage} ${_variant})
+      set_tests_properties("${_name}" PROPERTIES SKIP_REGULAR_EXPRESSION "real data not found" LABELS data TIMEOUT 900)
+    endforeach()
+  endforeach()
+endforeach()
+
 # --- Consuming eikon as a package ------------------------------------------
 if(EIKON_INSTALL)
   set(_pkg ${CMAKE_CURRENT_BINARY_DIR}/package)
