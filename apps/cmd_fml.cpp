@@ -8,6 +8,7 @@
 #include "png_image.hpp"
 #include "staged_outputs.hpp"
 
+#include "eikon/engine/memory.hpp"
 #include "eikon/engine/ranges.hpp"
 #include "eikon/error.hpp"
 #include "eikon/fml/fm2.hpp"
@@ -117,6 +118,11 @@ int learnImpl(const LearnArgs& args, const DemoSet& set) {
   o.solverParams = joinParams(args.params);
   o.solveOptions.threads = solvers::checkThreads(args.threads, "--threads");
   o.obstacleDistance = args.obstacles.distance.value_or(0.0);
+  // The whole job before any grid: the learn, and the copies written out.
+  engine::checkAllocation(Model::estimateLearnBytes(g, o, args.obstacles.any()) +
+                              (tiled ? 0.0 : 8.0 * static_cast<double>(g.cellCount())),
+                          "learning on the " + engine::shapeString<N>(g.shape()) +
+                              " grid (masks, F_demo, F, T, the waves' scratch and the model's files)");
   std::optional<typename Model::Mask> obstacles;
   if (args.obstacles.any()) {
     const auto dense = obstacleMask<N>(obstacleArgs(args.obstacles), g);

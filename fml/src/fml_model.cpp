@@ -1,5 +1,6 @@
 #include "eikon/fml/fml_model.hpp"
 
+#include "eikon/engine/memory.hpp"
 #include "eikon/error.hpp"
 #include "eikon/fml/fm2.hpp"
 #include "eikon/fml/rasterise.hpp"
@@ -118,8 +119,26 @@ FmlModel<N, GridT> FmlModel<N, GridT>::fromFields(Grid demoVelocity, Grid veloci
 }
 
 template <int N, class GridT>
+double FmlModel<N, GridT>::estimateLearnBytes(const engine::GridGeometry<N>& geometry, const LearnOptions& options,
+                                              bool withObstacles) {
+  if constexpr (!std::is_same_v<GridT, engine::DenseGrid<double, N>>) {
+    return 0.0;
+  } else {
+    const auto info = solvers::Registry::global().info(options.solver);
+    const double cells = static_cast<double>(geometry.cellCount());
+    // Masks (2 bytes), F_demo, F, T (24), and a wave: its speed, arrival, scratch.
+    double bytes = 26.0 * cells + solvers::estimateSolveBytes(info, geometry);
+    if (withObstacles) bytes += 9.0 * cells;  // the mask and the FM² map
+    return bytes;
+  }
+}
+
+template <int N, class GridT>
 FmlModel<N, GridT> FmlModel<N, GridT>::learn(const Experience<N>& experience, const engine::GridGeometry<N>& geometry,
                                const LearnOptions& options, const Mask* obstacles) {
+  engine::checkAllocation(estimateLearnBytes(geometry, options, obstacles != nullptr),
+                          "learning on the " + engine::shapeString<N>(geometry.shape()) +
+                              " grid (masks, F_demo, F, T and the waves' scratch)");
   const auto start = Clock::now();
   LearnReport report;
   report.cells = geometry.cellCount();

@@ -561,3 +561,47 @@ TEST_CASE("Problems reject sources and targets outside the grid", "[harness][err
   CHECK_THROWS_WITH(p.setArrivalLimit(std::nan("")), Contains("NaN"));
   CHECK(p.sources().empty());
 }
+
+// The supported ranges (ranges.hpp, problem.hpp) promise full precision at
+// their ends: T scales exactly with h / F, so the field at the extremes, divided
+// by h / F, must be the unit field to round-off. Outside them 1/F² underflowed
+// (F = 1e155 gave 80 "unreachable" cells on an open grid) or overflowed.
+TEST_CASE("Every solver is exact at the ends of the supported speed and spacing ranges", "[harness][ranges]") {
+  struct Scale {
+    double h, f;
+  };
+  const Scale scales[] = {{engine::minSpacing, solvers::maximumSpeed}, {engine::maxSpacing, solvers::minimumSpeed},
+                          {engine::maxSpacing, solvers::maximumSpeed}, {engine::minSpacing, solvers::minimumSpeed}};
+  for (const auto& name : allSolvers()) {
+    DYNAMIC_SECTION(name) {
+      const GridGeometry<3> unitGrid({9, 8, 7});
+      DenseGrid<double, 3> unitSpeed(unitGrid, 1.0);
+      unitSpeed.at({4, 2, 3}) = 0.0;  // an obstacle, so that the wave bends
+      Problem<DenseGrid<double, 3>> unit(unitSpeed);
+      unit.addSource({1, 1, 1});
+      const auto reference = run<3>(name, unit);
+      for (const Scale& s : scales) {
+        INFO("h = " << s.h << ", F = " << s.f);
+        const GridGeometry<3> g({9, 8, 7}, {s.h, s.h, s.h});
+        DenseGrid<double, 3> speed(g, s.f);
+        speed.at({4, 2, 3}) = 0.0;
+        Problem<DenseGrid<double, 3>> p(speed);
+        p.addSource({1, 1, 1});
+        const auto scaled = run<3>(name, p);
+        REQUIRE(scaled.report.status == SolveStatus::Converged);
+        REQUIRE(scaled.report.unreachableCells == reference.report.unreachableCells);
+        const double tau = s.h / s.f;
+        double worst = 0.0;
+        for (Index i = 0; i < g.cellCount(); ++i) {
+          const double want = reference.arrival[i];
+          if (!std::isfinite(want)) {
+            REQUIRE_FALSE(std::isfinite(scaled.arrival[i]));
+            continue;
+          }
+          worst = std::max(worst, std::abs(scaled.arrival[i] / tau - want) / std::max(want, 1.0));
+        }
+        CHECK(worst < 1e-12);
+      }
+    }
+  }
+}

@@ -106,8 +106,18 @@ class FmlModel {
   /// @throw eikon::InvalidArgument on bad options (aoi, sat, solver name or
   ///        parameters), when no demonstration point lies in the grid, the goal
   ///        is outside it or in an obstacle, or the tube covers the whole grid.
+  ///        eikon::ResourceError if estimateLearnBytes exceeds the memory available.
   static FmlModel learn(const Experience<N>& experience, const engine::GridGeometry<N>& geometry,
                         const LearnOptions& options = {}, const Mask* obstacles = nullptr);
+
+  /// @brief Bytes a learn on @p geometry needs at most, for a dense grid: the
+  /// demonstration and tube masks, F_demo, F and T, the first wave's speed and
+  /// arrival, the solver's scratch, and the obstacle maps when obstacles are
+  /// given. Tiled grids allocate tiles as the waves reach them (each tile
+  /// table is checked as it is made): 0.
+  /// @throw eikon::InvalidArgument for an unknown solver name.
+  static double estimateLearnBytes(const engine::GridGeometry<N>& geometry, const LearnOptions& options,
+                                   bool withObstacles);
 
   /// @brief Rebuilds a model from a stored demonstration velocity map
   /// (F before obstacles): merges @p obstacles, if any, and solves T.
