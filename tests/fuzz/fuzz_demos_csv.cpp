@@ -1,0 +1,27 @@
+// libFuzzer target: the CSV readers of apps/demo_io.cpp (demonstrations and
+// start points) on one file, then the step `eikon learn` takes next.
+#include "demo_io.hpp"
+#include "fuzz_support.hpp"
+
+#include "eikon/error.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  const std::string path = eikon::fuzz::writeScratch("input.csv", data, size);
+  try {
+    const eikon::apps::DemoSet set = eikon::apps::readDemosCsv(path);
+    if (set.dims < 2 || set.dims > 4 || set.names.size() != static_cast<std::size_t>(set.dims)) std::abort();
+    if (set.dims == 2) eikon::apps::toExperience<2>(set);
+    if (set.dims == 3) eikon::apps::toExperience<3>(set);
+    if (set.dims == 4) eikon::apps::toExperience<4>(set);
+  } catch (const eikon::Error&) {
+  }
+  try {
+    std::vector<std::string> names;
+    const auto rows = eikon::apps::readPointsCsv(path, &names);
+    for (const auto& r : rows) {
+      if (r.size() != names.size()) std::abort();
+    }
+  } catch (const eikon::Error&) {
+  }
+  return 0;
+}

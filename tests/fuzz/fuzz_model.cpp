@@ -1,0 +1,74 @@
+// libFuzzer target: the model directory loader (apps/fml_io.cpp: modelDims,
+// modelTiled, loadModel), as `eikon reproduce/figure --model DIR` use it.
+//
+// The input is a model directory packed into one file: model.json's text,
+// then any number of fields, each introduced by a line "\n@file NAME\n" and
+// running to the next such line. Only the names a model holds are written
+// (F, F_demo, T, obstacles, speed as NAME.npy, NAME.tiles.npy or
+// NAME.tile_index.npy), so the input never names a path outside the scratch
+// directory. tests/fuzz/make_corpus.sh packs the models `eikon learn` writes.
+#include "fml_io.hpp"
+#include "fuzz_support.hpp"
+
+#include "eikon/error.hpp"
+
+#include <set>
+
+namespace {
+
+constexpr std::string_view marker = "\n@file ";
+
+bool allowedName(const std::string& name) {
+  static const std::set<std::string> names = [] {
+    std::set<std::string> s;
+    for (const char* field : {"F", "F_demo", "T", "obstacles", "speed"}) {
+      for (const char* suffix : {".npy", ".tiles.npy", ".tile_index.npy"}) s.insert(std::string(field) + suffix);
+    }
+    return s;
+  }();
+  return names.count(name) != 0;
+}
+
+void unpack(std::string_view input) {
+  std::size_t next = input.find(marker);
+  const std::string_view json = input.substr(0, next);
+  eikon::fuzz::writeScratch("model/model.json", reinterpret_cast<const std::uint8_t*>(json.data()), json.size());
+  while (next != std::string_view::npos) {
+    const std::size_t nameStart = next + marker.size();
+    const std::size_t nameEnd = input.find('\n', nameStart);
+    if (nameEnd == std::string_view::npos) return;
+    next = input.find(marker, nameEnd);
+    const std::string name(input.substr(nameStart, nameEnd - nameStart));
+    const std::string_view body = input.substr(nameEnd + 1, next == std::string_view::npos ? next : next - nameEnd - 1);
+    if (allowedName(name)) {
+      eikon::fuzz::writeScratch("model/" + name, reinterpret_cast<const std::uint8_t*>(body.data()), body.size());
+    }
+  }
+}
+
+template <int N>
+void load(const std::string& dir, bool tiled) {
+  if (tiled) {
+    eikon::apps::loadModel<eikon::engine::TiledGrid<double, N>>(dir);
+  } else {
+    eikon::apps::loadModel<eikon::engine::DenseGrid<double, N>>(dir);
+  }
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  const std::string dir = eikon::fuzz::scratchDir() + "/model";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  unpack(eikon::fuzz::asText(data, size));
+  try {
+    const int dims = eikon::apps::modelDims(dir);
+    const bool tiled = eikon::apps::modelTiled(dir);
+    if (dims == 2) load<2>(dir, tiled);
+    if (dims == 3) load<3>(dir, tiled);
+    if (dims == 4) load<4>(dir, tiled);
+  } catch (const eikon::Error&) {
+  }
+  return 0;
+}
