@@ -102,6 +102,60 @@ TEST_CASE(".npy files round-trip and float32 or Fortran-order files read as C-or
   std::filesystem::remove_all(dir);
 }
 
+TEST_CASE(".npy headers claiming more than the file holds are rejected before anything is allocated", "[apps][npy][errors]") {
+  // Inputs found by tests/fuzz/fuzz_npy (xtensor's reader trusted the header).
+  const auto dir = scratchDir();
+  const double two[2] = {1, 2};
+  // Version 2.0 with a 4-byte header length of 829 MB in a 200-byte file: xnpy allocated and copied it.
+  {
+    std::ofstream out(dir / "long_header.npy", std::ios::binary);
+    out.write("\x93NUMPY\x02\x00\x74\x53\x74\x31", 12);
+    out << "{'descr': '<f8', 'fortran_order': False, 'shape': (2,), }\n";
+    out.write(reinterpret_cast<const char*>(two), sizeof two);
+  }
+  CHECK_THROWS_WITH(apps::readNpy((dir / "long_header.npy").string()),
+                    Contains("long_header.npy") && Contains("header claims 829707124 bytes, more than the file holds"));
+  // 2^62 x 4 float64 is 2^67 bytes, 0 modulo 2^64: xnpy allocated nothing and then read the shape's worth.
+  writeRawNpy(dir / "wrap.npy", "<f8", false, "(4611686018427387904, 4)", two, sizeof two);
+  CHECK_THROWS_WITH(apps::readNpy((dir / "wrap.npy").string()), Contains("truncated") && Contains("4611686018427387904x4"));
+  writeRawNpy(dir / "huge.npy", "<f4", false, "(100000, 100000)", two, sizeof two);
+  CHECK_THROWS_WITH(apps::readNpy((dir / "huge.npy").string()), Contains("truncated"));
+  // A negative extent wrapped to 2^64 - 1.
+  writeRawNpy(dir / "negative.npy", "<f8", false, "(-1,)", two, sizeof two);
+  CHECK_THROWS_WITH(apps::readNpy((dir / "negative.npy").string()), Contains("non-negative integers"));
+  // An empty header: xnpy read header.back() of an empty string.
+  {
+    std::ofstream out(dir / "empty_header.npy", std::ios::binary);
+    out.write("\x93NUMPY\x01\x00\x00\x00", 10);
+  }
+  CHECK_THROWS_AS(apps::readNpy((dir / "empty_header.npy").string()), IoError);
+  // Still read: keys in any order, version 3.0, a 0-d array, an empty one.
+  writeRawNpy(dir / "scalar.npy", "<f8", false, "()", two, sizeof(double));
+  CHECK(apps::readNpy((dir / "scalar.npy").string()).values == std::vector<double>{1});
+  writeRawNpy(dir / "empty.npy", "<f8", false, "(0, 3)", two, 0);
+  CHECK(apps::readNpy((dir / "empty.npy").string()).shape == std::vector<std::int64_t>{0, 3});
+  {
+    std::ofstream out(dir / "v3.npy", std::ios::binary);
+    const std::string header = "{'shape': (2,), 'fortran_order': False, 'descr': '<f8'}    \n";
+    out.write("\x93NUMPY\x03\x00", 8);
+    const char len[4] = {static_cast<char>(header.size()), 0, 0, 0};
+    out.write(len, 4);
+    out << header;
+    out.write(reinterpret_cast<const char*>(two), sizeof two);
+  }
+  CHECK(apps::readNpy((dir / "v3.npy").string()).values == std::vector<double>{1, 2});
+  // Fortran order in three dimensions: element (i, j, k) is memory[i + 2 j + 6 k].
+  std::vector<double> f3(24);
+  for (std::size_t k = 0; k < f3.size(); ++k) f3[k] = static_cast<double>(k);
+  writeRawNpy(dir / "f3.npy", "<f8", true, "(2, 3, 4)", f3.data(), f3.size() * sizeof(double));
+  const auto c3 = apps::readNpy((dir / "f3.npy").string());
+  CHECK(c3.values[1] == 6);   // (0, 0, 1)
+  CHECK(c3.values[4] == 2);   // (0, 1, 0)
+  CHECK(c3.values[12] == 1);  // (1, 0, 0)
+  CHECK(c3.values[23] == 23);
+  std::filesystem::remove_all(dir);
+}
+
 TEST_CASE("Speed specifications build the documented fields", "[apps][speed]") {
   const engine::GridGeometry<2> g({20, 30});
   const auto uniform = apps::makeSpeed<2>("uniform:2.5", g);
