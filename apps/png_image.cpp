@@ -9,7 +9,9 @@
 #include <cmath>
 #include <csetjmp>
 #include <cstdio>
+#include <filesystem>
 #include <limits>
+#include <new>
 #include <string>
 
 namespace eikon::apps {
@@ -147,17 +149,42 @@ RgbImage renderArrival(const std::vector<double>& values, const std::vector<doub
 namespace eikon::apps {
 
 GreyImage readPngGrey(const std::string& path) {
+  std::error_code ec;
+  const std::uintmax_t fileSize = std::filesystem::file_size(path, ec);
   png_image image{};
   image.version = PNG_IMAGE_VERSION;
   if (!png_image_begin_read_from_file(&image, path.c_str())) {
     throw IoError("cannot read '" + path + "' as PNG: " + std::string(image.message));
   }
   image.format = PNG_FORMAT_GRAY;
-  checkPngSize(image.width, image.height);
+  // The header's size is bounded by the file's before anything is allocated:
+  // the rows hold at least a filter byte and one bit per pixel, and deflate
+  // compresses at most 1032:1, so a file claiming more rows than that is cut
+  // short, however large a picture libpng itself would accept.
+  const std::uint64_t minRowBytes = 1 + (static_cast<std::uint64_t>(image.width) + 7) / 8;
+  const std::uint64_t minDataBytes = minRowBytes * image.height;
+  if (ec || minDataBytes / 1032 > fileSize) {
+    png_image_free(&image);
+    throw IoError("cannot read '" + path + "' as PNG: its header claims " + std::to_string(image.width) + "x" +
+                  std::to_string(image.height) + " pixels, more than its " + std::to_string(fileSize) +
+                  " bytes can hold");
+  }
+  try {
+    checkPngSize(image.width, image.height);
+  } catch (const InvalidArgument&) {
+    png_image_free(&image);
+    throw;
+  }
   GreyImage out;
   out.width = static_cast<int>(image.width);
   out.height = static_cast<int>(image.height);
-  out.pixels.resize(PNG_IMAGE_SIZE(image));
+  try {
+    out.pixels.resize(PNG_IMAGE_SIZE(image));
+  } catch (const std::bad_alloc&) {
+    png_image_free(&image);
+    throw ResourceError("cannot read '" + path + "': a " + std::to_string(image.width) + "x" +
+                        std::to_string(image.height) + " picture does not fit in memory");
+  }
   if (!png_image_finish_read(&image, nullptr, out.pixels.data(), 0, nullptr)) {
     const std::string message = image.message;
     png_image_free(&image);

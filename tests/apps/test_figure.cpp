@@ -379,3 +379,39 @@ TEST_CASE("figure: save writes a PNG of the picture", "[apps][figure]") {
   CHECK_THROWS_AS(f.save((dir / "missing" / "figure.png").string()), eikon::IoError);
   std::filesystem::remove_all(dir);
 }
+
+namespace {
+
+// A PNG written byte by byte (CRCs included), independent of libpng.
+std::uint32_t pngCrc(const std::string& bytes) {
+  std::uint32_t c = 0xffffffffu;
+  for (unsigned char b : bytes) {
+    c ^= b;
+    for (int k = 0; k < 8; ++k) c = (c >> 1) ^ (0xedb88320u & (0u - (c & 1u)));
+  }
+  return ~c;
+}
+
+std::string bigEndian(std::uint32_t v) {
+  return {static_cast<char>(v >> 24), static_cast<char>(v >> 16), static_cast<char>(v >> 8), static_cast<char>(v)};
+}
+
+std::string pngChunk(const std::string& type, const std::string& data) {
+  return bigEndian(static_cast<std::uint32_t>(data.size())) + type + data + bigEndian(pngCrc(type + data));
+}
+
+}  // namespace
+
+TEST_CASE("readPngGrey rejects a header claiming more pixels than the file can hold", "[apps][png][errors]") {
+  // Found by tests/fuzz/fuzz_png's corpus: libpng accepts up to 10^6 pixels a side, and the
+  // reader allocated width x height bytes (here 10^12) before reading a row: std::bad_alloc.
+  const auto path = std::filesystem::temp_directory_path() / ("eikon-png-" + std::to_string(::getpid()) + ".png");
+  const std::string ihdr = bigEndian(1000000) + bigEndian(1000000) + std::string("\x08\x00\x00\x00\x00", 5);
+  // A zlib stream of one empty stored block.
+  const std::string idat("\x78\x01\x01\x00\x00\xff\xff\x00\x00\x00\x01", 11);
+  std::ofstream(path, std::ios::binary) << std::string("\x89PNG\r\n\x1a\n", 8) + pngChunk("IHDR", ihdr) +
+                                               pngChunk("IDAT", idat) + pngChunk("IEND", "");
+  CHECK_THROWS_WITH(eikon::apps::readPngGrey(path.string()),
+                    Catch::Contains("claims 1000000x1000000 pixels, more than its 68 bytes can hold"));
+  std::filesystem::remove(path);
+}
