@@ -282,7 +282,12 @@ StoredModel<GridT> loadModel(const std::string& dir) {
   engine::Coord<N> shape;
   std::array<double, N> spacing;
   for (int a = 0; a < N; ++a) {
-    shape[a] = static_cast<std::int64_t>(shapeV[static_cast<std::size_t>(a)]);
+    // Checked before the cast: a double beyond int64's range makes it undefined.
+    const double e = shapeV[static_cast<std::size_t>(a)];
+    if (!(e >= 1 && e < 0x1p62 && e == std::floor(e))) {
+      throw IoError(file + ": grid extent " + nlohmann::json(e).dump() + " is not a whole number of cells");
+    }
+    shape[a] = static_cast<std::int64_t>(e);
     spacing[a] = spacingV[static_cast<std::size_t>(a)];
   }
   const engine::GridGeometry<N> g(shape, spacing, worldPoint<N>(originV, "origin"));

@@ -2,6 +2,7 @@
 
 #include "cli_parse.hpp"
 #include "commands.hpp"
+#include "fml_io.hpp"
 #include "npy_io.hpp"
 #include "speed_spec.hpp"
 
@@ -251,4 +252,32 @@ TEST_CASE("eikon solve writes the arrival field it reports", "[apps][solve]") {
   CHECK(t.values[0 * 31 + 15] == Approx(5.0));   // ten cells along axis 0
   CHECK(std::filesystem::file_size(args.png) > 100);
   std::filesystem::remove_all(dir);
+}
+
+namespace {
+
+// A model directory holding only model.json: the loader's checks come before any field is read.
+std::string modelDir(const std::string& json) {
+  const auto dir = scratchDir() / "model";
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "model.json") << json;
+  return dir.string();
+}
+
+std::string modelJson(const std::string& grid, const std::string& extra = "") {
+  return R"({"format": "eikon-fml-model", "dims": 2, "tiled": false, "grid": )" + grid +
+         R"(, "spacing": [1, 1], "origin": [0, 0], "goal": [0, 0])" + extra + "}";
+}
+
+}  // namespace
+
+// Inputs found by tests/fuzz/fuzz_model: each must end in an eikon::Error naming the file.
+TEST_CASE("A model directory's model.json is checked before it is used", "[apps][fml_io][errors]") {
+  using Dense2 = engine::DenseGrid<double, 2>;
+  // A grid extent beyond int64 was cast to an integer (undefined behaviour).
+  CHECK_THROWS_WITH(apps::loadModel<Dense2>(modelDir(modelJson("[3, 3.5e101]"))),
+                    Contains("model.json: grid extent 3.5e+101 is not a whole number of cells"));
+  CHECK_THROWS_WITH(apps::loadModel<Dense2>(modelDir(modelJson("[3, 2.5]"))), Contains("grid extent 2.5"));
+  CHECK_THROWS_WITH(apps::loadModel<Dense2>(modelDir(modelJson("[-3, 2]"))), Contains("grid extent -3.0"));
+  std::filesystem::remove_all(scratchDir());
 }
