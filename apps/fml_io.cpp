@@ -124,6 +124,14 @@ std::vector<double> jsonNumbers(const nlohmann::json& j, const char* key, std::s
   return out;
 }
 
+// A true/false entry (absent: false); any other value is an IoError naming it,
+// where json::value() would throw nlohmann's type_error.
+bool jsonFlag(const nlohmann::json& j, const char* key, const std::string& file) {
+  if (!j.contains(key)) return false;
+  if (!j[key].is_boolean()) throw IoError(file + ": '" + key + "' must be true or false, not " + j[key].dump());
+  return j[key].get<bool>();
+}
+
 nlohmann::json readJson(const std::string& file) {
   std::ifstream in(file);
   if (!in) throw IoError("cannot open " + file + " (is the folder a learned model?)");
@@ -260,14 +268,14 @@ int modelDims(const std::string& dir) {
   return dims;
 }
 
-bool modelTiled(const std::string& dir) { return readJson(dir + "/model.json").value("tiled", false); }
+bool modelTiled(const std::string& dir) { return jsonFlag(readJson(dir + "/model.json"), "tiled", dir + "/model.json"); }
 
 template <class GridT>
-StoredModel<GridT> loadModel(const std::string& dir) {
+StoredModel<GridT> loadModel(const std::string& dir) try {
   constexpr int N = GridT::dims;
   const std::string file = dir + "/model.json";
   const nlohmann::json j = readJson(file);
-  if (j.value("tiled", false) != isTiled<GridT>) throw IoError(file + ": the model's grid kind differs");
+  if (jsonFlag(j, "tiled", file) != isTiled<GridT>) throw IoError(file + ": the model's grid kind differs");
   if constexpr (isTiled<GridT>) {
     if (j.value("tile_side", std::int64_t{0}) != GridT::LayoutType::tileSide) {
       throw IoError(file + ": tile side " + std::to_string(j.value("tile_side", std::int64_t{0})) + " is not this build's " +
@@ -305,7 +313,7 @@ StoredModel<GridT> loadModel(const std::string& dir) {
   }
   using Model = fml::FmlModel<N, GridT>;
   std::optional<typename Model::Mask> obstacles;
-  if (j.value("obstacles", false)) {
+  if (jsonFlag(j, "obstacles", file)) {
     const auto occ = readField<GridT>(dir, "obstacles", g, uniforms);
     typename Model::Mask m(g, 0);
     m.layout().forEachIndex([&](engine::Index i) {
@@ -327,8 +335,11 @@ StoredModel<GridT> loadModel(const std::string& dir) {
     }
   }
   std::optional<fml::SpeedProfile<N>> speed;
-  if (j.value("speed", false)) speed.emplace(readField<engine::DenseGrid<double, N>>(dir, "speed", g, uniforms));
+  if (jsonFlag(j, "speed", file)) speed.emplace(readField<engine::DenseGrid<double, N>>(dir, "speed", g, uniforms));
   return StoredModel<GridT>{std::move(model), std::move(names), std::move(speed)};
+} catch (const nlohmann::json::exception& e) {
+  // Any other entry of the wrong type (tile_side, coordinates, ...).
+  throw IoError(dir + "/model.json: " + e.what());
 }
 
 // Values in C order over the grid's cells, whatever the grid's index scheme.

@@ -279,5 +279,14 @@ TEST_CASE("A model directory's model.json is checked before it is used", "[apps]
                     Contains("model.json: grid extent 3.5e+101 is not a whole number of cells"));
   CHECK_THROWS_WITH(apps::loadModel<Dense2>(modelDir(modelJson("[3, 2.5]"))), Contains("grid extent 2.5"));
   CHECK_THROWS_WITH(apps::loadModel<Dense2>(modelDir(modelJson("[-3, 2]"))), Contains("grid extent -3.0"));
+  // Entries of the wrong JSON type escaped as nlohmann::json::type_error.
+  CHECK_THROWS_WITH(apps::modelTiled(modelDir(R"({"tiled": 1})")), Contains("model.json: 'tiled' must be true or false, not 1"));
+  CHECK_THROWS_WITH(apps::loadModel<Dense2>(modelDir(R"({"tiled": "no"})")), Contains("'tiled' must be true or false"));
+  CHECK_THROWS_AS(apps::loadModel<Dense2>(modelDir("[1, 2]")), IoError);
+  using Tiled2 = engine::TiledGrid<double, 2>;
+  CHECK_THROWS_AS(apps::loadModel<Tiled2>(modelDir(R"({"tiled": true, "tile_side": "8"})")), IoError);
+  const std::string options = R"(, "aoi": 1, "sat": 0.1, "solver": "fmm")";
+  CHECK_THROWS_WITH(apps::loadModel<Dense2>(modelDir(modelJson("[3, 2]", options + R"(, "obstacles": "yes")"))),
+                    Contains("'obstacles' must be true or false, not \"yes\""));
   std::filesystem::remove_all(scratchDir());
 }
