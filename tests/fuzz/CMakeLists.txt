@@ -11,6 +11,7 @@ endif()
 
 find_package(nlohmann_json 3 REQUIRED)
 find_package(PNG REQUIRED)
+find_package(ZLIB REQUIRED)
 find_package(xtensor REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio)
@@ -35,6 +36,8 @@ foreach(name IN LISTS EIKON_FUZZ_TARGETS)
   eikon_target_options(fuzz_${name})
   if(name STREQUAL "model")
     target_link_libraries(fuzz_${name} PRIVATE nlohmann_json::nlohmann_json)  # reads model.json's claims itself
+  elseif(name STREQUAL "png")
+    target_link_libraries(fuzz_${name} PRIVATE ZLIB::ZLIB)  # rewrites chunk CRCs
   endif()
   target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer,address,undefined)
 endforeach()
