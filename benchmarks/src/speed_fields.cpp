@@ -2,6 +2,7 @@
 
 #include "eikon/error.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <random>
@@ -87,14 +88,15 @@ void fillMaze(engine::DenseGrid<double, 2>& speed, std::int64_t corridor, std::u
   const auto& shape = speed.geometry().shape();
   if (corridor < 1) throw InvalidArgument("maze corridors must be at least 1 cell wide");
   // Rooms of corridor x corridor cells on a lattice of pitch 2 corridor; the
-  // walls between them are knocked down along a random spanning tree.
+  // walls between them are knocked down along a random spanning tree. 2x2
+  // rooms need 4 corridors a side: checked before 2 * corridor can overflow.
+  if (corridor > std::min(shape[0], shape[1]) / 4) {
+    throw InvalidArgument("a " + engine::shapeString<2>(shape) + " grid holds fewer than 2x2 maze rooms of pitch 2x" +
+                          std::to_string(corridor));
+  }
   const std::int64_t pitch = 2 * corridor;
   const std::int64_t rows = shape[0] / pitch;
   const std::int64_t cols = shape[1] / pitch;
-  if (rows < 2 || cols < 2) {
-    throw InvalidArgument("a " + engine::shapeString<2>(shape) + " grid holds fewer than 2x2 maze rooms of pitch " +
-                          std::to_string(pitch));
-  }
   speed.fill(0.0);
   auto carve = [&](std::int64_t r0, std::int64_t c0, std::int64_t h, std::int64_t w) {
     for (std::int64_t r = r0; r < r0 + h; ++r) {

@@ -215,6 +215,15 @@ TEST_CASE("A speed file must have the grid's shape", "[apps][speed][errors]") {
   std::filesystem::remove_all(dir);
 }
 
+TEST_CASE("A maze corridor too wide for the grid is refused without overflowing", "[apps][speed][errors]") {
+  // Found by tests/fuzz/fuzz_speed_spec: 2 * corridor overflowed int64 (UBSan) before the size check.
+  const engine::GridGeometry<2> g({24, 20});
+  CHECK_THROWS_WITH(apps::makeSpeed<2>("maze:9223372036854775807:7", g),
+                    Contains("fewer than 2x2 maze rooms of pitch 2x9223372036854775807"));
+  CHECK_THROWS_WITH(apps::makeSpeed<2>("maze:6:7", g), Contains("fewer than 2x2 maze rooms of pitch 2x6"));
+  CHECK(apps::makeSpeed<2>("maze:5:7", g).grid.at({2, 2}) == 1.0);
+}
+
 TEST_CASE("eikon solve reports an enclosed region as unreachable and writes +inf there", "[apps][solve]") {
   const auto dir = scratchDir();
   // A 12x12 speed field with a ring of obstacles around the 4x4 block [4, 7]^2.
