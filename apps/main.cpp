@@ -79,7 +79,7 @@ int main(int argc, char** argv) {
   demoCmd->add_flag("--solver-demo", solverDemo, "Run the solver demonstration instead (walls with gaps)");
 
   auto addObstacles = [](CLI::App* cmd, eikon::apps::ObstacleOptions& o) {
-    cmd->add_option("--obstacles", o.file, "Obstacle map: .png (2-D, stretched over the workspace, dark = occupied) "
+    cmd->add_option("--obstacles", o.file, "Obstacle map: .png (2-D, stretched over the workspace, dark = occupied, transparent = free) "
                                            "or .npy occupancy grid of the workspace's shape")->check(nonEmpty);
     cmd->add_option("--box", o.boxes, "Box obstacle in world coordinates x0,y0[,...]:x1,y1[,...] (repeatable)");
     cmd->add_option("--ball", o.balls, "Ball obstacle in world coordinates cx,cy[,...]:r (repeatable)");
@@ -127,7 +127,7 @@ int main(int argc, char** argv) {
 
   eikon::apps::PlanArgs plan;
   CLI::App* planCmd = app.add_subcommand("plan", "FM2 path planning on an occupancy map");
-  planCmd->add_option("--map", plan.map, "Occupancy map PNG (dark = occupied; x right, y up)")->check(nonEmpty)->required();
+  planCmd->add_option("--map", plan.map, "Occupancy map PNG (dark = occupied, transparent = free; x right, y up)")->check(nonEmpty)->required();
   planCmd->add_option("--cell-size", plan.cellSize, "World units per pixel")->capture_default_str();
   planCmd->add_option("--start", plan.start, "Start x,y in world coordinates")->required();
   planCmd->add_option("--goal", plan.goal, "Goal x,y in world coordinates")->required();

@@ -187,7 +187,10 @@ GreyImage readPngGrey(const std::string& path) {
     throw ResourceError("cannot read '" + path + "': a " + std::to_string(image.width) + "x" +
                         std::to_string(image.height) + " picture does not fit in memory");
   }
-  if (!png_image_finish_read(&image, nullptr, out.pixels.data(), 0, nullptr)) {
+  // Alpha is composited onto white: a transparent pixel is empty space (free),
+  // not black (an obstacle), and a dark pixel counts as far as it is opaque.
+  const png_color white{255, 255, 255};
+  if (!png_image_finish_read(&image, &white, out.pixels.data(), 0, nullptr)) {
     const std::string message = image.message;
     png_image_free(&image);
     throw IoError("cannot read '" + path + "' as PNG: " + message);

@@ -39,8 +39,9 @@ struct GreyImage {
   std::vector<std::uint8_t> pixels;
 };
 
-/// Reads any PNG as 8-bit grey (libpng's simplified API converts colour and
-/// alpha). Throws eikon::IoError naming the file.
+/// Reads any PNG as 8-bit grey (libpng's simplified API converts colour;
+/// alpha is composited onto white, so transparent pixels read as white, i.e.
+/// free space in an occupancy map). Throws eikon::IoError naming the file.
 GreyImage readPngGrey(const std::string& path);
 
 /// A picture of a 2-D arrival field: colour by arrival time, dark iso-lines,

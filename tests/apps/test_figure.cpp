@@ -1,6 +1,9 @@
 // The paper-style figure renderer: geometry, layers and clipping.
 
 #include "figure.hpp"
+#include "png_image.hpp"
+
+#include <png.h>
 
 #include "eikon/error.hpp"
 
@@ -414,4 +417,24 @@ TEST_CASE("readPngGrey rejects a header claiming more pixels than the file can h
   CHECK_THROWS_WITH(eikon::apps::readPngGrey(path.string()),
                     Catch::Contains("claims 1000000x1000000 pixels, more than its 68 bytes can hold"));
   std::filesystem::remove(path);
+}
+
+// A fully transparent map read as all obstacles (alpha was composited onto
+// black). Transparent is empty space: composited onto white.
+TEST_CASE("readPngGrey composites alpha onto white: transparent pixels are free", "[apps][png]") {
+  const auto path = std::filesystem::temp_directory_path() / ("eikon-alpha-" + std::to_string(::getpid()) + ".png");
+  // 3 pixels of black: transparent, half opaque, opaque.
+  const std::uint8_t rgba[] = {0, 0, 0, 0, 0, 0, 0, 128, 0, 0, 0, 255};
+  png_image image{};
+  image.version = PNG_IMAGE_VERSION;
+  image.width = 3;
+  image.height = 1;
+  image.format = PNG_FORMAT_RGBA;
+  REQUIRE(png_image_write_to_file(&image, path.c_str(), 0, rgba, 0, nullptr) != 0);
+  const auto grey = eikon::apps::readPngGrey(path.string());
+  std::filesystem::remove(path);
+  REQUIRE(grey.pixels.size() == 3);
+  CHECK(grey.pixels[0] == 255);  // free
+  CHECK(grey.pixels[1] > 100);   // half: near the 128 threshold, in linear light above it
+  CHECK(grey.pixels[2] == 0);    // occupied
 }
