@@ -1,5 +1,6 @@
 #include "demo_io.hpp"
 #include "input_file.hpp"
+#include "cli_parse.hpp"
 
 #include "eikon/error.hpp"
 
@@ -32,12 +33,9 @@ std::vector<std::string> splitCsv(const std::string& line) {
 
 double parseNumber(const std::string& text, const std::string& where) {
   if (text.empty()) throw InvalidArgument(where + ": empty field where a number was expected");
-  char* end = nullptr;
-  errno = 0;
-  const double v = std::strtod(text.c_str(), &end);
-  if (end != text.c_str() + text.size() || errno == ERANGE) {
-    throw InvalidArgument(where + ": '" + text + "' is not a number");
-  }
+  // The command line's number syntax (from_chars: decimal, no hex, no locale),
+  // so that a CSV field and an option read the same text the same way.
+  const double v = parseDouble(text, where);
   if (!std::isfinite(v)) throw InvalidArgument(where + ": '" + text + "' is not finite");
   return v;
 }

@@ -45,6 +45,13 @@ TEST_CASE("demo files: malformed CSV files are rejected with the file and line",
   REQUIRE_THROWS_WITH(apps::readDemosCsv(writeTemp("e7.csv", "demo,t,a,b,c,d,e\n0,0,1,2,3,4,5\n")),
                       Contains("eikon learns in 2 to 4"));
   REQUIRE_THROWS_WITH(apps::readDemosCsv("/nonexistent/demos.csv"), Contains("cannot open /nonexistent/demos.csv"));
+  // The command line's number syntax: hexadecimal is not a number (strtod read 0x10 as 16).
+  REQUIRE_THROWS_WITH(apps::readDemosCsv(writeTemp("e9.csv", "demo,t,x,y\n0,0,0x10,0\n")),
+                      Contains("e9.csv:2: '0x10' is not a number"));
+  // Not a regular file: refused before it is opened (a FIFO would block, /dev/zero never end).
+  REQUIRE_THROWS_WITH(apps::readDemosCsv("/dev/zero"), Contains("it is a character device, not a regular file"));
+  REQUIRE_THROWS_WITH(apps::readDemosCsv(std::filesystem::temp_directory_path().string()),
+                      Contains("it is a directory"));
   // Time going backwards is caught when the demonstrations are validated.
   const auto back = apps::readDemosCsv(writeTemp("e8.csv", "demo,t,x,y\n0,1,0,0\n0,0.5,1,1\n"));
   REQUIRE_THROWS_WITH(apps::toExperience<2>(back), Contains("goes back in time"));
