@@ -229,6 +229,8 @@ void StagedOutputs::stageDirectory(const std::string& dir, std::function<bool(co
                           "' exists, is not empty and is not an eikon model; eikon replaces only its own outputs: "
                           "choose a new or empty directory");
   }
+  const std::string parent = fs::path(final).parent_path().string();
+  if (!parent.empty()) ensureDirectory(parent);  // missing parents are made (and removed on failure)
   const std::string staged = uniqueSibling(final, "eikon", true);
   claimSlot(staged, true);
   rememberName(staged, final);

@@ -1,6 +1,7 @@
 #include "eikon/fml/fm2.hpp"
 
 #include "eikon/engine/distance_transform.hpp"
+#include "eikon/engine/ranges.hpp"
 #include "eikon/error.hpp"
 #include "eikon/solvers/solve.hpp"
 
@@ -15,7 +16,7 @@ template <int N>
 Fm2Plan<N> planFm2(const engine::DenseGrid<std::uint8_t, N>& obstacles, const engine::WorldPoint<N>& start,
                    const engine::WorldPoint<N>& goal, const Fm2Options& options) {
   if (!(options.sat > 0.0 && options.sat <= 1.0)) {
-    throw InvalidArgument("FM2 saturation must lie in (0, 1], got " + std::to_string(options.sat));
+    throw InvalidArgument("FM2 saturation is " + engine::exactString(options.sat) + "; it must lie in (0, 1]");
   }
   const auto t0 = std::chrono::steady_clock::now();
   const auto& g = obstacles.geometry();

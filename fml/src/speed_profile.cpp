@@ -49,7 +49,7 @@ SpeedProfile<N>::SpeedProfile(engine::DenseGrid<double, N> cellSpeeds) : cellSpe
   for (engine::Index i = 0; i < cellSpeeds_.size(); ++i) {
     const double v = cellSpeeds_[i];
     if (std::isnan(v)) continue;
-    if (!(v >= 0 && std::isfinite(v))) throw InvalidArgument("a learned speed is " + std::to_string(v));
+    if (!(v >= 0 && std::isfinite(v))) throw InvalidArgument("a learned speed is " + engine::exactString(v) + "; it must be finite and >= 0");
     sampled_.emplace_back(cellSpeeds_.geometry().worldOf(layout.cellOf(i)), v);
     if (v > 0) speeds.push_back(v);
   }

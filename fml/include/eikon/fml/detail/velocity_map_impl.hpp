@@ -59,7 +59,7 @@ GridT demonstrationVelocity(const typename GridT::template Rebind<std::uint8_t>&
                           });
   if (tubeCells.empty()) throw InvalidArgument("no grid cell is on a demonstration");
   if (static_cast<std::int64_t>(tubeCells.size()) == g.cellCount()) {
-    throw InvalidArgument("the area of influence (aoi = " + std::to_string(options.aoi) +
+    throw InvalidArgument("the area of influence (aoi = " + engine::exactString(options.aoi) +
                           " cells) covers the whole workspace: no cell lies outside it to start the first wave "
                           "from; use a smaller aoi or a larger margin");
   }
