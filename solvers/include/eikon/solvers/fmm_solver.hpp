@@ -133,7 +133,7 @@ class FmmSolver final : public EikonalSolver<GridT> {
 
     while (!heap.empty()) {
       HeapNode top;
-      if constexpr (requires { heap.top([](const HeapNode&) { return true; }); }) {
+      if constexpr (requires(bool (*live)(const HeapNode&)) { heap.top(live); }) {
         const HeapNode* live = heap.top([&](const HeapNode& n) { return acc.state(n.index) != CellState::Frozen; });
         if (live == nullptr) break;
         top = *live;
@@ -162,7 +162,7 @@ class FmmSolver final : public EikonalSolver<GridT> {
     const bool stopped = report.stopReason != StopReason::None;
     // Queued values are tentative: cleared, so that every finite value is final.
     acc.finish(stopped, [&](auto&& fn) {
-      if constexpr (requires { heap.forEach([](const HeapNode&) {}); }) {
+      if constexpr (requires(void (*visit)(const HeapNode&)) { heap.forEach(visit); }) {
         heap.forEach([&](const HeapNode& node) { fn(node.index); });
       } else {
         for (const HeapNode& node : heap) fn(node.index);
