@@ -83,13 +83,13 @@ class TiledGrid {
   Index size() const { return layout_.indexSpace(); }
 
   T get(Index i) const {
-    const T* tile = tiles_[i >> LayoutType::tileBits];
+    const T* tile = tileAt(i >> LayoutType::tileBits);
     return tile ? tile[i & (LayoutType::tileCells - 1)] : uniform_;
   }
 
   void set(Index i, const T& v) {
     const Index t = i >> LayoutType::tileBits;
-    T* tile = tiles_[t];
+    T* tile = tileAt(t);
     if (!tile) {
       if constexpr (std::equality_comparable<T>) {
         if (v == uniform_) return;  // writing the uniform value changes nothing
@@ -118,7 +118,7 @@ class TiledGrid {
   const T& uniformValue() const { return uniform_; }
   Index tileCount() const { return layout_.tileCount(); }
   Index allocatedTiles() const { return allocated_.load(std::memory_order_relaxed); }
-  bool isAllocated(Index tile) const { return tiles_[tile] != nullptr; }
+  bool isAllocated(Index tile) const { return tileAt(tile) != nullptr; }
   /// The allocated tiles, in index order: the work list of a parallel loop.
   std::vector<Index> allocatedTileList() const {
     std::vector<Index> list;
@@ -128,7 +128,7 @@ class TiledGrid {
     return list;
   }
   /// Values of an allocated tile (B^N, row-major inside the tile), or nullptr.
-  const T* tileData(Index tile) const { return tiles_[tile]; }
+  const T* tileData(Index tile) const { return tileAt(tile); }
 
   /// Bytes held: the allocated tiles' chunks and the tile table.
   std::size_t bytes() const {
@@ -149,6 +149,14 @@ class TiledGrid {
   }
 
  private:
+  // The tile's pointer, loaded with acquire: another thread may be allocating
+  // it this moment (two blocks of a sweep, or pufmm's two halves, share a
+  // tile), and a thread that sees the pointer must also see the tile filled
+  // with the uniform value, cells of its own included. A plain load racing
+  // with allocate()'s compare-exchange is a data race (ThreadSanitizer reports
+  // it); on x86 and ARMv8 an acquire load is an ordinary load instruction.
+  T* tileAt(Index t) const { return std::atomic_ref<T*>(tiles_[t]).load(std::memory_order_acquire); }
+
   // Tiles come from chunks of several tiles: one malloc per chunk instead of
   // one per tile, and neighbouring tiles allocated together sit together.
   static constexpr Index chunkTiles = LayoutType::tileCells >= 4096 ? 4 : 4096 / LayoutType::tileCells * 4;
@@ -199,11 +207,10 @@ class TiledGrid {
 
   LayoutType layout_;
   T uniform_;
-  // Plain pointers: reads are ordinary loads (the hot path of every solver);
-  // only allocation is atomic (a compare-exchange through std::atomic_ref).
-  // A reader needs no stronger ordering than the solver's own: a parallel
-  // solver reads a cell another thread wrote only after a barrier, which also
-  // publishes that cell's tile.
+  // Plain pointers, accessed through std::atomic_ref: acquire loads (tileAt)
+  // and allocation's compare-exchange. A parallel solver reads a cell another
+  // thread wrote only after a barrier; the atomics cover a tile that threads
+  // writing different cells of it allocate while the others read and write.
   std::unique_ptr<T*[]> tiles_;
   std::atomic<Index> allocated_{0};
   std::mutex chunkMutex_;
