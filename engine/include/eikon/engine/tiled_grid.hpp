@@ -99,6 +99,23 @@ class TiledGrid {
     tile[i & (LayoutType::tileCells - 1)] = v;
   }
 
+  /// get() and set() as relaxed atomic accesses to the cell (std::atomic_ref),
+  /// for a cell that several threads of one parallel loop read and write; a
+  /// tile is still allocated once, as by set(). T must suit std::atomic_ref.
+  T getRelaxed(Index i) const {
+    T* tile = tileAt(i >> LayoutType::tileBits);
+    return tile ? std::atomic_ref<T>(tile[i & (LayoutType::tileCells - 1)]).load(std::memory_order_relaxed) : uniform_;
+  }
+  void setRelaxed(Index i, const T& v) {
+    const Index t = i >> LayoutType::tileBits;
+    T* tile = tileAt(t);
+    if (!tile) {
+      if (v == uniform_) return;
+      tile = allocate(t);
+    }
+    std::atomic_ref<T>(tile[i & (LayoutType::tileCells - 1)]).store(v, std::memory_order_relaxed);
+  }
+
   T get(const Coord<N>& cell) const { return get(layout_.indexOf(cell)); }
   void set(const Coord<N>& cell, const T& v) { set(layout_.indexOf(cell), v); }
 

@@ -185,7 +185,13 @@ class SweepingSolver final : public EikonalSolver<GridT> {
               std::uint8_t* st = state.data();
               const auto& strides = layout.strides();
               const auto& shape = layout.shape();
-              auto stateAt = [st](Index j) { return st[j]; };
+              // A neighbour's state in another block: two blocks of the
+              // hyperplane may reach one cell of a third (a corner), so it is
+              // read and written atomically (relaxed: only 1s are stored, and
+              // the block's mark is stored by whichever thread marks it).
+              auto stateAt = [st](Index j) {
+                return std::atomic_ref<std::uint8_t>(st[j]).load(std::memory_order_relaxed);
+              };
               auto markCell = [st](Index j) {
                 std::atomic_ref<std::uint8_t>(st[j]).store(pendingCell, std::memory_order_relaxed);
               };
@@ -255,8 +261,9 @@ class SweepingSolver final : public EikonalSolver<GridT> {
                                 });
             } else {
               const auto& shape = layout.shape();
-              auto stateAt = [&state](Index j) { return state.get(j); };
-              auto markCell = [&state](Index j) { state.set(j, pendingCell); };
+              // Atomic, as on the dense path (and the tile may be new to both).
+              auto stateAt = [&state](Index j) { return state.getRelaxed(j); };
+              auto markCell = [&state](Index j) { state.setRelaxed(j, pendingCell); };
               plan.forEachCell(layout, b, direction, [&](Index i, const engine::Coord<n>& c) {
                 if constexpr (LockingT) {
                   if (state.get(i) != pendingCell) return;
