@@ -22,12 +22,57 @@ add_executable(eikon_tests
   solvers/test_tiled_solvers.cpp
   solvers/test_sweeping.cpp
   solvers/test_split_ufmm.cpp
+  solvers/test_races.cpp
   apps/test_cli_support.cpp
   apps/test_figure.cpp
   benchmarks/test_scenarios.cpp)
 target_link_libraries(eikon_tests PRIVATE eikon::solvers eikon::fml eikon::benchmarks eikon_cli Catch2::Catch2)
 eikon_target_options(eikon_tests)
 catch_discover_tests(eikon_tests TEST_PREFIX "unit: ")
+
+# --- Race checking: scripts/test --tsan ----------------------------------------
+# Under ThreadSanitizer only the tests of parallel code, in an executable of
+# their own, so that the race build compiles these files and eikon::solvers,
+# not the whole suite (fml, the command line, the benchmarks). OpenMP must be
+# LLVM's libomp, with its Archer tool loaded through OMP_TOOL_LIBRARIES: TSan
+# sees libomp's barriers, locks and reductions only through Archer. Threads=0
+# in a test means OMP_NUM_THREADS, here 4: more threads than CI has cores.
+if(EIKON_SANITIZE MATCHES "thread")
+  add_executable(eikon_race_tests
+    main.cpp
+    solvers/test_races.cpp
+    solvers/test_registry.cpp
+    solvers/test_sweeping.cpp
+    solvers/test_split_ufmm.cpp
+    solvers/test_solver_harness.cpp
+    solvers/test_tiled_solvers.cpp
+    engine/test_tiled_grid.cpp
+    engine/test_distance_transform.cpp)
+  target_link_libraries(eikon_race_tests PRIVATE eikon::solvers Catch2::Catch2)
+  eikon_target_options(eikon_race_tests)
+
+  get_filename_component(_omp_dir "${OpenMP_omp_LIBRARY}" DIRECTORY)
+  find_library(EIKON_ARCHER_LIBRARY archer HINTS "${_omp_dir}" /usr/lib/llvm-14/lib NO_DEFAULT_PATH)
+  if(NOT OpenMP_omp_LIBRARY OR NOT EIKON_ARCHER_LIBRARY)
+    message(FATAL_ERROR "EIKON_SANITIZE=thread needs LLVM's libomp and its Archer tool (libarcher.so, Debian's "
+      "libomp-14-dev) and clang: TSan does not understand GCC's libgomp. OpenMP library: '${OpenMP_CXX_LIB_NAMES}'")
+  endif()
+  # Sanitizer options separated by ':' (no spaces: the list travels through
+  # catch_discover_tests). Every run of the executable, the test listing
+  # included, goes through `cmake -E env` with them.
+  set(_race_env
+    "OMP_TOOL_LIBRARIES=${EIKON_ARCHER_LIBRARY}"
+    "OMP_NUM_THREADS=4"
+    "TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1:ignore_noninstrumented_modules=1:history_size=4")
+  set_target_properties(eikon_race_tests PROPERTIES CROSSCOMPILING_EMULATOR "${CMAKE_COMMAND};-E;env;${_race_env}")
+  catch_discover_tests(eikon_race_tests TEST_PREFIX "race: " PROPERTIES LABELS race)
+  # Archer greets only when it attaches: without it the run above would be
+  # full of false reports, so its absence is a failure of its own.
+  add_test(NAME "race: Archer supplies OpenMP's synchronisation to ThreadSanitizer" COMMAND eikon_race_tests "[.archer]")
+  set_tests_properties("race: Archer supplies OpenMP's synchronisation to ThreadSanitizer" PROPERTIES
+    LABELS race ENVIRONMENT "${_race_env};ARCHER_OPTIONS=verbose=1"
+    PASS_REGULAR_EXPRESSION "Archer detected OpenMP application with TSan")
+endif()
 
 # The real LASA handwriting data is never in the repository (its licence
 # forbids redistribution): the test reads it from beside the checkout, or from
