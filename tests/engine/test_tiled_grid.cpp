@@ -106,10 +106,10 @@ TEST_CASE("tiled grid: concurrent writes to one new tile allocate it once", "[en
   for (int round = 0; round < 20; ++round) {
     engine::TiledGrid<double, 2> grid(g, 0.0);
     std::thread a([&] {
-      for (int j = 0; j < 8; j += 2) grid.set(engine::Coord<2>{0, j}, 1.0 + j);
+      for (int j = 0; j < 8; j += 2) grid.setShared(grid.layout().indexOf({0, j}), 1.0 + j);
     });
     std::thread b([&] {
-      for (int j = 1; j < 8; j += 2) grid.set(engine::Coord<2>{0, j}, 1.0 + j);
+      for (int j = 1; j < 8; j += 2) grid.setShared(grid.layout().indexOf({0, j}), 1.0 + j);
     });
     a.join();
     b.join();

@@ -162,7 +162,9 @@ TEST_CASE("Tiles allocated by parallel writes hold every value once", "[race][en
 #pragma omp parallel num_threads(threads)
     {
       const int k = omp_get_thread_num();
-      for (Index i = k; i < cells; i += omp_get_num_threads()) grid.set(rowMajor.cellOf(i), static_cast<double>(i));
+      for (Index i = k; i < cells; i += omp_get_num_threads()) {
+        grid.setShared(grid.layout().indexOf(rowMajor.cellOf(i)), static_cast<double>(i));
+      }
     }
     Index wrong = 0;
     for (Index i = 0; i < cells; ++i) wrong += grid.get(rowMajor.cellOf(i)) != static_cast<double>(i);

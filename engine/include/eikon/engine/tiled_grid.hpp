@@ -20,8 +20,8 @@ namespace eikon::engine {
 /// then it is allocated and dense. Memory is proportional to the tiles touched.
 ///
 /// The same get/set-by-index interface as DenseGrid, so every solver runs on
-/// it unchanged. Writes from several threads are safe when they go to
-/// different cells: a tile is allocated once, by an atomic compare-exchange.
+/// it unchanged. Threads writing different cells of one tile at once use
+/// getShared/setShared: a tile is allocated once, by an atomic compare-exchange.
 /// fill() releases every tile.
 ///
 /// @tparam T value type.
@@ -82,12 +82,39 @@ class TiledGrid {
   const GridGeometry<N>& geometry() const { return layout_.geometry(); }
   Index size() const { return layout_.indexSpace(); }
 
+  /// A cell's value. Not while another thread may be allocating the cell's
+  /// tile (its first write there): getShared().
   T get(Index i) const {
-    const T* tile = tileAt(i >> LayoutType::tileBits);
+    const T* tile = tiles_[i >> LayoutType::tileBits];
     return tile ? tile[i & (LayoutType::tileCells - 1)] : uniform_;
   }
 
+  /// Writes a cell. Not while another thread may be allocating the cell's
+  /// tile or reading cells of it: setShared().
   void set(Index i, const T& v) {
+    const Index t = i >> LayoutType::tileBits;
+    T* tile = tiles_[t];
+    if (!tile) {
+      if constexpr (std::equality_comparable<T>) {
+        if (v == uniform_) return;  // writing the uniform value changes nothing
+      }
+      tile = allocate(t);
+    }
+    tile[i & (LayoutType::tileCells - 1)] = v;
+  }
+
+  /// get() and set() for cells of tiles that other threads write at the same
+  /// time (different cells, as parallel solvers do where their parts share a
+  /// tile): the tile pointer is loaded with acquire, so the first writer's
+  /// allocation is seen with the tile's uniform fill. get() and set() load it
+  /// plainly, which single-threaded solvers keep (measured: the acquire load
+  /// made tiled fmm and ufmm 10-40 % slower against dense, being a barrier to
+  /// the compiler).
+  T getShared(Index i) const {
+    const T* tile = tileAt(i >> LayoutType::tileBits);
+    return tile ? tile[i & (LayoutType::tileCells - 1)] : uniform_;
+  }
+  void setShared(Index i, const T& v) {
     const Index t = i >> LayoutType::tileBits;
     T* tile = tileAt(t);
     if (!tile) {
@@ -171,7 +198,7 @@ class TiledGrid {
   // tile), and a thread that sees the pointer must also see the tile filled
   // with the uniform value, cells of its own included. A plain load racing
   // with allocate()'s compare-exchange is a data race (ThreadSanitizer reports
-  // it); on x86 and ARMv8 an acquire load is an ordinary load instruction.
+  // it).
   T* tileAt(Index t) const { return std::atomic_ref<T*>(tiles_[t]).load(std::memory_order_acquire); }
 
   // Tiles come from chunks of several tiles: one malloc per chunk instead of
@@ -224,10 +251,11 @@ class TiledGrid {
 
   LayoutType layout_;
   T uniform_;
-  // Plain pointers, accessed through std::atomic_ref: acquire loads (tileAt)
-  // and allocation's compare-exchange. A parallel solver reads a cell another
-  // thread wrote only after a barrier; the atomics cover a tile that threads
-  // writing different cells of it allocate while the others read and write.
+  // Plain pointers: get/set load them plainly (the hot path of the serial
+  // solvers), the shared variants with acquire (tileAt), and allocation
+  // publishes a tile by compare-exchange through std::atomic_ref. A parallel
+  // solver reads a cell another thread wrote only after a barrier; the shared
+  // variants cover a tile that one thread allocates while others use it.
   std::unique_ptr<T*[]> tiles_;
   std::atomic<Index> allocated_{0};
   std::mutex chunkMutex_;

@@ -37,9 +37,29 @@ template <class GridT>
 inline constexpr bool isDenseGrid =
     std::is_same_v<GridT, engine::DenseGrid<typename GridT::value_type, GridT::dims>>;
 
-/// @brief Cell access through the grid's layout; for any grid.
-template <class GridT>
+/// @brief Cell access through the grid's layout; for any grid. With
+/// @p SharedTilesT, the arrival and state grids are read and written through
+/// getShared/setShared (TiledGrid): for a solver whose threads write cells of
+/// one tile at once (pufmm's halves where the cut crosses a tile).
+template <class GridT, bool SharedTilesT = false>
 class GenericMarch {
+  template <class G>
+  static auto load(const G& grid, engine::Index i) {
+    if constexpr (SharedTilesT) {
+      return grid.getShared(i);
+    } else {
+      return grid.get(i);
+    }
+  }
+  template <class G, class V>
+  static void store(G& grid, engine::Index i, const V& v) {
+    if constexpr (SharedTilesT) {
+      grid.setShared(i, v);
+    } else {
+      grid.set(i, v);
+    }
+  }
+
  public:
   static constexpr int n = GridT::dims;
   using Key = engine::Index;
@@ -65,10 +85,10 @@ class GenericMarch {
   }
 
   Key keyOf(engine::Index index) const { return index; }
-  CellState state(Key k) const { return state_->get(k); }
-  void setState(Key k, CellState s) { state_->set(k, s); }
-  double value(Key k) const { return static_cast<double>(arrival_->get(k)); }
-  void setValue(Key k, double t) { arrival_->set(k, static_cast<typename GridT::value_type>(t)); }
+  CellState state(Key k) const { return load(*state_, k); }
+  void setState(Key k, CellState s) { store(*state_, k, s); }
+  double value(Key k) const { return static_cast<double>(load(*arrival_, k)); }
+  void setValue(Key k, double t) { store(*arrival_, k, static_cast<typename GridT::value_type>(t)); }
 
   /// Calls fn(Neighbour) for each face neighbour that is neither frozen nor a
   /// source and has positive speed, in axis order, the lower side first.
@@ -76,7 +96,7 @@ class GenericMarch {
   void forEachOpenNeighbour(Key k, FnT&& fn) const {
     const engine::Coord<n> cell = layout_->cellOf(k);
     engine::forEachFaceNeighbour(*layout_, k, cell, [&](engine::Index j, const engine::Coord<n>& nbCell, int, int) {
-      const CellState sj = state_->get(j);
+      const CellState sj = load(*state_, j);
       if (sj == CellState::Frozen || sj == CellState::Fixed) return;
       if (!(static_cast<double>(speed_->get(j)) > 0.0)) return;
       fn(Neighbour{j, nbCell});
@@ -93,7 +113,7 @@ class GenericMarch {
   }
   /// Whether forEachOpenNeighbour would pass @p nb.
   bool open(const Neighbour& nb) const {
-    const CellState sj = state_->get(nb.index);
+    const CellState sj = load(*state_, nb.index);
     return sj != CellState::Frozen && sj != CellState::Fixed && static_cast<double>(speed_->get(nb.index)) > 0.0;
   }
   /// The cell's coordinate on the first (outermost) axis.
@@ -104,8 +124,8 @@ class GenericMarch {
 
   /// The upwind update at @p nb from its frozen neighbours.
   double update(const Neighbour& nb, int order) const {
-    auto value = [&](engine::Index j) { return static_cast<double>(arrival_->get(j)); };
-    auto known = [&](engine::Index j) { return state_->get(j) == CellState::Frozen; };
+    auto value = [&](engine::Index j) { return static_cast<double>(load(*arrival_, j)); };
+    auto known = [&](engine::Index j) { return load(*state_, j) == CellState::Frozen; };
     return upwindUpdate(*layout_, nb.index, nb.cell, static_cast<double>(speed_->get(nb.index)), invH2_, order,
                         value, known);
   }
@@ -119,7 +139,7 @@ class GenericMarch {
     if (!clearQueued) return;
     constexpr auto inf = std::numeric_limits<typename GridT::value_type>::infinity();
     forEachQueued([&](Key j) {
-      if (state_->get(j) == CellState::Narrow) arrival_->set(j, inf);
+      if (load(*state_, j) == CellState::Narrow) store(*arrival_, j, inf);
     });
   }
 
@@ -325,7 +345,7 @@ class PaddedMarch {
 };
 
 /// The access model the marching solvers use for @p GridT.
-template <class GridT>
-using MarchAccess = std::conditional_t<isDenseGrid<GridT>, PaddedMarch<GridT>, GenericMarch<GridT>>;
+template <class GridT, bool SharedTilesT = false>
+using MarchAccess = std::conditional_t<isDenseGrid<GridT>, PaddedMarch<GridT>, GenericMarch<GridT, SharedTilesT>>;
 
 }  // namespace eikon::solvers

@@ -266,7 +266,8 @@ class SplitUfmmSolver final : public EikonalSolver<GridT> {
   }
 
  private:
-  using Access = MarchAccess<GridT>;
+  // Shared tiles: where the cut crosses a tile, both halves write cells of it at once.
+  using Access = MarchAccess<GridT, true>;
   SolverInfo info_;
   double width_;
   Access access_;

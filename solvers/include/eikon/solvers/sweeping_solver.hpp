@@ -125,8 +125,6 @@ class SweepingSolver final : public EikonalSolver<GridT> {
       report.peakBytes += blockPending.size();
     }
 
-    auto value = [&](Index j) { return static_cast<double>(arrival.get(j)); };
-    auto always = [](Index) { return true; };
     const double tol = tolerance_;
     std::int64_t changedInSweep = 0;
     bool anyPending = false;
@@ -261,26 +259,30 @@ class SweepingSolver final : public EikonalSolver<GridT> {
                                 });
             } else {
               const auto& shape = layout.shape();
+              // Blocks of a hyperplane may share a tile (a block side that is
+              // not a multiple of the tile side): the grids' shared accessors.
+              auto value = [&arrival](Index j) { return static_cast<double>(arrival.getShared(j)); };
+              auto always = [](Index) { return true; };
               // Atomic, as on the dense path (and the tile may be new to both).
               auto stateAt = [&state](Index j) { return state.getRelaxed(j); };
               auto markCell = [&state](Index j) { state.setRelaxed(j, pendingCell); };
               plan.forEachCell(layout, b, direction, [&](Index i, const engine::Coord<n>& c) {
                 if constexpr (LockingT) {
-                  if (state.get(i) != pendingCell) return;
-                  state.set(i, freeCell);
+                  if (state.getShared(i) != pendingCell) return;
+                  state.setShared(i, freeCell);
                 } else {
-                  if (state.get(i) != freeCell) return;
+                  if (state.getShared(i) != freeCell) return;
                 }
                 ++updates;
                 const double t = upwindUpdate(layout, i, c, static_cast<double>(speed.get(i)), invH2, 1, value, always);
-                const double old = static_cast<double>(arrival.get(i));
+                const double old = static_cast<double>(arrival.getShared(i));
                 if (!(t < old)) return;
-                arrival.set(i, static_cast<Value>(t));
+                arrival.setShared(i, static_cast<Value>(t));
                 reachedNow += old == std::numeric_limits<double>::infinity();
                 if (old - t > tol * t) {
                   ++changed;
                   if constexpr (LockingT) {
-                    const double stored = static_cast<double>(arrival.get(i));
+                    const double stored = static_cast<double>(arrival.getShared(i));
                     for (int a = 0; a < n; ++a) {
                       const bool down = (direction >> a) & 1u;
                       if (c[a] > 0) {
