@@ -20,8 +20,8 @@ namespace eikon::engine {
 /// then it is allocated and dense. Memory is proportional to the tiles touched.
 ///
 /// The same get/set-by-index interface as DenseGrid, so every solver runs on
-/// it unchanged. Writes from several threads are safe when they go to
-/// different cells: a tile is allocated once, by an atomic compare-exchange.
+/// it unchanged. Threads writing different cells of one tile at once use
+/// getShared/setShared: a tile is allocated once, by an atomic compare-exchange.
 /// fill() releases every tile.
 ///
 /// @tparam T value type.
@@ -82,11 +82,15 @@ class TiledGrid {
   const GridGeometry<N>& geometry() const { return layout_.geometry(); }
   Index size() const { return layout_.indexSpace(); }
 
+  /// A cell's value. Not while another thread may be allocating the cell's
+  /// tile (its first write there): getShared().
   T get(Index i) const {
     const T* tile = tiles_[i >> LayoutType::tileBits];
     return tile ? tile[i & (LayoutType::tileCells - 1)] : uniform_;
   }
 
+  /// Writes a cell. Not while another thread may be allocating the cell's
+  /// tile or reading cells of it: setShared().
   void set(Index i, const T& v) {
     const Index t = i >> LayoutType::tileBits;
     T* tile = tiles_[t];
@@ -97,6 +101,46 @@ class TiledGrid {
       tile = allocate(t);
     }
     tile[i & (LayoutType::tileCells - 1)] = v;
+  }
+
+  /// get() and set() for cells of tiles that other threads write at the same
+  /// time (different cells, as parallel solvers do where their parts share a
+  /// tile): the tile pointer is loaded with acquire, so the first writer's
+  /// allocation is seen with the tile's uniform fill. get() and set() load it
+  /// plainly, which single-threaded solvers keep (measured: the acquire load
+  /// made tiled fmm and ufmm 10-40 % slower against dense, being a barrier to
+  /// the compiler).
+  T getShared(Index i) const {
+    const T* tile = tileAt(i >> LayoutType::tileBits);
+    return tile ? tile[i & (LayoutType::tileCells - 1)] : uniform_;
+  }
+  void setShared(Index i, const T& v) {
+    const Index t = i >> LayoutType::tileBits;
+    T* tile = tileAt(t);
+    if (!tile) {
+      if constexpr (std::equality_comparable<T>) {
+        if (v == uniform_) return;  // writing the uniform value changes nothing
+      }
+      tile = allocate(t);
+    }
+    tile[i & (LayoutType::tileCells - 1)] = v;
+  }
+
+  /// get() and set() as relaxed atomic accesses to the cell (std::atomic_ref),
+  /// for a cell that several threads of one parallel loop read and write; a
+  /// tile is still allocated once, as by set(). T must suit std::atomic_ref.
+  T getRelaxed(Index i) const {
+    T* tile = tileAt(i >> LayoutType::tileBits);
+    return tile ? std::atomic_ref<T>(tile[i & (LayoutType::tileCells - 1)]).load(std::memory_order_relaxed) : uniform_;
+  }
+  void setRelaxed(Index i, const T& v) {
+    const Index t = i >> LayoutType::tileBits;
+    T* tile = tileAt(t);
+    if (!tile) {
+      if (v == uniform_) return;
+      tile = allocate(t);
+    }
+    std::atomic_ref<T>(tile[i & (LayoutType::tileCells - 1)]).store(v, std::memory_order_relaxed);
   }
 
   T get(const Coord<N>& cell) const { return get(layout_.indexOf(cell)); }
@@ -118,7 +162,7 @@ class TiledGrid {
   const T& uniformValue() const { return uniform_; }
   Index tileCount() const { return layout_.tileCount(); }
   Index allocatedTiles() const { return allocated_.load(std::memory_order_relaxed); }
-  bool isAllocated(Index tile) const { return tiles_[tile] != nullptr; }
+  bool isAllocated(Index tile) const { return tileAt(tile) != nullptr; }
   /// The allocated tiles, in index order: the work list of a parallel loop.
   std::vector<Index> allocatedTileList() const {
     std::vector<Index> list;
@@ -128,7 +172,7 @@ class TiledGrid {
     return list;
   }
   /// Values of an allocated tile (B^N, row-major inside the tile), or nullptr.
-  const T* tileData(Index tile) const { return tiles_[tile]; }
+  const T* tileData(Index tile) const { return tileAt(tile); }
 
   /// Bytes held: the allocated tiles' chunks and the tile table.
   std::size_t bytes() const {
@@ -149,6 +193,14 @@ class TiledGrid {
   }
 
  private:
+  // The tile's pointer, loaded with acquire: another thread may be allocating
+  // it this moment (two blocks of a sweep, or pufmm's two halves, share a
+  // tile), and a thread that sees the pointer must also see the tile filled
+  // with the uniform value, cells of its own included. A plain load racing
+  // with allocate()'s compare-exchange is a data race (ThreadSanitizer reports
+  // it).
+  T* tileAt(Index t) const { return std::atomic_ref<T*>(tiles_[t]).load(std::memory_order_acquire); }
+
   // Tiles come from chunks of several tiles: one malloc per chunk instead of
   // one per tile, and neighbouring tiles allocated together sit together.
   static constexpr Index chunkTiles = LayoutType::tileCells >= 4096 ? 4 : 4096 / LayoutType::tileCells * 4;
@@ -199,11 +251,11 @@ class TiledGrid {
 
   LayoutType layout_;
   T uniform_;
-  // Plain pointers: reads are ordinary loads (the hot path of every solver);
-  // only allocation is atomic (a compare-exchange through std::atomic_ref).
-  // A reader needs no stronger ordering than the solver's own: a parallel
-  // solver reads a cell another thread wrote only after a barrier, which also
-  // publishes that cell's tile.
+  // Plain pointers: get/set load them plainly (the hot path of the serial
+  // solvers), the shared variants with acquire (tileAt), and allocation
+  // publishes a tile by compare-exchange through std::atomic_ref. A parallel
+  // solver reads a cell another thread wrote only after a barrier; the shared
+  // variants cover a tile that one thread allocates while others use it.
   std::unique_ptr<T*[]> tiles_;
   std::atomic<Index> allocated_{0};
   std::mutex chunkMutex_;
