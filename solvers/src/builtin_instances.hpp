@@ -11,13 +11,24 @@
 #include "eikon/solvers/sweeping_solver.hpp"
 #include "eikon/solvers/ufmm_solver.hpp"
 
-#define EIKON_BUILTIN_SOLVER_CLASSES(X, GridT)        \
-  X(FmmSolver<GridT, BinaryHeapPolicy>)               \
+// The Boost heaps other than the binary one exist for benchmarks/fmm_heaps
+// (they accept cells in the same order, so the field is the same): a build
+// with EIKON_HEAP_VARIANTS=OFF (the sanitizer builds) leaves them out, more
+// than half of all instantiations.
+#if EIKON_HEAP_VARIANTS
+#define EIKON_HEAP_VARIANT_CLASSES(X, GridT)          \
   X(FmmSolver<GridT, QuaternaryHeapPolicy>)           \
   X(FmmSolver<GridT, FibonacciHeapPolicy>)            \
   X(FmmSolver<GridT, PairingHeapPolicy>)              \
   X(FmmSolver<GridT, LazyBinaryHeapPolicy>)           \
-  X(FmmSolver<GridT, LazyQuaternaryHeapPolicy>)       \
+  X(FmmSolver<GridT, LazyQuaternaryHeapPolicy>)
+#else
+#define EIKON_HEAP_VARIANT_CLASSES(X, GridT)
+#endif
+
+#define EIKON_BUILTIN_SOLVER_CLASSES(X, GridT)        \
+  X(FmmSolver<GridT, BinaryHeapPolicy>)               \
+  EIKON_HEAP_VARIANT_CLASSES(X, GridT)                \
   X(FmmSolver<GridT, RadixHeapPolicy>)                \
   X(UfmmSolver<GridT>)                                \
   X(SplitUfmmSolver<GridT>)                           \

@@ -42,11 +42,13 @@ void registerBuiltinSolvers(Registry& registry) {
   // others stay registered so that the choice can be re-measured.
   registry.add<FmmRadix>(fmmInfo("fmm", "radix heap (Ahuja et al. 1990) with lazy deletion"));
   registry.add<FmmBinary>(fmmInfo("fmm-binary", "Boost binary heap with decrease-key"));
+#if EIKON_HEAP_VARIANTS
   registry.add<FmmQuaternary>(fmmInfo("fmm-4ary", "Boost 4-ary heap with decrease-key"));
   registry.add<FmmFibonacci>(fmmInfo("fmm-fib", "Boost Fibonacci heap"));
   registry.add<FmmPairing>(fmmInfo("fmm-pairing", "Boost pairing heap"));
   registry.add<FmmLazyBinary>(fmmInfo("fmm-lazy-binary", "Boost binary heap with lazy deletion"));
   registry.add<FmmLazyQuaternary>(fmmInfo("fmm-lazy-4ary", "Boost 4-ary heap with lazy deletion"));
+#endif
   registry.add<FmmRadix>(fmmInfo("fmm-radix", "radix heap (Ahuja et al. 1990) with lazy deletion"));
   registry.add<UfmmSolver>(SolverInfo{
       "ufmm", "untidy-queue fast marching (Yatziv, Bartesaghi, Sapiro 2006): bucket queue, O(n)",

@@ -33,6 +33,7 @@ TEST_CASE("Every FMM heap policy accepts cells in the same order and gives the s
   const auto reference = solvers::solve(p, "fmm-binary", params);
   for (const std::string name :
        {"fmm", "fmm-4ary", "fmm-fib", "fmm-pairing", "fmm-lazy-binary", "fmm-lazy-4ary", "fmm-radix"}) {
+    if (!solvers::Registry::global().contains(name)) continue;  // a build without the heap variants
     DYNAMIC_SECTION(name << " order " << order) {
       const auto s = solvers::solve(p, name, params);
       CHECK(s.report.acceptedCells == reference.report.acceptedCells);
@@ -115,7 +116,9 @@ TEST_CASE("FMM reports its work and the scratch it allocated", "[solvers][fmm]")
   Problem<DenseGrid<double, 2>> p(speed);
   p.addSource({100, 75});
   const auto mutableHeap = solvers::solve(p, "fmm-binary");
-  const auto lazyHeap = solvers::solve(p, "fmm-lazy-binary");
+  // fmm's radix heap deletes lazily too, for a build without the heap variants.
+  const auto lazyHeap =
+      solvers::solve(p, solvers::Registry::global().contains("fmm-lazy-binary") ? "fmm-lazy-binary" : "fmm");
   // State (1 byte a cell) and, for the mutable heap, a handle per cell.
   CHECK(mutableHeap.report.peakBytes > g.cellCount() * (1 + sizeof(void*)));
   CHECK(lazyHeap.report.peakBytes > static_cast<std::size_t>(g.cellCount()));
