@@ -7,6 +7,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <map>
 #include <memory>
@@ -68,6 +69,24 @@ std::ifstream openText(const std::string& path) {
 // libmatio reports through a logger; the library must not print, so its
 // messages are dropped and the caller's checks produce the error.
 void quietLog(int, char*) {}
+
+// Mat_VarGetStructFieldByName and ...ByIndex dereference a struct's data and
+// field names without checking them, and a malformed file leaves them NULL (or
+// the struct empty, which ByIndex does not catch): the field is looked up here.
+matvar_t* structField(matvar_t* s, const char* name) {
+  std::size_t members = 1;
+  for (int r = 0; r < s->rank; ++r) members *= s->dims[r];
+  const unsigned fields = Mat_VarGetNumberOfFields(s);
+  char* const* names = Mat_VarGetStructFieldnames(s);
+  if (members == 0 || fields == 0 || names == nullptr || s->data == nullptr ||
+      s->nbytes / sizeof(matvar_t*) < members * fields) {
+    return nullptr;
+  }
+  for (unsigned f = 0; f < fields; ++f) {
+    if (names[f] != nullptr && std::strcmp(names[f], name) == 0) return static_cast<matvar_t**>(s->data)[f];
+  }
+  return nullptr;
+}
 
 struct MatCloser {
   void operator()(mat_t* m) const { Mat_Close(m); }
@@ -149,7 +168,7 @@ DemoSet readDemosMat(const std::string& path) {
     if (!demo || (!bare && demo->class_type != MAT_C_STRUCT)) {
       throw IoError(which + " is neither a struct with 'pos' nor a position matrix");
     }
-    matvar_t* pos = bare ? demo : Mat_VarGetStructFieldByName(demo, "pos", 0);
+    matvar_t* pos = bare ? demo : structField(demo, "pos");
     if (!pos) throw IoError(which + " has no field 'pos'");
     if (pos->class_type != MAT_C_DOUBLE || pos->rank != 2 || pos->isComplex) {
       throw IoError(which + ".pos is not a real double matrix");
@@ -174,7 +193,7 @@ DemoSet readDemosMat(const std::string& path) {
       if (fileDt > 0) {
         for (std::size_t s = 0; s < samples; ++s) d.times.push_back(fileDt * static_cast<double>(s));
       }
-    } else if (matvar_t* t = Mat_VarGetStructFieldByName(demo, "t", 0)) {
+    } else if (matvar_t* t = structField(demo, "t")) {
       std::size_t n = 1;
       for (int r = 0; r < t->rank; ++r) n *= t->dims[r];
       if (t->class_type != MAT_C_DOUBLE || n != samples) {

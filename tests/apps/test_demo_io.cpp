@@ -55,6 +55,22 @@ TEST_CASE("demo files: .mat files are read with libmatio, bad ones rejected", "[
   REQUIRE_THROWS_WITH(apps::readDemosMat("/nonexistent/x.mat"), Catch::Contains("cannot open"));
 }
 
+TEST_CASE("demo files: a .mat struct without fields or members is rejected, not dereferenced", "[apps][demo_io][errors]") {
+  // Found by tests/fuzz/fuzz_demos_mat: a cell holding a struct whose field table libmatio left
+  // empty; Mat_VarGetStructFieldByName dereferenced it (SEGV at address 0).
+  std::string header = "MATLAB 5.0 MAT-file";
+  header.resize(124, ' ');
+  header += std::string("\x00\x01IM", 4);
+  const std::string variable(
+      "\x0f\x00\x00\x00\x8a\x00\x00\x00\x78\x9c\xe3\x63\x60\x60\x48\x60\x62\x60\x60\x03"
+      "\xd2\x1c\x40\xcc\xc8\x00\x01\xac\x48\x7c\x26\x28\x0d\x12\x4b\x49\xcd\xcd\x2f\x06"
+      "\xd2\x7c\x40\x2c\xc0\x88\xd0\xc7\x84\x45\x1f\x23\x8a\x79\x2c\x40\x08\xe1\x83\xe4"
+      "\x0b\x80\xa6\x8b\x00\x94\xc9\x03\xa5\x89\x0f\x27\x5a\x85\x0b\x00\x70\x99\x1f\x05",
+      80);
+  const auto path = writeTemp("struct_without_fields.mat", header + variable);
+  REQUIRE_THROWS_WITH(apps::readDemosMat(path), Catch::Contains("demos{1} has no field 'pos'"));
+}
+
 TEST_CASE("demo files: start points and point syntax", "[apps][demo_io]") {
   std::vector<std::string> names;
   const auto rows = apps::readPointsCsv(writeTemp("starts.csv", "x,y\n1,2\n-3.5,4e1\n"), &names);
