@@ -16,7 +16,18 @@ int runSolvers(bool json) {
     for (const auto& s : solvers) {
       nlohmann::json params = nlohmann::json::array();
       for (const auto& p : s.params) {
-        params.push_back({{"name", p.name}, {"default", p.defaultValue}, {"description", p.description}});
+        nlohmann::json param{{"name", p.name},
+                             {"type", p.type == solvers::ParamType::Integer ? "integer" : "real"},
+                             {"min", p.min},
+                             {"max", p.max},
+                             {"description", p.description}};
+        if (p.defaultNote.empty()) {
+          param["default"] = p.defaultValue;
+        } else {
+          param["default"] = nullptr;  // chosen from the problem
+          param["default_note"] = p.defaultNote;
+        }
+        params.push_back(std::move(param));
       }
       out.push_back({{"name", s.name},
                      {"summary", s.summary},
@@ -24,6 +35,7 @@ int runSolvers(bool json) {
                      {"exact", s.traits.exact},
                      {"order", s.traits.order},
                      {"early_stop", s.traits.earlyStop},
+                     {"scratch_bytes_per_cell", s.traits.scratchBytesPerCell},
                      {"params", params}});
     }
     std::cout << out.dump(2) << "\n";
@@ -34,6 +46,11 @@ int runSolvers(bool json) {
     std::printf("%-14s %-8s %-5s %-5d %-10s %s\n", s.name.c_str(), s.traits.parallel ? "yes" : "no",
                 s.traits.exact ? "yes" : "no", s.traits.order, s.traits.earlyStop ? "yes" : "no",
                 s.summary.c_str());
+    for (const auto& p : s.params) {
+      std::printf("%-14s   %s (%s in %s, default %s): %s\n", "", p.name.c_str(),
+                  p.type == solvers::ParamType::Integer ? "integer" : "real", p.rangeText().c_str(),
+                  p.defaultText().c_str(), p.description.c_str());
+    }
   }
   return 0;
 }

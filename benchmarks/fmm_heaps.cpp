@@ -1,11 +1,12 @@
-// Which Boost heap should `fmm` use? Times every registered fmm-* variant on
+// Which heap should `fmm` use? Times every fmm heap variant (heap_variants.hpp,
+// a registry of the benchmark's own) on
 // the same problems, interleaved rep by rep so that machine noise hits all
 // variants alike; prints one JSON line per (scenario, solver) on stdout and a
 // table of medians relative to fmm-binary on stderr.
 //
 //   fmm_heaps [reps=5] [scale=1]   (scale 0.5 halves every extent)
 
-#include "eikon/solvers/solve.hpp"
+#include "eikon/solvers/heap_variants.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -43,7 +44,7 @@ void runScenario(const std::string& scenario, engine::Coord<N> shape, bool rando
   std::map<std::string, std::vector<double>> seconds;
   std::map<std::string, solvers::SolveReport> reports;
   std::vector<std::unique_ptr<solvers::EikonalSolver<Grid>>> instances;
-  for (const auto& name : names) instances.push_back(solvers::Registry::global().create<Grid>(name));
+  for (const auto& variant : solvers::heapVariants<Grid>()) instances.push_back(variant.create());
   for (int r = 0; r < reps; ++r) {
     for (std::size_t k = 0; k < names.size(); ++k) {
       const auto report = instances[k]->solve(problem, arrival);
@@ -73,9 +74,7 @@ int main(int argc, char** argv) {
   const double scale = argc > 2 ? std::atof(argv[2]) : 1.0;
   auto ext = [&](std::int64_t n) { return std::max<std::int64_t>(8, static_cast<std::int64_t>(std::lround(static_cast<double>(n) * scale))); };
   std::vector<std::string> names;
-  for (const auto& name : solvers::Registry::global().names()) {
-    if (name.rfind("fmm-", 0) == 0) names.push_back(name);
-  }
+  for (const auto& variant : solvers::heapVariants<engine::DenseGrid2d>()) names.push_back(variant.info.name);
   std::fprintf(stderr, "medians of %d reps; ratio to fmm-binary\n%-25s", reps, "scenario");
   for (const auto& name : names) std::fprintf(stderr, " %15s", name.c_str());
   std::fprintf(stderr, "\n");

@@ -1,6 +1,14 @@
-// The built-in solvers on 3-D dense and tiled grids (see builtin_instances.hpp).
-#include "builtin_instances.hpp"
+// The built-in solvers on 3-D dense and tiled grids (see builtin_solvers.hpp).
+#include "builtin_solvers.hpp"
 
 namespace eikon::solvers {
-EIKON_BUILTIN_SOLVERS_FOR_DIMS(EIKON_INSTANTIATE_SOLVER, 3)
+
+template <class GridT>
+std::vector<SolverFactory<GridT>> builtinFactories() {
+  return kindFactories<GridT>(BuiltinKinds{});
+}
+
+template std::vector<SolverFactory<engine::DenseGrid3d>> builtinFactories<engine::DenseGrid3d>();
+template std::vector<SolverFactory<engine::TiledGrid3d>> builtinFactories<engine::TiledGrid3d>();
+
 }  // namespace eikon::solvers

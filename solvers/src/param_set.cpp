@@ -1,5 +1,6 @@
 #include "eikon/solvers/param_set.hpp"
 
+#include "eikon/engine/ranges.hpp"
 #include "eikon/error.hpp"
 
 #include <charconv>
@@ -79,10 +80,34 @@ double ParamSet::getDouble(std::string_view key, double fallback, double lo, dou
     throw InvalidArgument("solver parameter " + std::string(key) + "='" + text + "' is not a finite number");
   }
   if (v < lo || v > hi) {
-    throw InvalidArgument("solver parameter " + std::string(key) + "=" + text + " is outside [" +
-                          std::to_string(lo) + ", " + std::to_string(hi) + "]");
+    throw InvalidArgument("solver parameter " + std::string(key) + "=" + text + " is outside " +
+                          engine::rangeString(lo, hi));
   }
   return v;
+}
+
+std::string ParamSpec::defaultText() const {
+  if (!defaultNote.empty()) return defaultNote;
+  return type == ParamType::Integer ? std::to_string(static_cast<long long>(defaultValue))
+                                    : engine::exactString(defaultValue);
+}
+
+std::string ParamSpec::rangeText() const {
+  if (type == ParamType::Integer) {
+    std::string out = "[";  // append, not + chains: GCC 12's -Wrestrict false positive (bug 105329)
+    out.append(std::to_string(static_cast<long long>(min))).append(", ");
+    out.append(std::to_string(static_cast<long long>(max))).append("]");
+    return out;
+  }
+  return engine::rangeString(min, max);
+}
+
+double ParamSet::get(const ParamSpec& spec) const {
+  if (!has(spec.name)) return spec.defaultValue;
+  if (spec.type == ParamType::Integer) {
+    return static_cast<double>(getInt(spec.name, 0, static_cast<long long>(spec.min), static_cast<long long>(spec.max)));
+  }
+  return getDouble(spec.name, 0.0, spec.min, spec.max);
 }
 
 }  // namespace eikon::solvers

@@ -10,7 +10,7 @@
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   try {
     const auto params = eikon::solvers::ParamSet::parse(eikon::fuzz::asText(data, size));
-    const std::vector<eikon::solvers::ParamSpec> specs{{"order", "1", ""}, {"buckets", "4096", ""}};
+    const std::vector<eikon::solvers::ParamSpec> specs{{.name = "order"}, {.name = "buckets"}};
     try {
       params.checkKnown("fuzz", specs);
     } catch (const eikon::Error&) {

@@ -1,4 +1,5 @@
 #include "eikon/solvers/fmm_solver.hpp"
+#include "eikon/solvers/heap_variants.hpp"
 #include "eikon/solvers/radix_heap.hpp"
 #include "eikon/solvers/registry.hpp"
 #include "eikon/solvers/solve.hpp"
@@ -31,11 +32,13 @@ TEST_CASE("Every FMM heap policy accepts cells in the same order and gives the s
   solvers::ParamSet params;
   params.set("order", std::to_string(order));
   const auto reference = solvers::solve(p, "fmm-binary", params);
-  for (const std::string name :
-       {"fmm", "fmm-4ary", "fmm-fib", "fmm-pairing", "fmm-lazy-binary", "fmm-lazy-4ary", "fmm-radix"}) {
-    if (!solvers::Registry::global().contains(name)) continue;  // a build without the heap variants
-    DYNAMIC_SECTION(name << " order " << order) {
-      const auto s = solvers::solve(p, name, params);
+  // The heap benchmark's own list (heap_variants.hpp), the global fmm and fmm-binary among them.
+  const auto variants = solvers::heapVariants<DenseGrid<double, 3>>();
+  REQUIRE(variants.size() == 7);
+  for (const auto& variant : variants) {
+    DYNAMIC_SECTION(variant.info.name << " order " << order) {
+      solvers::Solution<DenseGrid<double, 3>> s{DenseGrid<double, 3>(g), {}};
+      s.report = variant.create(params)->solve(p, s.arrival);
       CHECK(s.report.acceptedCells == reference.report.acceptedCells);
       bool identical = true;
       for (engine::Index i = 0; i < s.arrival.size(); ++i) {
@@ -116,9 +119,8 @@ TEST_CASE("FMM reports its work and the scratch it allocated", "[solvers][fmm]")
   Problem<DenseGrid<double, 2>> p(speed);
   p.addSource({100, 75});
   const auto mutableHeap = solvers::solve(p, "fmm-binary");
-  // fmm's radix heap deletes lazily too, for a build without the heap variants.
-  const auto lazyHeap =
-      solvers::solve(p, solvers::Registry::global().contains("fmm-lazy-binary") ? "fmm-lazy-binary" : "fmm");
+  // fmm's radix heap deletes lazily: no handles.
+  const auto lazyHeap = solvers::solve(p, "fmm");
   // State (1 byte a cell) and, for the mutable heap, a handle per cell.
   CHECK(mutableHeap.report.peakBytes > g.cellCount() * (1 + sizeof(void*)));
   CHECK(lazyHeap.report.peakBytes > static_cast<std::size_t>(g.cellCount()));

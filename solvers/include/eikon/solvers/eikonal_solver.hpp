@@ -98,7 +98,9 @@ class EikonalSolver {
       report.status = SolveStatus::NoSources;
       report.unreachableCells = context.stats.passable;
     } else {
+      seedSources(problem, arrival);
       report = doSolve(problem, arrival, context);
+      settleStatus(report, context.stats.passable);
     }
     report.threads = context.threads;
     report.seconds = context.elapsed();
@@ -107,10 +109,34 @@ class EikonalSolver {
 
  protected:
   /// @brief The solver's own work.
-  /// @pre @p problem is valid and has sources; @p arrival matches its layout and
-  ///      holds +inf everywhere; stop conditions are set only if traits().earlyStop.
-  /// @return every report field but `seconds` and `threads`.
+  /// @pre @p problem is valid and has sources; @p arrival matches its layout
+  ///      and holds +inf everywhere but at the sources, which hold their values
+  ///      (the smallest where a cell is given twice); stop conditions are set
+  ///      only if traits().earlyStop.
+  /// @return `acceptedCells` (cells holding a final value, the sources
+  ///      included), `stopReason`, `iterations`, `updates`, `peakBytes`;
+  ///      solve() derives `status` and `unreachableCells` from them.
   virtual SolveReport doSolve(const Problem<GridT>& problem, GridT& arrival, const SolveContext& context) = 0;
+
+ private:
+  // Sources are Dirichlet data, written once here for every solver.
+  static void seedSources(const Problem<GridT>& problem, GridT& arrival) {
+    using Value = typename GridT::value_type;
+    for (const Source& s : problem.sources()) {
+      const double held = static_cast<double>(arrival.get(s.index));
+      if (s.value < held) arrival.set(s.index, static_cast<Value>(s.value));
+    }
+  }
+
+  static void settleStatus(SolveReport& report, std::int64_t passable) {
+    if (report.stopReason != StopReason::None) {
+      report.status = SolveStatus::StoppedEarly;
+      report.unreachableCells = 0;
+      return;
+    }
+    report.unreachableCells = passable - report.acceptedCells;
+    report.status = report.unreachableCells > 0 ? SolveStatus::Unreachable : SolveStatus::Converged;
+  }
 };
 
 }  // namespace eikon::solvers

@@ -19,6 +19,7 @@
 #include "eikon/engine/stencil.hpp"
 #include "eikon/solvers/eikonal_solver.hpp"
 #include "eikon/solvers/local_update.hpp"
+#include "eikon/solvers/solver_kind.hpp"
 
 #include <omp.h>
 
@@ -29,19 +30,34 @@
 
 namespace eikon::solvers {
 
+template <engine::FieldGrid GridT>
+class FimSolver;
+
+/// `fim` as the registry lists it.
+struct FimKind {
+  template <class GridT>
+  using Solver = FimSolver<GridT>;
+  static ParamSpec toleranceSpec() {
+    return {.name = "tolerance", .type = ParamType::Real, .defaultValue = 1e-12, .min = 0.0, .max = 0.1,
+            .description = "relative change under which a cell leaves the active list"};
+  }
+  static SolverInfo info() {
+    // Scratch: a flag byte a cell and the active list, which peaks near 9 B a cell in 4-D.
+    return {"fim", "fast iterative method (Jeong, Whitaker 2008), Jacobi updates of an active list",
+            SolverTraits{.parallel = true, .exact = true, .order = 1, .earlyStop = false, .scratchBytesPerCell = 16},
+            {toleranceSpec()}};
+  }
+};
+
 /// @brief Fast iterative method (Jeong & Whitaker 2008) on any grid.
 template <engine::FieldGrid GridT>
 class FimSolver final : public EikonalSolver<GridT> {
   static constexpr int n = GridT::dims;
 
  public:
-  static std::vector<ParamSpec> paramSpecs() {
-    return {{"tolerance", "1e-12", "relative change under which a cell leaves the active list"}};
-  }
-
   /// @throw eikon::InvalidArgument if `tolerance` is outside [0, 0.1].
   FimSolver(SolverInfo info, const ParamSet& params)
-      : info_(std::move(info)), tolerance_(params.getDouble("tolerance", 1e-12, 0.0, 0.1)) {}
+      : info_(std::move(info)), tolerance_(params.get(FimKind::toleranceSpec())) {}
 
   const SolverInfo& info() const override { return info_; }
 
@@ -51,18 +67,14 @@ class FimSolver final : public EikonalSolver<GridT> {
     enum : std::uint8_t { Idle = 0, Active = 1, Fixed = 2 };
     const GridT& speed = problem.speed();
     const auto& layout = speed.layout();
-    std::array<double, n> invH2;
-    for (int a = 0; a < n; ++a) invH2[a] = 1.0 / (layout.geometry().spacing()[a] * layout.geometry().spacing()[a]);
+    const std::array<double, n> invH2 = inverseSquaredSpacing(layout);
 
     // Only the serial bookkeeping writes flags; the parallel loops compute values.
     std::vector<std::uint8_t> flag(static_cast<std::size_t>(layout.indexSpace()));
     // Padding of a tiled layout stays Fixed: no step leads there.
     std::fill(flag.begin(), flag.end(), std::uint8_t{Fixed});
     layout.forEachIndex([&](Index i) { flag[static_cast<std::size_t>(i)] = speed.get(i) > 0 ? Idle : Fixed; });
-    for (const Source& s : problem.sources()) {
-      arrival.set(s.index, static_cast<Value>(std::min(s.value, static_cast<double>(arrival.get(s.index)))));
-      flag[static_cast<std::size_t>(s.index)] = Fixed;
-    }
+    for (const Source& s : problem.sources()) flag[static_cast<std::size_t>(s.index)] = Fixed;  // values seeded by solve()
     auto claim = [&](Index j) {
       std::uint8_t& f = flag[static_cast<std::size_t>(j)];
       if (f != Idle) return false;
@@ -158,8 +170,6 @@ class FimSolver final : public EikonalSolver<GridT> {
     std::int64_t reached = 0;
     layout.forEachIndex([&](Index i) { reached += std::isfinite(static_cast<double>(arrival.get(i))); });
     report.acceptedCells = reached;
-    report.unreachableCells = context.stats.passable - reached;
-    report.status = report.unreachableCells > 0 ? SolveStatus::Unreachable : SolveStatus::Converged;
     report.peakBytes = flag.size() + peakActive * (2 * sizeof(Index) + sizeof(double) + 1) * 2;
     return report;
   }

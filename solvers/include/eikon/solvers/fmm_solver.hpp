@@ -24,6 +24,7 @@
 #include "eikon/solvers/march_access.hpp"
 #include "eikon/solvers/radix_heap.hpp"
 #include "eikon/solvers/scratch.hpp"
+#include "eikon/solvers/solver_kind.hpp"
 #include "eikon/solvers/stop_tracker.hpp"
 
 #include <algorithm>
@@ -73,20 +74,37 @@ struct HandleStore<GridT, HeapT, true> {
   std::size_t bytes() const { return 0; }
 };
 
+template <engine::FieldGrid GridT, class HeapPolicyT>
+class FmmSolver;
+
+/// `fmm` (radix heap), `fmm-binary` and the heap benchmark's variants: the
+/// name and queue come from the heap policy.
+template <class HeapPolicyT>
+struct FmmKind {
+  template <class GridT>
+  using Solver = FmmSolver<GridT, HeapPolicyT>;
+  /// `order`: 1, or 2 (second-order upwind where two frozen neighbours allow).
+  static ParamSpec orderSpec() {
+    return {.name = "order", .type = ParamType::Integer, .defaultValue = 1, .min = 1, .max = 2,
+            .description = "accuracy order: 1, or 2 (second-order upwind where two frozen neighbours allow)"};
+  }
+  static SolverInfo info() {
+    // Scratch: the padded cells (16 B), handles or lazy duplicates, the queue.
+    return {HeapPolicyT::solverName, std::string("fast marching (Sethian 1996), ") + HeapPolicyT::queue,
+            SolverTraits{.parallel = false, .exact = true, .order = 2, .earlyStop = true, .scratchBytesPerCell = 40},
+            {orderSpec()}};
+  }
+};
+
 /// @brief Sethian's fast marching method on any grid, the heap a policy.
 /// @tparam GridT the field grid type.
 /// @tparam HeapPolicyT one of the heap policies of heap_policy.hpp.
 template <engine::FieldGrid GridT, class HeapPolicyT>
 class FmmSolver final : public EikonalSolver<GridT> {
  public:
-  /// The parameters FmmSolver reads.
-  static std::vector<ParamSpec> paramSpecs() {
-    return {{"order", "1", "accuracy order: 1, or 2 (second-order upwind where two frozen neighbours allow)"}};
-  }
-
   /// @throw eikon::InvalidArgument if `order` is not 1 or 2.
   FmmSolver(SolverInfo info, const ParamSet& params)
-      : info_(std::move(info)), order_(static_cast<int>(params.getInt("order", 1, 1, 2))) {}
+      : info_(std::move(info)), order_(static_cast<int>(params.get(FmmKind<HeapPolicyT>::orderSpec()))) {}
 
   const SolverInfo& info() const override { return info_; }
 
@@ -95,7 +113,6 @@ class FmmSolver final : public EikonalSolver<GridT> {
     constexpr bool lazy = HeapPolicyT::lazy;
     using Key = typename Access::Key;
 
-    const std::int64_t passable = context.stats.passable;
     const StopCondition& stop = problem.stop();
 
     SolveReport report;
@@ -120,16 +137,18 @@ class FmmSolver final : public EikonalSolver<GridT> {
       } else {
         heap.increase(handleStore.get(j), HeapNode{t, j});
       }
-      if (sj != CellState::Fixed) acc.setState(j, CellState::Narrow);
+      acc.setState(j, CellState::Narrow);
     };
 
     // Sources are boundary data: queued with their values, which updates from
-    // neighbours never replace (a duplicate source keeps the smaller value).
-    for (const Source& s : problem.sources()) {
-      const Key k = acc.keyOf(s.index);
-      offer(k, s.value);
-      acc.setState(k, CellState::Fixed);
-    }
+    // neighbours never replace.
+    acc.seedSources(problem.sources(), [&](Key k, double t) {
+      if constexpr (lazy) {
+        heap.push(HeapNode{t, k});
+      } else {
+        handleStore.set(k, heap.push(HeapNode{t, k}));
+      }
+    });
 
     while (!heap.empty()) {
       HeapNode top;
@@ -168,12 +187,6 @@ class FmmSolver final : public EikonalSolver<GridT> {
         for (const HeapNode& node : heap) fn(node.index);
       }
     });
-    if (stopped) {
-      report.status = SolveStatus::StoppedEarly;
-    } else {
-      report.unreachableCells = passable - report.acceptedCells;
-      report.status = report.unreachableCells > 0 ? SolveStatus::Unreachable : SolveStatus::Converged;
-    }
     report.peakBytes = acc.bytes() + handles_.bytes() + tally.peak;
     return report;
   }

@@ -2,7 +2,8 @@
 /// @file
 /// @brief Priority-queue policies for the marching solvers (Boost.Heap).
 ///
-/// A policy names a Boost heap and how a queued cell's arrival is lowered:
+/// A policy names a Boost heap, the solver name it is registered under
+/// (`solverName`, `queue` for its summary) and how a queued cell's arrival is lowered:
 /// - mutable policies (`lazy = false`) decrease the key in place through a
 ///   handle kept per cell (8 bytes a cell, a node allocation per push);
 /// - lazy policies (`lazy = true`) push the cell again with the lower value and
@@ -41,6 +42,8 @@ struct HeapNodeCompare {
 
 template <unsigned ArityT>
 struct DaryHeapPolicy {
+  static constexpr const char* solverName = ArityT == 2 ? "fmm-binary" : "fmm-4ary";
+  static constexpr const char* queue = ArityT == 2 ? "Boost binary heap with decrease-key" : "Boost 4-ary heap with decrease-key";
   static constexpr bool lazy = false;
   template <class NodeT, class CompareT, class AllocT>
   using Heap = boost::heap::d_ary_heap<NodeT, boost::heap::arity<ArityT>, boost::heap::mutable_<true>,
@@ -50,6 +53,8 @@ using BinaryHeapPolicy = DaryHeapPolicy<2>;
 using QuaternaryHeapPolicy = DaryHeapPolicy<4>;
 
 struct FibonacciHeapPolicy {
+  static constexpr const char* solverName = "fmm-fib";
+  static constexpr const char* queue = "Boost Fibonacci heap";
   static constexpr bool lazy = false;
   template <class NodeT, class CompareT, class AllocT>
   using Heap = boost::heap::fibonacci_heap<NodeT, boost::heap::compare<CompareT>,
@@ -57,6 +62,8 @@ struct FibonacciHeapPolicy {
 };
 
 struct PairingHeapPolicy {
+  static constexpr const char* solverName = "fmm-pairing";
+  static constexpr const char* queue = "Boost pairing heap";
   static constexpr bool lazy = false;
   template <class NodeT, class CompareT, class AllocT>
   using Heap = boost::heap::pairing_heap<NodeT, boost::heap::compare<CompareT>,
@@ -66,6 +73,9 @@ struct PairingHeapPolicy {
 /// A d-ary heap without handles, for lazy deletion.
 template <unsigned ArityT>
 struct LazyDaryHeapPolicy {
+  static constexpr const char* solverName = ArityT == 2 ? "fmm-lazy-binary" : "fmm-lazy-4ary";
+  static constexpr const char* queue =
+      ArityT == 2 ? "Boost binary heap with lazy deletion" : "Boost 4-ary heap with lazy deletion";
   static constexpr bool lazy = true;
   template <class NodeT, class CompareT, class AllocT>
   using Heap = boost::heap::d_ary_heap<NodeT, boost::heap::arity<ArityT>, boost::heap::compare<CompareT>,

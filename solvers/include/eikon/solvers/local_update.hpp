@@ -20,6 +20,8 @@
 
 #include <array>
 #include <cmath>
+#include <concepts>
+#include <cstdint>
 #include <limits>
 
 namespace eikon::solvers {
@@ -81,7 +83,98 @@ struct UpwindTerm {
   return v0 + num / a;
 }
 
-/// @brief The upwind update of one cell from its known neighbours.
+/// @brief What the upwind gather reads around one cell: the one interface
+/// every marching and sweeping path (dense and tiled, padded or not) offers,
+/// so that the terms, their order and so the bits are the same everywhere.
+///
+/// - `rhs()`: 1/F² at the cell (> 0);
+/// - `invH2(a)`: 1/h_a²;
+/// - `neighbour(a, side)`: the value of the face neighbour on axis @p a at
+///   @p side (-1 or +1) if it is inside the grid and may be used (frozen, for
+///   a march), else +inf;
+/// - `second(a, side)`: the same for the cell two steps away on that side
+///   (read only for second order, and only where `neighbour(a, side)` is finite).
+template <class T>
+concept UpwindAccess = requires(const T& access, int axis, int side) {
+  { T::dims } -> std::convertible_to<int>;
+  { access.rhs() } -> std::convertible_to<double>;
+  { access.invH2(axis) } -> std::convertible_to<double>;
+  { access.neighbour(axis, side) } -> std::convertible_to<double>;
+  { access.second(axis, side) } -> std::convertible_to<double>;
+};
+
+/// @brief The upwind update of one cell: per axis the smaller usable
+/// neighbour (the lower side on ties), second order where the next cell on
+/// that side is usable and not larger, then solveUpwind. The one gather of
+/// upwind terms: a solver that reaches cells its own way supplies an
+/// UpwindAccess, never its own loop.
+/// @param order 1 or 2.
+/// @return the tentative arrival; +inf if no neighbour is usable.
+template <UpwindAccess AccessT>
+[[gnu::always_inline]] inline double upwindGather(const AccessT& access, int order) {
+  constexpr int n = AccessT::dims;
+  std::array<UpwindTerm, n> terms;
+  int count = 0;
+  for (int a = 0; a < n; ++a) {
+    const double lo = access.neighbour(a, -1);
+    const double hi = access.neighbour(a, +1);
+    const int side = hi < lo ? +1 : -1;
+    const double best = side > 0 ? hi : lo;
+    if (!(best < std::numeric_limits<double>::infinity())) continue;
+    double termValue = best;
+    double coef = access.invH2(a);
+    if (order >= 2) {
+      const double t2 = access.second(a, side);
+      if (t2 <= best) {
+        termValue = (4.0 * best - t2) / 3.0;
+        coef = 2.25 * access.invH2(a);
+      }
+    }
+    terms[count++] = {termValue, coef};
+  }
+  return solveUpwind(terms.data(), count, access.rhs());
+}
+
+/// @brief UpwindAccess through a grid layout: cell coordinates for the border
+/// tests, layout.step for the neighbours, value(j) and known(j) for the rest.
+template <class LayoutT, class ValueFnT, class KnownFnT>
+class LayoutUpwindAccess {
+ public:
+  static constexpr int dims = LayoutT::dims;
+
+  LayoutUpwindAccess(const LayoutT& layout, engine::Index index, const engine::Coord<dims>& cell, double rhs,
+                     const std::array<double, dims>& invH2, const ValueFnT& value, const KnownFnT& known)
+      : layout_(layout), index_(index), cell_(cell), rhs_(rhs), invH2_(invH2), value_(value), known_(known) {}
+
+  double rhs() const { return rhs_; }
+  double invH2(int a) const { return invH2_[a]; }
+  double neighbour(int a, int side) const {
+    if (!inside(cell_[a] + side, a)) return inf;
+    return usable(layout_.step(index_, cell_, a, side));
+  }
+  double second(int a, int side) const {
+    if (!inside(cell_[a] + 2 * side, a)) return inf;
+    engine::Coord<dims> mid = cell_;
+    mid[a] += side;
+    return usable(layout_.step(layout_.step(index_, cell_, a, side), mid, a, side));
+  }
+
+ private:
+  static constexpr double inf = std::numeric_limits<double>::infinity();
+  bool inside(std::int64_t c, int a) const { return c >= 0 && c < layout_.shape()[a]; }
+  double usable(engine::Index j) const { return known_(j) ? static_cast<double>(value_(j)) : inf; }
+
+  const LayoutT& layout_;
+  engine::Index index_;
+  const engine::Coord<dims>& cell_;
+  double rhs_;
+  const std::array<double, dims>& invH2_;
+  const ValueFnT& value_;
+  const KnownFnT& known_;
+};
+
+/// @brief The upwind update of one cell from its known neighbours, through
+/// its grid layout (LayoutUpwindAccess + upwindGather).
 ///
 /// @param layout grid layout (for neighbour indices and borders).
 /// @param index, cell the cell to update, given both ways.
@@ -95,51 +188,21 @@ template <class LayoutT, class ValueFnT, class KnownFnT>
 inline double upwindUpdate(const LayoutT& layout, engine::Index index,
                            const engine::Coord<LayoutT::dims>& cell, double speed,
                            const std::array<double, LayoutT::dims>& invH2, int order,
-                           ValueFnT&& value, KnownFnT&& known) {
-  constexpr int n = LayoutT::dims;
-  constexpr double inf = std::numeric_limits<double>::infinity();
-  const auto& shape = layout.shape();
-  std::array<UpwindTerm, n> terms;
-  int count = 0;
-  for (int a = 0; a < n; ++a) {
-    double best = inf;
-    int bestSide = 0;
-    engine::Index bestIndex = 0;
-    if (cell[a] > 0) {
-      const engine::Index j = layout.step(index, cell, a, -1);
-      if (known(j)) {
-        const double v = value(j);
-        if (v < best) { best = v; bestSide = -1; bestIndex = j; }
-      }
-    }
-    if (cell[a] + 1 < shape[a]) {
-      const engine::Index j = layout.step(index, cell, a, +1);
-      if (known(j)) {
-        const double v = value(j);
-        if (v < best) { best = v; bestSide = +1; bestIndex = j; }
-      }
-    }
-    if (bestSide == 0) continue;
-    double termValue = best;
-    double coef = invH2[a];
-    if (order >= 2) {
-      const std::int64_t second = cell[a] + 2 * bestSide;
-      if (second >= 0 && second < shape[a]) {
-        engine::Coord<n> mid = cell;
-        mid[a] += bestSide;
-        const engine::Index j2 = layout.step(bestIndex, mid, a, bestSide);
-        if (known(j2)) {
-          const double t2 = value(j2);
-          if (t2 <= best) {
-            termValue = (4.0 * best - t2) / 3.0;
-            coef = 2.25 * invH2[a];
-          }
-        }
-      }
-    }
-    terms[count++] = {termValue, coef};
+                           const ValueFnT& value, const KnownFnT& known) {
+  const LayoutUpwindAccess<LayoutT, ValueFnT, KnownFnT> access(layout, index, cell, 1.0 / (speed * speed), invH2,
+                                                               value, known);
+  return upwindGather(access, order);
+}
+
+/// 1/h² per axis of @p layout's spacing: the coefficients of the upwind terms.
+template <class LayoutT>
+std::array<double, LayoutT::dims> inverseSquaredSpacing(const LayoutT& layout) {
+  std::array<double, LayoutT::dims> out{};
+  for (int a = 0; a < LayoutT::dims; ++a) {
+    const double h = layout.geometry().spacing()[a];
+    out[a] = 1.0 / (h * h);
   }
-  return solveUpwind(terms.data(), count, 1.0 / (speed * speed));
+  return out;
 }
 
 }  // namespace eikon::solvers

@@ -15,18 +15,20 @@
 ///   queue ordered by (arrival, key) are broken in the same order as with
 ///   plain indices, and both models give bitwise the same field.
 ///
-/// Both evaluate the upwind update with the same terms in the same order
-/// (local_update.hpp), which is what makes them agree to the bit.
+/// Both evaluate the upwind update through upwindGather (local_update.hpp),
+/// the one gather of upwind terms, which is what makes them agree to the bit.
 
 #include "eikon/engine/dense_grid.hpp"
 #include "eikon/engine/stencil.hpp"
 #include "eikon/solvers/cell_state.hpp"
 #include "eikon/solvers/local_update.hpp"
+#include "eikon/solvers/problem.hpp"
 #include "eikon/solvers/scratch.hpp"
 
 #include <array>
 #include <cstdint>
 #include <limits>
+#include <span>
 #include <type_traits>
 #include <vector>
 
@@ -78,10 +80,7 @@ class GenericMarch {
     arrival_ = &arrival;
     layout_ = &speed.layout();
     state_ = &stateScratch_.get(*layout_, CellState::Far);
-    for (int a = 0; a < n; ++a) {
-      const double h = layout_->geometry().spacing()[a];
-      invH2_[a] = 1.0 / (h * h);
-    }
+    invH2_ = inverseSquaredSpacing(*layout_);
   }
 
   Key keyOf(engine::Index index) const { return index; }
@@ -89,6 +88,19 @@ class GenericMarch {
   void setState(Key k, CellState s) { store(*state_, k, s); }
   double value(Key k) const { return static_cast<double>(load(*arrival_, k)); }
   void setValue(Key k, double t) { store(*arrival_, k, static_cast<typename GridT::value_type>(t)); }
+
+  /// Marks each source cell Fixed, once, with the value solve() seeded in the
+  /// arrival grid, and calls push(key, value) for it: how every march starts.
+  template <class PushT>
+  void seedSources(std::span<const Source> sources, PushT&& push) {
+    for (const Source& s : sources) {
+      const Key k = keyOf(s.index);
+      if (state(k) == CellState::Fixed) continue;  // a duplicate: the grid holds the smaller value
+      const double t = static_cast<double>(load(*arrival_, s.index));
+      setState(k, CellState::Fixed);
+      push(k, t);
+    }
+  }
 
   /// Calls fn(Neighbour) for each face neighbour that is neither frozen nor a
   /// source and has positive speed, in axis order, the lower side first.
@@ -177,9 +189,8 @@ class PaddedMarch {
     for (int a = n - 1; a >= 0; --a) {
       stride_[a] = total;
       total *= shape_[a] + 2;
-      const double h = speed.layout().geometry().spacing()[a];
-      invH2_[a] = 1.0 / (h * h);
     }
+    invH2_ = inverseSquaredSpacing(speed.layout());
     cells_.assign(static_cast<std::size_t>(total), Cell{inf, borderCode});
     const auto* f = speed.data();
     Cell* cells = cells_.data();
@@ -220,6 +231,19 @@ class PaddedMarch {
   double value(Key k) const { return cells_[static_cast<std::size_t>(k)].t; }
   void setValue(Key k, double t) { cells_[static_cast<std::size_t>(k)].t = t; }
 
+  /// As GenericMarch::seedSources: sources Fixed with the seeded values, pushed once each.
+  template <class PushT>
+  void seedSources(std::span<const Source> sources, PushT&& push) {
+    for (const Source& s : sources) {
+      const Key k = keyOf(s.index);
+      if (state(k) == CellState::Fixed) continue;
+      const double t = static_cast<double>(arrival_->get(s.index));
+      setValue(k, t);
+      setState(k, CellState::Fixed);
+      push(k, t);
+    }
+  }
+
   template <class FnT>
   void forEachOpenNeighbour(Key k, FnT&& fn) const {
     const Cell* c = cells_.data();
@@ -258,38 +282,8 @@ class PaddedMarch {
   /// Keys run over [0, keyCount()).
   std::size_t keyCount() const { return cells_.size(); }
 
-  double update(Key j, int order) const {
-    const Cell* c = cells_.data();
-    const double rhs = c[j].rhs;
-    std::array<UpwindTerm, n> terms;
-    int count = 0;
-    for (int a = 0; a < n; ++a) {
-      const std::int64_t st = stride_[a];
-      double best = inf;
-      std::int64_t side = 0;
-      if (c[j - st].rhs == frozenCode) {
-        best = c[j - st].t;
-        side = -st;
-      }
-      if (c[j + st].rhs == frozenCode && c[j + st].t < best) {
-        best = c[j + st].t;
-        side = st;
-      }
-      if (side == 0) continue;
-      double termValue = best;
-      double coef = invH2_[a];
-      if (order >= 2) {
-        // The second cell is inside the padded array: the first is a grid cell.
-        const Cell& second = c[j + 2 * side];
-        if (second.rhs == frozenCode && second.t <= best) {
-          termValue = (4.0 * best - second.t) / 3.0;
-          coef = 2.25 * invH2_[a];
-        }
-      }
-      terms[count++] = {termValue, coef};
-    }
-    return solveUpwind(terms.data(), count, rhs);
-  }
+  /// The upwind update at @p j from its frozen neighbours (upwindGather).
+  double update(Key j, int order) const { return upwindGather(Upwind{cells_.data(), j, stride_, invH2_}, order); }
 
   /// Copies the working values back; with @p clearQueued, queued cells become +inf.
   template <class ForEachQueuedT>
@@ -318,6 +312,22 @@ class PaddedMarch {
   struct Cell {
     double t;
     double rhs;
+  };
+
+  // The UpwindAccess of cell j: neighbours one stride away, frozen ones usable;
+  // the border ring makes every step inside the array (the second cell of a
+  // side lies in it too, its first being a grid cell).
+  struct Upwind {
+    static constexpr int dims = n;
+    const Cell* c;
+    Key j;
+    const std::array<std::int64_t, n>& stride;
+    const std::array<double, n>& h2;
+    double rhs() const { return c[j].rhs; }
+    double invH2(int a) const { return h2[a]; }
+    double neighbour(int a, int side) const { return usable(c[j + side * stride[a]]); }
+    double second(int a, int side) const { return usable(c[j + 2 * side * stride[a]]); }
+    static double usable(const Cell& x) { return x.rhs == frozenCode ? x.t : inf; }
   };
 
   // fn(first plain index, first padded index, length) for every row along the last axis.

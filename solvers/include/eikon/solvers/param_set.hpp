@@ -10,11 +10,28 @@
 
 namespace eikon::solvers {
 
-/// A parameter a solver declares: its name, default and meaning.
+/// Whether a parameter takes integers or real numbers.
+enum class ParamType { Integer, Real };
+
+/// @brief A parameter a solver declares, written once: its name, type,
+/// default, inclusive range and meaning. The solver reads it with
+/// ParamSet::get(spec), which applies the default and checks type and range;
+/// `eikon solvers` and the Python bindings list it.
 struct ParamSpec {
-  std::string name;
-  std::string defaultValue;
-  std::string description;
+  std::string name = {};
+  ParamType type = ParamType::Real;
+  double defaultValue = 0.0;  ///< what get() returns when the parameter is absent
+  double min = 0.0;           ///< smallest value accepted
+  double max = 0.0;           ///< largest value accepted
+  std::string description = {};
+  /// Where the solver picks the default from the problem: how (then
+  /// defaultValue is a placeholder the solver recognises, outside [min, max]).
+  std::string defaultNote = {};
+
+  /// The default as `eikon solvers` prints it: the note, or the exact number.
+  std::string defaultText() const;
+  /// "[min, max]", integers as integers.
+  std::string rangeText() const;
 };
 
 /// @brief Named solver parameters, set from strings so that a command line, a
@@ -38,6 +55,11 @@ class ParamSet {
   /// @throw eikon::InvalidArgument naming the first key of this set that is
   ///        not in @p specs, and listing the known ones.
   void checkKnown(std::string_view solverName, std::span<const ParamSpec> specs) const;
+
+  /// @brief The value of @p spec: its default when absent.
+  /// @throw eikon::InvalidArgument if the value does not parse as the spec's
+  ///        type or lies outside [spec.min, spec.max], naming key, value and range.
+  double get(const ParamSpec& spec) const;
 
   /// @brief Typed getters: @p fallback when the key is absent.
   /// @throw eikon::InvalidArgument if the value does not parse or lies outside [lo, hi].

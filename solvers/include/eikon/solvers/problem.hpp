@@ -135,6 +135,7 @@ struct ProblemStats {
   std::int64_t passable = 0;  ///< cells with F > 0
   double minSpeed = 0.0;      ///< smallest F over passable cells (0 if none)
   double maxSpeed = 0.0;      ///< largest F
+  std::size_t distinctSources = 0;  ///< source cells, each counted once
 };
 
 /// @brief The checks every solver makes before it starts (EikonalSolver::solve
@@ -202,12 +203,18 @@ ProblemStats validateProblem(const Problem<GridT>& problem, const GridT& arrival
       }
     });
   }
+  std::vector<Index> sourceCells;
+  sourceCells.reserve(problem.sources().size());
   for (const Source& s : problem.sources()) {
     if (!(speed.get(s.index) > 0)) {
       throw InvalidArgument("source " + engine::toString<n>(speed.layout().cellOf(s.index)) +
                             " lies on an obstacle (speed 0)");
     }
+    sourceCells.push_back(s.index);
   }
+  std::sort(sourceCells.begin(), sourceCells.end());
+  stats.distinctSources =
+      static_cast<std::size_t>(std::unique(sourceCells.begin(), sourceCells.end()) - sourceCells.begin());
   for (const Index t : problem.stop().targets) {
     if (!(speed.get(t) > 0)) {
       throw InvalidArgument("stop target " + engine::toString<n>(speed.layout().cellOf(t)) +

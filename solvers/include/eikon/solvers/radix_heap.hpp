@@ -149,6 +149,8 @@ class RadixHeap {
 
 /// Lazy deletion over a radix heap.
 struct RadixHeapPolicy {
+  static constexpr const char* solverName = "fmm";
+  static constexpr const char* queue = "radix heap (Ahuja et al. 1990) with lazy deletion";
   static constexpr bool lazy = true;
   template <class NodeT, class CompareT, class AllocT>
   using Heap = RadixHeap<AllocT>;

@@ -5,6 +5,7 @@
 #include "eikon/engine/dense_grid.hpp"
 #include "eikon/engine/tiled_grid.hpp"
 #include "eikon/solvers/eikonal_solver.hpp"
+#include "eikon/solvers/solver_kind.hpp"
 
 #include <functional>
 #include <memory>
@@ -30,14 +31,35 @@ template <class GridT>
 using SolverFactory =
     std::function<std::unique_ptr<EikonalSolver<GridT>>(const SolverInfo&, const ParamSet&)>;
 
+/// @brief The factory of every kind of a KindList for one grid type, in the
+/// list's order: instantiates each kind's solver for @p GridT only.
+template <class GridT, SolverKind... KindTs>
+std::vector<SolverFactory<GridT>> kindFactories(KindList<KindTs...> /*kinds*/) {
+  return {SolverFactory<GridT>([](const SolverInfo& info, const ParamSet& params) {
+    return std::unique_ptr<EikonalSolver<GridT>>(std::make_unique<typename KindTs::template Solver<GridT>>(info, params));
+  })...};
+}
+
 /// @brief Solvers by name, each available for every grid in SupportedGrids.
 ///
-/// `Registry::global()` holds the built-in solvers (registered explicitly by
+/// `Registry::global()` holds the solvers users choose between: `fmm`,
+/// `fmm-binary`, `ufmm`, `pufmm`, `fsm`, `lsm`, `fim` (registered explicitly by
 /// registerBuiltinSolvers on first use, not by static initialisers, which
-/// vanish when linked from a static library). Users add their own with add<>().
-/// All member functions are thread-safe.
+/// vanish when linked from a static library). Users add their own with
+/// add<KindT>() or add<SolverT>(info), into the global registry or one of
+/// their own. All member functions are thread-safe.
 class Registry {
+  template <class List>
+  struct FactoryTuple;
+  template <class... GridTs>
+  struct FactoryTuple<GridList<GridTs...>> {
+    using type = std::tuple<SolverFactory<GridTs>...>;
+  };
+
  public:
+  /// One factory per grid in SupportedGrids, in its order.
+  using FactorySet = typename FactoryTuple<SupportedGrids>::type;
+
   /// An empty registry (for tests, or a user's own selection of solvers).
   Registry() = default;
   Registry(const Registry&) = delete;
@@ -52,6 +74,24 @@ class Registry {
   template <template <class> class SolverT>
   void add(SolverInfo info) {
     addEntry(Entry{std::move(info), makeFactories<SolverT>(SupportedGrids{})});
+  }
+
+  /// @brief Registers the kind @p KindT (solver_kind.hpp) under its own info().
+  /// @throw eikon::InvalidArgument as add<SolverT>().
+  template <SolverKind KindT>
+  void add() {
+    add<KindT::template Solver>(KindT::info());
+  }
+
+  /// @brief Registers factories made elsewhere (the built-ins make theirs in
+  /// one translation unit per dimension).
+  /// @throw eikon::InvalidArgument as add<SolverT>().
+  void add(SolverInfo info, FactorySet factories) { addEntry(Entry{std::move(info), std::move(factories)}); }
+
+  /// The factory set of `SolverT<G>` for every grid G: what add<SolverT>() registers.
+  template <template <class> class SolverT>
+  static FactorySet factoriesOf() {
+    return makeFactories<SolverT>(SupportedGrids{});
   }
 
   /// @brief Creates the solver @p name for grids of type @p GridT.
@@ -74,22 +114,14 @@ class Registry {
   std::vector<std::string> names() const;
 
  private:
-  template <class List>
-  struct FactoryTuple;
-  template <class... GridTs>
-  struct FactoryTuple<GridList<GridTs...>> {
-    using type = std::tuple<SolverFactory<GridTs>...>;
-  };
-  using Factories = typename FactoryTuple<SupportedGrids>::type;
-
   struct Entry {
     SolverInfo info;
-    Factories factories;
+    FactorySet factories;
   };
 
   template <template <class> class SolverT, class... GridTs>
-  static Factories makeFactories(GridList<GridTs...>) {
-    return Factories{SolverFactory<GridTs>([](const SolverInfo& info, const ParamSet& params) {
+  static FactorySet makeFactories(GridList<GridTs...>) {
+    return FactorySet{SolverFactory<GridTs>([](const SolverInfo& info, const ParamSet& params) {
       return std::unique_ptr<EikonalSolver<GridTs>>(std::make_unique<SolverT<GridTs>>(info, params));
     })...};
   }

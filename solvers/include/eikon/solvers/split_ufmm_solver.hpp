@@ -28,7 +28,8 @@
 #include "eikon/solvers/cell_state.hpp"
 #include "eikon/solvers/eikonal_solver.hpp"
 #include "eikon/solvers/march_access.hpp"
-#include "eikon/solvers/untidy_buckets.hpp"
+#include "eikon/solvers/solver_kind.hpp"
+#include "eikon/solvers/untidy_queue.hpp"
 
 #include <omp.h>
 
@@ -36,18 +37,29 @@
 #include <array>
 #include <cmath>
 #include <limits>
-#include <queue>
 #include <utility>
 #include <vector>
 
 namespace eikon::solvers {
 
+template <engine::FieldGrid GridT>
+class SplitUfmmSolver;
+
+/// `pufmm` as the registry lists it.
+struct SplitUfmmKind {
+  template <class GridT>
+  using Solver = SplitUfmmSolver<GridT>;
+  static SolverInfo info() {
+    return {"pufmm", "ufmm on two halves of the grid at once, bucket by bucket (domain decomposition), 2 threads",
+            SolverTraits{.parallel = true, .exact = false, .order = 1, .earlyStop = false, .scratchBytesPerCell = 32},
+            {UntidyBuckets::widthSpec()}};
+  }
+};
+
 /// @brief Bucket-synchronous untidy-queue fast marching on two halves of the grid.
 template <engine::FieldGrid GridT>
 class SplitUfmmSolver final : public EikonalSolver<GridT> {
  public:
-  static std::vector<ParamSpec> paramSpecs() { return UntidyBuckets::paramSpecs(); }
-
   /// @throw eikon::InvalidArgument if `width` is not in [1e-3, 100].
   SplitUfmmSolver(SolverInfo info, const ParamSet& params)
       : info_(std::move(info)), width_(UntidyBuckets::widthOf(params)) {}
@@ -58,21 +70,17 @@ class SplitUfmmSolver final : public EikonalSolver<GridT> {
   SolveReport doSolve(const Problem<GridT>& problem, GridT& arrival, const SolveContext& context) override {
     using Key = typename Access::Key;
     using Neighbour = typename Access::Neighbour;
-    // Plain allocators: both threads fill these, and a vector's capacity never
-    // shrinks, so the capacities at the end are the peak.
-    using Bucket = std::vector<Key>;
-    using Overflow = std::pair<std::int64_t, Key>;  // (absolute bucket, cell)
+    // Plain allocators: both threads fill the queues, and a vector's capacity
+    // never shrinks, so the capacities at the end are the peak.
     constexpr std::size_t prefetchAhead = 8;
 
-    const ProblemStats& stats = context.stats;
     const auto& layout = problem.speed().layout();
 
     SolveReport report;
     Access& acc = access_;
     acc.begin(problem.speed(), arrival);
 
-    const UntidyBuckets geometry = UntidyBuckets::of(problem, stats, width_);  // ufmm's
-    const std::int64_t bucketCount = geometry.count;
+    const UntidyBuckets geometry = UntidyBuckets::of(problem, context.stats, width_);  // ufmm's
 
     // The cut: half 0 holds first-axis coordinates below `cut`. Zone 2 is the
     // two layers beside it (c0 = cut - 1 and cut). Below 4 layers, no cut.
@@ -102,49 +110,31 @@ class SplitUfmmSolver final : public EikonalSolver<GridT> {
     auto ownerOf = [&](Key k) { return outer(k) < zoneMid ? 0 : 1; };
 
     struct Half {
-      std::vector<Bucket> buckets;
-      struct Heap : std::priority_queue<Overflow, std::vector<Overflow>, std::greater<>> {
-        std::size_t capacity() const { return this->c.capacity(); }
-      } overflow;
-      std::int64_t queued = 0;  // entries in the array, stale ones included
-      std::size_t read = 0;     // entries of the current bucket already taken
+      explicit Half(const UntidyBuckets& geometry) : queue(geometry) {}
+      UntidyQueue<Key> queue;
+      std::size_t read = 0;           // entries of the current bucket already taken
       std::vector<Neighbour> outbox;  // neighbours in zone 2
       std::int64_t accepted = 0;
       std::int64_t updates = 0;
     };
-    std::array<Half, 2> halves;
-    for (Half& half : halves) half.buckets.resize(static_cast<std::size_t>(bucketCount));
-    std::int64_t current = 0;
+    std::array<Half, 2> halves{Half(geometry), Half(geometry)};
 
-    auto enqueue = [&](Half& half, Key j, double t) {
-      const std::int64_t b = geometry.bucketOf(t, current);
-      if (b < current + bucketCount) {
-        half.buckets[static_cast<std::size_t>(b % bucketCount)].push_back(j);
-        ++half.queued;
-      } else {
-        half.overflow.push({b, j});
-      }
-    };
     auto offer = [&](Half& half, Key j, double t) {
       if (!(t < acc.value(j))) return;
       acc.setValue(j, t);
-      enqueue(half, j, t);
-      if (acc.state(j) != CellState::Fixed) acc.setState(j, CellState::Narrow);
+      half.queue.push(j, t);
+      acc.setState(j, CellState::Narrow);
     };
-    for (const Source& s : problem.sources()) {
-      const Key k = acc.keyOf(s.index);
-      offer(halves[static_cast<std::size_t>(ownerOf(k))], k, s.value);
-      acc.setState(k, CellState::Fixed);
-    }
+    acc.seedSources(problem.sources(),
+                    [&](Key k, double t) { halves[static_cast<std::size_t>(ownerOf(k))].queue.push(k, t); });
 
     // A half's pass over the current bucket: its own cells only. A zone-2
     // cell's neighbours, and any neighbour in zone 2, wait in the outbox.
     auto pass = [&](Half& half) {
-      Bucket& bucket = half.buckets[static_cast<std::size_t>(current % bucketCount)];
+      auto& bucket = half.queue.currentBucket();
       for (std::size_t q = half.read; q < bucket.size(); ++q) {
         const Key i = bucket[q];
         if (q + prefetchAhead < bucket.size()) acc.prefetch(bucket[q + prefetchAhead]);
-        --half.queued;
         if (acc.state(i) == CellState::Frozen) continue;
         acc.setState(i, CellState::Frozen);
         ++half.accepted;
@@ -177,43 +167,33 @@ class SplitUfmmSolver final : public EikonalSolver<GridT> {
       }
     };
 
-    auto currentBucket = [&](Half& half) -> Bucket& {
-      return half.buckets[static_cast<std::size_t>(current % bucketCount)];
-    };
+    auto currentBucket = [&](Half& half) -> auto& { return half.queue.currentBucket(); };
     // Moves on to the next bucket holding anything (one thread): empty buckets
-    // cost no barrier, which matters where the front is thin (a maze).
+    // cost no barrier, which matters where the front is thin (a maze). Both
+    // halves' queues stand at the same bucket throughout.
     bool started = false;
     bool done = false;
     auto nextBucket = [&] {
       if (started) {
-        for (Half& half : halves) currentBucket(half).clear();
-        ++current;
+        for (Half& half : halves) half.queue.advance();
         ++report.iterations;  // buckets emptied
       }
       started = true;
       while (true) {
-        if (halves[0].queued + halves[1].queued == 0) {
-          std::int64_t next = std::numeric_limits<std::int64_t>::max();
-          for (const Half& half : halves) {
-            if (!half.overflow.empty()) next = std::min(next, half.overflow.top().first);
-          }
-          if (next == std::numeric_limits<std::int64_t>::max()) {
+        std::int64_t target = halves[0].queue.current();
+        if (halves[0].queue.arrayEmpty() && halves[1].queue.arrayEmpty()) {
+          target = std::min(halves[0].queue.overflowFront(), halves[1].queue.overflowFront());
+          if (target == UntidyQueue<Key>::none) {
             done = true;
             return;
           }
-          current = next;  // jump over empty space
         }
         for (Half& half : halves) {
-          while (!half.overflow.empty() && half.overflow.top().first < current + bucketCount) {
-            half.buckets[static_cast<std::size_t>(half.overflow.top().first % bucketCount)].push_back(
-                half.overflow.top().second);
-            ++half.queued;
-            half.overflow.pop();
-          }
+          half.queue.seek(target);  // jump over empty space
           half.read = 0;
         }
         if (!currentBucket(halves[0]).empty() || !currentBucket(halves[1]).empty()) return;
-        ++current;
+        for (Half& half : halves) half.queue.advance();
         ++report.iterations;
       }
     };
@@ -255,12 +235,8 @@ class SplitUfmmSolver final : public EikonalSolver<GridT> {
     for (const Half& half : halves) {
       report.acceptedCells += half.accepted;
       report.updates += half.updates;
-      queueBytes += half.buckets.capacity() * sizeof(Bucket) + half.overflow.capacity() * sizeof(Overflow) +
-                    half.outbox.capacity() * sizeof(Neighbour);
-      for (const Bucket& b : half.buckets) queueBytes += b.capacity() * sizeof(Key);
+      queueBytes += half.queue.bytes() + half.outbox.capacity() * sizeof(Neighbour);
     }
-    report.unreachableCells = stats.passable - report.acceptedCells;
-    report.status = report.unreachableCells > 0 ? SolveStatus::Unreachable : SolveStatus::Converged;
     report.peakBytes = acc.bytes() + queueBytes;
     return report;
   }

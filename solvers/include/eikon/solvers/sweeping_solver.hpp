@@ -27,325 +27,374 @@
 /// conditions. Parameters: `tolerance` (largest relative change of a sweep that
 /// ends the solve, default 1e-12), `block` (cells per block side, default 64 in
 /// 2-D; 16 in 3-D, 32 when every extent is at least 256; 8 in 4-D, 12 when
-/// every extent is at least 36). On 256³, lsm with 2 threads at 32 took 0.91x
-/// (unit speed), 0.955x (sine) and 0.96x (barriers) the time at 16, medians of
-/// three runs; on 128³ 16 was faster. In 4-D, 12 took 0.92x the time at 8 on
-/// 48⁴ and 0.94x (unit), 0.96x (barriers, sine) on 36⁴; on 24⁴ 8 was faster.
+/// every extent is at least 36; the measurements behind these defaults are in
+/// benchmarks/results/NOTES.md).
+///
+/// Structure: doSolve sets up the cell states, then each sweep walks the
+/// block-hyperplanes; a block visitor (sweepBlock) walks one block's cells —
+/// by anti-diagonal strips on dense grids, cell by cell through the layout on
+/// tiled ones — and calls the one per-cell kernel (visit) through a cell
+/// access (DenseCells or TiledCells) that reads and writes cells its grid's
+/// way. The upwind terms come from upwindGather, as in every solver.
 
-#include "eikon/solvers/allocation_tally.hpp"
 #include "eikon/solvers/block_sweep.hpp"
 #include "eikon/solvers/eikonal_solver.hpp"
 #include "eikon/solvers/local_update.hpp"
 #include "eikon/solvers/march_access.hpp"
 #include "eikon/solvers/scratch.hpp"
+#include "eikon/solvers/solver_kind.hpp"
 
 #include <omp.h>
 
 #include <algorithm>
 #include <atomic>
-#include <chrono>
-#include <climits>
 #include <cstdint>
 #include <limits>
-#include <optional>
 #include <vector>
 
 namespace eikon::solvers {
+
+template <engine::FieldGrid GridT, bool LockingT>
+class SweepingSolver;
+
+/// `fsm` (LockingT = false) and `lsm` (LockingT = true) as the registry lists them.
+template <bool LockingT>
+struct SweepingKind {
+  template <class GridT>
+  using Solver = SweepingSolver<GridT, LockingT>;
+  static ParamSpec toleranceSpec() {
+    return {.name = "tolerance", .type = ParamType::Real, .defaultValue = 1e-12, .min = 0.0, .max = 0.1,
+            .description = "a sweep whose largest relative change is at most this ends the solve"};
+  }
+  /// Default 0: chosen from the grid (SweepingSolver::blockFor).
+  static ParamSpec blockSpec() {
+    return {.name = "block", .type = ParamType::Integer, .defaultValue = 0, .min = 2, .max = 4096,
+            .description = "cells per block side of the parallel ordering",
+            .defaultNote = "64 (2-D), 16 (3-D; 32 when every extent is >= 256), 8 (4-D; 12 when every extent is >= 36)"};
+  }
+  static SolverInfo info() {
+    // Scratch: a state byte a cell (and a byte a block for lsm).
+    const SolverTraits traits{.parallel = true, .exact = true, .order = 1, .earlyStop = false, .scratchBytesPerCell = 2};
+    if (LockingT) {
+      return {"lsm", "locking sweeping (Bak, McLaughlin, Renzi 2010), parallel by block-hyperplanes", traits,
+              {toleranceSpec(), blockSpec()}};
+    }
+    return {"fsm", "fast sweeping (Zhao 2005), parallel by block-hyperplanes (Detrixhe et al. 2013)", traits,
+            {toleranceSpec(), blockSpec()}};
+  }
+};
 
 /// @brief Fast sweeping (LockingT = false) or locking sweeping (LockingT = true).
 template <engine::FieldGrid GridT, bool LockingT>
 class SweepingSolver final : public EikonalSolver<GridT> {
   static constexpr int n = GridT::dims;
+  using Value = typename GridT::value_type;
+  using StateGrid = typename GridT::template Rebind<std::uint8_t>;
+  using Layout = typename GridT::LayoutType;
 
  public:
   static constexpr std::int64_t defaultBlock = n == 2 ? 64 : n == 3 ? 16 : 8;
 
-  static std::vector<ParamSpec> paramSpecs() {
-    return {{"tolerance", "1e-12", "a sweep whose largest relative change is at most this ends the solve"},
-            {"block", "64 (2-D), 16 (3-D; 32 when every extent is >= 256), 8 (4-D; 12 when every extent is >= 36)",
-             "cells per block side of the parallel ordering"}};
-  }
-
   /// @throw eikon::InvalidArgument if `tolerance` is outside [0, 0.1] or `block` outside [2, 4096].
   SweepingSolver(SolverInfo info, const ParamSet& params)
       : info_(std::move(info)),
-        tolerance_(params.getDouble("tolerance", 1e-12, 0.0, 0.1)),
-        block_(params.has("block") ? params.getInt("block", defaultBlock, 2, 4096) : 0) {}
+        tolerance_(params.get(SweepingKind<LockingT>::toleranceSpec())),
+        block_(static_cast<std::int64_t>(params.get(SweepingKind<LockingT>::blockSpec()))) {}
 
   const SolverInfo& info() const override { return info_; }
 
  protected:
   SolveReport doSolve(const Problem<GridT>& problem, GridT& arrival, const SolveContext& context) override {
-    using Value = typename GridT::value_type;
-    const ProblemStats& stats = context.stats;
-    const GridT& speed = problem.speed();
-    const auto& layout = speed.layout();
-    std::array<double, n> invH2;
-    for (int a = 0; a < n; ++a) invH2[a] = 1.0 / (layout.geometry().spacing()[a] * layout.geometry().spacing()[a]);
-
+    const Layout& layout = problem.speed().layout();
+    Sweep sweep{problem.speed(), arrival, layout, state_.getUninitialised(layout),
+                BlockSweepPlan<n>(layout.shape(), blockFor(layout.shape())), inverseSquaredSpacing(layout),
+                tolerance_, {}, {}};
+    sweep.initialise(problem, context.threads);
     SolveReport report;
-    const std::int64_t block = blockFor(layout.shape());
-    const BlockSweepPlan<n> plan(layout.shape(), block);
-    // Per cell: free, fixed (sources - Dirichlet data - and obstacles: a sweep
-    // never updates them), and for lsm pending (a neighbour it could use
-    // changed since its last visit).
-    auto& state = state_.getUninitialised(layout);
-    forEachIndexOn(layout, context.threads, [&](Index i) { state.set(i, speed.get(i) > 0 ? freeCell : fixedCell); });
-    for (const Source& s : problem.sources()) {
-      // A duplicate source keeps the smaller value.
-      arrival.set(s.index, static_cast<Value>(std::min(s.value, static_cast<double>(arrival.get(s.index)))));
-      state.set(s.index, fixedCell);
-    }
-    report.peakBytes = state.bytes();
-
-    // lsm: a block is visited only while it holds a pending cell.
-    std::vector<std::uint8_t> blockPending;
-    engine::Coord<n> blockStrides{};
-    if constexpr (LockingT) {
-      std::int64_t total = 1;
-      for (int a = n - 1; a >= 0; --a) {
-        blockStrides[a] = total;
-        total *= plan.blocks()[a];
-      }
-      blockPending.assign(static_cast<std::size_t>(total), 0);
-      for (const Source& s : problem.sources()) {
-        const engine::Coord<n> c = layout.cellOf(s.index);
-        for (int a = 0; a < n; ++a) {
-          for (int d = -1; d <= 1; d += 2) {
-            if (c[a] + d < 0 || c[a] + d >= layout.shape()[a]) continue;
-            engine::Coord<n> cj = c;
-            cj[a] += d;
-            const Index j = layout.indexOf(cj);
-            if (state.get(j) != freeCell) continue;
-            state.set(j, pendingCell);
-            blockPending[blockIndex(cj, blockStrides, block)] = 1;
-          }
-        }
-      }
-      report.peakBytes += blockPending.size();
-    }
-
-    const double tol = tolerance_;
-    std::int64_t changedInSweep = 0;
-    bool anyPending = false;
-    std::int64_t updates = 0;
-    int sweeps = 0;
-
-    // Cells that became finite (values only decrease, so each does once), and
-    // the sources: the reached count without another pass over the grid.
-    std::int64_t reachedNow = 0;
-#pragma omp parallel num_threads(context.threads) reduction(+ : updates, reachedNow)
-    {
-      for (int sweep = 0;; ++sweep) {
-        const unsigned direction = static_cast<unsigned>(sweep) % (1u << n);
-        std::int64_t changed = 0;
-        for (std::size_t k = 0; k < plan.hyperplaneCount(); ++k) {
-          const auto blocks = plan.hyperplane(k);
-#pragma omp for schedule(dynamic, 1)
-          for (std::size_t q = 0; q < blocks.size(); ++q) {
-            const engine::Coord<n> b = plan.oriented(blocks[q], direction);
-            std::size_t bk = 0;
-            // The block's cell range, to tell a neighbour in another block.
-            engine::Coord<n> lo, hi;
-            if constexpr (LockingT) {
-              for (int a = 0; a < n; ++a) bk += static_cast<std::size_t>(b[a] * blockStrides[a]);
-              if (blockPending[bk] == 0) continue;
-              blockPending[bk] = 0;
-              for (int a = 0; a < n; ++a) {
-                lo[a] = b[a] * block;
-                hi[a] = std::min(lo[a] + block, layout.shape()[a]) - 1;
-              }
-            }
-            // Bak et al.'s unlocking, restricted to the neighbours that can use
-            // the new value: a neighbour j with T_j <= T_i cannot (an upwind
-            // update depends only on smaller values, and values only
-            // decrease), so it stays locked. A pending neighbour in this block
-            // that the sweep has passed (upstream on its axis) keeps the block
-            // pending; one in another block marks that block. Blocks sharing a
-            // hyperplane share no face, so only idempotent stores of 1 race.
-            bool stillPending = false;
-            auto unlock = [&](auto&& stateAt, auto&& markCell, Index j, double tNew, double tj, bool otherBlock,
-                              std::size_t otherBk, bool upstream) {
-              if (stateAt(j) != freeCell || !(tNew < tj)) return;
-              markCell(j);
-              if (otherBlock) {
-                std::atomic_ref<std::uint8_t>(blockPending[otherBk]).store(1, std::memory_order_relaxed);
-              } else if (upstream) {
-                stillPending = true;
-              }
-            };
-            if constexpr (isDenseGrid<GridT>) {
-              // Dense fast path: raw arrays and coordinates from the strip walk
-              // (no index-to-cell maths). The terms and their order are
-              // upwindUpdate's, so the bits agree with the generic path below.
-              const double* f = speed.data();
-              Value* t = arrival.data();
-              std::uint8_t* st = state.data();
-              const auto& strides = layout.strides();
-              const auto& shape = layout.shape();
-              // A neighbour's state in another block: two blocks of the
-              // hyperplane may reach one cell of a third (a corner), so it is
-              // read and written atomically (relaxed: only 1s are stored, and
-              // the block's mark is stored by whichever thread marks it).
-              auto stateAt = [st](Index j) {
-                return std::atomic_ref<std::uint8_t>(st[j]).load(std::memory_order_relaxed);
-              };
-              auto markCell = [st](Index j) {
-                std::atomic_ref<std::uint8_t>(st[j]).store(pendingCell, std::memory_order_relaxed);
-              };
-              // One cell: x its coordinate on the last axis, y on the second-last.
-              auto visit = [&](Index i, std::int64_t x, std::int64_t y, const engine::Coord<n>& c0) {
-                if constexpr (LockingT) {
-                  if (st[i] != pendingCell) return;
-                  st[i] = freeCell;
-                } else {
-                  if (st[i] != freeCell) return;
-                }
-                ++updates;
-                std::array<UpwindTerm, n> terms;
-                int count = 0;
-                auto coordOf = [&](int a) { return a == n - 1 ? x : a == n - 2 ? y : c0[a]; };
-                for (int a = 0; a < n; ++a) {
-                  const std::int64_t ca = coordOf(a);
-                  double best = std::numeric_limits<double>::infinity();
-                  if (ca > 0) best = std::min(best, static_cast<double>(t[i - strides[a]]));
-                  if (ca + 1 < shape[a] && static_cast<double>(t[i + strides[a]]) < best) best = t[i + strides[a]];
-                  if (best < std::numeric_limits<double>::infinity()) terms[count++] = {best, invH2[a]};
-                }
-                const double fi = static_cast<double>(f[i]);
-                const double tNew = solveUpwind(terms.data(), count, 1.0 / (fi * fi));
-                const double old = static_cast<double>(t[i]);
-                if (!(tNew < old)) return;
-                t[i] = static_cast<Value>(tNew);
-                reachedNow += old == std::numeric_limits<double>::infinity();
-                if (!(old - tNew > tol * tNew)) return;
-                ++changed;
-                if constexpr (LockingT) {
-                  const double stored = static_cast<double>(t[i]);
-                  for (int a = 0; a < n; ++a) {
-                    const std::int64_t ca = coordOf(a);
-                    const bool down = (direction >> a) & 1u;
-                    if (ca > 0) {
-                      const Index j = i - strides[a];
-                      unlock(stateAt, markCell, j, stored, static_cast<double>(t[j]), ca == lo[a],
-                             bk - static_cast<std::size_t>(blockStrides[a]), !down);
-                    }
-                    if (ca + 1 < shape[a]) {
-                      const Index j = i + strides[a];
-                      unlock(stateAt, markCell, j, stored, static_cast<double>(t[j]), ca == hi[a],
-                             bk + static_cast<std::size_t>(blockStrides[a]), down);
-                    }
-                  }
-                }
-              };
-              // Strips of rows by anti-diagonals: in row order each update waits
-              // for the one before it (its upwind neighbour); the cells of a
-              // diagonal are independent, so their updates overlap in the core.
-              constexpr std::int64_t stripRows = 8;
-              const Index rowStride = strides[n - 2];
-              plan.forEachStrip(layout, b, direction, stripRows,
-                                [&](Index first, const engine::Coord<n>& c0, std::int64_t rowStep, std::int64_t rows,
-                                    std::int64_t step, std::int64_t length) {
-                                  const Index rowDelta = rowStep * rowStride;
-                                  for (std::int64_t d = 0; d < rows + length - 1; ++d) {
-                                    const std::int64_t kLo = std::max<std::int64_t>(0, d - (length - 1));
-                                    const std::int64_t kHi = std::min(rows - 1, d);
-                                    for (std::int64_t r = kLo; r <= kHi; ++r) {
-                                      const std::int64_t m = d - r;
-                                      visit(first + r * rowDelta + m * step, c0[n - 1] + m * step,
-                                            c0[n - 2] + r * rowStep, c0);
-                                    }
-                                  }
-                                });
-            } else {
-              const auto& shape = layout.shape();
-              // Blocks of a hyperplane may share a tile (a block side that is
-              // not a multiple of the tile side): the grids' shared accessors.
-              auto value = [&arrival](Index j) { return static_cast<double>(arrival.getShared(j)); };
-              auto always = [](Index) { return true; };
-              // Atomic, as on the dense path (and the tile may be new to both).
-              auto stateAt = [&state](Index j) { return state.getRelaxed(j); };
-              auto markCell = [&state](Index j) { state.setRelaxed(j, pendingCell); };
-              plan.forEachCell(layout, b, direction, [&](Index i, const engine::Coord<n>& c) {
-                if constexpr (LockingT) {
-                  if (state.getShared(i) != pendingCell) return;
-                  state.setShared(i, freeCell);
-                } else {
-                  if (state.getShared(i) != freeCell) return;
-                }
-                ++updates;
-                const double t = upwindUpdate(layout, i, c, static_cast<double>(speed.get(i)), invH2, 1, value, always);
-                const double old = static_cast<double>(arrival.getShared(i));
-                if (!(t < old)) return;
-                arrival.setShared(i, static_cast<Value>(t));
-                reachedNow += old == std::numeric_limits<double>::infinity();
-                if (old - t > tol * t) {
-                  ++changed;
-                  if constexpr (LockingT) {
-                    const double stored = static_cast<double>(arrival.getShared(i));
-                    for (int a = 0; a < n; ++a) {
-                      const bool down = (direction >> a) & 1u;
-                      if (c[a] > 0) {
-                        const Index j = layout.step(i, c, a, -1);
-                        unlock(stateAt, markCell, j, stored, value(j), c[a] == lo[a],
-                               bk - static_cast<std::size_t>(blockStrides[a]), !down);
-                      }
-                      if (c[a] + 1 < shape[a]) {
-                        const Index j = layout.step(i, c, a, +1);
-                        unlock(stateAt, markCell, j, stored, value(j), c[a] == hi[a],
-                               bk + static_cast<std::size_t>(blockStrides[a]), down);
-                      }
-                    }
-                  }
-                }
-              });
-            }
-            if constexpr (LockingT) {
-              if (stillPending) blockPending[bk] = 1;
-            }
-          }
-        }
-#pragma omp atomic
-        changedInSweep += changed;
-#pragma omp barrier
-        if constexpr (LockingT) {
-          // lsm ends when no cell is pending: every cell is then consistent
-          // with its neighbours, so no confirming sweep is needed.
-#pragma omp single
-          anyPending = std::find(blockPending.begin(), blockPending.end(), std::uint8_t{1}) != blockPending.end();
-        }
-        const bool done = LockingT ? !anyPending : changedInSweep == 0;
-#pragma omp barrier
-#pragma omp single
-        {
-          sweeps = sweep + 1;
-          changedInSweep = 0;
-        }
-        if (done) break;
-      }
-    }
-    report.iterations = sweeps;
-    report.updates = updates;
-
-    std::vector<Index> sourceCells;
-    for (const Source& src : problem.sources()) {
-      if (std::isfinite(static_cast<double>(arrival.get(src.index)))) sourceCells.push_back(src.index);
-    }
-    std::sort(sourceCells.begin(), sourceCells.end());
-    const std::int64_t reached =
-        reachedNow + (std::unique(sourceCells.begin(), sourceCells.end()) - sourceCells.begin());
-    report.acceptedCells = reached;
-    report.unreachableCells = stats.passable - reached;
-    report.status = report.unreachableCells > 0 ? SolveStatus::Unreachable : SolveStatus::Converged;
+    report.peakBytes = sweep.state.bytes() + sweep.blockPending.size();
+    Counters total;
+    report.iterations = sweep.run(context.threads, total);
+    report.updates = total.updates;
+    // Cells that became finite (values only decrease, so each does once), and the sources.
+    report.acceptedCells = total.reached + static_cast<std::int64_t>(context.stats.distinctSources);
     return report;
   }
 
  private:
-  // The whole-grid passes around the sweeps (they were a third of a 4096^2
-  // solve): parallel on dense grids, where each index is its own cell; tiled
-  // grids allocate tiles on write, so they stay serial.
-  template <class LayoutT, class FnT>
-  static void forEachIndexOn(const LayoutT& layout, int threads, FnT&& fn) {
+  static constexpr std::uint8_t freeCell = 0;
+  static constexpr std::uint8_t pendingCell = 1;  // lsm: a neighbour it could use changed since its last visit
+  static constexpr std::uint8_t fixedCell = 2;    // sources and obstacles: never updated
+  static constexpr double inf = std::numeric_limits<double>::infinity();
+
+  /// What one thread counts during the sweeps.
+  struct Counters {
+    std::int64_t updates = 0;
+    std::int64_t reached = 0;  // cells whose value became finite
+    std::int64_t changed = 0;  // cells whose value changed by more than the tolerance (this sweep)
+  };
+
+  /// The block being visited: where its cells end, and its pending flag's index (lsm).
+  struct BlockSpan {
+    engine::Coord<n> lo{}, hi{};
+    std::size_t index = 0;
+    unsigned direction = 0;
+    bool stillPending = false;  // a pending cell the sweep has passed
+  };
+
+  /// Dense cells: raw arrays and strides. A neighbour's state in another block
+  /// is read and written atomically: two blocks of a hyperplane may reach one
+  /// cell of a third (a corner); relaxed, since only 1s are stored.
+  struct DenseCells {
+    const Value* f;
+    Value* t;
+    std::uint8_t* st;
+    const engine::Coord<n>& strides;
+    std::uint8_t state(Index i) const { return st[i]; }
+    void setState(Index i, std::uint8_t s) const { st[i] = s; }
+    std::uint8_t neighbourState(Index j) const {
+      return std::atomic_ref<std::uint8_t>(st[j]).load(std::memory_order_relaxed);
+    }
+    void markPending(Index j) const {
+      std::atomic_ref<std::uint8_t>(st[j]).store(pendingCell, std::memory_order_relaxed);
+    }
+    double value(Index j) const { return static_cast<double>(t[j]); }
+    void setValue(Index i, double v) const { t[i] = static_cast<Value>(v); }
+    double speed(Index i) const { return static_cast<double>(f[i]); }
+    Index step(Index i, const engine::Coord<n>& /*c*/, int a, int side) const { return i + side * strides[a]; }
+  };
+
+  /// Tiled cells: blocks of a hyperplane may share a tile (a block side that
+  /// is not a multiple of the tile side), so cells go through the grids'
+  /// shared accessors, neighbour states through the relaxed ones.
+  template <class TiledT>  // a template: only tiled grids have the shared accessors
+  struct TiledCells {
+    using StatesT = typename TiledT::template Rebind<std::uint8_t>;
+    const TiledT& speedGrid;
+    TiledT& arrival;
+    StatesT& st;
+    const Layout& layout;
+    std::uint8_t state(Index i) const { return st.getShared(i); }
+    void setState(Index i, std::uint8_t s) const { st.setShared(i, s); }
+    std::uint8_t neighbourState(Index j) const { return st.getRelaxed(j); }
+    void markPending(Index j) const { st.setRelaxed(j, pendingCell); }
+    double value(Index j) const { return static_cast<double>(arrival.getShared(j)); }
+    void setValue(Index i, double v) const { arrival.setShared(i, static_cast<Value>(v)); }
+    double speed(Index i) const { return static_cast<double>(speedGrid.get(i)); }
+    Index step(Index i, const engine::Coord<n>& c, int a, int side) const { return layout.step(i, c, a, side); }
+  };
+
+  /// The UpwindAccess of one cell through a cell access: every neighbour's
+  /// current value is usable (Gauss–Seidel), first order.
+  template <class CellsT>
+  struct CellUpwind {
+    static constexpr int dims = n;
+    const CellsT& cells;
+    Index i;
+    const engine::Coord<n>& c;
+    const engine::Coord<n>& shape;
+    const std::array<double, n>& h2;
+    double rhs_;
+    double rhs() const { return rhs_; }
+    double invH2(int a) const { return h2[a]; }
+    double neighbour(int a, int side) const {
+      const std::int64_t ca = c[a] + side;
+      return ca >= 0 && ca < shape[a] ? cells.value(cells.step(i, c, a, side)) : inf;
+    }
+    double second(int /*a*/, int /*side*/) const { return inf; }
+  };
+
+  /// One solve's sweeps: the grids, the plan and (lsm) the pending blocks.
+  struct Sweep {
+    const GridT& speed;
+    GridT& arrival;
+    const Layout& layout;
+    StateGrid& state;
+    BlockSweepPlan<n> plan;
+    std::array<double, n> invH2;
+    double tol;
+    std::vector<std::uint8_t> blockPending;  // lsm: a block is visited only while it holds a pending cell
+    engine::Coord<n> blockStrides;
+
+    /// Cell states: free, or fixed for obstacles and sources; for lsm the
+    /// sources' free neighbours pending, and their blocks.
+    void initialise(const Problem<GridT>& problem, int threads) {
+      forEachIndexOn(layout, threads, [&](Index i) { state.set(i, speed.get(i) > 0 ? freeCell : fixedCell); });
+      for (const Source& s : problem.sources()) state.set(s.index, fixedCell);
+      if constexpr (LockingT) {
+        std::int64_t total = 1;
+        for (int a = n - 1; a >= 0; --a) {
+          blockStrides[a] = total;
+          total *= plan.blocks()[a];
+        }
+        blockPending.assign(static_cast<std::size_t>(total), 0);
+        for (const Source& s : problem.sources()) {
+          const engine::Coord<n> c = layout.cellOf(s.index);
+          engine::forEachFaceNeighbour(layout, s.index, c, [&](Index j, const engine::Coord<n>& cj, int, int) {
+            if (state.get(j) != freeCell) return;
+            state.set(j, pendingCell);
+            blockPending[blockOf(cj)] = 1;
+          });
+        }
+      }
+    }
+
+    std::size_t blockOf(const engine::Coord<n>& cell) const {
+      std::int64_t k = 0;
+      for (int a = 0; a < n; ++a) k += (cell[a] / plan.side()) * blockStrides[a];
+      return static_cast<std::size_t>(k);
+    }
+
+    /// Sweeps in the 2^N alternating directions until done (fsm: a sweep
+    /// changes nothing beyond the tolerance; lsm: no cell is pending).
+    /// @return the number of sweeps; @p total the counts over all threads.
+    int run(int threads, Counters& total) {
+      std::int64_t changedInSweep = 0;
+      bool anyPending = false;
+      int sweeps = 0;
+      std::int64_t updates = 0, reached = 0;
+#pragma omp parallel num_threads(threads) reduction(+ : updates, reached)
+      {
+        Counters mine;
+        for (int sweep = 0;; ++sweep) {
+          const unsigned direction = static_cast<unsigned>(sweep) % (1u << n);
+          mine.changed = 0;
+          for (std::size_t k = 0; k < plan.hyperplaneCount(); ++k) {
+            const auto blocks = plan.hyperplane(k);
+#pragma omp for schedule(dynamic, 1)
+            for (std::size_t q = 0; q < blocks.size(); ++q) sweepBlock(plan.oriented(blocks[q], direction), direction, mine);
+          }
+#pragma omp atomic
+          changedInSweep += mine.changed;
+#pragma omp barrier
+          if constexpr (LockingT) {
+#pragma omp single
+            anyPending = std::find(blockPending.begin(), blockPending.end(), std::uint8_t{1}) != blockPending.end();
+          }
+          const bool done = LockingT ? !anyPending : changedInSweep == 0;
+#pragma omp barrier
+#pragma omp single
+          {
+            sweeps = sweep + 1;
+            changedInSweep = 0;
+          }
+          if (done) break;
+        }
+        updates += mine.updates;
+        reached += mine.reached;
+      }
+      total.updates = updates;
+      total.reached = reached;
+      return sweeps;
+    }
+
+    /// The block visitor: block @p b's cells in the sweep's order, each through visit().
+    void sweepBlock(const engine::Coord<n>& b, unsigned direction, Counters& counters) {
+      BlockSpan span;
+      span.direction = direction;
+      if constexpr (LockingT) {
+        for (int a = 0; a < n; ++a) span.index += static_cast<std::size_t>(b[a] * blockStrides[a]);
+        if (blockPending[span.index] == 0) return;
+        blockPending[span.index] = 0;
+        for (int a = 0; a < n; ++a) {
+          span.lo[a] = b[a] * plan.side();
+          span.hi[a] = std::min(span.lo[a] + plan.side(), layout.shape()[a]) - 1;
+        }
+      }
+      if constexpr (isDenseGrid<GridT>) {
+        const DenseCells cells{speed.data(), arrival.data(), state.data(), layout.strides()};
+        walkStrips(b, direction, [&](Index i, const engine::Coord<n>& c) { visit(cells, i, c, span, counters); });
+      } else {
+        const TiledCells<GridT> cells{speed, arrival, state, layout};
+        plan.forEachCell(layout, b, direction, [&](Index i, const engine::Coord<n>& c) { visit(cells, i, c, span, counters); });
+      }
+      if constexpr (LockingT) {
+        if (span.stillPending) blockPending[span.index] = 1;
+      }
+    }
+
+    /// Strips of rows by anti-diagonals: in row order each update waits for
+    /// the one before it (its upwind neighbour); the cells of a diagonal are
+    /// independent, so their updates overlap in the core. The same bits as
+    /// row order (block_sweep.hpp).
+    template <class FnT>
+    void walkStrips(const engine::Coord<n>& b, unsigned direction, FnT&& fn) const {
+      constexpr std::int64_t stripRows = 8;
+      const Index rowStride = layout.strides()[n - 2];
+      plan.forEachStrip(layout, b, direction, stripRows,
+                        [&](Index first, const engine::Coord<n>& c0, std::int64_t rowStep, std::int64_t rows,
+                            std::int64_t step, std::int64_t length) {
+                          engine::Coord<n> c = c0;
+                          for (std::int64_t d = 0; d < rows + length - 1; ++d) {
+                            const std::int64_t kLo = std::max<std::int64_t>(0, d - (length - 1));
+                            const std::int64_t kHi = std::min(rows - 1, d);
+                            for (std::int64_t r = kLo; r <= kHi; ++r) {
+                              const std::int64_t m = d - r;
+                              c[n - 1] = c0[n - 1] + m * step;
+                              c[n - 2] = c0[n - 2] + r * rowStep;
+                              fn(first + r * rowStride * rowStep + m * step, c);
+                            }
+                          }
+                        });
+    }
+
+    /// The per-cell kernel: the upwind update of cell @p i (coordinates @p c);
+    /// for lsm, the unlocking of the neighbours that can use a changed value.
+    template <class CellsT>
+    void visit(const CellsT& cells, Index i, const engine::Coord<n>& c, BlockSpan& span, Counters& counters) {
+      if constexpr (LockingT) {
+        if (cells.state(i) != pendingCell) return;
+        cells.setState(i, freeCell);
+      } else {
+        if (cells.state(i) != freeCell) return;
+      }
+      ++counters.updates;
+      const double fi = cells.speed(i);
+      const double tNew = upwindGather(CellUpwind<CellsT>{cells, i, c, layout.shape(), invH2, 1.0 / (fi * fi)}, 1);
+      const double old = cells.value(i);
+      if (!(tNew < old)) return;
+      cells.setValue(i, tNew);
+      counters.reached += old == inf;
+      if (!(old - tNew > tol * tNew)) return;
+      ++counters.changed;
+      if constexpr (LockingT) unlockNeighbours(cells, i, c, span);
+    }
+
+    /// Bak et al.'s unlocking, restricted to the neighbours that can use the
+    /// new value: a neighbour j with T_j <= T_i cannot (an upwind update
+    /// depends only on smaller values, and values only decrease), so it stays
+    /// locked. A pending neighbour in this block that the sweep has passed
+    /// (upstream on its axis) keeps the block pending; one in another block
+    /// marks that block. Blocks sharing a hyperplane share no face, so only
+    /// idempotent stores of 1 race.
+    template <class CellsT>
+    void unlockNeighbours(const CellsT& cells, Index i, const engine::Coord<n>& c, BlockSpan& span) {
+      const double stored = cells.value(i);
+      const auto& shape = layout.shape();
+      for (int a = 0; a < n; ++a) {
+        const bool down = (span.direction >> a) & 1u;
+        const auto stride = static_cast<std::size_t>(blockStrides[a]);
+        if (c[a] > 0) unlock(cells, cells.step(i, c, a, -1), stored, c[a] == span.lo[a], span.index - stride, !down, span);
+        if (c[a] + 1 < shape[a]) unlock(cells, cells.step(i, c, a, +1), stored, c[a] == span.hi[a], span.index + stride, down, span);
+      }
+    }
+
+    template <class CellsT>
+    void unlock(const CellsT& cells, Index j, double tNew, bool otherBlock, std::size_t otherIndex, bool upstream,
+                BlockSpan& span) {
+      if (cells.neighbourState(j) != freeCell || !(tNew < cells.value(j))) return;
+      cells.markPending(j);
+      if (otherBlock) {
+        std::atomic_ref<std::uint8_t>(blockPending[otherIndex]).store(1, std::memory_order_relaxed);
+      } else if (upstream) {
+        span.stillPending = true;
+      }
+    }
+  };
+
+  // The whole-grid passes around the sweeps: parallel on dense grids, where
+  // each index is its own cell; tiled grids allocate tiles on write, so they stay serial.
+  template <class FnT>
+  static void forEachIndexOn(const Layout& layout, int threads, FnT&& fn) {
     if constexpr (isDenseGrid<GridT>) {
       const Index total = layout.indexSpace();
 #pragma omp parallel for num_threads(threads) schedule(static)
@@ -367,19 +416,10 @@ class SweepingSolver final : public EikonalSolver<GridT> {
     return defaultBlock;
   }
 
-  static std::size_t blockIndex(const engine::Coord<n>& cell, const engine::Coord<n>& strides, std::int64_t block) {
-    std::int64_t k = 0;
-    for (int a = 0; a < n; ++a) k += (cell[a] / block) * strides[a];
-    return static_cast<std::size_t>(k);
-  }
-
   SolverInfo info_;
   double tolerance_;
   std::int64_t block_;  // 0: blockFor's default
-  static constexpr std::uint8_t freeCell = 0;
-  static constexpr std::uint8_t pendingCell = 1;
-  static constexpr std::uint8_t fixedCell = 2;
-  Scratch<typename GridT::template Rebind<std::uint8_t>> state_;
+  Scratch<StateGrid> state_;
 };
 
 }  // namespace eikon::solvers

@@ -34,26 +34,39 @@
 #include "eikon/solvers/eikonal_solver.hpp"
 #include "eikon/solvers/local_update.hpp"
 #include "eikon/solvers/march_access.hpp"
-#include "eikon/solvers/untidy_buckets.hpp"
+#include "eikon/solvers/untidy_queue.hpp"
 #include "eikon/solvers/scratch.hpp"
+#include "eikon/solvers/solver_kind.hpp"
 #include "eikon/solvers/stop_tracker.hpp"
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
-#include <queue>
 #include <utility>
 #include <vector>
 
 namespace eikon::solvers {
 
+template <engine::FieldGrid GridT>
+class UfmmSolver;
+
+/// `ufmm` as the registry lists it.
+struct UfmmKind {
+  template <class GridT>
+  using Solver = UfmmSolver<GridT>;
+  static SolverInfo info() {
+    // Scratch: the padded cells (16 B) and the bucket entries.
+    return {"ufmm", "untidy-queue fast marching (Yatziv, Bartesaghi, Sapiro 2006): bucket queue, O(n)",
+            SolverTraits{.parallel = false, .exact = false, .order = 1, .earlyStop = true, .scratchBytesPerCell = 32},
+            {UntidyBuckets::widthSpec()}};
+  }
+};
+
 /// @brief Untidy-queue fast marching (Yatziv et al. 2006) on any grid.
 template <engine::FieldGrid GridT>
 class UfmmSolver final : public EikonalSolver<GridT> {
  public:
-  static std::vector<ParamSpec> paramSpecs() { return UntidyBuckets::paramSpecs(); }
-
   /// @throw eikon::InvalidArgument if `width` is not in [1e-3, 100].
   UfmmSolver(SolverInfo info, const ParamSet& params)
       : info_(std::move(info)), width_(UntidyBuckets::widthOf(params)) {}
@@ -63,11 +76,8 @@ class UfmmSolver final : public EikonalSolver<GridT> {
  protected:
   SolveReport doSolve(const Problem<GridT>& problem, GridT& arrival, const SolveContext& context) override {
     using Key = typename Access::Key;
-    using Bucket = std::vector<Key, CountingAllocator<Key>>;
     // How many entries ahead of the one being accepted the bucket prefetches.
     constexpr std::size_t prefetchAhead = 8;
-
-    const ProblemStats& stats = context.stats;
     const StopCondition& stop = problem.stop();
 
     SolveReport report;
@@ -75,64 +85,33 @@ class UfmmSolver final : public EikonalSolver<GridT> {
     const ScopedTally scope(tally);
     Access& acc = access_;
     acc.begin(problem.speed(), arrival);
-
-    const UntidyBuckets geometry = UntidyBuckets::of(problem, stats, width_);
-    const double delta = geometry.delta;
-    const std::int64_t bucketCount = geometry.count;
-    const double origin = geometry.origin;
-
-    std::vector<Bucket> buckets(static_cast<std::size_t>(bucketCount));
-    using Overflow = std::pair<std::int64_t, Key>;  // (absolute bucket, cell)
-    std::priority_queue<Overflow, std::vector<Overflow, CountingAllocator<Overflow>>, std::greater<>> overflow;
-    std::int64_t current = 0;  // absolute number of the bucket being emptied
-    std::int64_t queued = 0;   // entries in the array, stale ones included
-
-    auto enqueue = [&](Key j, double t) {
-      const std::int64_t b = geometry.bucketOf(t, current);
-      if (b < current + bucketCount) {
-        buckets[static_cast<std::size_t>(b % bucketCount)].push_back(j);
-        ++queued;
-      } else {
-        overflow.push({b, j});
-      }
-    };
+    UntidyQueue<Key, CountingAllocator<Key>> queue(UntidyBuckets::of(problem, context.stats, width_));
     // As in fmm: lower a value and (re)queue the cell; a lowered cell's older
     // entry lies in a later bucket and is skipped there, the cell being frozen.
     auto offer = [&](Key j, double t) {
       if (!(t < acc.value(j))) return;
       acc.setValue(j, t);
-      enqueue(j, t);
-      if (acc.state(j) != CellState::Fixed) acc.setState(j, CellState::Narrow);
+      queue.push(j, t);
+      acc.setState(j, CellState::Narrow);
     };
-    for (const Source& s : problem.sources()) {
-      const Key k = acc.keyOf(s.index);
-      offer(k, s.value);
-      acc.setState(k, CellState::Fixed);
-    }
+    acc.seedSources(problem.sources(), [&](Key k, double t) { queue.push(k, t); });
 
     StopTracker tracker(stop, context, [&](Index i) { return acc.keyOf(i); });
-    std::vector<Key> overLimit;
-
-    while (report.stopReason == StopReason::None && (queued > 0 || !overflow.empty())) {
-      if (queued == 0) current = overflow.top().first;  // jump over empty space
-      while (!overflow.empty() && overflow.top().first < current + bucketCount) {
-        buckets[static_cast<std::size_t>(overflow.top().first % bucketCount)].push_back(overflow.top().second);
-        ++queued;
-        overflow.pop();
-      }
-      if (stop.arrivalLimit && origin + static_cast<double>(current) * delta > *stop.arrivalLimit) {
+    std::vector<Key> overLimit;  // cells of the bucket that straddles the arrival limit: left tentative
+    while (report.stopReason == StopReason::None && !queue.empty()) {
+      queue.seek(queue.arrayEmpty() ? queue.overflowFront() : queue.current());  // jump over empty space
+      if (stop.arrivalLimit && queue.currentStart() > *stop.arrivalLimit) {
         report.stopReason = StopReason::ArrivalLimit;
         break;
       }
-      Bucket& bucket = buckets[static_cast<std::size_t>(current % bucketCount)];
+      auto& bucket = queue.currentBucket();
       // FIFO; cells queued into this bucket while it is emptied are taken too.
       for (std::size_t q = 0; q < bucket.size(); ++q) {
         const Key i = bucket[q];
         if (q + prefetchAhead < bucket.size()) acc.prefetch(bucket[q + prefetchAhead]);
-        --queued;
         if (acc.state(i) == CellState::Frozen) continue;
         if (stop.arrivalLimit && acc.value(i) > *stop.arrivalLimit) {
-          overLimit.push_back(i);  // the bucket straddles the limit: left tentative
+          overLimit.push_back(i);
           continue;
         }
         acc.setState(i, CellState::Frozen);
@@ -145,29 +124,18 @@ class UfmmSolver final : public EikonalSolver<GridT> {
         });
       }
       if (report.stopReason != StopReason::None) break;
-      bucket.clear();
-      ++current;
+      queue.advance();
       ++report.iterations;  // buckets emptied
     }
 
     if (report.stopReason == StopReason::None && !overLimit.empty()) report.stopReason = StopReason::ArrivalLimit;
-    const bool stopped = report.stopReason != StopReason::None;
     // Queued values are tentative: cleared, so that every finite value is
     // final (sources keep theirs: Dirichlet data).
-    acc.finish(stopped, [&](auto&& fn) {
-      for (const Bucket& b : buckets) {
-        for (const Key k : b) fn(k);
-      }
-      for (auto o = overflow; !o.empty(); o.pop()) fn(o.top().second);
+    acc.finish(report.stopReason != StopReason::None, [&](auto&& fn) {
+      queue.forEach(fn);
       for (const Key k : overLimit) fn(k);
     });
-    if (stopped) {
-      report.status = SolveStatus::StoppedEarly;
-    } else {
-      report.unreachableCells = stats.passable - report.acceptedCells;
-      report.status = report.unreachableCells > 0 ? SolveStatus::Unreachable : SolveStatus::Converged;
-    }
-    report.peakBytes = acc.bytes() + buckets.capacity() * sizeof(Bucket) + tally.peak;
+    report.peakBytes = acc.bytes() + queue.arrayBytes() + tally.peak;
     return report;
   }
 

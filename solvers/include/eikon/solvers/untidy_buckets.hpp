@@ -24,11 +24,13 @@ struct UntidyBuckets {
   /// A cap on the array: beyond it, values wait in an overflow heap.
   static constexpr std::int64_t maxBuckets = std::int64_t{1} << 20;
 
-  static std::vector<ParamSpec> paramSpecs() {
-    return {{"width", "0.5", "bucket width as a multiple of 1/(F_max sqrt(sum 1/h^2)); smaller is more accurate"}};
+  /// The `width` parameter of ufmm and pufmm.
+  static ParamSpec widthSpec() {
+    return {.name = "width", .type = ParamType::Real, .defaultValue = 0.5, .min = 1e-3, .max = 100.0,
+            .description = "bucket width as a multiple of 1/(F_max sqrt(sum 1/h^2)); smaller is more accurate"};
   }
   /// @throw eikon::InvalidArgument if `width` is not in [1e-3, 100].
-  static double widthOf(const ParamSet& params) { return params.getDouble("width", 0.5, 1e-3, 100.0); }
+  static double widthOf(const ParamSet& params) { return params.get(widthSpec()); }
 
   /// Absolute bucket numbers stay below this, so that no bucket arithmetic overflows.
   static constexpr double maxAbsoluteBucket = 4611686018427387904.0;  // 2^62

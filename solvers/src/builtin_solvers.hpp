@@ -1,0 +1,30 @@
+#pragma once
+// The built-in solvers: one list drives both their instantiation (the
+// instances_<N>d.cpp files, one translation unit per dimension so that the
+// heavy instantiations compile in parallel) and their registration
+// (builtin_solvers.cpp). Adding a solver is adding its kind here.
+
+#include "eikon/solvers/fim_solver.hpp"
+#include "eikon/solvers/fmm_solver.hpp"
+#include "eikon/solvers/registry.hpp"
+#include "eikon/solvers/solver_kind.hpp"
+#include "eikon/solvers/split_ufmm_solver.hpp"
+#include "eikon/solvers/sweeping_solver.hpp"
+#include "eikon/solvers/ufmm_solver.hpp"
+
+#include <vector>
+
+namespace eikon::solvers {
+
+/// What users choose between, in the order `eikon solvers` lists them. `fmm`
+/// uses the queue benchmarks/fmm_heaps finds fastest (the radix heap); the
+/// other heaps are that benchmark's own (heap_variants.hpp).
+using BuiltinKinds = KindList<FmmKind<RadixHeapPolicy>, FmmKind<BinaryHeapPolicy>, UfmmKind, SplitUfmmKind,
+                              SweepingKind<false>, SweepingKind<true>, FimKind>;
+
+/// The built-in kinds' factories for @p GridT; explicitly instantiated, one
+/// dimension per translation unit (instances_<N>d.cpp).
+template <class GridT>
+std::vector<SolverFactory<GridT>> builtinFactories();
+
+}  // namespace eikon::solvers
