@@ -34,8 +34,16 @@ add_subdirectory(engine)
 add_subdirectory(solvers)
 add_subdirectory(fml)
 
+# The scenarios and benchmark runner (needs nlohmann_json): for `eikon bench`
+# and `eikon solve --json`, and for the benchmark programs' users.
 if(EIKON_BUILD_APPS OR EIKON_BUILD_BENCHMARKS)
-  add_subdirectory(benchmarks)  # the scenario library `eikon bench` uses, and the benchmark programs
+  set(EIKON_WITH_SCENARIOS ON)
+  add_subdirectory(scenarios)
+else()
+  set(EIKON_WITH_SCENARIOS OFF)
+endif()
+if(EIKON_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)  # the benchmark programs only
 endif()
 if(EIKON_BUILD_APPS)
   add_subdirectory(apps)

@@ -12,7 +12,7 @@ add_library(eikon_cli STATIC
   figure.cpp demo_io.cpp fml_io.cpp cmd_fml.cpp cmd_lasa.cpp planar_arm.cpp cmd_arm.cpp)
 target_include_directories(eikon_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(eikon_cli
-  PUBLIC eikon::solvers eikon::fml eikon::benchmarks
+  PUBLIC eikon::solvers eikon::fml eikon::scenarios
   PRIVATE nlohmann_json::nlohmann_json PNG::PNG xtensor PkgConfig::MATIO)
 eikon_target_options(eikon_cli)
 

@@ -2,8 +2,8 @@
 #include "commands.hpp"
 #include "staged_outputs.hpp"
 
-#include "eikon/benchmarks/runner.hpp"
-#include "eikon/benchmarks/scenario.hpp"
+#include "eikon/scenarios/runner.hpp"
+#include "eikon/scenarios/scenario.hpp"
 #include "eikon/error.hpp"
 #include "eikon/solvers/eikonal_solver.hpp"
 
@@ -13,7 +13,7 @@
 namespace eikon::apps {
 
 int runBench(const BenchArgs& args) {
-  benchmarks::BenchConfig config;
+  scenarios::BenchConfig config;
   config.scenarios = split(args.scenarios, ',');
   config.dims = args.dims;
   for (const auto& s : split(args.sizes, ',')) config.sizes.push_back(parseInt(s, "--sizes"));
@@ -22,7 +22,7 @@ int runBench(const BenchArgs& args) {
   for (const auto& t : split(args.threads, ',')) config.threads.push_back(solvers::checkThreads(parseInt(t, "--threads"), "--threads"));
   config.reps = args.reps;
   config.params = args.params;
-  config = benchmarks::expandConfig(config);  // all names checked before any solve
+  config = scenarios::expandConfig(config);  // all names checked before any solve
 
   StagedOutputs outputs;
   std::ofstream file;
@@ -32,7 +32,7 @@ int runBench(const BenchArgs& args) {
     if (!file) throw IoError("cannot write '" + args.out + "'");
   }
   std::ostream& sink = args.out.empty() ? std::cout : file;
-  benchmarks::runBenchmarks(
+  scenarios::runBenchmarks(
       config,
       [&](const nlohmann::json& row) {
         sink << row.dump() << "\n";

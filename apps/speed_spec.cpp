@@ -3,7 +3,7 @@
 #include "cli_parse.hpp"
 #include "npy_io.hpp"
 
-#include "eikon/benchmarks/speed_fields.hpp"
+#include "eikon/engine/speed_fields.hpp"
 #include "eikon/error.hpp"
 
 #include <cmath>
@@ -44,7 +44,7 @@ SpeedField<N> makeSpeed(const std::string& spec, const engine::GridGeometry<N>& 
     const std::int64_t period = parseInt(f[1], "--speed checker period");
     if (period < 1) badSpec(spec, "has a period below 1; the period must be at least 1 cell");
     SpeedField<N> s{engine::DenseGrid<double, N>(geometry), std::nullopt};
-    benchmarks::fillChecker<N>(s.grid, period, parseDouble(f[2], "--speed checker low"),
+    engine::fillChecker<N>(s.grid, period, parseDouble(f[2], "--speed checker low"),
                                parseDouble(f[3], "--speed checker high"));
     return s;
   }
@@ -56,13 +56,13 @@ SpeedField<N> makeSpeed(const std::string& spec, const engine::GridGeometry<N>& 
     if (!(std::isfinite(lo) && std::isfinite(hi))) badSpec(spec, "needs finite LOW and HIGH");
     if (!(lo <= hi)) badSpec(spec, "has LOW above HIGH; LOW must not exceed HIGH");
     SpeedField<N> s{engine::DenseGrid<double, N>(geometry), std::nullopt};
-    benchmarks::fillRandom<N>(s.grid, lo, hi, static_cast<std::uint64_t>(seed));
+    engine::fillRandom<N>(s.grid, lo, hi, static_cast<std::uint64_t>(seed));
     return s;
   }
   if (kind == "sine") {
     expectFields(f, 1, spec, "sine");
     SpeedField<N> s{engine::DenseGrid<double, N>(geometry), std::nullopt};
-    benchmarks::fillSine<N>(s.grid);
+    engine::fillSine<N>(s.grid);
     return s;
   }
   if (kind == "walls") {
@@ -70,7 +70,7 @@ SpeedField<N> makeSpeed(const std::string& spec, const engine::GridGeometry<N>& 
     const std::int64_t walls = parseInt(f[1], "--speed walls count");
     SpeedField<N> s{engine::DenseGrid<double, N>(geometry, 1.0), std::nullopt};
     try {
-      benchmarks::addWalls<N>(s.grid, walls);
+      engine::addWalls<N>(s.grid, walls);
     } catch (const InvalidArgument& e) {
       badSpec(spec, e.what());
     }
@@ -84,7 +84,7 @@ SpeedField<N> makeSpeed(const std::string& spec, const engine::GridGeometry<N>& 
     } else {
       SpeedField<N> s{engine::DenseGrid<double, N>(geometry), std::nullopt};
       try {
-        benchmarks::fillMaze(s.grid, parseInt(f[1], "--speed maze corridor"),
+        engine::fillMaze(s.grid, parseInt(f[1], "--speed maze corridor"),
                              static_cast<std::uint64_t>(parseInt(f[2], "--speed maze seed")));
       } catch (const InvalidArgument& e) {
         badSpec(spec, e.what());

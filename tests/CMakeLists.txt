@@ -25,8 +25,8 @@ add_executable(eikon_tests
   solvers/test_races.cpp
   apps/test_cli_support.cpp
   apps/test_figure.cpp
-  benchmarks/test_scenarios.cpp)
-target_link_libraries(eikon_tests PRIVATE eikon::solvers eikon::fml eikon::benchmarks eikon_cli Catch2::Catch2)
+  scenarios/test_scenarios.cpp)
+target_link_libraries(eikon_tests PRIVATE eikon::solvers eikon::fml eikon::scenarios eikon_cli Catch2::Catch2)
 eikon_target_options(eikon_tests)
 catch_discover_tests(eikon_tests TEST_PREFIX "unit: ")
 

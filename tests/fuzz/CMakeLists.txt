@@ -20,9 +20,8 @@ pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio)
 set(_apps ${PROJECT_SOURCE_DIR}/apps)
 add_library(eikon_fuzz_parsers STATIC
   ${_apps}/cli_parse.cpp ${_apps}/npy_io.cpp ${_apps}/png_image.cpp ${_apps}/demo_io.cpp ${_apps}/speed_spec.cpp
-  ${_apps}/fml_io.cpp ${_apps}/figure.cpp ${_apps}/staged_outputs.cpp ${_apps}/input_file.cpp
-  ${PROJECT_SOURCE_DIR}/benchmarks/src/speed_fields.cpp)
-target_include_directories(eikon_fuzz_parsers PUBLIC ${_apps} ${PROJECT_SOURCE_DIR}/benchmarks/include)
+  ${_apps}/fml_io.cpp ${_apps}/figure.cpp ${_apps}/staged_outputs.cpp ${_apps}/input_file.cpp)
+target_include_directories(eikon_fuzz_parsers PUBLIC ${_apps})
 target_link_libraries(eikon_fuzz_parsers
   PUBLIC eikon::fml
   PRIVATE nlohmann_json::nlohmann_json PNG::PNG xtensor PkgConfig::MATIO)

@@ -1,6 +1,6 @@
-#include "eikon/benchmarks/runner.hpp"
-#include "eikon/benchmarks/scenario.hpp"
-#include "eikon/benchmarks/speed_fields.hpp"
+#include "eikon/scenarios/runner.hpp"
+#include "eikon/scenarios/scenario.hpp"
+#include "eikon/engine/speed_fields.hpp"
 #include "eikon/error.hpp"
 #include "eikon/solvers/solve.hpp"
 
@@ -15,7 +15,7 @@ namespace {
 
 template <int N>
 void checkScenario(const std::string& name, std::int64_t size) {
-  const auto s = benchmarks::makeScenario<N>(name, size);
+  const auto s = scenarios::makeScenario<N>(name, size);
   REQUIRE_FALSE(s.sources.empty());
   solvers::Problem<engine::DenseGrid<double, N>> p(s.speed);
   for (const auto& c : s.sources) p.addSource(c);  // inside the grid
@@ -26,8 +26,8 @@ void checkScenario(const std::string& name, std::int64_t size) {
 
 }  // namespace
 
-TEST_CASE("Every scenario builds a connected problem in each of its dimensions", "[benchmarks]") {
-  for (const auto& info : benchmarks::scenarioCatalogue()) {
+TEST_CASE("Every scenario builds a connected problem in each of its dimensions", "[scenarios]") {
+  for (const auto& info : scenarios::scenarioCatalogue()) {
     for (int dims : info.dims) {
       DYNAMIC_SECTION(info.name << " in " << dims << "-D") {
         if (dims == 2) checkScenario<2>(info.name, 64);
@@ -40,16 +40,16 @@ TEST_CASE("Every scenario builds a connected problem in each of its dimensions",
   checkScenario<2>("barriers:9", 64);
 }
 
-TEST_CASE("Scenario names, dimensions and sizes are checked", "[benchmarks][errors]") {
-  CHECK_THROWS_WITH(benchmarks::makeScenario<2>("nope", 64), Contains("unknown scenario 'nope'; known scenarios: empty"));
-  CHECK_THROWS_WITH(benchmarks::makeScenario<3>("maze", 64), Contains("'maze' is not defined in 3-D"));
-  CHECK_THROWS_WITH(benchmarks::makeScenario<2>("empty", 8), Contains("start at 16 cells"));
-  CHECK_THROWS_WITH(benchmarks::makeScenario<2>("barriers:12", 64), Contains("0 to 9"));
+TEST_CASE("Scenario names, dimensions and sizes are checked", "[scenarios][errors]") {
+  CHECK_THROWS_WITH(scenarios::makeScenario<2>("nope", 64), Contains("unknown scenario 'nope'; known scenarios: empty"));
+  CHECK_THROWS_WITH(scenarios::makeScenario<3>("maze", 64), Contains("'maze' is not defined in 3-D"));
+  CHECK_THROWS_WITH(scenarios::makeScenario<2>("empty", 8), Contains("start at 16 cells"));
+  CHECK_THROWS_WITH(scenarios::makeScenario<2>("barriers:12", 64), Contains("0 to 9"));
 }
 
-TEST_CASE("The maze is perfect: one free region, walls in between", "[benchmarks]") {
+TEST_CASE("The maze is perfect: one free region, walls in between", "[scenarios]") {
   engine::DenseGrid2d speed(engine::GridGeometry<2>({64, 64}));
-  benchmarks::fillMaze(speed, 2, 7);
+  engine::fillMaze(speed, 2, 7);
   std::int64_t free = 0;
   for (double v : speed.values()) free += v > 0;
   // 16x16 rooms of 2x2 cells joined by 255 passages of 2x2 cells (a spanning tree).
@@ -59,8 +59,8 @@ TEST_CASE("The maze is perfect: one free region, walls in between", "[benchmarks
   CHECK(solvers::solve(p, "fmm").report.status == solvers::SolveStatus::Converged);
 }
 
-TEST_CASE("The benchmark runner writes one row per combination with every field", "[benchmarks]") {
-  benchmarks::BenchConfig config;
+TEST_CASE("The benchmark runner writes one row per combination with every field", "[scenarios]") {
+  scenarios::BenchConfig config;
   config.scenarios = {"checker"};
   config.dims = 2;
   config.sizes = {32, 48};
@@ -69,7 +69,7 @@ TEST_CASE("The benchmark runner writes one row per combination with every field"
   config.reps = 1;
   std::vector<nlohmann::json> rows;
   std::vector<std::string> progress;
-  benchmarks::runBenchmarks(config, [&](const nlohmann::json& r) { rows.push_back(r); },
+  scenarios::runBenchmarks(config, [&](const nlohmann::json& r) { rows.push_back(r); },
                             [&](std::string_view line) { progress.emplace_back(line); });
   REQUIRE(rows.size() == 12);
   CHECK(progress.size() == 12);
@@ -92,22 +92,22 @@ TEST_CASE("The benchmark runner writes one row per combination with every field"
   CHECK(combos.size() == 12);
 }
 
-TEST_CASE("The runner checks its configuration before solving", "[benchmarks][errors]") {
-  benchmarks::BenchConfig config;
+TEST_CASE("The runner checks its configuration before solving", "[scenarios][errors]") {
+  scenarios::BenchConfig config;
   config.scenarios = {"empty"};
   config.sizes = {32};
   config.solvers = {"fmm", "nope"};
-  CHECK_THROWS_WITH(benchmarks::expandConfig(config), Contains("unknown solver 'nope'"));
+  CHECK_THROWS_WITH(scenarios::expandConfig(config), Contains("unknown solver 'nope'"));
   config.solvers = {"all"};
-  CHECK(benchmarks::expandConfig(config).solvers.size() == solvers::Registry::global().names().size());
+  CHECK(scenarios::expandConfig(config).solvers.size() == solvers::Registry::global().names().size());
   config.threads = {0};
-  CHECK_THROWS_WITH(benchmarks::expandConfig(config), Contains("at least 1"));
+  CHECK_THROWS_WITH(scenarios::expandConfig(config), Contains("at least 1"));
   config.threads = {1};
   config.sizes = {4};
-  CHECK_THROWS_WITH(benchmarks::expandConfig(config), Contains("start at 16"));
+  CHECK_THROWS_WITH(scenarios::expandConfig(config), Contains("start at 16"));
   config.sizes = {32};
   config.scenarios = {"all"};
   config.dims = 3;
-  const auto expanded = benchmarks::expandConfig(config);
+  const auto expanded = scenarios::expandConfig(config);
   CHECK(std::find(expanded.scenarios.begin(), expanded.scenarios.end(), "maze") == expanded.scenarios.end());
 }

@@ -9,7 +9,7 @@
 #include <string_view>
 #include <vector>
 
-namespace eikon::benchmarks {
+namespace eikon::scenarios {
 
 /// A scenario of the catalogue.
 struct ScenarioInfo {
@@ -43,4 +43,4 @@ extern template ScenarioInstance<2> makeScenario<2>(std::string_view, std::int64
 extern template ScenarioInstance<3> makeScenario<3>(std::string_view, std::int64_t);
 extern template ScenarioInstance<4> makeScenario<4>(std::string_view, std::int64_t);
 
-}  // namespace eikon::benchmarks
+}  // namespace eikon::scenarios

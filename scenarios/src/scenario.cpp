@@ -1,13 +1,13 @@
-#include "eikon/benchmarks/scenario.hpp"
+#include "eikon/scenarios/scenario.hpp"
 
-#include "eikon/benchmarks/speed_fields.hpp"
+#include "eikon/engine/speed_fields.hpp"
 #include "eikon/error.hpp"
 
 #include <algorithm>
 #include <charconv>
 #include <random>
 
-namespace eikon::benchmarks {
+namespace eikon::scenarios {
 
 namespace {
 
@@ -73,25 +73,25 @@ ScenarioInstance<N> makeScenario(std::string_view name, std::int64_t size) {
     s.sources.push_back(centre<N>(size));
     s.uniformSpeed = 1.0;
   } else if (base == "checker" || base == "checker100") {
-    fillChecker<N>(s.speed, std::max<std::int64_t>(1, size / 16), 1.0, base == "checker" ? 10.0 : 100.0);
+    engine::fillChecker<N>(s.speed, std::max<std::int64_t>(1, size / 16), 1.0, base == "checker" ? 10.0 : 100.0);
     s.sources.push_back(centre<N>(size));
   } else if (base == "random") {
-    fillRandom<N>(s.speed, 1.0, 10.0, 1);
+    engine::fillRandom<N>(s.speed, 1.0, 10.0, 1);
     s.sources.push_back(centre<N>(size));
   } else if (base == "sine") {
-    fillSine<N>(s.speed);
+    engine::fillSine<N>(s.speed);
     s.sources.push_back(centre<N>(size));
   } else if (base == "barriers") {
     const long k = splitName(name).second;
     const std::int64_t walls = k < 0 ? 5 : k;
-    addWalls<N>(s.speed, walls);
+    engine::addWalls<N>(s.speed, walls);
     engine::Coord<N> src = centre<N>(size);
     src[1] = std::max<std::int64_t>(0, size / (2 * (walls + 1)));
     s.sources.push_back(src);
   } else if (base == "maze") {
     if constexpr (N == 2) {
       const std::int64_t corridor = std::max<std::int64_t>(1, size / 32);
-      fillMaze(s.speed, corridor, 1);
+      engine::fillMaze(s.speed, corridor, 1);
       s.sources.push_back({corridor / 2, corridor / 2});
     }
   } else if (base == "multi") {
@@ -110,4 +110,4 @@ template ScenarioInstance<2> makeScenario<2>(std::string_view, std::int64_t);
 template ScenarioInstance<3> makeScenario<3>(std::string_view, std::int64_t);
 template ScenarioInstance<4> makeScenario<4>(std::string_view, std::int64_t);
 
-}  // namespace eikon::benchmarks
+}  // namespace eikon::scenarios

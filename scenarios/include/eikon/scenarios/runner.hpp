@@ -15,7 +15,7 @@
 #include <string_view>
 #include <vector>
 
-namespace eikon::benchmarks {
+namespace eikon::scenarios {
 
 struct BenchConfig {
   std::vector<std::string> scenarios;  ///< names, or "all"
@@ -55,4 +55,4 @@ BenchConfig expandConfig(BenchConfig config);
 void runBenchmarks(const BenchConfig& config, const std::function<void(const nlohmann::json&)>& row,
                    const std::function<void(std::string_view)>& progress);
 
-}  // namespace eikon::benchmarks
+}  // namespace eikon::scenarios

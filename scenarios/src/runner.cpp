@@ -1,6 +1,6 @@
-#include "eikon/benchmarks/runner.hpp"
+#include "eikon/scenarios/runner.hpp"
 
-#include "eikon/benchmarks/scenario.hpp"
+#include "eikon/scenarios/scenario.hpp"
 #include "eikon/error.hpp"
 #include "eikon/solvers/registry.hpp"
 #include "eikon/solvers/solve.hpp"
@@ -16,7 +16,7 @@
 #define EIKON_GIT_REVISION "unknown"
 #endif
 
-namespace eikon::benchmarks {
+namespace eikon::scenarios {
 
 namespace {
 
@@ -217,4 +217,4 @@ void runBenchmarks(const BenchConfig& input, const std::function<void(const nloh
   }
 }
 
-}  // namespace eikon::benchmarks
+}  // namespace eikon::scenarios

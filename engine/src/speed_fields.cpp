@@ -1,4 +1,4 @@
-#include "eikon/benchmarks/speed_fields.hpp"
+#include "eikon/engine/speed_fields.hpp"
 
 #include "eikon/error.hpp"
 
@@ -9,15 +9,15 @@
 #include <string>
 #include <vector>
 
-namespace eikon::benchmarks {
+namespace eikon::engine {
 
 namespace {
 
 // Visits every cell with its coordinates, without a division per cell.
 template <int N, class FnT>
-void forEachCell(const engine::GridGeometry<N>& g, FnT&& fn) {
-  engine::Coord<N> c{};
-  for (engine::Index i = 0; i < g.cellCount(); ++i) {
+void forEachCell(const GridGeometry<N>& g, FnT&& fn) {
+  Coord<N> c{};
+  for (Index i = 0; i < g.cellCount(); ++i) {
     fn(i, c);
     for (int a = N - 1; a >= 0; --a) {
       if (++c[a] < g.shape()[a]) break;
@@ -29,10 +29,10 @@ void forEachCell(const engine::GridGeometry<N>& g, FnT&& fn) {
 }  // namespace
 
 template <int N>
-void fillChecker(engine::DenseGrid<double, N>& speed, std::int64_t period, double low, double high) {
+void fillChecker(DenseGrid<double, N>& speed, std::int64_t period, double low, double high) {
   if (period < 1) throw InvalidArgument("checker period " + std::to_string(period) + " is below 1 cell");
   if (!std::isfinite(low) || !std::isfinite(high)) throw InvalidArgument("checker speeds must be finite");
-  forEachCell<N>(speed.geometry(), [&](engine::Index i, const engine::Coord<N>& c) {
+  forEachCell<N>(speed.geometry(), [&](Index i, const Coord<N>& c) {
     std::int64_t parity = 0;
     for (int a = 0; a < N; ++a) parity += c[a] / period;
     speed[i] = parity % 2 == 0 ? low : high;
@@ -40,7 +40,7 @@ void fillChecker(engine::DenseGrid<double, N>& speed, std::int64_t period, doubl
 }
 
 template <int N>
-void fillRandom(engine::DenseGrid<double, N>& speed, double low, double high, std::uint64_t seed) {
+void fillRandom(DenseGrid<double, N>& speed, double low, double high, std::uint64_t seed) {
   if (!(std::isfinite(low) && std::isfinite(high))) throw InvalidArgument("random speeds need finite bounds");
   if (!(low <= high)) throw InvalidArgument("random speeds need LOW <= HIGH");
   std::mt19937_64 rng(seed);
@@ -52,9 +52,9 @@ void fillRandom(engine::DenseGrid<double, N>& speed, double low, double high, st
 }
 
 template <int N>
-void fillSine(engine::DenseGrid<double, N>& speed) {
+void fillSine(DenseGrid<double, N>& speed) {
   const auto& shape = speed.geometry().shape();
-  forEachCell<N>(speed.geometry(), [&](engine::Index i, const engine::Coord<N>& c) {
+  forEachCell<N>(speed.geometry(), [&](Index i, const Coord<N>& c) {
     double p = 0.5;
     for (int a = 0; a < N; ++a) {
       p *= std::sin(2.0 * std::numbers::pi * static_cast<double>(c[a]) / static_cast<double>(shape[a]));
@@ -64,7 +64,7 @@ void fillSine(engine::DenseGrid<double, N>& speed) {
 }
 
 template <int N>
-void addWalls(engine::DenseGrid<double, N>& speed, std::int64_t walls) {
+void addWalls(DenseGrid<double, N>& speed, std::int64_t walls) {
   const auto& shape = speed.geometry().shape();
   const std::int64_t across = shape[1];
   const std::int64_t along = shape[0];
@@ -74,7 +74,7 @@ void addWalls(engine::DenseGrid<double, N>& speed, std::int64_t walls) {
                           " walls fit across axis 1 of this grid, not " + std::to_string(walls));
   }
   const std::int64_t gap = std::max<std::int64_t>(1, along / 8);
-  forEachCell<N>(speed.geometry(), [&](engine::Index i, const engine::Coord<N>& c) {
+  forEachCell<N>(speed.geometry(), [&](Index i, const Coord<N>& c) {
     for (std::int64_t w = 1; w <= walls; ++w) {
       if (c[1] != w * across / (walls + 1)) continue;
       const bool gapAtStart = w % 2 == 0;
@@ -84,14 +84,14 @@ void addWalls(engine::DenseGrid<double, N>& speed, std::int64_t walls) {
   });
 }
 
-void fillMaze(engine::DenseGrid<double, 2>& speed, std::int64_t corridor, std::uint64_t seed) {
+void fillMaze(DenseGrid<double, 2>& speed, std::int64_t corridor, std::uint64_t seed) {
   const auto& shape = speed.geometry().shape();
   if (corridor < 1) throw InvalidArgument("maze corridors must be at least 1 cell wide");
   // Rooms of corridor x corridor cells on a lattice of pitch 2 corridor; the
   // walls between them are knocked down along a random spanning tree. 2x2
   // rooms need 4 corridors a side: checked before 2 * corridor can overflow.
   if (corridor > std::min(shape[0], shape[1]) / 4) {
-    throw InvalidArgument("a " + engine::shapeString<2>(shape) + " grid holds fewer than 2x2 maze rooms of pitch 2x" +
+    throw InvalidArgument("a " + shapeString<2>(shape) + " grid holds fewer than 2x2 maze rooms of pitch 2x" +
                           std::to_string(corridor));
   }
   const std::int64_t pitch = 2 * corridor;
@@ -136,13 +136,13 @@ void fillMaze(engine::DenseGrid<double, 2>& speed, std::int64_t corridor, std::u
 }
 
 #define EIKON_SPEED_FIELDS(N)                                                                         \
-  template void fillChecker<N>(engine::DenseGrid<double, N>&, std::int64_t, double, double);          \
-  template void fillRandom<N>(engine::DenseGrid<double, N>&, double, double, std::uint64_t);          \
-  template void fillSine<N>(engine::DenseGrid<double, N>&);                                           \
-  template void addWalls<N>(engine::DenseGrid<double, N>&, std::int64_t);
+  template void fillChecker<N>(DenseGrid<double, N>&, std::int64_t, double, double);          \
+  template void fillRandom<N>(DenseGrid<double, N>&, double, double, std::uint64_t);          \
+  template void fillSine<N>(DenseGrid<double, N>&);                                           \
+  template void addWalls<N>(DenseGrid<double, N>&, std::int64_t);
 EIKON_SPEED_FIELDS(2)
 EIKON_SPEED_FIELDS(3)
 EIKON_SPEED_FIELDS(4)
 #undef EIKON_SPEED_FIELDS
 
-}  // namespace eikon::benchmarks
+}  // namespace eikon::engine
