@@ -5,6 +5,12 @@ add_executable(eikon_tests
   main.cpp
   engine/test_grid_geometry.cpp
   engine/test_dense_grid.cpp
+  engine/test_median.cpp
+  engine/test_stopwatch.cpp
+  engine/test_memory.cpp
+  engine/test_grid_convert.cpp
+  engine/test_with_dims.cpp
+  engine/test_field_error.cpp
   solvers/test_local_update.cpp
   solvers/test_param_set.cpp
   solvers/test_registry.cpp

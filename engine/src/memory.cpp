@@ -5,6 +5,7 @@
 #include "eikon/engine/large_page_allocator.hpp"
 
 #include <sys/mman.h>
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include <cstdlib>
@@ -44,6 +45,12 @@ std::size_t physicalMemoryBytes() {
   const long pageSize = ::sysconf(_SC_PAGE_SIZE);
   if (pages <= 0 || pageSize <= 0) return 0;
   return static_cast<std::size_t>(pages) * static_cast<std::size_t>(pageSize);
+}
+
+std::size_t peakRssBytes() {
+  rusage usage{};
+  if (::getrusage(RUSAGE_SELF, &usage) != 0 || usage.ru_maxrss < 0) return 0;
+  return static_cast<std::size_t>(usage.ru_maxrss) * 1024u;  // Linux reports KiB
 }
 
 std::string formatBytes(double bytes) {

@@ -10,6 +10,7 @@
 #include <new>
 #include <span>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 namespace eikon::engine {
@@ -88,5 +89,11 @@ using DenseGrid4d = DenseGrid<double, 4>;
 using DenseGrid2f = DenseGrid<float, 2>;
 using DenseGrid3f = DenseGrid<float, 3>;
 using DenseGrid4f = DenseGrid<float, 4>;
+
+/// @brief Whether @p GridT is a DenseGrid (of any value type and dimension).
+/// For code that takes a dense fast path or reports tiles only for tiled grids.
+/// solvers::isDenseGrid (march_access.hpp) has the same definition.
+template <class GridT>
+inline constexpr bool isDenseGrid = std::is_same_v<GridT, DenseGrid<typename GridT::value_type, GridT::dims>>;
 
 }  // namespace eikon::engine

@@ -19,6 +19,10 @@ std::size_t physicalMemoryBytes();
 /// physical memory elsewhere).
 std::size_t availableMemoryBytes();
 
+/// @brief The peak resident set size of this process so far, in bytes
+/// (getrusage's ru_maxrss; it only grows). 0 if the system does not report it.
+std::size_t peakRssBytes();
+
 /// Human-readable size, e.g. "1.50 GiB".
 std::string formatBytes(double bytes);
 
