@@ -81,4 +81,27 @@ std::vector<double> parseSpacing(std::string_view text, std::size_t dims) {
   return h;
 }
 
+solvers::ParamSet parseParams(const std::vector<std::string>& entries) {
+  solvers::ParamSet merged;
+  for (const auto& entry : entries) {
+    // ParamSet::parse checks the entry's form but keeps the last of repeated
+    // keys; its items are then merged one by one, so a repeat inside one entry
+    // is caught as well as one across entries.
+    if (solvers::ParamSet::parse(entry).empty()) continue;
+    for (const auto& item : split(entry, ',')) {
+      const solvers::ParamSet one = solvers::ParamSet::parse(item);
+      for (const auto& [key, value] : one.values()) {
+        if (merged.has(key)) {
+          std::string message = "--param '";
+          message.append(key).append("' is given twice (").append(key).append("=");
+          message.append(merged.values().find(key)->second).append(" and ").append(key).append("=").append(value);
+          throw InvalidArgument(message.append(")"));
+        }
+        merged.set(key, value);
+      }
+    }
+  }
+  return merged;
+}
+
 }  // namespace eikon::apps

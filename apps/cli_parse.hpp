@@ -1,6 +1,8 @@
 #pragma once
 // Parsing of the command line's small value syntaxes ("1001x1001", "3,4", "a:b:c").
 
+#include "eikon/solvers/param_set.hpp"
+
 #include <cstdint>
 #include <string>
 #include <string_view>
@@ -23,5 +25,13 @@ std::vector<std::int64_t> parseCell(std::string_view text, std::size_t dims, std
 
 /// "H" (every axis) or "H0,H1,...": @p dims spacings.
 std::vector<double> parseSpacing(std::string_view text, std::size_t dims);
+
+/// @brief The solver parameters of repeated `--param` flags, merged into one set.
+/// Each entry is "key=value[,key=value...]" (ParamSet::parse); an empty entry adds nothing.
+/// A key may be given once: a second value, in the same or another entry, is a
+/// mistake on the command line, not an override.
+/// @throw eikon::InvalidArgument on a malformed entry, or "--param 'KEY' is
+///        given twice (KEY=A and KEY=B)" for a repeated key.
+solvers::ParamSet parseParams(const std::vector<std::string>& entries);
 
 }  // namespace eikon::apps

@@ -306,3 +306,18 @@ TEST_CASE("A model directory's model.json is checked before it is used", "[apps]
                     Contains("field 'obstacles' must be true or false, not \"yes\""));
   std::filesystem::remove_all(scratchDir());
 }
+
+TEST_CASE("parseParams merges repeated --param entries and refuses a key given twice", "[apps][params]") {
+  const auto p = apps::parseParams({"order=2", " tolerance = 1e-9 ,block=4", ""});
+  CHECK(p.values().size() == 3);
+  CHECK(p.values().at("order") == "2");
+  CHECK(p.values().at("tolerance") == "1e-9");
+  CHECK(p.values().at("block") == "4");
+  CHECK(apps::parseParams({}).empty());
+  // Across entries and within one, naming the key and both values.
+  CHECK_THROWS_WITH(apps::parseParams({"order=1", "order=2"}),
+                    "--param 'order' is given twice (order=1 and order=2)");
+  CHECK_THROWS_WITH(apps::parseParams({"block=4,block=8"}), Contains("'block' is given twice"));
+  CHECK_THROWS_WITH(apps::parseParams({"order"}), Contains("is not of the form key=value"));
+  CHECK_THROWS_WITH(apps::parseParams({"order=1,,block=2"}), Contains("is not of the form key=value"));
+}
