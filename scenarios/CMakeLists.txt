@@ -5,7 +5,7 @@
 find_package(nlohmann_json 3 REQUIRED)
 
 eikon_add_library(scenarios
-  SOURCES src/scenario.cpp src/runner.cpp
+  SOURCES src/scenario.cpp src/runner.cpp src/report_json.cpp
   PUBLIC_LINK eikon::solvers nlohmann_json::nlohmann_json)
 execute_process(COMMAND git describe --always --dirty WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
   OUTPUT_VARIABLE _eikon_revision OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)

@@ -1,0 +1,18 @@
+#pragma once
+/// @file
+/// @brief The one JSON form of a SolveReport, shared by `eikon solve --json`
+/// and the benchmark rows, so that a field has one name wherever it is written.
+
+#include "eikon/solvers/solve_report.hpp"
+
+#include <nlohmann/json.hpp>
+
+namespace eikon::scenarios {
+
+/// @brief Every field of @p report under its JSON key: status, stop_reason
+/// (toString of the enums), accepted, unreachable, iterations, updates,
+/// seconds, peak_bytes, threads. Callers add their own fields beside them
+/// (a benchmark row replaces seconds with the median of its reps).
+nlohmann::json toJson(const solvers::SolveReport& report);
+
+}  // namespace eikon::scenarios
