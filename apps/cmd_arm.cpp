@@ -9,6 +9,7 @@
 
 #include "eikon/engine/memory.hpp"
 #include "eikon/engine/ranges.hpp"
+#include "eikon/engine/stopwatch.hpp"
 #include "eikon/solvers/eikonal_solver.hpp"
 #include "eikon/error.hpp"
 #include "eikon/fml/fml_model.hpp"
@@ -16,10 +17,7 @@
 #include "fml_io.hpp"
 
 #include <nlohmann/json.hpp>
-#include <sys/resource.h>
 
-#include <chrono>
-#include <type_traits>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -34,16 +32,6 @@ namespace {
 // reproduction or a planned path, and the command should end in minutes.
 constexpr std::int64_t maxArmStarts = 10000;
 constexpr std::int64_t maxArmDemos = 100;
-
-using Clock = std::chrono::steady_clock;
-
-double secondsSince(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
-
-std::size_t peakRss() {
-  rusage usage{};
-  ::getrusage(RUSAGE_SELF, &usage);
-  return static_cast<std::size_t>(usage.ru_maxrss) * 1024u;
-}
 
 // A reproducible sequence of collision-free start configurations.
 std::vector<PlanarArm::Joints> randomStarts(const PlanarArm& arm, int count, double margin) {
@@ -69,7 +57,7 @@ void drawArm(Figure& fig, const PlanarArm& arm, const PlanarArm::Joints& q, Rgb 
 template <class GridT>
 int armIn(const ArmArgs& args) {
   using Model = fml::FmlModel<4, GridT>;
-  constexpr bool tiled = !std::is_same_v<GridT, engine::DenseGrid4d>;
+  constexpr bool tiled = !engine::isDenseGrid<GridT>;
   engine::requireInRange(args.grid, 8, 256, "--grid (cells per joint)");
   engine::requireInRange(args.starts, 1, maxArmStarts, "--starts");
   engine::requireInRange(args.demos, 1, maxArmDemos, "--demos");
@@ -81,7 +69,7 @@ int armIn(const ArmArgs& args) {
     outputs.ensureDirectory(args.out);
     picture = outputs.stage(args.out + "/arm.png");
   }
-  const auto t0 = Clock::now();
+  const engine::Stopwatch total;
   const ArmScene scene = makeArmScene(args.demos, 3);
   const PlanarArm& arm = scene.arm;
   const auto lo = PlanarArm::lower(), hi = PlanarArm::upper();
@@ -93,7 +81,7 @@ int armIn(const ArmArgs& args) {
 
   // Joint-space obstacles: configurations whose links come near a disc. The
   // margin makes the grid's obstacle set cover the true one between cell centres.
-  const auto tObstacles = Clock::now();
+  const engine::Stopwatch obstacleWatch;
   double hmax = 0;
   for (double h : spacing) hmax = std::max(hmax, h);
   const double margin = 0.5 * hmax * (0.35 + 0.3 + 0.2 + 0.15);  // a half-cell joint error moves a link at most this
@@ -108,7 +96,7 @@ int armIn(const ArmArgs& args) {
       ++occupied;
     }
   }
-  const double obstacleSeconds = secondsSince(tObstacles);
+  const double obstacleSeconds = obstacleWatch.seconds();
 
   fml::LearnOptions o;
   o.aoi = args.aoi;
@@ -133,7 +121,7 @@ int armIn(const ArmArgs& args) {
     }
     starts.push_back(q);
   }
-  const auto tReproduce = Clock::now();
+  const engine::Stopwatch reproduceWatch;
   std::vector<fml::Reproduction<4>> paths;
   double touched = 0.0;  // per-query mode: mean fraction of tiles (cells, dense) a query's wave touched
   for (const auto& q : starts) {
@@ -145,7 +133,7 @@ int armIn(const ArmArgs& args) {
       paths.push_back(model.reproduce(q));
     }
   }
-  const double reproduceSeconds = secondsSince(tReproduce);
+  const double reproduceSeconds = reproduceWatch.seconds();
   int reached = 0, collisionFree = 0;
   for (const auto& r : paths) {
     reached += r.reached() ? 1 : 0;
@@ -157,7 +145,7 @@ int armIn(const ArmArgs& args) {
     }
     collisionFree += free ? 1 : 0;
   }
-  const double totalSeconds = secondsSince(t0);
+  const double totalSeconds = total.seconds();
 
   if (!args.out.empty()) {
 
@@ -214,7 +202,7 @@ int armIn(const ArmArgs& args) {
                         {"collision_free", collisionFree},
                         {"reproduce_seconds", reproduceSeconds},
                         {"total_seconds", totalSeconds},
-                        {"rss_peak_bytes", peakRss()}};
+                        {"rss_peak_bytes", engine::peakRssBytes()}};
     addTileCounts(j, model);
     std::cout << j.dump() << "\n";
   } else {
@@ -234,7 +222,7 @@ int armIn(const ArmArgs& args) {
     for (std::size_t k = 0; k < paths.size(); ++k) {
       if (!paths[k].reached()) std::printf("              start %zu: %s\n", k, std::string(fml::toString(paths[k].status)).c_str());
     }
-    std::printf("  total       %.2f s, peak memory %s\n", totalSeconds, engine::formatBytes(static_cast<double>(peakRss())).c_str());
+    std::printf("  total       %.2f s, peak memory %s\n", totalSeconds, engine::formatBytes(static_cast<double>(engine::peakRssBytes())).c_str());
     if (!args.out.empty()) std::printf("wrote %s/arm.png\n", args.out.c_str());
   }
   return reached == args.starts && collisionFree == args.starts ? 0 : 1;

@@ -21,7 +21,7 @@ int runBench(const BenchArgs& args) {
   config.threads.clear();
   for (const auto& t : split(args.threads, ',')) config.threads.push_back(solvers::checkThreads(parseInt(t, "--threads"), "--threads"));
   config.reps = args.reps;
-  config.params = args.params;
+  config.params = parseParams(args.params);
   config = scenarios::expandConfig(config);  // all names checked before any solve
 
   StagedOutputs outputs;

@@ -8,8 +8,11 @@
 #include "png_image.hpp"
 #include "staged_outputs.hpp"
 
+#include "eikon/engine/grid_convert.hpp"
 #include "eikon/engine/memory.hpp"
 #include "eikon/engine/ranges.hpp"
+#include "eikon/engine/stopwatch.hpp"
+#include "eikon/engine/with_dims.hpp"
 #include "eikon/error.hpp"
 #include "eikon/fml/fm2.hpp"
 #include "eikon/fml/synthetic.hpp"
@@ -17,8 +20,6 @@
 
 #include <nlohmann/json.hpp>
 
-#include <chrono>
-#include <type_traits>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -27,27 +28,14 @@ namespace eikon::apps {
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
 // Starts per reproduce call: each runs a descent (and, on a model without the
 // full T, a wave of its own); far above any data set's demonstrations.
 constexpr std::size_t maxStarts = 100000;
-
-double secondsSince(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
 fml::FirstWave parseFirstWave(const std::string& s) {
   if (s == "solver") return fml::FirstWave::Solver;
   if (s == "exact") return fml::FirstWave::Exact;
   throw InvalidArgument("--first-wave must be 'solver' or 'exact', got '" + s + "'");
-}
-
-solvers::ParamSet joinParams(const std::vector<std::string>& params) {
-  std::string text;
-  for (const auto& p : params) {
-    if (!text.empty()) text += ',';
-    text += p;
-  }
-  return solvers::ParamSet::parse(text);
 }
 
 ObstacleArgs obstacleArgs(const ObstacleOptions& o) { return ObstacleArgs{o.file, o.boxes, o.balls}; }
@@ -92,7 +80,7 @@ fml::WorkspaceSpec<N> workspaceSpec(const std::string& grid, std::optional<doubl
 
 template <int N, class GridT = engine::DenseGrid<double, N>>
 int learnImpl(const LearnArgs& args, const DemoSet& set) {
-  constexpr bool tiled = !std::is_same_v<GridT, engine::DenseGrid<double, N>>;
+  constexpr bool tiled = !engine::isDenseGrid<GridT>;
   using Model = fml::FmlModel<N, GridT>;
   // The output is checked before the work: a directory that is not a model
   // (nor empty) is refused, and the new model is built beside it.
@@ -115,7 +103,7 @@ int learnImpl(const LearnArgs& args, const DemoSet& set) {
   }
   o.variant = args.variant == "authors" ? fml::Variant::Authors : fml::Variant::Paper;
   o.solver = args.solver;
-  o.solverParams = joinParams(args.params);
+  o.solverParams = parseParams(args.params);
   o.solveOptions.threads = solvers::checkThreads(args.threads, "--threads");
   o.obstacleDistance = args.obstacles.distance.value_or(0.0);
   // The whole job before any grid: the learn, and the copies written out.
@@ -125,12 +113,7 @@ int learnImpl(const LearnArgs& args, const DemoSet& set) {
                               " grid (masks, F_demo, F, T, the waves' scratch and the model's files)");
   std::optional<typename Model::Mask> obstacles;
   if (args.obstacles.any()) {
-    const auto dense = obstacleMask<N>(obstacleArgs(args.obstacles), g);
-    typename Model::Mask m(g, 0);
-    for (engine::Index i = 0; i < dense.size(); ++i) {
-      if (dense[i]) m.set(m.layout().indexOf(dense.layout().cellOf(i)), 1);
-    }
-    obstacles = std::move(m);
+    obstacles = engine::convertGrid<typename Model::Mask>(obstacleMask<N>(obstacleArgs(args.obstacles), g), 0);
   }
   const Model model = Model::learn(experience, g, o, obstacles ? &*obstacles : nullptr);
   std::optional<fml::SpeedProfile<N>> speed;
@@ -184,10 +167,12 @@ int reproduceImpl(const ReproduceArgs& args) {
   Model& model = stored.model;
   if (args.obstacles.any()) {
     const auto dense = obstacleMask<N>(obstacleArgs(args.obstacles), model.geometry());
-    typename Model::Mask mask(model.geometry(), 0);
-    for (engine::Index i = 0; i < dense.size(); ++i) {
-      const engine::Index j = mask.layout().indexOf(dense.layout().cellOf(i));
-      if (dense[i] || (model.obstacles() && model.obstacles()->get(j))) mask.set(j, 1);
+    auto mask = engine::convertGrid<typename Model::Mask>(dense, 0);
+    // The new obstacles join those the model already has.
+    if (const auto& old = model.obstacles()) {
+      mask.layout().forEachIndex([&](engine::Index j) {
+        if (old->get(j)) mask.set(j, 1);
+      });
     }
     fml::LearnOptions o = model.options();
     if (args.obstacles.distance) o.obstacleDistance = *args.obstacles.distance;
@@ -221,10 +206,10 @@ int reproduceImpl(const ReproduceArgs& args) {
     throw InvalidArgument("--dt needs a learned speed: the model's demonstrations had no time stamps, or the model "
                           "is tiled (its speed is not stored)");
   }
-  const auto t0 = Clock::now();
+  const engine::Stopwatch watch;
   std::vector<fml::Reproduction<N>> results;
   for (const auto& s : starts) results.push_back(model.reproduce(s));
-  const double seconds = secondsSince(t0);
+  const double seconds = watch.seconds();
 
   std::vector<std::vector<std::vector<double>>> paths;
   std::vector<std::vector<double>> times;
@@ -281,37 +266,17 @@ int reproduceImpl(const ReproduceArgs& args) {
 int runLearn(const LearnArgs& args) {
   if (args.demos.empty()) throw InvalidArgument("--demos FILE is required");
   const DemoSet set = readDemos(args.demos);
-  if (args.tiled) {
-    switch (set.dims) {
-      case 2: return learnImpl<2, engine::TiledGrid2d>(args, set);
-      case 3: return learnImpl<3, engine::TiledGrid3d>(args, set);
-      case 4: return learnImpl<4, engine::TiledGrid4d>(args, set);
-      default: break;
-    }
-  }
-  switch (set.dims) {
-    case 2: return learnImpl<2>(args, set);
-    case 3: return learnImpl<3>(args, set);
-    case 4: return learnImpl<4>(args, set);
-    default: throw InvalidArgument(args.demos + ": " + std::to_string(set.dims) + "-D demonstrations; eikon learns in 2 to 4");
-  }
+  return engine::withDims(set.dims, args.demos, [&]<int N>() {
+    return args.tiled ? learnImpl<N, engine::TiledGrid<double, N>>(args, set) : learnImpl<N>(args, set);
+  });
 }
 
 int runReproduce(const ReproduceArgs& args) {
   if (args.model.empty()) throw InvalidArgument("--model DIR is required");
-  const int dims = modelDims(args.model);
-  if (modelTiled(args.model)) {
-    switch (dims) {
-      case 2: return reproduceImpl<2, engine::TiledGrid2d>(args);
-      case 3: return reproduceImpl<3, engine::TiledGrid3d>(args);
-      default: return reproduceImpl<4, engine::TiledGrid4d>(args);
-    }
-  }
-  switch (dims) {
-    case 2: return reproduceImpl<2>(args);
-    case 3: return reproduceImpl<3>(args);
-    default: return reproduceImpl<4>(args);
-  }
+  const bool tiled = modelTiled(args.model);
+  return engine::withDims(modelDims(args.model), args.model, [&]<int N>() {
+    return tiled ? reproduceImpl<N, engine::TiledGrid<double, N>>(args) : reproduceImpl<N>(args);
+  });
 }
 
 int runPlan(const PlanArgs& args) {
@@ -387,14 +352,14 @@ int runFmlDemo(const std::string& outDir) {
   outputs.ensureDirectory(outDir);
   std::vector<std::vector<engine::WorldPoint<2>>> paths;
   std::size_t reached = 0, total = 0;
-  const auto t0 = Clock::now();
+  const engine::Stopwatch watch;
   for (const auto& d : experience.demonstrations()) {
     const auto r = model.reproduce(d.points.front());
     reached += r.reached() ? 1 : 0;
     ++total;
     paths.push_back(r.path);
   }
-  const double reproduceSeconds = secondsSince(t0) / static_cast<double>(total);
+  const double reproduceSeconds = watch.seconds() / static_cast<double>(total);
   fmlFigure(model, &experience, paths).save(outputs.stage(outDir + "/fml.png"));
   model.setObstacles(disc);
   paths.clear();

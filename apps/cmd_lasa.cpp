@@ -7,7 +7,9 @@
 #include "fml_io.hpp"
 #include "staged_outputs.hpp"
 
+#include "eikon/engine/median.hpp"
 #include "eikon/engine/ranges.hpp"
+#include "eikon/engine/stopwatch.hpp"
 #include "eikon/error.hpp"
 #include "eikon/fml/metrics.hpp"
 #include "eikon/fml/workspace.hpp"
@@ -15,7 +17,6 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -27,14 +28,7 @@ namespace eikon::apps {
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
-double median(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
+using engine::median;
 
 double mean(const std::vector<double>& v) {
   double s = 0;
@@ -122,9 +116,9 @@ int runLasa(const LasaArgs& args) {
       std::vector<double> times;
       fml::Reproduction<2> rep;
       for (int r = 0; r < args.reps; ++r) {
-        const auto t0 = Clock::now();
+        const engine::Stopwatch watch;
         rep = model->reproduce(demo.front());
-        times.push_back(std::chrono::duration<double>(Clock::now() - t0).count());
+        times.push_back(watch.seconds());
       }
       const double seconds = median(times);
       reproduceTimes.push_back(seconds);

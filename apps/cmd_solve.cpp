@@ -5,14 +5,16 @@
 #include "speed_spec.hpp"
 #include "staged_outputs.hpp"
 
-#include "eikon/engine/tiled_grid.hpp"
-#include "eikon/error.hpp"
+#include "eikon/engine/field_error.hpp"
+#include "eikon/engine/grid_convert.hpp"
 #include "eikon/engine/memory.hpp"
+#include "eikon/engine/with_dims.hpp"
+#include "eikon/error.hpp"
+#include "eikon/scenarios/report_json.hpp"
 #include "eikon/solvers/solve.hpp"
 #include "eikon/solvers/registry.hpp"
 
 #include <nlohmann/json.hpp>
-#include <sys/resource.h>
 
 #include <algorithm>
 #include <cmath>
@@ -25,12 +27,6 @@ namespace eikon::apps {
 
 namespace {
 
-std::size_t peakRssBytes() {
-  rusage usage{};
-  ::getrusage(RUSAGE_SELF, &usage);
-  return static_cast<std::size_t>(usage.ru_maxrss) * 1024u;
-}
-
 template <int N>
 engine::Coord<N> toCoord(const std::vector<std::int64_t>& v) {
   engine::Coord<N> c;
@@ -38,35 +34,12 @@ engine::Coord<N> toCoord(const std::vector<std::int64_t>& v) {
   return c;
 }
 
-struct ErrorStats {
-  double maxErr = 0.0;
-  double meanErr = 0.0;
-};
-
-// Error against T(x) = min_s (value_s + |x - x_s| / F), the exact solution for
-// uniform speed F, over every cell the solve reached.
+// Error against the exact solution for uniform speed, over the cells the solve reached.
 template <int N, class GridT>
-ErrorStats exactError(const GridT& arrival, const solvers::Problem<GridT>& p, double speed) {
-  const auto& layout = arrival.layout();
-  std::vector<engine::WorldPoint<N>> at;
-  for (const auto& s : p.sources()) at.push_back(layout.geometry().worldOf(layout.cellOf(s.index)));
-  ErrorStats e;
-  std::int64_t counted = 0;
-  layout.forEachIndex([&](engine::Index i) {
-    const double t = arrival.get(i);
-    if (!std::isfinite(t)) return;
-    const engine::WorldPoint<N> x = layout.geometry().worldOf(layout.cellOf(i));
-    double exact = std::numeric_limits<double>::infinity();
-    for (std::size_t k = 0; k < at.size(); ++k) {
-      exact = std::min(exact, p.sources()[k].value + (x - at[k]).norm() / speed);
-    }
-    const double err = std::abs(t - exact);
-    e.maxErr = std::max(e.maxErr, err);
-    e.meanErr += err;
-    ++counted;
-  });
-  if (counted > 0) e.meanErr /= static_cast<double>(counted);
-  return e;
+engine::FieldError exactError(const GridT& arrival, const solvers::Problem<GridT>& p, double speed) {
+  std::vector<engine::DistanceSource<N>> at;
+  for (const auto& s : p.sources()) at.push_back({arrival.layout().cellOf(s.index), s.value});
+  return engine::exactDistanceError(arrival, std::span<const engine::DistanceSource<N>>(at), speed);
 }
 
 // The 2-D slice through axes 0 and 1 at @p through (the other coordinates fixed).
@@ -89,25 +62,13 @@ void writeSlicePng(const std::string& path, const GridT& arrival, const GridT& s
   writePng(path, renderArrival(t, f, rows, cols));
 }
 
-// Values in C order over the grid's cells (the .npy layout), whatever the grid's index scheme.
-template <int N, class GridT>
-std::vector<double> denseValues(const GridT& grid) {
-  const engine::DenseLayout<N> dense(grid.geometry());
-  std::vector<double> out(static_cast<std::size_t>(dense.indexSpace()));
-  for (engine::Index i = 0; i < dense.indexSpace(); ++i) out[static_cast<std::size_t>(i)] = grid.get(grid.layout().indexOf(dense.cellOf(i)));
-  return out;
-}
-
 template <int N, class GridT>
 GridT speedGrid(SpeedField<N>&& field) {
-  if constexpr (std::is_same_v<GridT, engine::DenseGrid<double, N>>) {
+  if constexpr (engine::isDenseGrid<GridT>) {
     return std::move(field.grid);
   } else {
     // Tiles hold only what differs from the first cell's speed (all of a uniform field).
-    GridT tiled(field.grid.geometry(), field.grid[0]);
-    const auto& dense = field.grid.layout();
-    for (engine::Index i = 0; i < dense.indexSpace(); ++i) tiled.set(dense.cellOf(i), field.grid[i]);
-    return tiled;
+    return engine::toTiled(field.grid);
   }
 }
 
@@ -121,11 +82,7 @@ int solveIn(const SolveArgs& args, const std::vector<std::int64_t>& shapeVec) {
   const engine::GridGeometry<N> geometry(toCoord<N>(shapeVec), spacing);
 
   // Cheap checks first, so that bad input fails before large allocations.
-  solvers::ParamSet params;
-  for (const auto& text : args.params) {
-    const solvers::ParamSet parsed = solvers::ParamSet::parse(text);
-    for (const auto& [k, v] : parsed.values()) params.set(k, v);
-  }
+  solvers::ParamSet params = parseParams(args.params);
   const auto info = solvers::Registry::global().info(args.solver);
   if (args.order != 0) {
     if (args.order < 1 || args.order > info.traits.order) {
@@ -164,7 +121,7 @@ int solveIn(const SolveArgs& args, const std::vector<std::int64_t>& shapeVec) {
   if (!args.outDir.empty()) outputs.ensureDirectory(args.outDir);
   const std::string npyPath = args.out.empty() ? std::string() : outputs.stage(args.out);
   const std::string pngPath = args.png.empty() ? std::string() : outputs.stage(args.png);
-  constexpr bool tiled = !std::is_same_v<Grid, engine::DenseGrid<double, N>>;
+  constexpr bool tiled = !engine::isDenseGrid<Grid>;
   const double cells = static_cast<double>(geometry.cellCount());
   // The speed is generated dense (a tiled run converts it), and .npy output copies the field.
   const double extra = (tiled ? 16.0 : 0.0) * cells + (args.out.empty() ? 0.0 : 8.0 * cells);
@@ -184,10 +141,10 @@ int solveIn(const SolveArgs& args, const std::vector<std::int64_t>& shapeVec) {
   options.threads = args.threads;
   const solvers::SolveReport report = solver->solve(problem, arrival, options);
 
-  std::optional<ErrorStats> err;
+  std::optional<engine::FieldError> err;
   if (uniformSpeed && !problem.sources().empty()) err = exactError<N>(arrival, problem, *uniformSpeed);
 
-  if (!args.out.empty()) writeNpy(npyPath, shapeVec, denseValues<N>(arrival).data());
+  if (!args.out.empty()) writeNpy(npyPath, shapeVec, engine::toDense(arrival).data());
   if (!args.png.empty()) {
     engine::Coord<N> through{};
     for (int a = 0; a < N; ++a) through[a] = geometry.shape()[a] / 2;
@@ -198,25 +155,17 @@ int solveIn(const SolveArgs& args, const std::vector<std::int64_t>& shapeVec) {
 
   const int order = static_cast<int>(params.getInt("order", 1, 1, 9));
   if (args.json) {
-    nlohmann::json j = {{"solver", info.name},
-                        {"dims", N},
-                        {"grid", shapeVec},
-                        {"spacing", spacing},
-                        {"cells", geometry.cellCount()},
-                        {"threads", report.threads},
-                        {"order", order},
-                        {"speed", args.speed},
-                        {"status", solvers::toString(report.status)},
-                        {"stop_reason", solvers::toString(report.stopReason)},
-                        {"accepted", report.acceptedCells},
-                        {"unreachable", report.unreachableCells},
-                        {"iterations", report.iterations},
-                        {"updates", report.updates},
-                        {"seconds", report.seconds},
-                        {"peak_bytes", report.peakBytes},
-                        {"grid_bytes", speed.bytes() + arrival.bytes()},
-                        {"rss_peak_bytes", peakRssBytes()}};
-    if constexpr (!std::is_same_v<Grid, engine::DenseGrid<double, N>>) {
+    nlohmann::json j = scenarios::toJson(report);
+    j.update({{"solver", info.name},
+              {"dims", N},
+              {"grid", shapeVec},
+              {"spacing", spacing},
+              {"cells", geometry.cellCount()},
+              {"order", order},
+              {"speed", args.speed},
+              {"grid_bytes", speed.bytes() + arrival.bytes()},
+              {"rss_peak_bytes", engine::peakRssBytes()}});
+    if constexpr (tiled) {
       j["tiled"] = true;
       j["allocated_tiles"] = arrival.allocatedTiles();
       j["total_tiles"] = arrival.tileCount();
@@ -251,18 +200,10 @@ int solveIn(const SolveArgs& args, const std::vector<std::int64_t>& shapeVec) {
 int runSolve(const SolveArgs& args) {
   if (args.grid.empty()) throw InvalidArgument("--grid is required, e.g. --grid 1001x1001");
   const auto shape = parseShape(args.grid);
-  if (args.tiled) {
-    switch (shape.size()) {
-      case 2: return solveIn<2, engine::TiledGrid2d>(args, shape);
-      case 3: return solveIn<3, engine::TiledGrid3d>(args, shape);
-      default: return solveIn<4, engine::TiledGrid4d>(args, shape);
-    }
-  }
-  switch (shape.size()) {
-    case 2: return solveIn<2, engine::DenseGrid2d>(args, shape);
-    case 3: return solveIn<3, engine::DenseGrid3d>(args, shape);
-    default: return solveIn<4, engine::DenseGrid4d>(args, shape);
-  }
+  return engine::withDims(static_cast<std::int64_t>(shape.size()), "--grid " + args.grid, [&]<int N>() {
+    return args.tiled ? solveIn<N, engine::TiledGrid<double, N>>(args, shape)
+                      : solveIn<N, engine::DenseGrid<double, N>>(args, shape);
+  });
 }
 
 int runDemo(const std::string& outDir) {

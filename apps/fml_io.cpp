@@ -6,6 +6,7 @@
 #include "png_image.hpp"
 #include "staged_outputs.hpp"
 
+#include "eikon/engine/grid_convert.hpp"
 #include "eikon/engine/ranges.hpp"
 #include "eikon/error.hpp"
 #include "eikon/solvers/registry.hpp"
@@ -45,7 +46,7 @@ std::vector<std::int64_t> npyShape(const engine::GridGeometry<N>& g) {
 }
 
 template <class GridT>
-constexpr bool isTiled = !std::is_same_v<GridT, engine::DenseGrid<typename GridT::value_type, GridT::dims>>;
+constexpr bool isTiled = !engine::isDenseGrid<GridT>;
 
 // A field on disk: NAME.npy (the grid's shape) for dense grids; for tiled
 // grids the allocated tiles only, NAME.tiles.npy (tiles x cells-per-tile, in
@@ -475,12 +476,8 @@ StoredModel<GridT> loadModel(const std::string& dir) {
 // Values in C order over the grid's cells, whatever the grid's index scheme.
 template <class GridT>
 std::vector<double> cOrder(const GridT& grid) {
-  const engine::DenseLayout<GridT::dims> dense(grid.geometry());
-  std::vector<double> out(static_cast<std::size_t>(dense.indexSpace()));
-  for (engine::Index i = 0; i < dense.indexSpace(); ++i) {
-    out[static_cast<std::size_t>(i)] = static_cast<double>(grid.get(grid.layout().indexOf(dense.cellOf(i))));
-  }
-  return out;
+  const auto dense = engine::convertGrid<engine::DenseGrid<double, GridT::dims>>(grid);
+  return std::vector<double>(dense.values().begin(), dense.values().end());
 }
 
 template <class GridT>

@@ -68,7 +68,7 @@ Figure fmlFigure(const fml::FmlModel<2, GridT>& model, const fml::Experience<2>*
 template <class JsonT, class ModelT>
 void addTileCounts(JsonT& j, const ModelT& model) {
   using Grid = typename ModelT::Grid;
-  if constexpr (!std::is_same_v<Grid, engine::DenseGrid<typename Grid::value_type, Grid::dims>>) {
+  if constexpr (!engine::isDenseGrid<Grid>) {
     j["f_allocated_tiles"] = model.velocity().allocatedTiles();
     j["t_allocated_tiles"] = model.arrival().allocatedTiles();
     j["total_tiles"] = model.velocity().tileCount();

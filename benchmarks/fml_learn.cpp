@@ -3,27 +3,21 @@
 // demonstrations (5 x 1000 samples, like a LASA shape). Medians of many reps.
 //   fml_learn [reps] [solver ...]
 #include "eikon/engine/distance_transform.hpp"
+#include "eikon/engine/median.hpp"
+#include "eikon/engine/stopwatch.hpp"
 #include "eikon/fml/fml_model.hpp"
 #include "eikon/fml/rasterise.hpp"
 #include "eikon/fml/synthetic.hpp"
 #include "eikon/fml/workspace.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
 #include <string>
 #include <vector>
 
 using namespace eikon;
 
-namespace {
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
-}
-
-}  // namespace
+using engine::median;
 
 int main(int argc, char** argv) {
   const int reps = argc > 1 ? std::stoi(argv[1]) : 51;
@@ -61,9 +55,9 @@ int main(int argc, char** argv) {
   const auto cells = fml::rasteriseDemonstrations(experience, g);
   std::vector<double> edt;
   for (int k = 0; k < reps; ++k) {
-    const auto t0 = std::chrono::steady_clock::now();
+    const engine::Stopwatch watch;
     const auto dist = engine::distanceToMask(cells);
-    edt.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    edt.push_back(watch.seconds());
     if (dist[0] < 0) return 1;
   }
   std::printf("distance transform of %lld cells: %.3f ms\n", static_cast<long long>(g.cellCount()), median(edt) * 1e3);

@@ -5,6 +5,7 @@
 //
 //   fmm_heaps [reps=5] [scale=1]   (scale 0.5 halves every extent)
 
+#include "eikon/engine/median.hpp"
 #include "eikon/solvers/solve.hpp"
 
 #include <algorithm>
@@ -19,10 +20,7 @@ using namespace eikon;
 
 namespace {
 
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
-}
+using engine::median;
 
 template <int N>
 void runScenario(const std::string& scenario, engine::Coord<N> shape, bool randomSpeed, int reps,

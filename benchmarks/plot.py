@@ -30,9 +30,14 @@ def load(paths):
                 if not line:
                     continue
                 try:
-                    rows.append(json.loads(line))
+                    row = json.loads(line)
                 except json.JSONDecodeError as e:
                     sys.exit(f"plot.py: {path}:{n}: not JSON ({e})")
+                # Rows written before the SolveReport had one JSON form (results/full.jsonl)
+                # call the report's iterations "sweeps".
+                if "iterations" not in row and "sweeps" in row:
+                    row["iterations"] = row.pop("sweeps")
+                rows.append(row)
     if not rows:
         sys.exit("plot.py: no rows in the input")
     return rows
@@ -136,8 +141,8 @@ def main():
     written.append("error_vs_time.png")
 
     # A table: per (scenario, dims, largest size), each solver's best time and speed-up.
-    lines = ["| scenario | dims | grid | solver | seconds (1 thread) | seconds (best) | speed-up | max_err |",
-             "| --- | --- | --- | --- | --- | --- | --- | --- |"]
+    lines = ["| scenario | dims | grid | solver | seconds (1 thread) | seconds (best) | speed-up | max_err | iterations |",
+             "| --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
     for (scenario, dims), rs in sorted(groups.items()):
         largest = max(r["cells"] for r in rs)
         at = [r for r in rs if r["cells"] == largest]
@@ -147,11 +152,10 @@ def main():
             best = min(s, key=lambda r: r["seconds"])
             speedup = f"{one[0] / best['seconds']:.2f}" if one else ""
             err = best.get("max_err")
+            err = "" if err is None else f"{err:.3g}"
             lines.append(f"| {scenario} | {dims} | {'x'.join(map(str, best['grid']))} | {solver} | "
-                         f"{one[0]:.4f} | {best['seconds']:.4f} | {speedup} | "
-                         f"{'' if err is None else f'{err:.3g}'} |" if one else
-                         f"| {scenario} | {dims} | {'x'.join(map(str, best['grid']))} | {solver} | | "
-                         f"{best['seconds']:.4f} | | {'' if err is None else f'{err:.3g}'} |")
+                         f"{f'{one[0]:.4f}' if one else ''} | {best['seconds']:.4f} | {speedup} | {err} | "
+                         f"{best.get('iterations', '')} |")
     with open(os.path.join(args.out, "summary.md"), "w") as f:
         f.write("\n".join(lines) + "\n")
     written.append("summary.md")

@@ -3,6 +3,7 @@
 // first touched inside it) and the steady state of repeated solves with one
 // solver and one arrival grid (a planner's loop), medians of interleaved reps.
 //   tiled_overhead [reps] [size2d] [size4d] [size3d]
+#include "eikon/engine/median.hpp"
 #include "eikon/engine/tiled_grid.hpp"
 #include "eikon/solvers/registry.hpp"
 
@@ -16,10 +17,7 @@ using namespace eikon;
 
 namespace {
 
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
-}
+using engine::median;
 
 template <class GridT>
 struct Run {

@@ -134,7 +134,7 @@ eikon_cli_test("solve stops at a target"
   STDOUT_REGEX "\"status\":\"stopped_early\".*\"stop_reason\":\"target_reached\"")
 eikon_cli_test("bench smoke: one row with every field"
   ARGS bench --scenario checker --dims 2 --sizes 32 --solvers fmm --threads 1 --reps 1
-  JSON_KEYS scenario solver dims grid cells threads seconds seconds_min seconds_max sweeps max_err mean_err
+  JSON_KEYS scenario solver dims grid cells threads seconds seconds_min seconds_max iterations max_err mean_err
             peak_bytes params cpu cores compiler revision)
 eikon_cli_test("bench --param reaches the solver and the row"
   ARGS bench --scenario empty --dims 3 --sizes 24 --solvers lsm --threads 1 --reps 1 --param block=4

@@ -33,24 +33,4 @@ double distance(const engine::GridGeometry<N>& g, const engine::Coord<N>& a, con
   return (g.worldOf(a) - g.worldOf(b)).norm();
 }
 
-struct ErrorSummary {
-  double maxOver = 0.0;   // max(T - exact)
-  double maxUnder = 0.0;  // max(exact - T)
-  double maxAbs = 0.0;
-};
-
-/// Compares @p arrival with exact(index, cell) over the cells where @p arrival is finite.
-template <int N, class ExactFnT>
-ErrorSummary compare(const engine::DenseGrid<double, N>& arrival, ExactFnT&& exact) {
-  ErrorSummary s;
-  forEachCell<N>(arrival.geometry(), [&](engine::Index i, const engine::Coord<N>& c) {
-    if (!std::isfinite(arrival[i])) return;
-    const double d = arrival[i] - exact(i, c);
-    s.maxOver = std::max(s.maxOver, d);
-    s.maxUnder = std::max(s.maxUnder, -d);
-    s.maxAbs = std::max(s.maxAbs, std::abs(d));
-  });
-  return s;
-}
-
 }  // namespace eikon::test

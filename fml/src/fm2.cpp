@@ -2,10 +2,10 @@
 
 #include "eikon/engine/distance_transform.hpp"
 #include "eikon/engine/ranges.hpp"
+#include "eikon/engine/stopwatch.hpp"
 #include "eikon/error.hpp"
 #include "eikon/solvers/solve.hpp"
 
-#include <chrono>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -18,7 +18,7 @@ Fm2Plan<N> planFm2(const engine::DenseGrid<std::uint8_t, N>& obstacles, const en
   if (!(options.sat > 0.0 && options.sat <= 1.0)) {
     throw InvalidArgument("FM2 saturation is " + engine::exactString(options.sat) + "; it must lie in (0, 1]");
   }
-  const auto t0 = std::chrono::steady_clock::now();
+  const engine::Stopwatch watch;
   const auto& g = obstacles.geometry();
   if (!goal.allFinite()) throw InvalidArgument("goal has a non-finite coordinate");
   const engine::Coord<N> goalCell = g.nearestCellOf(goal);
@@ -44,7 +44,7 @@ Fm2Plan<N> planFm2(const engine::DenseGrid<std::uint8_t, N>& obstacles, const en
   DescentOptions descent = options.descent;
   descent.maxSpeed = 1.0;
   plan.path = descend(plan.arrival, plan.velocity, goal, start, descent);
-  plan.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  plan.seconds = watch.seconds();
   return plan;
 }
 

@@ -1,13 +1,13 @@
 #include "eikon/fml/fml_model.hpp"
 
 #include "eikon/engine/memory.hpp"
+#include "eikon/engine/stopwatch.hpp"
 #include "eikon/error.hpp"
 #include "eikon/fml/fm2.hpp"
 #include "eikon/fml/rasterise.hpp"
 #include "eikon/solvers/solve.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <limits>
 #include <type_traits>
 #include <cmath>
@@ -15,12 +15,6 @@
 namespace eikon::fml {
 
 namespace {
-
-using Clock = std::chrono::steady_clock;
-
-double secondsSince(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
 
 // The authors' code joins consecutive samples by FM² paths; in free space
 // that is the straight segment already rasterised, so only stretches that
@@ -121,7 +115,7 @@ FmlModel<N, GridT> FmlModel<N, GridT>::fromFields(Grid demoVelocity, Grid veloci
 template <int N, class GridT>
 double FmlModel<N, GridT>::estimateLearnBytes(const engine::GridGeometry<N>& geometry, const LearnOptions& options,
                                               bool withObstacles) {
-  if constexpr (!std::is_same_v<GridT, engine::DenseGrid<double, N>>) {
+  if constexpr (!engine::isDenseGrid<GridT>) {
     return 0.0;
   } else {
     const auto info = solvers::Registry::global().info(options.solver);
@@ -139,19 +133,19 @@ FmlModel<N, GridT> FmlModel<N, GridT>::learn(const Experience<N>& experience, co
   engine::checkAllocation(estimateLearnBytes(geometry, options, obstacles != nullptr),
                           "learning on the " + engine::shapeString<N>(geometry.shape()) +
                               " grid (masks, F_demo, F, T and the waves' scratch)");
-  const auto start = Clock::now();
+  const engine::Stopwatch watch;
   LearnReport report;
   report.cells = geometry.cellCount();
   Mask cells(geometry, 0);
   rasteriseInto<N>(cells, experience);
   if (obstacles && options.variant == Variant::Authors) {
-    if constexpr (std::is_same_v<GridT, engine::DenseGrid<double, N>>) {
+    if constexpr (engine::isDenseGrid<GridT>) {
       joinAroundObstacles(cells, experience, *obstacles, options);
     } else {
       throw InvalidArgument("the authors' variant joins samples by FM2 paths, which needs a dense grid");
     }
   }
-  report.rasteriseSeconds = secondsSince(start);
+  report.rasteriseSeconds = watch.seconds();
 
   VelocityOptions vo;
   vo.aoi = options.aoi;
@@ -170,7 +164,7 @@ FmlModel<N, GridT> FmlModel<N, GridT>::learn(const Experience<N>& experience, co
   FmlModel model(std::move(demoVelocity), experience.goal(), options, report);
   if (obstacles) model.obstacles_ = *obstacles;
   model.update();
-  model.report_.seconds = secondsSince(start);
+  model.report_.seconds = watch.seconds();
   return model;
 }
 
@@ -199,7 +193,7 @@ void FmlModel<N, GridT>::update() {
   if (!(std::isfinite(options_.obstacleDistance) && options_.obstacleDistance >= 0)) {
     throw InvalidArgument("obstacle distance must be finite and non-negative");
   }
-  auto start = Clock::now();
+  engine::Stopwatch watch;
   const engine::Index goalIndex = demoVelocity_.layout().indexOf(goalCell);
   velocity_ = demoVelocity_;
   if (obstacles_ && options_.variant == Variant::Authors) {
@@ -218,8 +212,8 @@ void FmlModel<N, GridT>::update() {
       throw InvalidArgument("the goal " + engine::toString<N>(goalCell) + " lies in an obstacle");
     }
   }
-  report_.obstacleSeconds = secondsSince(start);
-  start = Clock::now();
+  report_.obstacleSeconds = watch.seconds();
+  watch.restart();
   if (!options_.fullArrival) {
     arrival_.fill(std::numeric_limits<double>::infinity());
     report_.secondWaveSeconds = 0.0;
@@ -230,7 +224,7 @@ void FmlModel<N, GridT>::update() {
   auto solution = solvers::solve(problem, options_.solver, options_.solverParams, options_.solveOptions);
   arrival_ = std::move(solution.arrival);
   report_.secondWave = solution.report;
-  report_.secondWaveSeconds = secondsSince(start);
+  report_.secondWaveSeconds = watch.seconds();
 }
 
 template <int N, class GridT>
@@ -267,7 +261,7 @@ Reproduction<N> FmlModel<N, GridT>::query(const engine::WorldPoint<N>& start, co
   auto solution = solvers::solve(problem, options_.solver, options_.solverParams, options_.solveOptions);
   if (report) {
     report->wave = solution.report;
-    if constexpr (std::is_same_v<GridT, engine::DenseGrid<double, N>>) {
+    if constexpr (engine::isDenseGrid<GridT>) {
       report->touchedFraction = static_cast<double>(solution.report.acceptedCells) / static_cast<double>(g.cellCount());
     } else {
       report->touchedFraction =

@@ -1,7 +1,11 @@
 #include "eikon/scenarios/runner.hpp"
 
-#include "eikon/scenarios/scenario.hpp"
+#include "eikon/engine/field_error.hpp"
+#include "eikon/engine/median.hpp"
+#include "eikon/engine/with_dims.hpp"
 #include "eikon/error.hpp"
+#include "eikon/scenarios/report_json.hpp"
+#include "eikon/scenarios/scenario.hpp"
 #include "eikon/solvers/registry.hpp"
 #include "eikon/solvers/solve.hpp"
 
@@ -20,43 +24,26 @@ namespace eikon::scenarios {
 
 namespace {
 
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const std::size_t m = v.size() / 2;
-  return v.size() % 2 == 1 ? v[m] : 0.5 * (v[m - 1] + v[m]);
-}
+using engine::median;
 
 nlohmann::json finiteOrNull(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
 
-struct Errors {
-  double maxErr = 0.0;
-  double meanErr = 0.0;
-};
-
-template <class GridT, class ExactFnT>
-Errors errorsAgainst(const GridT& t, ExactFnT&& exact) {
-  Errors e;
-  std::int64_t counted = 0;
-  for (engine::Index i = 0; i < t.size(); ++i) {
-    const double ref = exact(i);
-    const double v = t[i];
-    if (std::isinf(ref) && std::isinf(v)) continue;
-    const double d = std::abs(v - ref);  // inf where only one of them reached the cell
-    e.maxErr = std::max(e.maxErr, d);
-    e.meanErr += d;
-    ++counted;
+// The error of a solve against the scenario's reference: the exact distance
+// for uniform speed, otherwise fmm's field. A reachable cell left at +inf
+// makes the error infinite.
+template <int N>
+engine::FieldError errorOf(const engine::DenseGrid<double, N>& arrival, const ScenarioInstance<N>& instance,
+                           const std::optional<engine::DenseGrid<double, N>>& reference) {
+  engine::FieldError e;
+  if (reference) {
+    e = engine::fieldError(arrival, [&](engine::Index i, const engine::Coord<N>&) { return (*reference)[i]; });
+  } else {
+    std::vector<engine::DistanceSource<N>> sources;
+    for (const auto& c : instance.sources) sources.push_back({c, 0.0});
+    e = engine::exactDistanceError(arrival, std::span<const engine::DistanceSource<N>>(sources), *instance.uniformSpeed);
   }
-  if (counted > 0) e.meanErr /= static_cast<double>(counted);
+  if (e.missed > 0) e.maxErr = e.meanErr = std::numeric_limits<double>::infinity();
   return e;
-}
-
-solvers::ParamSet paramsOf(const BenchConfig& config) {
-  solvers::ParamSet params;
-  for (const auto& text : config.params) {
-    const solvers::ParamSet parsed = solvers::ParamSet::parse(text);
-    for (const auto& [k, v] : parsed.values()) params.set(k, v);
-  }
-  return params;
 }
 
 template <int N>
@@ -74,22 +61,11 @@ void runDims(const BenchConfig& config, const MachineInfo& machine, const std::f
       // The reference: the exact solution, or fmm's field (computed once).
       std::optional<Grid> reference;
       if (!instance.uniformSpeed) reference.emplace(solvers::solve(problem, "fmm").arrival);
-      std::vector<engine::WorldPoint<N>> at;
-      for (const auto& c : instance.sources) at.push_back(geometry.worldOf(c));
-      const engine::DenseLayout<N> layout(geometry);
-      auto exact = [&](engine::Index i) {
-        if (reference) return (*reference)[i];
-        const engine::WorldPoint<N> x = geometry.worldOf(layout.cellOf(i));
-        double best = std::numeric_limits<double>::infinity();
-        for (const auto& s : at) best = std::min(best, (x - s).norm() / *instance.uniformSpeed);
-        return best;
-      };
       Grid arrival(instance.speed.layout());
-      const solvers::ParamSet params = paramsOf(config);
       nlohmann::json paramsJson = nlohmann::json::object();
-      for (const auto& [k, v] : params.values()) paramsJson[k] = v;
+      for (const auto& [k, v] : config.params.values()) paramsJson[k] = v;
       for (const auto& name : config.solvers) {
-        auto solver = solvers::Registry::global().create<Grid>(name, params);
+        auto solver = solvers::Registry::global().create<Grid>(name, config.params);
         for (const int threads : config.threads) {
           solvers::SolveOptions options;
           options.threads = threads;
@@ -99,32 +75,27 @@ void runDims(const BenchConfig& config, const MachineInfo& machine, const std::f
             report = solver->solve(problem, arrival, options);
             seconds.push_back(report.seconds);
           }
-          const Errors err = errorsAgainst(arrival, exact);
-          nlohmann::json j = {{"scenario", scenario},
-                              {"solver", name},
-                              {"dims", N},
-                              {"grid", std::vector<std::int64_t>(geometry.shape().begin(), geometry.shape().end())},
-                              {"size", size},
-                              {"cells", geometry.cellCount()},
-                              {"threads", report.threads},
-                              {"threads_requested", threads},
-                              {"reps", config.reps},
-                              {"seconds", median(seconds)},
-                              {"seconds_min", *std::min_element(seconds.begin(), seconds.end())},
-                              {"seconds_max", *std::max_element(seconds.begin(), seconds.end())},
-                              {"status", solvers::toString(report.status)},
-                              {"accepted", report.acceptedCells},
-                              {"sweeps", report.iterations},
-                              {"updates", report.updates},
-                              {"max_err", finiteOrNull(err.maxErr)},
-                              {"mean_err", finiteOrNull(err.meanErr)},
-                              {"reference", reference ? "fmm" : "exact"},
-                              {"peak_bytes", report.peakBytes},
-                              {"params", paramsJson},
-                              {"cpu", machine.cpu},
-                              {"cores", machine.cores},
-                              {"compiler", machine.compiler},
-                              {"revision", machine.revision}};
+          const engine::FieldError err = errorOf<N>(arrival, instance, reference);
+          nlohmann::json j = toJson(report);
+          j.update({{"scenario", scenario},
+                    {"solver", name},
+                    {"dims", N},
+                    {"grid", std::vector<std::int64_t>(geometry.shape().begin(), geometry.shape().end())},
+                    {"size", size},
+                    {"cells", geometry.cellCount()},
+                    {"threads_requested", threads},
+                    {"reps", config.reps},
+                    {"seconds", median(seconds)},
+                    {"seconds_min", *std::min_element(seconds.begin(), seconds.end())},
+                    {"seconds_max", *std::max_element(seconds.begin(), seconds.end())},
+                    {"max_err", finiteOrNull(err.maxErr)},
+                    {"mean_err", finiteOrNull(err.meanErr)},
+                    {"reference", reference ? "fmm" : "exact"},
+                    {"params", paramsJson},
+                    {"cpu", machine.cpu},
+                    {"cores", machine.cores},
+                    {"compiler", machine.compiler},
+                    {"revision", machine.revision}});
           row(j);
           ++done;
           char line[256];
@@ -195,8 +166,7 @@ BenchConfig expandConfig(BenchConfig config) {
   }
   // Unknown names, undeclared parameters and values out of range throw here,
   // before any solve: constructing a solver checks its parameters.
-  const solvers::ParamSet params = paramsOf(config);
-  for (const auto& s : config.solvers) solvers::Registry::global().create<engine::DenseGrid2d>(s, params);
+  for (const auto& s : config.solvers) solvers::Registry::global().create<engine::DenseGrid2d>(s, config.params);
   for (const auto n : config.sizes) {
     if (n < 16) throw InvalidArgument("--sizes start at 16 cells a side, not " + std::to_string(n));
   }
@@ -210,11 +180,8 @@ void runBenchmarks(const BenchConfig& input, const std::function<void(const nloh
                    const std::function<void(std::string_view)>& progress) {
   const BenchConfig config = expandConfig(input);
   const MachineInfo machine = machineInfo();
-  switch (config.dims) {
-    case 2: runDims<2>(config, machine, row, progress); break;
-    case 3: runDims<3>(config, machine, row, progress); break;
-    default: runDims<4>(config, machine, row, progress); break;
-  }
+  engine::withDims(config.dims, "--dims " + std::to_string(config.dims),
+                   [&]<int N>() { runDims<N>(config, machine, row, progress); });
 }
 
 }  // namespace eikon::scenarios

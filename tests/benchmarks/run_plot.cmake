@@ -21,3 +21,23 @@ foreach(f time_empty_2d.png time_random_2d.png speedup_random_2d.png error_vs_ti
     message(FATAL_ERROR "plot.py did not write ${f}")
   endif()
 endforeach()
+file(READ "${OUT}/summary.md" summary)
+if(NOT summary MATCHES "\\| empty \\| 2 \\| 48x48 \\| fmm \\|[^\n]*\\| 2304 \\|")
+  message(FATAL_ERROR "summary.md lacks fmm's iterations (2304 heap pops on 48x48):\n${summary}")
+endif()
+
+# Rows written before `iterations` was the report's one JSON name (as in
+# results/full.jsonl) call it `sweeps`: they still load, under the new name.
+set(old "${OUT}/old")
+file(REMOVE_RECURSE "${old}")
+file(MAKE_DIRECTORY "${old}")
+file(WRITE "${old}/old.jsonl" "{\"accepted\":256,\"cells\":256,\"dims\":2,\"grid\":[16,16],\"max_err\":0.5,\"scenario\":\"empty\",\"seconds\":0.001,\"solver\":\"fsm\",\"status\":\"converged\",\"sweeps\":7,\"threads\":1}\n")
+execute_process(COMMAND "${PYTHON}" "${PLOT}" "${old}/old.jsonl" --out "${old}" RESULT_VARIABLE code
+  OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT code EQUAL 0)
+  message(FATAL_ERROR "plot.py failed on a row with the old key 'sweeps' (${code}):\n${out}\n${err}")
+endif()
+file(READ "${old}/summary.md" summary)
+if(NOT summary MATCHES "\\| fsm \\|[^\n]*\\| 7 \\|")
+  message(FATAL_ERROR "plot.py did not read 'sweeps' as the iterations:\n${summary}")
+endif()

@@ -1,3 +1,4 @@
+#include "eikon/scenarios/report_json.hpp"
 #include "eikon/scenarios/runner.hpp"
 #include "eikon/scenarios/scenario.hpp"
 #include "eikon/engine/speed_fields.hpp"
@@ -76,11 +77,12 @@ TEST_CASE("The benchmark runner writes one row per combination with every field"
   std::set<std::string> combos;
   for (const auto& r : rows) {
     for (const char* key : {"scenario", "solver", "dims", "grid", "cells", "threads", "seconds", "seconds_min",
-                            "seconds_max", "sweeps", "max_err", "mean_err", "peak_bytes", "cpu", "cores", "compiler",
+                            "seconds_max", "iterations", "max_err", "mean_err", "peak_bytes", "cpu", "cores", "compiler",
                             "revision", "reference"}) {
       INFO(key);
       CHECK(r.contains(key));
     }
+    CHECK_FALSE(r.contains("sweeps"));  // one name for the report's field: iterations, as in `eikon solve --json`
     CHECK(r["reference"] == "fmm");
     CHECK(r["seconds_min"].get<double>() <= r["seconds"].get<double>());
     // fmm against itself is exact; the exact sweeper agrees to its tolerance.
@@ -110,4 +112,46 @@ TEST_CASE("The runner checks its configuration before solving", "[scenarios][err
   config.dims = 3;
   const auto expanded = scenarios::expandConfig(config);
   CHECK(std::find(expanded.scenarios.begin(), expanded.scenarios.end(), "maze") == expanded.scenarios.end());
+}
+
+TEST_CASE("toJson writes every field of a SolveReport under one name", "[scenarios][json]") {
+  solvers::SolveReport r;
+  r.status = solvers::SolveStatus::StoppedEarly;
+  r.stopReason = solvers::StopReason::TargetReached;
+  r.acceptedCells = 12;
+  r.unreachableCells = 3;
+  r.iterations = 40;
+  r.updates = 99;
+  r.seconds = 0.25;
+  r.peakBytes = 4096;
+  r.threads = 2;
+  const nlohmann::json j = scenarios::toJson(r);
+  CHECK(j.size() == 9);
+  CHECK(j["status"] == "stopped_early");
+  CHECK(j["stop_reason"] == "target_reached");
+  CHECK(j["accepted"] == 12);
+  CHECK(j["unreachable"] == 3);
+  CHECK(j["iterations"] == 40);
+  CHECK(j["updates"] == 99);
+  CHECK(j["seconds"] == 0.25);
+  CHECK(j["peak_bytes"] == 4096);
+  CHECK(j["threads"] == 2);
+}
+
+TEST_CASE("The runner gives the configured parameters to every solver and the row", "[scenarios]") {
+  scenarios::BenchConfig config;
+  config.scenarios = {"empty"};
+  config.dims = 3;
+  config.sizes = {16};
+  config.solvers = {"lsm"};
+  config.reps = 2;
+  config.params.set("block", "4");
+  std::vector<nlohmann::json> rows;
+  scenarios::runBenchmarks(config, [&](const nlohmann::json& r) { rows.push_back(r); }, [](std::string_view) {});
+  REQUIRE(rows.size() == 1);
+  CHECK(rows[0]["params"] == nlohmann::json{{"block", "4"}});
+  CHECK(rows[0]["reference"] == "exact");
+  CHECK(rows[0]["max_err"].get<double>() < 2.0);  // first order on 16^3 from the centre
+  config.params.set("nope", "1");
+  CHECK_THROWS_WITH(scenarios::expandConfig(config), Contains("has no parameter 'nope'"));
 }

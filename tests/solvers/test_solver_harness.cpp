@@ -2,6 +2,7 @@
 // problems, so a solver is tested the moment it is registered. Expectations
 // depend only on the solver's declared traits (exact, order, early stop).
 
+#include "eikon/engine/field_error.hpp"
 #include "eikon/solvers/registry.hpp"
 #include "eikon/solvers/solve.hpp"
 
@@ -118,9 +119,8 @@ TEST_CASE("Every solver's first-order error shrinks like h log(1/h) under refine
         p.addSource({sizes[k] / 4, sizes[k] / 2});
         const auto s = run<2>(name, p);
         const Coord<2> src{sizes[k] / 4, sizes[k] / 2};
-        errors[k] = test::compare<2>(s.arrival, [&](Index, const Coord<2>& c) {
-          return test::distance<2>(g, c, src);
-        }).maxAbs;
+        const std::vector<engine::DistanceSource<2>> at = {{src, 0.0}};
+        errors[k] = engine::exactDistanceError(s.arrival, std::span(at), 1.0).maxErr;
       }
       INFO("errors " << errors[0] << " -> " << errors[1]);
       CHECK(errors[0] / errors[1] >= 2.5);
@@ -150,8 +150,7 @@ double ballError(const std::string& name, std::int64_t n, int order) {
   solvers::ParamSet params;
   params.set("order", std::to_string(order));
   const auto s = run<N>(name, p, params);
-  return test::compare<N>(s.arrival, [&](Index, const Coord<N>& c) { return (g.worldOf(c) - centre).norm(); })
-      .maxAbs;
+  return engine::fieldError(s.arrival, [&](Index, const Coord<N>& c) { return (g.worldOf(c) - centre).norm(); }).maxErr;
 }
 
 }  // namespace
@@ -195,11 +194,9 @@ TEST_CASE("Every solver takes the minimum over several sources with their initia
       for (const auto& s : sources) p.addSource(s.cell, s.value);
       const auto s = run<2>(name, p);
       CHECK(s.report.status == SolveStatus::Converged);
-      const auto err = test::compare<2>(s.arrival, [&](Index, const Coord<2>& c) {
-        double best = test::inf;
-        for (const auto& src : sources) best = std::min(best, src.value + test::distance<2>(g, c, src.cell) / 2.0);
-        return best;
-      });
+      std::vector<engine::DistanceSource<2>> at;
+      for (const auto& src : sources) at.push_back({src.cell, src.value});
+      const auto err = engine::exactDistanceError(s.arrival, std::span(at), 2.0);
       INFO("over " << err.maxOver << ", under " << err.maxUnder);
       // Where two waves meet, the update combines an axis from each and can
       // undercut both: by at most (1 - 1/sqrt 2) h / F, two neighbours one

@@ -3,6 +3,7 @@
 // solutions by the shared harness (test_solver_harness.cpp).
 
 #include "eikon/engine/tiled_grid.hpp"
+#include "eikon/solvers/march_access.hpp"
 #include "eikon/solvers/solve.hpp"
 
 #include "../test_support.hpp"
@@ -12,6 +13,10 @@
 #include <random>
 
 using namespace eikon;
+
+// The marching solvers' dense fast path and the engine agree on what is dense.
+static_assert(solvers::isDenseGrid<engine::DenseGrid2d> && engine::isDenseGrid<engine::DenseGrid2d>);
+static_assert(!solvers::isDenseGrid<engine::TiledGrid4d> && !engine::isDenseGrid<engine::TiledGrid4d>);
 using engine::Index;
 
 namespace {

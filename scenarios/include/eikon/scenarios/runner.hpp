@@ -7,6 +7,8 @@
 /// separate script (benchmarks/plot.py). The runner never prints: rows and
 /// progress lines go to the callbacks.
 
+#include "eikon/solvers/param_set.hpp"
+
 #include <nlohmann/json.hpp>
 
 #include <cstdint>
@@ -24,9 +26,9 @@ struct BenchConfig {
   std::vector<std::string> solvers;    ///< registered names, or "all"
   std::vector<int> threads{1};
   int reps = 3;                        ///< solves per row; the row reports their median
-  /// Solver parameters ("key=value" each), given to every solver of the run;
-  /// a solver that does not declare one is an error (before any solve).
-  std::vector<std::string> params;
+  /// Solver parameters, given to every solver of the run; a solver that does
+  /// not declare one is an error (before any solve).
+  solvers::ParamSet params;
 };
 
 /// Facts about the machine and build, written into every row.
@@ -45,13 +47,18 @@ BenchConfig expandConfig(BenchConfig config);
 
 /// @brief Runs every combination of @p config (expanded), solving `reps` times each.
 ///
-/// Row fields: scenario, solver, dims, grid, size, cells, threads, reps,
-/// seconds (median of reps), seconds_min, seconds_max, status, accepted,
-/// sweeps (iterations), updates, max_err, mean_err (absolute, in the units of
-/// T, against `reference`: "exact" where the scenario's solution is known,
-/// otherwise "fmm", the first-order fast marching field on the same grid),
-/// peak_bytes, params (the key=value pairs given, an object), and the machine
-/// facts cpu, cores, compiler, revision.
+/// Row fields: the last solve's report as toJson (report_json.hpp) writes it
+/// (status, stop_reason, accepted, unreachable, iterations, updates,
+/// peak_bytes, threads), with seconds the median of the reps (engine::median:
+/// the mean of the two middle values for an even count), seconds_min,
+/// seconds_max; scenario, solver, dims, grid, size, cells, threads_requested,
+/// reps; max_err, mean_err (absolute, in the units of T, over the cells the
+/// solve reached, infinite (null) if it left a reachable cell at +inf,
+/// against `reference`: "exact" where the scenario's solution is known,
+/// otherwise "fmm", the first-order fast marching field on the same grid);
+/// params (the key=value pairs given, an object), and the machine facts cpu,
+/// cores, compiler, revision. Rows written before the report's one JSON form
+/// call `iterations` `sweeps`.
 void runBenchmarks(const BenchConfig& config, const std::function<void(const nlohmann::json&)>& row,
                    const std::function<void(std::string_view)>& progress);
 

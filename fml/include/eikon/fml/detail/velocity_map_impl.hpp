@@ -4,11 +4,11 @@
 #include "eikon/engine/distance_transform.hpp"
 #include "eikon/engine/ranges.hpp"
 #include "eikon/engine/stencil.hpp"
+#include "eikon/engine/stopwatch.hpp"
 #include "eikon/error.hpp"
 #include "eikon/solvers/solve.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -17,10 +17,6 @@
 namespace eikon::fml {
 
 namespace detail {
-
-inline double secondsSince(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
 
 inline void checkDistance(double distance) { checkObstacleDistance(distance); }
 
@@ -40,7 +36,7 @@ GridT demonstrationVelocity(const typename GridT::template Rebind<std::uint8_t>&
   using Mask = typename GridT::template Rebind<std::uint8_t>;
   checkAoi(options.aoi);
   checkSaturation(options.sat);
-  const auto start = std::chrono::steady_clock::now();
+  const engine::Stopwatch dilateWatch;
   const auto& layout = demoCells.layout();
   const auto& g = layout.geometry();
   // A hair above aoi·h so that cells at exactly aoi cells are in the ball.
@@ -70,10 +66,10 @@ GridT demonstrationVelocity(const typename GridT::template Rebind<std::uint8_t>&
       hi[a] = std::max(hi[a], c[a]);
     }
   }
-  const double dilateSeconds = detail::secondsSince(start);
+  const double dilateSeconds = dilateWatch.seconds();
 
   // F_p: the distance from the outside of the tube, for the tube's cells.
-  const auto waveStart = std::chrono::steady_clock::now();
+  const engine::Stopwatch waveWatch;
   solvers::SolveReport waveReport;
   std::vector<double> fp(tubeCells.size(), std::numeric_limits<double>::infinity());
   if (options.firstWave == FirstWave::Exact) {
@@ -143,7 +139,7 @@ GridT demonstrationVelocity(const typename GridT::template Rebind<std::uint8_t>&
   }
   if (report) {
     report->dilateSeconds = dilateSeconds;
-    report->firstWaveSeconds = detail::secondsSince(waveStart);
+    report->firstWaveSeconds = waveWatch.seconds();
     report->tubeCells = static_cast<std::int64_t>(tubeCells.size());
     report->firstWave = waveReport;
   }
