@@ -336,6 +336,7 @@ if(EIKON_INSTALL)
   add_test(NAME "package: install" COMMAND ${CMAKE_COMMAND} --install ${PROJECT_BINARY_DIR} --prefix ${_pkg}/prefix)
   add_test(NAME "package: find_package(eikon) in a consumer project" COMMAND ${CMAKE_COMMAND}
     -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/package/consumer -DBINARY=${_pkg}/consumer -DPREFIX=${_pkg}/prefix
+    -DSCENARIOS=${EIKON_WITH_SCENARIOS}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/package/build_and_run.cmake)
   set_tests_properties("package: install" PROPERTIES FIXTURES_SETUP eikon_installed LABELS package)
   set_tests_properties("package: find_package(eikon) in a consumer project" PROPERTIES

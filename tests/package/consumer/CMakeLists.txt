@@ -6,3 +6,8 @@ add_executable(consumer ../consumer.cpp)
 target_link_libraries(consumer PRIVATE eikon::solvers)
 add_executable(consumer_engine ../consumer_engine.cpp)
 target_link_libraries(consumer_engine PRIVATE eikon::engine)
+# Installed when eikon was built with its command line or benchmarks.
+if(TARGET eikon::scenarios)
+  add_executable(consumer_scenarios ../consumer_scenarios.cpp)
+  target_link_libraries(consumer_scenarios PRIVATE eikon::scenarios)
+endif()
