@@ -6,6 +6,7 @@
 //
 //   fmm_heaps [reps=5] [scale=1]   (scale 0.5 halves every extent)
 
+#include "eikon/engine/median.hpp"
 #include "eikon/solvers/heap_variants.hpp"
 
 #include <algorithm>
@@ -20,10 +21,7 @@ using namespace eikon;
 
 namespace {
 
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
-}
+using engine::median;
 
 template <int N>
 void runScenario(const std::string& scenario, engine::Coord<N> shape, bool randomSpeed, int reps,

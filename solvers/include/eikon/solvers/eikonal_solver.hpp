@@ -28,10 +28,38 @@ inline int checkThreads(std::int64_t threads, std::string_view what = "thread co
   return static_cast<int>(engine::requireInRange(threads, 0, maxThreads, what));
 }
 
+/// How far a running solve has come, as its observer sees it.
+struct SolveProgress {
+  std::int64_t acceptedCells = 0;  ///< cells with their final value so far (marching solvers; 0 for the others)
+  std::int64_t iterations = 0;     ///< sweeps (fsm, lsm), iterations (fim), buckets emptied (pufmm); 0 for fmm, ufmm
+  std::int64_t passableCells = 0;  ///< cells the solve may reach
+  double seconds = 0.0;            ///< since solve() was called
+};
+
+/// @brief Watches a solve: progress reports and a cancel check (OMPL's
+/// termination condition in spirit). The solver polls it from its own thread,
+/// one call at a time, every `pollCells` accepted cells (fmm, ufmm), at bucket
+/// ends once that many more cells are accepted (pufmm), or once per sweep or
+/// iteration (fsm, lsm, fim): a poll is one virtual call, so it does not show
+/// in a solve's time. A cancelled solve ends with SolveStatus::Cancelled.
+class SolveObserver {
+ public:
+  /// Accepted cells between two polls of a marching solver.
+  static constexpr std::int64_t pollCells = 1 << 14;
+
+  virtual ~SolveObserver() = default;
+  /// Called at every poll; the default does nothing.
+  virtual void progress(const SolveProgress& /*progress*/) {}
+  /// Whether the solve should stop at this poll; the default never does.
+  virtual bool cancelled() { return false; }
+};
+
 /// Run-time options of one solve.
 struct SolveOptions {
   /// Threads for parallel solvers, 0 to maxThreads; 0 = the OpenMP default. Serial solvers ignore it.
   int threads = 0;
+  /// Polled for progress and cancellation during the solve; none when null. Not owned.
+  SolveObserver* observer = nullptr;
 };
 
 /// What the interface hands a solver's doSolve, once the common checks are done.
@@ -39,9 +67,18 @@ struct SolveContext {
   ProblemStats stats;                            ///< from validateProblem
   std::chrono::steady_clock::time_point start;   ///< when solve() was called (for time budgets)
   int threads = 1;                               ///< resolved thread count (1 for serial solvers)
+  SolveObserver* observer = nullptr;             ///< SolveOptions::observer
 
   double elapsed() const {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  }
+
+  /// One poll of the observer: reports progress, then tells whether to stop.
+  /// False without an observer.
+  bool pollCancelled(std::int64_t acceptedCells, std::int64_t iterations) const {
+    if (observer == nullptr) return false;
+    observer->progress({acceptedCells, iterations, stats.passable, elapsed()});
+    return observer->cancelled();
   }
 };
 
@@ -71,14 +108,14 @@ class EikonalSolver {
   /// @param arrival overwritten: final arrival times; +inf where a cell is an
   ///        obstacle, unreachable, or not accepted before a stop condition fired
   ///        (so every finite value is final; sources keep their values).
-  /// @param options thread count for parallel solvers.
+  /// @param options thread count for parallel solvers, observer.
   /// @return how the solve ended (SolveReport); `seconds` covers the checks too.
   /// @throw eikon::InvalidArgument for bad speeds, sources or targets on
   ///        obstacles, a mismatched or aliased arrival grid (validateProblem), a
   ///        thread count outside [0, maxThreads], or stop conditions a solver without
   ///        `earlyStop` cannot honour.
   SolveReport solve(const Problem<GridT>& problem, GridT& arrival, const SolveOptions& options = {}) {
-    SolveContext context{{}, std::chrono::steady_clock::now(), 1};
+    SolveContext context{{}, std::chrono::steady_clock::now(), 1, options.observer};
     checkThreads(options.threads);
     if (!traits().earlyStop) rejectStopConditions(problem, name());
     if (traits().parallel) context.threads = options.threads > 0 ? options.threads : omp_get_max_threads();
@@ -129,6 +166,11 @@ class EikonalSolver {
   }
 
   static void settleStatus(SolveReport& report, std::int64_t passable) {
+    if (report.stopReason == StopReason::Cancelled) {
+      report.status = SolveStatus::Cancelled;
+      report.unreachableCells = 0;
+      return;
+    }
     if (report.stopReason != StopReason::None) {
       report.status = SolveStatus::StoppedEarly;
       report.unreachableCells = 0;

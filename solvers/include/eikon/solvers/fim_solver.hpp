@@ -107,6 +107,10 @@ class FimSolver final : public EikonalSolver<GridT> {
     std::int64_t updates = 0;
     std::size_t peakActive = active.size();
     while (!active.empty()) {
+      if (context.pollCancelled(0, report.iterations)) {
+        report.stopReason = StopReason::Cancelled;
+        break;
+      }
       ++report.iterations;
       const auto count = static_cast<std::ptrdiff_t>(active.size());
       next.resize(active.size());

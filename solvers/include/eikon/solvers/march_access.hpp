@@ -35,9 +35,7 @@
 namespace eikon::solvers {
 
 /// Whether @p GridT is a dense grid (then the marching solvers use PaddedMarch).
-template <class GridT>
-inline constexpr bool isDenseGrid =
-    std::is_same_v<GridT, engine::DenseGrid<typename GridT::value_type, GridT::dims>>;
+using engine::isDenseGrid;
 
 /// @brief Cell access through the grid's layout; for any grid. With
 /// @p SharedTilesT, the arrival and state grids are read and written through

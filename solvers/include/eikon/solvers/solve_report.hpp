@@ -14,6 +14,8 @@ enum class SolveStatus {
   StoppedEarly,  ///< a stop condition ended the solve (see StopReason)
   NoSources,     ///< the problem had no source; every cell is +inf
   Unreachable,   ///< converged, but some passable cells cannot be reached (they stay +inf)
+  Cancelled,     ///< the observer cancelled it (SolveObserver): marching solvers keep their
+                 ///< final values only, as for a stop condition; fsm, lsm, fim leave upper bounds
 };
 
 /// Which stop condition ended a solve early.
@@ -22,6 +24,7 @@ enum class StopReason {
   TargetReached, ///< every requested target cell was accepted
   TimeBudget,    ///< the time budget ran out
   ArrivalLimit,  ///< the front passed the arrival limit
+  Cancelled,     ///< SolveObserver::cancelled() said so
 };
 
 /// @brief What a solve did. Every solver fills every field.
@@ -43,6 +46,7 @@ constexpr std::string_view toString(SolveStatus s) {
     case SolveStatus::StoppedEarly: return "stopped_early";
     case SolveStatus::NoSources: return "no_sources";
     case SolveStatus::Unreachable: return "unreachable";
+    case SolveStatus::Cancelled: return "cancelled";
   }
   return "unknown";
 }
@@ -53,6 +57,7 @@ constexpr std::string_view toString(StopReason r) {
     case StopReason::TargetReached: return "target_reached";
     case StopReason::TimeBudget: return "time_budget";
     case StopReason::ArrivalLimit: return "arrival_limit";
+    case StopReason::Cancelled: return "cancelled";
   }
   return "unknown";
 }

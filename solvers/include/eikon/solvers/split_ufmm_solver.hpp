@@ -18,12 +18,10 @@
 /// inside a bucket differs), first order; no stop conditions (the halves
 /// would have to agree on where to stop). Parameter `width` as in `ufmm`.
 /// It pays where a march is bound by memory latency, as in 4-D, and where the
-/// front lies in both halves for most of the solve: against ufmm on one thread,
-/// same run, random U[1,10] 2048² 0.35 → 0.21 s, 128³ 0.42 → 0.25 s, 36⁴
-/// 0.62 → 0.33 s, unit 48⁴ 1.63 → 0.94 s, the 64⁴ FML arm's second wave
-/// 7.1–7.7 → 3.8–5.0 s. A thin front in one half (a 2-D maze) runs on one
-/// thread at about ufmm's time. The two threads meet at every bucket both
+/// front lies in both halves for most of the solve; a thin front in one half
+/// (a 2-D maze) runs on one thread. The two threads meet at every bucket both
 /// halves hold, so a host that takes one of them away costs the most here.
+/// (Measurements: benchmarks/results/NOTES.md.)
 
 #include "eikon/solvers/cell_state.hpp"
 #include "eikon/solvers/eikonal_solver.hpp"
@@ -68,70 +66,102 @@ class SplitUfmmSolver final : public EikonalSolver<GridT> {
 
  protected:
   SolveReport doSolve(const Problem<GridT>& problem, GridT& arrival, const SolveContext& context) override {
-    using Key = typename Access::Key;
-    using Neighbour = typename Access::Neighbour;
-    // Plain allocators: both threads fill the queues, and a vector's capacity
-    // never shrinks, so the capacities at the end are the peak.
-    constexpr std::size_t prefetchAhead = 8;
+    access_.begin(problem.speed(), arrival);
+    Split split(access_, problem.speed().layout().shape()[0], UntidyBuckets::of(problem, context.stats, width_),
+                context);
+    access_.seedSources(problem.sources(), [&](Key k, double t) { split.halfOf(k).queue.push(k, t); });
+    split.run();
+    // Only a cancelled solve leaves cells queued: their values are tentative.
+    access_.finish(split.report.stopReason == StopReason::Cancelled, [&](auto&& fn) {
+      for (const Half& half : split.halves) half.queue.forEach(fn);
+    });
+    SolveReport report = split.report;
+    std::size_t queueBytes = 0;
+    for (const Half& half : split.halves) {
+      report.acceptedCells += half.accepted;
+      report.updates += half.updates;
+      queueBytes += half.queue.bytes() + half.outbox.capacity() * sizeof(Neighbour);
+    }
+    report.peakBytes = access_.bytes() + queueBytes;
+    return report;
+  }
 
-    const auto& layout = problem.speed().layout();
+ private:
+  // Shared tiles: where the cut crosses a tile, both halves write cells of it at once.
+  using Access = MarchAccess<GridT, true>;
+  using Key = typename Access::Key;
+  using Neighbour = typename Access::Neighbour;
+  // How many entries ahead of the one being accepted a pass prefetches.
+  static constexpr std::size_t prefetchAhead = 8;
 
+  /// One half of the grid: its queue (plain allocator: both threads fill the
+  /// queues, and capacities never shrink, so those at the end are the peak).
+  struct Half {
+    explicit Half(const UntidyBuckets& geometry) : queue(geometry) {}
+    UntidyQueue<Key> queue;
+    std::size_t read = 0;           // entries of the current bucket already taken
+    std::vector<Neighbour> outbox;  // neighbours in zone 2
+    std::int64_t accepted = 0;
+    std::int64_t updates = 0;
+  };
+
+  /// One solve on the two halves.
+  struct Split {
+    Access& acc;
+    std::array<Half, 2> halves;
+    const SolveContext& context;
     SolveReport report;
-    Access& acc = access_;
-    acc.begin(problem.speed(), arrival);
+    // Zone bounds on the outer order (dense: keys, ordered by the first
+    // coordinate; tiled: the first coordinate): half 0 below `mid`, zone 2
+    // the two layers [low, high) beside the cut.
+    std::int64_t low, mid, high;
+    bool started = false;
+    bool done = false;
+    std::int64_t polledAt = 0;  // accepted cells at the last poll of the observer
 
-    const UntidyBuckets geometry = UntidyBuckets::of(problem, context.stats, width_);  // ufmm's
+    /// The cut: half 0 holds first-axis coordinates below extent0 / 2; below 4 layers, no cut.
+    Split(Access& access, std::int64_t extent0, const UntidyBuckets& geometry, const SolveContext& solveContext)
+        : acc(access), halves{Half(geometry), Half(geometry)}, context(solveContext) {
+      const std::int64_t cut = extent0 >= 4 ? extent0 / 2 : extent0;
+      constexpr auto never = std::numeric_limits<std::int64_t>::max();
+      low = cut < extent0 ? bound(cut - 1) : never;
+      mid = cut < extent0 ? bound(cut) : never;
+      high = cut < extent0 ? bound(cut + 1) : never;
+    }
 
-    // The cut: half 0 holds first-axis coordinates below `cut`. Zone 2 is the
-    // two layers beside it (c0 = cut - 1 and cut). Below 4 layers, no cut.
-    const std::int64_t extent0 = layout.shape()[0];
-    const std::int64_t cut = extent0 >= 4 ? extent0 / 2 : extent0;
-    auto outer = [&](Key k) {
-      if constexpr (isDenseGrid<GridT>) {
-        return k;  // keys are ordered by the first coordinate: compare keys with outerKey
-      } else {
-        return acc.outerCoord(k);
-      }
-    };
-    auto bound = [&](std::int64_t c0) {
+    std::int64_t bound(std::int64_t c0) const {
       if constexpr (isDenseGrid<GridT>) {
         return acc.outerKey(c0);
       } else {
         return c0;
       }
-    };
-    const auto zoneLow = cut < extent0 ? bound(cut - 1) : std::numeric_limits<std::int64_t>::max();
-    const auto zoneMid = cut < extent0 ? bound(cut) : std::numeric_limits<std::int64_t>::max();
-    const auto zoneHigh = cut < extent0 ? bound(cut + 1) : std::numeric_limits<std::int64_t>::max();
-    auto zoneOf = [&](Key k) {
+    }
+    std::int64_t outer(Key k) const {
+      if constexpr (isDenseGrid<GridT>) {
+        return k;
+      } else {
+        return acc.outerCoord(k);
+      }
+    }
+    int zoneOf(Key k) const {
       const auto o = outer(k);
-      return o < zoneLow ? 0 : o < zoneHigh ? 2 : 1;
-    };
-    auto ownerOf = [&](Key k) { return outer(k) < zoneMid ? 0 : 1; };
+      return o < low ? 0 : o < high ? 2 : 1;
+    }
+    Half& halfOf(Key k) { return halves[outer(k) < mid ? 0 : 1]; }
+    auto& currentBucket(Half& half) { return half.queue.currentBucket(); }
+    bool bothHold() { return !currentBucket(halves[0]).empty() && !currentBucket(halves[1]).empty(); }
 
-    struct Half {
-      explicit Half(const UntidyBuckets& geometry) : queue(geometry) {}
-      UntidyQueue<Key> queue;
-      std::size_t read = 0;           // entries of the current bucket already taken
-      std::vector<Neighbour> outbox;  // neighbours in zone 2
-      std::int64_t accepted = 0;
-      std::int64_t updates = 0;
-    };
-    std::array<Half, 2> halves{Half(geometry), Half(geometry)};
-
-    auto offer = [&](Half& half, Key j, double t) {
+    void offer(Half& half, Key j, double t) {
       if (!(t < acc.value(j))) return;
       acc.setValue(j, t);
       half.queue.push(j, t);
       acc.setState(j, CellState::Narrow);
-    };
-    acc.seedSources(problem.sources(),
-                    [&](Key k, double t) { halves[static_cast<std::size_t>(ownerOf(k))].queue.push(k, t); });
+    }
 
-    // A half's pass over the current bucket: its own cells only. A zone-2
-    // cell's neighbours, and any neighbour in zone 2, wait in the outbox.
-    auto pass = [&](Half& half) {
-      auto& bucket = half.queue.currentBucket();
+    /// A half's pass over the current bucket: its own cells only. A zone-2
+    /// cell's neighbours, and any neighbour in zone 2, wait in the outbox.
+    void pass(Half& half) {
+      auto& bucket = currentBucket(half);
       for (std::size_t q = half.read; q < bucket.size(); ++q) {
         const Key i = bucket[q];
         if (q + prefetchAhead < bucket.size()) acc.prefetch(bucket[q + prefetchAhead]);
@@ -153,32 +183,35 @@ class SplitUfmmSolver final : public EikonalSolver<GridT> {
         });
       }
       half.read = bucket.size();
-    };
-    // Between passes, one thread: the updates across the cut, half 0's first.
-    auto exchange = [&] {
+    }
+
+    /// Between passes, one thread: the updates across the cut, half 0's
+    /// first. @return whether either half has entries left in the bucket.
+    bool exchange() {
       for (Half& from : halves) {
         for (const Neighbour& nb : from.outbox) {
           if (!acc.open(nb)) continue;
           const Key j = Access::neighbourKey(nb);
           ++from.updates;
-          offer(halves[static_cast<std::size_t>(ownerOf(j))], j, acc.update(nb, 1));
+          offer(halfOf(j), j, acc.update(nb, 1));
         }
         from.outbox.clear();
       }
-    };
+      return halves[0].read < currentBucket(halves[0]).size() || halves[1].read < currentBucket(halves[1]).size();
+    }
 
-    auto currentBucket = [&](Half& half) -> auto& { return half.queue.currentBucket(); };
-    // Moves on to the next bucket holding anything (one thread): empty buckets
-    // cost no barrier, which matters where the front is thin (a maze). Both
-    // halves' queues stand at the same bucket throughout.
-    bool started = false;
-    bool done = false;
-    auto nextBucket = [&] {
-      if (started) {
-        for (Half& half : halves) half.queue.advance();
-        ++report.iterations;  // buckets emptied
-      }
+    /// Moves on to the next bucket holding anything (one thread): empty
+    /// buckets cost no barrier, which matters where the front is thin (a
+    /// maze). Both halves' queues stand at the same bucket throughout. Polls
+    /// the observer once pollCells more cells are accepted. Sets `done` at the end.
+    void nextBucket() {
+      if (started) advanceBoth();
       started = true;
+      if (pollDue() && context.pollCancelled(polledAt, report.iterations)) {
+        report.stopReason = StopReason::Cancelled;
+        done = true;
+        return;
+      }
       while (true) {
         std::int64_t target = halves[0].queue.current();
         if (halves[0].queue.arrayEmpty() && halves[1].queue.arrayEmpty()) {
@@ -193,57 +226,49 @@ class SplitUfmmSolver final : public EikonalSolver<GridT> {
           half.read = 0;
         }
         if (!currentBucket(halves[0]).empty() || !currentBucket(halves[1]).empty()) return;
-        for (Half& half : halves) half.queue.advance();
-        ++report.iterations;
+        advanceBoth();
       }
-    };
+    }
+    void advanceBoth() {
+      for (Half& half : halves) half.queue.advance();
+      ++report.iterations;  // buckets emptied
+    }
+    bool pollDue() {
+      const std::int64_t accepted = halves[0].accepted + halves[1].accepted;
+      if (accepted - polledAt < SolveObserver::pollCells) return false;
+      polledAt = accepted;
+      return true;
+    }
 
-    auto step = [&] {
-      exchange();
-      bool left = false;
-      for (Half& half : halves) left = left || half.read < currentBucket(half).size();
-      return left;
-    };
-    bool more = false;
+    /// One thread runs the buckets that only one half has work in (a thin
+    /// front costs no barriers then); a bucket both halves hold is passed in
+    /// parallel. Either way the same passes in the same order: the same bits.
+    void run() {
+      bool more = false;
 #pragma omp parallel num_threads(std::min(context.threads, 2))
-    {
-      while (true) {
-        // One thread runs the buckets that only one half has work in (a thin
-        // front costs no barriers then); a bucket both halves hold is passed
-        // in parallel. Either way the same passes in the same order: the same bits.
+      {
+        while (true) {
 #pragma omp single
-        while (true) {
-          nextBucket();
-          if (done || (!currentBucket(halves[0]).empty() && !currentBucket(halves[1]).empty())) break;
-          do {
-            for (Half& half : halves) pass(half);
-          } while (step());
-        }
-        if (done) break;
-        while (true) {
+          while (true) {
+            nextBucket();
+            if (done || bothHold()) break;
+            do {
+              for (Half& half : halves) pass(half);
+            } while (exchange());
+          }
+          if (done) break;
+          while (true) {
 #pragma omp for schedule(static, 1)
-          for (int p = 0; p < 2; ++p) pass(halves[static_cast<std::size_t>(p)]);
+            for (int p = 0; p < 2; ++p) pass(halves[static_cast<std::size_t>(p)]);
 #pragma omp single
-          more = step();
-          if (!more) break;
+            more = exchange();
+            if (!more) break;
+          }
         }
       }
     }
+  };
 
-    acc.finish(false, [](auto&&) {});
-    std::size_t queueBytes = 0;
-    for (const Half& half : halves) {
-      report.acceptedCells += half.accepted;
-      report.updates += half.updates;
-      queueBytes += half.queue.bytes() + half.outbox.capacity() * sizeof(Neighbour);
-    }
-    report.peakBytes = acc.bytes() + queueBytes;
-    return report;
-  }
-
- private:
-  // Shared tiles: where the cut crosses a tile, both halves write cells of it at once.
-  using Access = MarchAccess<GridT, true>;
   SolverInfo info_;
   double width_;
   Access access_;

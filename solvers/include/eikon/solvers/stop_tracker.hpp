@@ -10,8 +10,9 @@
 namespace eikon::solvers {
 
 /// @brief Tells a marching solver, cell by accepted cell, whether a stop
-/// condition has fired. Targets are looked up in a sorted list; the clock is
-/// read once every 512 accepted cells, so the check costs next to nothing.
+/// condition has fired or the observer cancelled the solve. Targets are looked
+/// up in a sorted list; the clock is read once every 512 accepted cells, the
+/// observer polled every SolveObserver::pollCells, so the check costs next to nothing.
 class StopTracker {
  public:
   /// @param keyOf maps a target's grid index to the key the solver accepts cells by.
@@ -32,6 +33,9 @@ class StopTracker {
       return StopReason::TargetReached;
     }
     if (budget_ && (accepted & 511) == 0 && context_->elapsed() > *budget_) return StopReason::TimeBudget;
+    if ((accepted & (SolveObserver::pollCells - 1)) == 0 && context_->pollCancelled(accepted, 0)) {
+      return StopReason::Cancelled;
+    }
     return StopReason::None;
   }
 

@@ -113,7 +113,8 @@ class SweepingSolver final : public EikonalSolver<GridT> {
     SolveReport report;
     report.peakBytes = sweep.state.bytes() + sweep.blockPending.size();
     Counters total;
-    report.iterations = sweep.run(context.threads, total);
+    report.iterations = sweep.run(context, total);
+    if (total.cancelled) report.stopReason = StopReason::Cancelled;
     report.updates = total.updates;
     // Cells that became finite (values only decrease, so each does once), and the sources.
     report.acceptedCells = total.reached + static_cast<std::int64_t>(context.stats.distinctSources);
@@ -131,6 +132,7 @@ class SweepingSolver final : public EikonalSolver<GridT> {
     std::int64_t updates = 0;
     std::int64_t reached = 0;  // cells whose value became finite
     std::int64_t changed = 0;  // cells whose value changed by more than the tolerance (this sweep)
+    bool cancelled = false;    // the observer stopped the sweeps
   };
 
   /// The block being visited: where its cells end, and its pending flag's index (lsm).
@@ -245,11 +247,14 @@ class SweepingSolver final : public EikonalSolver<GridT> {
     }
 
     /// Sweeps in the 2^N alternating directions until done (fsm: a sweep
-    /// changes nothing beyond the tolerance; lsm: no cell is pending).
+    /// changes nothing beyond the tolerance; lsm: no cell is pending) or the
+    /// observer, polled after each sweep, cancels.
     /// @return the number of sweeps; @p total the counts over all threads.
-    int run(int threads, Counters& total) {
+    int run(const SolveContext& context, Counters& total) {
+      const int threads = context.threads;
       std::int64_t changedInSweep = 0;
       bool anyPending = false;
+      bool cancelled = false;
       int sweeps = 0;
       std::int64_t updates = 0, reached = 0;
 #pragma omp parallel num_threads(threads) reduction(+ : updates, reached)
@@ -276,14 +281,16 @@ class SweepingSolver final : public EikonalSolver<GridT> {
           {
             sweeps = sweep + 1;
             changedInSweep = 0;
+            cancelled = !done && context.pollCancelled(0, sweeps);
           }
-          if (done) break;
+          if (done || cancelled) break;
         }
         updates += mine.updates;
         reached += mine.reached;
       }
       total.updates = updates;
       total.reached = reached;
+      total.cancelled = cancelled;
       return sweeps;
     }
 

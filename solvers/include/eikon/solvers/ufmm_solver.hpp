@@ -22,11 +22,10 @@
 ///   the array when the front comes within range: none is dropped or misplaced.
 ///
 /// Parameters: `width` (δ as a multiple of w, default 0.5; smaller is more
-/// accurate, larger faster). Largest relative difference to `fmm` at the
-/// default, measured on 1024² from one source: 0 on uniform speed (no cell
-/// ever shares a bucket with its parent), 2e-4 on a 1:10 checkerboard, 1e-4 on
-/// 1:100, 7e-4 on U[1,10]; 3e-3 on a small anisotropic 3-D random grid (the
-/// shared solver harness asserts below 1 %). At width 1 these are about 5x larger.
+/// accurate, larger faster). On uniform speed no cell ever shares a bucket with
+/// its parent, so the field is fmm's; elsewhere the shared solver harness
+/// asserts a relative difference to fmm below 1 % (measured differences per
+/// speed field: benchmarks/results/NOTES.md).
 
 #include "eikon/engine/stencil.hpp"
 #include "eikon/solvers/allocation_tally.hpp"
