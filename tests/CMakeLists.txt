@@ -16,6 +16,7 @@ add_executable(eikon_tests
   fml/test_metrics.cpp
   fml/test_fm2_speed.cpp
   fml/test_lasa.cpp
+  fml/test_rasterise_obstacles.cpp
   apps/test_demo_io.cpp
   engine/test_distance_transform.cpp
   engine/test_tiled_grid.cpp

@@ -1,7 +1,8 @@
 #pragma once
 /// @file
 /// @brief Cells a polyline passes through (Gómez et al. 2017, Algorithm 1: the
-/// cells the demonstrations pass through are set to 1).
+/// cells the demonstrations pass through are set to 1), and cells inside
+/// obstacle boxes and balls.
 ///
 /// Consecutive samples are joined by an exact N-D grid traversal
 /// (Amanatides & Woo, "A Fast Voxel Traversal Algorithm for Ray Tracing",
@@ -9,12 +10,16 @@
 /// so a fast or sparsely sampled demonstration leaves no gap in the tube.
 
 #include "eikon/engine/dense_grid.hpp"
+#include "eikon/engine/ranges.hpp"
+#include "eikon/error.hpp"
 #include "eikon/fml/experience.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
 #include <limits>
+#include <vector>
 
 namespace eikon::fml {
 
@@ -86,6 +91,59 @@ engine::DenseGrid<std::uint8_t, N> rasteriseDemonstrations(const Experience<N>& 
                                                            const engine::GridGeometry<N>& geometry) {
   engine::DenseGrid<std::uint8_t, N> mask(geometry, 0);
   rasteriseInto<N>(mask, experience);
+  return mask;
+}
+
+/// An axis-aligned box in world coordinates; the corners in any order.
+template <int N>
+struct Box {
+  engine::WorldPoint<N> corner0, corner1;
+};
+
+/// A closed ball in world coordinates.
+template <int N>
+struct Ball {
+  engine::WorldPoint<N> centre;
+  double radius = 0;
+};
+
+/// @brief Sets to 1 every cell of @p mask (any grid kind) whose centre lies in
+/// one of the closed @p boxes or @p balls. O(cells × shapes).
+/// @throw eikon::InvalidArgument (before any cell is set) if a coordinate is
+///        beyond engine::maxCoordinate or a radius is not positive and finite.
+template <int N, class MaskT>
+void rasteriseObstaclesInto(MaskT& mask, const std::vector<Box<N>>& boxes, const std::vector<Ball<N>>& balls) {
+  for (const Box<N>& b : boxes) {
+    for (int k = 0; k < N; ++k) {
+      engine::requireCoordinate(b.corner0[k], "obstacle box corner");
+      engine::requireCoordinate(b.corner1[k], "obstacle box corner");
+    }
+  }
+  for (const Ball<N>& b : balls) {
+    for (int k = 0; k < N; ++k) engine::requireCoordinate(b.centre[k], "obstacle ball centre");
+    engine::requireInRange(b.radius, std::numeric_limits<double>::min(), engine::maxCoordinate, "obstacle ball radius");
+  }
+  const auto& g = mask.geometry();
+  mask.layout().forEachIndex([&](engine::Index i) {
+    const engine::WorldPoint<N> p = g.worldOf(mask.layout().cellOf(i));
+    bool inside = false;
+    for (const Box<N>& b : boxes) {
+      bool in = true;
+      for (int k = 0; k < N; ++k) in = in && p[k] >= std::min(b.corner0[k], b.corner1[k]) && p[k] <= std::max(b.corner0[k], b.corner1[k]);
+      inside = inside || in;
+    }
+    for (const Ball<N>& b : balls) inside = inside || (p - b.centre).norm() <= b.radius;
+    if (inside) mask.set(i, 1);
+  });
+}
+
+/// A dense mask: 1 in the cells rasteriseObstaclesInto marks, 0 elsewhere.
+template <int N>
+engine::DenseGrid<std::uint8_t, N> rasteriseObstacles(const engine::GridGeometry<N>& geometry,
+                                                      const std::vector<Box<N>>& boxes,
+                                                      const std::vector<Ball<N>>& balls) {
+  engine::DenseGrid<std::uint8_t, N> mask(geometry, 0);
+  rasteriseObstaclesInto<N>(mask, boxes, balls);
   return mask;
 }
 
