@@ -33,6 +33,7 @@ find_package(OpenMP REQUIRED COMPONENTS CXX)
 add_subdirectory(engine)
 add_subdirectory(solvers)
 add_subdirectory(fml)
+add_subdirectory(fml_io)  # model, demonstration and .npy files
 
 if(EIKON_BUILD_APPS OR EIKON_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)  # the scenario library `eikon bench` uses, and the benchmark programs

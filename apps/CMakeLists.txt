@@ -1,19 +1,17 @@
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(PNG REQUIRED)
-find_package(xtensor REQUIRED)
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio)
 
 # The subcommands live in an internal library so that the test suite can
-# exercise the file formats and value parsers directly. It is not installed.
+# exercise the value parsers and figures directly. It is not installed; the
+# file formats are eikon::fml_io's.
 add_library(eikon_cli STATIC
-  cmd_solvers.cpp cmd_solve.cpp cmd_bench.cpp cli_parse.cpp speed_spec.cpp npy_io.cpp png_image.cpp staged_outputs.cpp input_file.cpp
-  figure.cpp demo_io.cpp fml_io.cpp cmd_fml.cpp cmd_lasa.cpp planar_arm.cpp cmd_arm.cpp)
+  cmd_solvers.cpp cmd_solve.cpp cmd_bench.cpp cli_parse.cpp speed_spec.cpp png_image.cpp staged_outputs.cpp
+  figure.cpp fml_cli.cpp cmd_fml.cpp cmd_lasa.cpp planar_arm.cpp cmd_arm.cpp)
 target_include_directories(eikon_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(eikon_cli
-  PUBLIC eikon::solvers eikon::fml eikon::benchmarks
-  PRIVATE nlohmann_json::nlohmann_json PNG::PNG xtensor PkgConfig::MATIO)
+  PUBLIC eikon::solvers eikon::fml eikon::fml_io eikon::benchmarks
+  PRIVATE nlohmann_json::nlohmann_json PNG::PNG)
 eikon_target_options(eikon_cli)
 
 add_executable(eikon main.cpp)

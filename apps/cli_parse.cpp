@@ -28,15 +28,6 @@ std::int64_t parseInt(std::string_view text, std::string_view what) {
   return v;
 }
 
-double parseDouble(std::string_view text, std::string_view what) {
-  double v = 0;
-  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
-  if (text.empty() || ec != std::errc{} || end != text.data() + text.size()) {
-    throw InvalidArgument(std::string(what) + ": '" + std::string(text) + "' is not a number");
-  }
-  return v;
-}
-
 std::vector<std::int64_t> parseShape(std::string_view text) {
   const auto parts = split(text, 'x');
   if (parts.size() < 2 || parts.size() > 4) {

@@ -1,6 +1,8 @@
 #pragma once
 // Parsing of the command line's small value syntaxes ("1001x1001", "3,4", "a:b:c").
 
+#include "eikon/fml_io/demonstrations_io.hpp"
+
 #include <cstdint>
 #include <string>
 #include <string_view>
@@ -11,9 +13,10 @@ namespace eikon::apps {
 /// Splits on @p sep; "a,,b" gives an empty middle field.
 std::vector<std::string> split(std::string_view text, char sep);
 
-/// A whole-string integer or number; throws eikon::InvalidArgument naming @p what.
+/// A whole-string integer; throws eikon::InvalidArgument naming @p what.
 std::int64_t parseInt(std::string_view text, std::string_view what);
-double parseDouble(std::string_view text, std::string_view what);
+/// A whole-string number: the readers' syntax (eikon/fml_io/demonstrations_io.hpp).
+using fml_io::parseDouble;
 
 /// "1001x1001[x...]": 2 to 4 positive extents.
 std::vector<std::int64_t> parseShape(std::string_view text);

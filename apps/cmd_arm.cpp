@@ -13,7 +13,7 @@
 #include "eikon/error.hpp"
 #include "eikon/fml/fml_model.hpp"
 #include "eikon/fml/split_mix.hpp"
-#include "fml_io.hpp"
+#include "fml_cli.hpp"
 
 #include <nlohmann/json.hpp>
 #include <sys/resource.h>

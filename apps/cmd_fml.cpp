@@ -2,9 +2,7 @@
 
 #include "cli_parse.hpp"
 #include "commands.hpp"
-#include "demo_io.hpp"
-#include "fml_io.hpp"
-#include "npy_io.hpp"
+#include "fml_cli.hpp"
 #include "png_image.hpp"
 #include "staged_outputs.hpp"
 
@@ -14,6 +12,9 @@
 #include "eikon/fml/fm2.hpp"
 #include "eikon/fml/synthetic.hpp"
 #include "eikon/fml/workspace.hpp"
+#include "eikon/fml_io/demonstrations_io.hpp"
+#include "eikon/fml_io/model_io.hpp"
+#include "eikon/fml_io/npy_io.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -91,20 +92,20 @@ fml::WorkspaceSpec<N> workspaceSpec(const std::string& grid, std::optional<doubl
 }
 
 template <int N, class GridT = engine::DenseGrid<double, N>>
-int learnImpl(const LearnArgs& args, const DemoSet& set) {
+int learnImpl(const LearnArgs& args, const fml_io::DemoSet& set) {
   constexpr bool tiled = !std::is_same_v<GridT, engine::DenseGrid<double, N>>;
   using Model = fml::FmlModel<N, GridT>;
   // The output is checked before the work: a directory that is not a model
   // (nor empty) is refused, and the new model is built beside it.
   StagedOutputs outputs;
-  outputs.stageDirectory(args.out, isModelEntry, isModelDirectory);
+  outputs.stageDirectory(args.out, fml_io::isModelEntry, fml_io::isModelDirectory);
   fml::checkAoi(args.aoi, "--aoi");
   fml::checkSaturation(args.sat, "--sat");
   if (args.obstacles.distance) fml::checkObstacleDistance(*args.obstacles.distance, "--obstacle-distance");
   if (!args.obstacles.any() && args.obstacles.distance) {
     throw InvalidArgument("--obstacle-distance needs obstacles (--obstacles, --box or --ball)");
   }
-  const fml::Experience<N> experience = toExperience<N>(set);
+  const fml::Experience<N> experience = fml_io::toExperience<N>(set);
   const auto g = fml::makeWorkspace<N>(experience.bounds(), workspaceSpec<N>(args.grid, args.cellSize, args.margin));
   fml::LearnOptions o;
   o.aoi = args.aoi;
@@ -139,7 +140,9 @@ int learnImpl(const LearnArgs& args, const DemoSet& set) {
   for (const auto& d : experience.demonstrations()) timed = timed && d.times.size() > 1;
   if (timed) speed = fml::SpeedProfile<N>::fromExperience(experience, g);
 
-  saveModel<GridT>(outputs, args.out, model, set.names, speed ? &*speed : nullptr);
+  // The library writes each file where the staging says: the model appears whole or not at all.
+  fml_io::saveModel(model, args.out, set.names, speed ? &*speed : nullptr,
+                    [&](const std::string& path) { return outputs.stage(path); });
   if constexpr (N == 2) {
     std::vector<std::vector<engine::WorldPoint<2>>> reproductions;
     for (const auto& d : experience.demonstrations()) reproductions.push_back(model.reproduce(d.points.front()).path);
@@ -180,7 +183,7 @@ int reproduceImpl(const ReproduceArgs& args) {
     throw InvalidArgument("--obstacle-distance needs obstacles (--obstacles, --box or --ball)");
   }
   const int threads = solvers::checkThreads(args.threads, "--threads");
-  StoredModel<GridT> stored = loadModel<GridT>(args.model);
+  fml_io::StoredModel<GridT> stored = fml_io::loadModel<GridT>(args.model);
   Model& model = stored.model;
   if (args.obstacles.any()) {
     const auto dense = obstacleMask<N>(obstacleArgs(args.obstacles), model.geometry());
@@ -195,13 +198,13 @@ int reproduceImpl(const ReproduceArgs& args) {
     model = Model(model.demoVelocity(), model.goal(), o, std::move(mask));
   }
   std::vector<engine::WorldPoint<N>> starts;
-  for (const auto& f : args.from) starts.push_back(toPoint<N>(parsePoint(f, "--from"), "--from " + f));
+  for (const auto& f : args.from) starts.push_back(toPoint<N>(fml_io::parsePoint(f, "--from"), "--from " + f));
   if (!args.starts.empty()) {
     std::vector<std::string> names;
-    for (const auto& row : readPointsCsv(args.starts, &names)) starts.push_back(toPoint<N>(row, args.starts + " row"));
+    for (const auto& row : fml_io::readPointsCsv(args.starts, &names)) starts.push_back(toPoint<N>(row, args.starts + " row"));
   }
   if (!args.demos.empty()) {
-    const DemoSet set = readDemos(args.demos);
+    const fml_io::DemoSet set = fml_io::readDemonstrations(args.demos);
     if (set.dims != N) {
       throw InvalidArgument(args.demos + ": " + std::to_string(set.dims) + "-D demonstrations; the model is " +
                             std::to_string(N) + "-D");
@@ -280,7 +283,7 @@ int reproduceImpl(const ReproduceArgs& args) {
 
 int runLearn(const LearnArgs& args) {
   if (args.demos.empty()) throw InvalidArgument("--demos FILE is required");
-  const DemoSet set = readDemos(args.demos);
+  const fml_io::DemoSet set = fml_io::readDemonstrations(args.demos);
   if (args.tiled) {
     switch (set.dims) {
       case 2: return learnImpl<2, engine::TiledGrid2d>(args, set);
@@ -299,8 +302,8 @@ int runLearn(const LearnArgs& args) {
 
 int runReproduce(const ReproduceArgs& args) {
   if (args.model.empty()) throw InvalidArgument("--model DIR is required");
-  const int dims = modelDims(args.model);
-  if (modelTiled(args.model)) {
+  const int dims = fml_io::modelDims(args.model);
+  if (fml_io::modelTiled(args.model)) {
     switch (dims) {
       case 2: return reproduceImpl<2, engine::TiledGrid2d>(args);
       case 3: return reproduceImpl<3, engine::TiledGrid3d>(args);
@@ -331,8 +334,8 @@ int runPlan(const PlanArgs& args) {
   fml::Fm2Options o;
   o.sat = args.sat;
   o.solver = args.solver;
-  const auto start = toPoint<2>(parsePoint(args.start, "--start"), "--start");
-  const auto goal = toPoint<2>(parsePoint(args.goal, "--goal"), "--goal");
+  const auto start = toPoint<2>(fml_io::parsePoint(args.start, "--start"), "--start");
+  const auto goal = toPoint<2>(fml_io::parsePoint(args.goal, "--goal"), "--goal");
   const fml::Fm2Plan<2> plan = fml::planFm2<2>(mask, start, goal, o);
   if (!args.out.empty()) {
     StagedOutputs outputs;
@@ -341,8 +344,8 @@ int runPlan(const PlanArgs& args) {
     for (const auto& p : plan.path.path) paths[0].push_back(toVector(p, 2));
     writePathsCsv(outputs.stage(args.out + "/path.csv"), {"x", "y"}, paths, nullptr);
     const std::vector<std::int64_t> shape{img.width, img.height};
-    writeNpy(outputs.stage(args.out + "/F.npy"), shape, plan.velocity.data());
-    writeNpy(outputs.stage(args.out + "/T.npy"), shape, plan.arrival.data());
+    fml_io::writeNpy(outputs.stage(args.out + "/F.npy"), shape, plan.velocity.data());
+    fml_io::writeNpy(outputs.stage(args.out + "/T.npy"), shape, plan.arrival.data());
     const int ppc = std::max(1, 900 / std::max(img.width, img.height));
     Figure fig(img.width, img.height, ppc, 0.0, 0.0, args.cellSize, args.cellSize);
     fig.drawScalar(std::vector<double>(plan.velocity.values().begin(), plan.velocity.values().end()), 0.0, 1.0);

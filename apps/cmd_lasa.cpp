@@ -1,24 +1,21 @@
 // eikon lasa: FML on every shape of a LASA handwriting folder, with the
-// trajectory metrics used in the literature (see fml/metrics.hpp).
+// trajectory metrics used in the literature (the protocol is
+// fml::evaluateShape; this file finds the files, prints and writes tables).
 
 #include "cli_parse.hpp"
 #include "commands.hpp"
-#include "demo_io.hpp"
-#include "fml_io.hpp"
+#include "fml_cli.hpp"
 #include "staged_outputs.hpp"
 
-#include "eikon/engine/ranges.hpp"
 #include "eikon/error.hpp"
-#include "eikon/fml/metrics.hpp"
-#include "eikon/fml/workspace.hpp"
+#include "eikon/fml/shape_evaluation.hpp"
+#include "eikon/fml_io/demonstrations_io.hpp"
 
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 #include <iostream>
 #include <set>
@@ -27,33 +24,12 @@ namespace eikon::apps {
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
+namespace fs = std::filesystem;
 
-double median(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
-double mean(const std::vector<double>& v) {
-  double s = 0;
-  for (double x : v) s += x;
-  return v.empty() ? 0.0 : s / static_cast<double>(v.size());
-}
-
-// Demonstrations and reproductions are compared after resampling both to
-// this many points equally spaced in arc length.
-constexpr std::size_t resampled = 1000;
-
-}  // namespace
-
-int runLasa(const LasaArgs& args) {
-  namespace fs = std::filesystem;
+// The .mat files of --data, those --shapes names or all of them, sorted.
+std::vector<fs::path> shapeFiles(const LasaArgs& args) {
   if (args.data.empty()) throw InvalidArgument("--data DIR is required");
   if (!fs::is_directory(args.data)) throw IoError("LASA data folder " + args.data + " not found");
-  if (args.out.empty()) throw InvalidArgument("--out DIR is required");
-  engine::requireInRange(args.reps, 1, 1000, "--reps");
   std::set<std::string> wanted;
   if (!args.shapes.empty()) {
     for (const auto& s : split(args.shapes, ',')) {
@@ -73,19 +49,69 @@ int runLasa(const LasaArgs& args) {
   }
   std::sort(files.begin(), files.end());
   if (files.empty()) throw IoError("no LASA .mat file found in " + args.data);
+  return files;
+}
 
-  const auto shape = parseShape(args.grid);
-  if (shape.size() != 2) throw InvalidArgument("--grid must be 2-D for LASA, got " + args.grid);
-  fml::WorkspaceSpec<2> spec;
-  spec.cells = engine::Coord<2>{shape[0], shape[1]};
+fml::LearnOptions learnOptions(const LasaArgs& args) {
   fml::LearnOptions o;
   o.aoi = args.aoi;
   o.sat = args.sat;
   o.solver = args.solver;
-  o.firstWave = args.firstWave == "exact" ? fml::FirstWave::Exact : fml::FirstWave::Solver;
   if (args.firstWave != "exact" && args.firstWave != "solver") {
     throw InvalidArgument("--first-wave must be 'solver' or 'exact', got '" + args.firstWave + "'");
   }
+  o.firstWave = args.firstWave == "exact" ? fml::FirstWave::Exact : fml::FirstWave::Solver;
+  return o;
+}
+
+// One row per demonstration, as CSV and as JSON.
+std::string demoRowsCsv(const fml::ShapeEvaluation& e) {
+  std::ostringstream rows;
+  rows << "demo,reached,frechet,dtw_sum,dtw_per_point,sea,final_distance,length,steps,reproduce_seconds\n";
+  for (std::size_t d = 0; d < e.demos.size(); ++d) {
+    const fml::DemoScore& s = e.demos[d];
+    rows << d << "," << (s.reached ? 1 : 0) << "," << s.frechet << "," << s.dtw.sum << "," << s.dtw.perPoint << ","
+         << s.sea << "," << s.finalDistance << "," << s.length << "," << s.steps << "," << s.reproduceSeconds << "\n";
+  }
+  return rows.str();
+}
+
+nlohmann::json shapeJson(const std::string& name, const fml::ShapeEvaluation& e, const std::vector<std::int64_t>& grid) {
+  nlohmann::json demos = nlohmann::json::array();
+  for (std::size_t d = 0; d < e.demos.size(); ++d) {
+    const fml::DemoScore& s = e.demos[d];
+    demos.push_back({{"demo", d}, {"reached", s.reached}, {"frechet", s.frechet}, {"dtw_sum", s.dtw.sum},
+                     {"dtw_per_point", s.dtw.perPoint}, {"sea", s.sea}, {"final_distance", s.finalDistance},
+                     {"length", s.length}, {"steps", s.steps}, {"reproduce_seconds", s.reproduceSeconds}});
+  }
+  return {{"shape", name},
+          {"demos", e.demos.size()},
+          {"reached", e.reached},
+          {"lattice", e.latticeStarts},
+          {"lattice_reached", e.latticeReached},
+          {"frechet_mean", e.frechetMean},
+          {"dtw_sum_mean", e.dtwSumMean},
+          {"dtw_per_point_mean", e.dtwPerPointMean},
+          {"sea_mean", e.seaMean},
+          {"final_distance_max", e.finalDistanceMax},
+          {"learn_seconds", e.learnSeconds},
+          {"reproduce_seconds", e.reproduceSeconds},
+          {"grid", grid},
+          {"demonstrations", demos}};
+}
+
+}  // namespace
+
+int runLasa(const LasaArgs& args) {
+  const std::vector<fs::path> files = shapeFiles(args);
+  if (args.out.empty()) throw InvalidArgument("--out DIR is required");
+  fml::ShapeEvaluationOptions protocol;
+  protocol.reps = fml::checkRepetitions(args.reps, "--reps");
+  const auto shape = parseShape(args.grid);
+  if (shape.size() != 2) throw InvalidArgument("--grid must be 2-D for LASA, got " + args.grid);
+  fml::WorkspaceSpec<2> spec;
+  spec.cells = engine::Coord<2>{shape[0], shape[1]};
+  const fml::LearnOptions o = learnOptions(args);
 
   StagedOutputs outputs;
   outputs.ensureDirectory(args.out);
@@ -94,126 +120,53 @@ int runLasa(const LasaArgs& args) {
   std::ostringstream summary;
   summary << "shape,demos,reached,lattice_reached,lattice,frechet_mean,dtw_sum_mean,dtw_per_point_mean,sea_mean,"
              "final_distance_max,learn_seconds,reproduce_seconds\n";
-  std::vector<double> allFrechet, allDtw, allDtwPoint, allSea, allLearn, allReproduce;
-  std::size_t allReached = 0, allDemos = 0, allLattice = 0, allLatticeReached = 0;
+  fml::EvaluationTotals totals;
   if (!args.json) {
     std::printf("%-18s %7s %8s %9s %10s %9s %9s %10s %11s\n", "shape", "reached", "lattice", "frechet", "dtw/point",
                 "dtw_sum", "sea", "learn_ms", "repro_ms");
   }
   for (const fs::path& file : files) {
     const std::string name = file.stem().string();
-    const fml::Experience<2> experience = toExperience<2>(readDemosMat(file.string()));
-    const auto g = fml::makeWorkspace<2>(experience.bounds(), spec);
-    std::vector<double> learnTimes;
-    std::optional<fml::FmlModel<2>> model;
-    for (int r = 0; r < args.reps; ++r) {
-      model.emplace(fml::FmlModel<2>::learn(experience, g, o));
-      learnTimes.push_back(model->report().seconds);
-    }
-    const std::string rowsPath = outputs.stage(args.out + "/" + name + ".csv");
-    std::ostringstream rows;
-    rows << "demo,reached,frechet,dtw_sum,dtw_per_point,sea,final_distance,length,steps,reproduce_seconds\n";
-    nlohmann::json demosJson = nlohmann::json::array();
-    std::vector<double> frechet, dtwSum, dtwPoint, sea, finals, reproduceTimes;
+    const fml::Experience<2> experience = fml_io::readDemonstrations<2>(file.string());
+    const fml::ShapeEvaluation e = fml::evaluateShape(experience, spec, o, protocol);
     std::vector<std::vector<engine::WorldPoint<2>>> paths;
-    std::size_t reached = 0;
-    for (std::size_t d = 0; d < experience.size(); ++d) {
-      const auto& demo = experience.demonstrations()[d].points;
-      std::vector<double> times;
-      fml::Reproduction<2> rep;
-      for (int r = 0; r < args.reps; ++r) {
-        const auto t0 = Clock::now();
-        rep = model->reproduce(demo.front());
-        times.push_back(std::chrono::duration<double>(Clock::now() - t0).count());
-      }
-      const double seconds = median(times);
-      reproduceTimes.push_back(seconds);
-      paths.push_back(rep.path);
-      reached += rep.reached() ? 1 : 0;
-      const auto a = fml::resampleByArcLength<2>(demo, resampled);
-      const auto b = fml::resampleByArcLength<2>(rep.path, resampled);
-      const double fd = fml::discreteFrechet<2>(a, b);
-      const auto dtw = fml::dtwDistance<2>(a, b);
-      const double area = fml::sweptErrorArea(a, b);
-      const double fin = rep.reached() ? rep.finalDistance : (rep.path.back() - model->goal()).norm();
-      frechet.push_back(fd);
-      dtwSum.push_back(dtw.sum);
-      dtwPoint.push_back(dtw.perPoint);
-      sea.push_back(area);
-      finals.push_back(fin);
-      rows << d << "," << (rep.reached() ? 1 : 0) << "," << fd << "," << dtw.sum << "," << dtw.perPoint << "," << area
-           << "," << fin << "," << rep.length << "," << rep.steps << "," << seconds << "\n";
-      demosJson.push_back({{"demo", d}, {"reached", rep.reached()}, {"frechet", fd}, {"dtw_sum", dtw.sum},
-                           {"dtw_per_point", dtw.perPoint}, {"sea", area}, {"final_distance", fin},
-                           {"length", rep.length}, {"steps", rep.steps}, {"reproduce_seconds", seconds}});
-    }
-    // Global stability: a 7 x 7 lattice of starts over the whole workspace.
-    std::size_t latticeReached = 0;
-    constexpr int lattice = 7;
-    for (int i = 0; i < lattice; ++i) {
-      for (int j = 0; j < lattice; ++j) {
-        const engine::Coord<2> c{(g.extent(0) - 1) * i / (lattice - 1), (g.extent(1) - 1) * j / (lattice - 1)};
-        latticeReached += model->reproduce(g.worldOf(c)).reached() ? 1 : 0;
-      }
-    }
-    fmlFigure(*model, &experience, paths).save(outputs.stage(args.out + "/" + name + ".png"));
-    const double learnSeconds = median(learnTimes), reproduceSeconds = median(reproduceTimes);
-    nlohmann::json shapeJson = {{"shape", name},
-                                {"demos", experience.size()},
-                                {"reached", reached},
-                                {"lattice", lattice * lattice},
-                                {"lattice_reached", latticeReached},
-                                {"frechet_mean", mean(frechet)},
-                                {"dtw_sum_mean", mean(dtwSum)},
-                                {"dtw_per_point_mean", mean(dtwPoint)},
-                                {"sea_mean", mean(sea)},
-                                {"final_distance_max", *std::max_element(finals.begin(), finals.end())},
-                                {"learn_seconds", learnSeconds},
-                                {"reproduce_seconds", reproduceSeconds},
-                                {"grid", shape},
-                                {"demonstrations", demosJson}};
-    writeFileChecked(rowsPath, rows.str());
-    writeFileChecked(outputs.stage(args.out + "/" + name + ".json"), shapeJson.dump(2) + "\n");
-    shapeJson.erase("demonstrations");
-    shapesJson.push_back(shapeJson);
-    summary << name << "," << experience.size() << "," << reached << "," << latticeReached << "," << lattice * lattice
-            << "," << mean(frechet) << "," << mean(dtwSum) << "," << mean(dtwPoint) << "," << mean(sea) << ","
-            << shapeJson["final_distance_max"].get<double>() << "," << learnSeconds << "," << reproduceSeconds << "\n";
-    allFrechet.insert(allFrechet.end(), frechet.begin(), frechet.end());
-    allDtw.insert(allDtw.end(), dtwSum.begin(), dtwSum.end());
-    allDtwPoint.insert(allDtwPoint.end(), dtwPoint.begin(), dtwPoint.end());
-    allSea.insert(allSea.end(), sea.begin(), sea.end());
-    allLearn.push_back(learnSeconds);
-    allReproduce.insert(allReproduce.end(), reproduceTimes.begin(), reproduceTimes.end());
-    allReached += reached;
-    allDemos += experience.size();
-    allLattice += lattice * lattice;
-    allLatticeReached += latticeReached;
+    for (const fml::DemoScore& s : e.demos) paths.push_back(s.path);
+    fmlFigure(e.model, &experience, paths).save(outputs.stage(args.out + "/" + name + ".png"));
+    nlohmann::json j = shapeJson(name, e, shape);
+    writeFileChecked(outputs.stage(args.out + "/" + name + ".csv"), demoRowsCsv(e));
+    writeFileChecked(outputs.stage(args.out + "/" + name + ".json"), j.dump(2) + "\n");
+    j.erase("demonstrations");
+    shapesJson.push_back(j);
+    summary << name << "," << e.demos.size() << "," << e.reached << "," << e.latticeReached << "," << e.latticeStarts
+            << "," << e.frechetMean << "," << e.dtwSumMean << "," << e.dtwPerPointMean << "," << e.seaMean << ","
+            << e.finalDistanceMax << "," << e.learnSeconds << "," << e.reproduceSeconds << "\n";
+    totals.add(e);
     if (!args.json) {
-      std::printf("%-18s %3zu/%-3zu %3zu/%-4d %9.3f %10.3f %9.1f %9.1f %10.2f %11.3f\n", name.c_str(), reached,
-                  experience.size(), latticeReached, lattice * lattice, mean(frechet), mean(dtwPoint), mean(dtwSum),
-                  mean(sea), learnSeconds * 1e3, reproduceSeconds * 1e3);
+      std::printf("%-18s %3zu/%-3zu %3zu/%-4zu %9.3f %10.3f %9.1f %9.1f %10.2f %11.3f\n", name.c_str(), e.reached,
+                  e.demos.size(), e.latticeReached, e.latticeStarts, e.frechetMean, e.dtwPerPointMean, e.dtwSumMean,
+                  e.seaMean, e.learnSeconds * 1e3, e.reproduceSeconds * 1e3);
     }
   }
-  const nlohmann::json overall = {{"shapes", files.size()},
-                                  {"demos", allDemos},
-                                  {"reached", allReached},
-                                  {"lattice", allLattice},
-                                  {"lattice_reached", allLatticeReached},
-                                  {"frechet_mean", mean(allFrechet)},
-                                  {"dtw_sum_mean", mean(allDtw)},
-                                  {"dtw_per_point_mean", mean(allDtwPoint)},
-                                  {"sea_mean", mean(allSea)},
-                                  {"learn_seconds_mean", mean(allLearn)},
-                                  {"learn_seconds_median", median(allLearn)},
-                                  {"reproduce_seconds_mean", mean(allReproduce)},
-                                  {"reproduce_seconds_median", median(allReproduce)},
+  const fml::EvaluationSummary all = totals.summary();
+  const nlohmann::json overall = {{"shapes", all.shapes},
+                                  {"demos", all.demos},
+                                  {"reached", all.reached},
+                                  {"lattice", all.latticeStarts},
+                                  {"lattice_reached", all.latticeReached},
+                                  {"frechet_mean", all.frechetMean},
+                                  {"dtw_sum_mean", all.dtwSumMean},
+                                  {"dtw_per_point_mean", all.dtwPerPointMean},
+                                  {"sea_mean", all.seaMean},
+                                  {"learn_seconds_mean", all.learnSecondsMean},
+                                  {"learn_seconds_median", all.learnSecondsMedian},
+                                  {"reproduce_seconds_mean", all.reproduceSecondsMean},
+                                  {"reproduce_seconds_median", all.reproduceSecondsMedian},
                                   {"grid", shape},
                                   {"aoi", args.aoi},
                                   {"sat", args.sat},
                                   {"solver", args.solver},
                                   {"first_wave", args.firstWave},
-                                  {"resampled_points", resampled}};
+                                  {"resampled_points", protocol.resampled}};
   writeFileChecked(outputs.stage(args.out + "/summary.json"),
                    nlohmann::json{{"overall", overall}, {"shapes", shapesJson}}.dump(2) + "\n");
   writeFileChecked(summaryPath, summary.str());
@@ -223,10 +176,10 @@ int runLasa(const LasaArgs& args) {
   } else {
     std::printf("\nall: %zu/%zu reproductions and %zu/%zu lattice starts reached the goal; mean Frechet %.3f mm, "
                 "DTW %.3f mm/point; learn %.2f ms, reproduce %.3f ms (medians)\n",
-                allReached, allDemos, allLatticeReached, allLattice, mean(allFrechet), mean(allDtwPoint),
-                median(allLearn) * 1e3, median(allReproduce) * 1e3);
+                all.reached, all.demos, all.latticeReached, all.latticeStarts, all.frechetMean, all.dtwPerPointMean,
+                all.learnSecondsMedian * 1e3, all.reproduceSecondsMedian * 1e3);
   }
-  return allReached == allDemos && allLatticeReached == allLattice ? 0 : 1;
+  return all.reached == all.demos && all.latticeReached == all.latticeStarts ? 0 : 1;
 }
 
 }  // namespace eikon::apps

@@ -1,5 +1,5 @@
 #include "png_image.hpp"
-#include "input_file.hpp"
+#include "eikon/fml_io/checked_files.hpp"
 
 #include "eikon/error.hpp"
 
@@ -150,7 +150,7 @@ RgbImage renderArrival(const std::vector<double>& values, const std::vector<doub
 namespace eikon::apps {
 
 GreyImage readPngGrey(const std::string& path) {
-  requireInputFile(path, maxTextInputBytes, "PNG map");
+  fml_io::requireInputFile(path, fml_io::maxTextInputBytes, "PNG map");
   std::error_code ec;
   const std::uintmax_t fileSize = std::filesystem::file_size(path, ec);
   png_image image{};

@@ -308,21 +308,4 @@ void StagedOutputs::removeBackups() {
   backups_.clear();
 }
 
-void writeFileChecked(const std::string& path, const std::string& bytes) {
-  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
-  if (fd < 0) throw IoError("cannot write '" + path + "': " + errnoText());
-  std::size_t written = 0;
-  while (written < bytes.size()) {
-    const ssize_t n = ::write(fd, bytes.data() + written, bytes.size() - written);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) {
-      const std::string why = n < 0 ? errnoText() : "nothing was written";
-      ::close(fd);
-      throw IoError("cannot write '" + path + "': " + why);
-    }
-    written += static_cast<std::size_t>(n);
-  }
-  if (::close(fd) != 0) throw IoError("cannot write '" + path + "': " + errnoText());
-}
-
 }  // namespace eikon::apps

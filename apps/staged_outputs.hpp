@@ -1,6 +1,8 @@
 #pragma once
 // Outputs that appear together or not at all.
 
+#include "eikon/fml_io/checked_files.hpp"
+
 #include <functional>
 #include <string>
 #include <vector>
@@ -89,9 +91,8 @@ class StagedOutputs {
   bool committed_ = false;
 };
 
-/// @brief Writes @p bytes to exactly @p path (a staged path), checking every
-/// write and the close. Throws eikon::IoError naming @p path and the reason
-/// ("No space left on device").
-void writeFileChecked(const std::string& path, const std::string& bytes);
+/// The checked write of every output file (the library's): staged outputs are
+/// written with it too.
+using fml_io::writeFileChecked;
 
 }  // namespace eikon::apps

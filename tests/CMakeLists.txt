@@ -16,8 +16,11 @@ add_executable(eikon_tests
   fml/test_metrics.cpp
   fml/test_fm2_speed.cpp
   fml/test_lasa.cpp
+  fml_io/test_demonstrations_io.cpp
+  fml_io/test_npy_io.cpp
+  fml_io/test_model_io.cpp
   fml/test_rasterise_obstacles.cpp
-  apps/test_demo_io.cpp
+  apps/test_planar_arm.cpp
   engine/test_distance_transform.cpp
   engine/test_tiled_grid.cpp
   solvers/test_tiled_solvers.cpp
@@ -27,7 +30,7 @@ add_executable(eikon_tests
   apps/test_cli_support.cpp
   apps/test_figure.cpp
   benchmarks/test_scenarios.cpp)
-target_link_libraries(eikon_tests PRIVATE eikon::solvers eikon::fml eikon::benchmarks eikon_cli Catch2::Catch2)
+target_link_libraries(eikon_tests PRIVATE eikon::solvers eikon::fml eikon::fml_io eikon::benchmarks eikon_cli Catch2::Catch2)
 eikon_target_options(eikon_tests)
 catch_discover_tests(eikon_tests TEST_PREFIX "unit: ")
 

@@ -2,10 +2,9 @@
 // forbids redistribution). The folder comes from EIKON_LASA_DIR; these tests
 // are hidden from the default run and registered in ctest on their own.
 
-#include "demo_io.hpp"
-
 #include "eikon/fml/fml_model.hpp"
 #include "eikon/fml/workspace.hpp"
+#include "eikon/fml_io/demonstrations_io.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -44,14 +43,14 @@ TEST_CASE("lasa: every reproduction reaches the goal on every shape, from each d
   o.sat = 0.1;
   for (const auto& file : files) {
     INFO(file.stem().string());
-    const apps::DemoSet set = apps::readDemosMat(file.string());
+    const fml_io::DemoSet set = fml_io::readDemonstrationsMat(file.string());
     REQUIRE(set.dims == 2);
     REQUIRE(set.demos.size() == 7);
     for (const auto& d : set.demos) {
       REQUIRE(d.points.size() == 1000);
       REQUIRE(d.times.size() == 1000);
     }
-    const auto experience = apps::toExperience<2>(set);
+    const auto experience = fml_io::toExperience<2>(set);
     const auto g = fml::makeWorkspace<2>(experience.bounds(), spec);
     const auto model = fml::FmlModel<2>::learn(experience, g, o);
     REQUIRE(model.report().secondWave.status == solvers::SolveStatus::Converged);
@@ -83,10 +82,10 @@ TEST_CASE("lasa: the older SEDS library and the KUKA 3-D sets are read and every
   for (const auto& e : std::filesystem::directory_iterator(shared / "seds24" / "recorded_motions")) {
     if (e.path().extension() != ".mat") continue;
     INFO(e.path().string());
-    const auto set = apps::readDemosMat(e.path().string());
+    const auto set = fml_io::readDemonstrationsMat(e.path().string());
     REQUIRE(set.dims == 2);
     REQUIRE(!set.demos.front().times.empty());  // timed by the file's dt
-    const auto experience = apps::toExperience<2>(set);
+    const auto experience = fml_io::toExperience<2>(set);
     fml::WorkspaceSpec<2> spec;
     spec.cells = engine::Coord<2>{250, 185};
     const auto model = fml::FmlModel<2>::learn(experience, fml::makeWorkspace<2>(experience.bounds(), spec));
@@ -97,9 +96,9 @@ TEST_CASE("lasa: the older SEDS library and the KUKA 3-D sets are read and every
   for (const auto& e : std::filesystem::directory_iterator(shared / "kuka3d")) {
     if (e.path().extension() != ".mat") continue;
     INFO(e.path().string());
-    const auto set = apps::readDemosMat(e.path().string());
+    const auto set = fml_io::readDemonstrationsMat(e.path().string());
     REQUIRE(set.dims == 3);  // the velocity rows are not taken as coordinates
-    const auto experience = apps::toExperience<3>(set);
+    const auto experience = fml_io::toExperience<3>(set);
     fml::WorkspaceSpec<3> spec;
     spec.cells = engine::Coord<3>{48, 48, 48};
     fml::LearnOptions o;

@@ -1,10 +1,16 @@
 #pragma once
-// The one check every input file gets before it is opened.
+/// @file
+/// @brief The one check every input file gets before it is opened, and the
+/// one checked write every output file gets.
+///
+/// Readers refuse anything but a regular file of a bounded size, so a read can
+/// neither block (a FIFO) nor run without end (/dev/zero); writers check every
+/// write and the close, so a full disk is an error, not a truncated file.
 
 #include <cstdint>
 #include <string>
 
-namespace eikon::apps {
+namespace eikon::fml_io {
 
 /// Size limits by kind: far above real data (the largest LASA file is under
 /// 1 MiB, a 64^4 model field 128 MiB), low enough that a wrong file (a disk
@@ -15,10 +21,14 @@ inline constexpr std::uintmax_t maxArrayInputBytes = std::uintmax_t{64} << 30; /
 
 /// @brief Throws unless @p path names a regular file (symbolic links to one
 /// are followed) of at most @p maxBytes: a directory, FIFO, socket or device
-/// is refused before it is opened, so a read can neither block forever nor run
-/// without end.
+/// is refused before it is opened. One stat(2) call.
 /// @param what names the input ("--demos", "speed file") for the message.
 /// @throw eikon::IoError naming @p what, the path and what it is instead.
 void requireInputFile(const std::string& path, std::uintmax_t maxBytes, const std::string& what = "input");
 
-}  // namespace eikon::apps
+/// @brief Writes @p bytes to exactly @p path (created or truncated), checking
+/// every write and the close.
+/// @throw eikon::IoError naming @p path and the reason ("No space left on device").
+void writeFileChecked(const std::string& path, const std::string& bytes);
+
+}  // namespace eikon::fml_io

@@ -1,5 +1,5 @@
-#include "npy_io.hpp"
-#include "input_file.hpp"
+#include "eikon/fml_io/npy_io.hpp"
+#include "eikon/fml_io/checked_files.hpp"
 
 #include "eikon/error.hpp"
 
@@ -14,7 +14,7 @@
 #include <limits>
 #include <string_view>
 
-namespace eikon::apps {
+namespace eikon::fml_io {
 
 namespace {
 
@@ -245,4 +245,4 @@ void writeNpy(const std::string& path, const std::vector<std::int64_t>& shape, c
   if (!stream) throw IoError("cannot write '" + path + "': closing it failed");
 }
 
-}  // namespace eikon::apps
+}  // namespace eikon::fml_io

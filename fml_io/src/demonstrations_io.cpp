@@ -1,12 +1,12 @@
-#include "demo_io.hpp"
-#include "input_file.hpp"
-#include "cli_parse.hpp"
+#include "eikon/fml_io/demonstrations_io.hpp"
+#include "eikon/fml_io/checked_files.hpp"
 
 #include "eikon/error.hpp"
 
 #include <matio.h>
 
 #include <cerrno>
+#include <charconv>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
@@ -15,7 +15,7 @@
 #include <memory>
 #include <sstream>
 
-namespace eikon::apps {
+namespace eikon::fml_io {
 
 namespace {
 
@@ -34,8 +34,8 @@ std::vector<std::string> splitCsv(const std::string& line) {
 
 double parseNumber(const std::string& text, const std::string& where) {
   if (text.empty()) throw InvalidArgument(where + ": empty field where a number was expected");
-  // The command line's number syntax (from_chars: decimal, no hex, no locale),
-  // so that a CSV field and an option read the same text the same way.
+  // The command line's number syntax, so that a CSV field and an option read
+  // the same text the same way.
   const double v = parseDouble(text, where);
   if (!std::isfinite(v)) throw InvalidArgument(where + ": '" + text + "' is not finite");
   return v;
@@ -96,6 +96,15 @@ struct VarFreer {
 
 }  // namespace
 
+double parseDouble(std::string_view text, std::string_view what) {
+  double v = 0;
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+  if (text.empty() || ec != std::errc{} || end != text.data() + text.size()) {
+    throw InvalidArgument(std::string(what) + ": '" + std::string(text) + "' is not a number");
+  }
+  return v;
+}
+
 std::vector<double> parsePoint(const std::string& text, const std::string& what) {
   std::vector<double> out;
   for (const std::string& f : splitCsv(text)) out.push_back(parseNumber(f, what + " '" + text + "'"));
@@ -103,7 +112,7 @@ std::vector<double> parsePoint(const std::string& text, const std::string& what)
   return out;
 }
 
-DemoSet readDemosCsv(const std::string& path) {
+DemoSet readDemonstrationsCsv(const std::string& path) {
   requireInputFile(path, maxTextInputBytes, "demonstrations");
   std::ifstream in = openText(path);
   std::string line;
@@ -136,7 +145,7 @@ DemoSet readDemosCsv(const std::string& path) {
   return set;
 }
 
-DemoSet readDemosMat(const std::string& path) {
+DemoSet readDemonstrationsMat(const std::string& path) {
   requireInputFile(path, maxTextInputBytes, "demonstrations");
   Mat_LogInitFunc("eikon", quietLog);
   std::unique_ptr<mat_t, MatCloser> mat(Mat_Open(path.c_str(), MAT_ACC_RDONLY));
@@ -211,9 +220,9 @@ DemoSet readDemosMat(const std::string& path) {
   return set;
 }
 
-DemoSet readDemos(const std::string& path) {
-  if (path.size() >= 4 && path.compare(path.size() - 4, 4, ".mat") == 0) return readDemosMat(path);
-  return readDemosCsv(path);
+DemoSet readDemonstrations(const std::string& path) {
+  if (path.size() >= 4 && path.compare(path.size() - 4, 4, ".mat") == 0) return readDemonstrationsMat(path);
+  return readDemonstrationsCsv(path);
 }
 
 template <int N>
@@ -268,4 +277,4 @@ std::vector<std::vector<double>> readPointsCsv(const std::string& path, std::vec
   return rows;
 }
 
-}  // namespace eikon::apps
+}  // namespace eikon::fml_io
