@@ -337,7 +337,14 @@ if(EIKON_INSTALL)
     -P ${CMAKE_CURRENT_SOURCE_DIR}/package/build_and_run.cmake)
   set_tests_properties("package: install" PROPERTIES FIXTURES_SETUP eikon_installed LABELS package)
   set_tests_properties("package: find_package(eikon) in a consumer project" PROPERTIES
-    FIXTURES_REQUIRED eikon_installed LABELS package)
+    FIXTURES_REQUIRED eikon_installed FIXTURES_SETUP eikon_consumer LABELS package)
+  # eikon::fml_io without the command line: one process learns from a LASA
+  # file and saves the model, a second loads it and reproduces.
+  set(_name "package: a find_package consumer learns from LASA Angle.mat, saves; a second process loads, every start reaches the goal")
+  add_test(NAME "${_name}" COMMAND ${CMAKE_COMMAND} -DBINARY=${_pkg}/consumer -DDEMOS=${EIKON_LASA_DIR}/Angle.mat
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/package/run_fml_io.cmake)
+  set_tests_properties("${_name}" PROPERTIES FIXTURES_REQUIRED eikon_consumer LABELS package
+    SKIP_REGULAR_EXPRESSION "real data not found")
 endif()
 add_test(NAME "package: add_subdirectory(eikon) in a consumer project" COMMAND ${CMAKE_COMMAND}
   -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/package/subdir -DBINARY=${CMAKE_CURRENT_BINARY_DIR}/package/subdir
