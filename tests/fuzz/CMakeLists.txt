@@ -12,20 +12,18 @@ endif()
 find_package(nlohmann_json 3 REQUIRED)
 find_package(PNG REQUIRED)
 find_package(ZLIB REQUIRED)
-find_package(xtensor REQUIRED)
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio)
 
-# Only the parser sources of apps/ (eikon_cli would build every subcommand).
+# The file formats are eikon::fml_io (demonstrations, .npy, model
+# directories); of apps/ only the command line's own parsers (eikon_cli would
+# build every subcommand).
 set(_apps ${PROJECT_SOURCE_DIR}/apps)
 add_library(eikon_fuzz_parsers STATIC
-  ${_apps}/cli_parse.cpp ${_apps}/npy_io.cpp ${_apps}/png_image.cpp ${_apps}/demo_io.cpp ${_apps}/speed_spec.cpp
-  ${_apps}/fml_io.cpp ${_apps}/figure.cpp ${_apps}/staged_outputs.cpp ${_apps}/input_file.cpp
+  ${_apps}/cli_parse.cpp ${_apps}/png_image.cpp ${_apps}/speed_spec.cpp
   ${PROJECT_SOURCE_DIR}/benchmarks/src/speed_fields.cpp)
 target_include_directories(eikon_fuzz_parsers PUBLIC ${_apps} ${PROJECT_SOURCE_DIR}/benchmarks/include)
 target_link_libraries(eikon_fuzz_parsers
-  PUBLIC eikon::fml
-  PRIVATE nlohmann_json::nlohmann_json PNG::PNG xtensor PkgConfig::MATIO)
+  PUBLIC eikon::fml eikon::fml_io
+  PRIVATE PNG::PNG)
 eikon_target_options(eikon_fuzz_parsers)
 
 # One executable per parser; the list is what scripts/fuzz --list prints.

@@ -1,23 +1,23 @@
-// libFuzzer target: the CSV readers of apps/demo_io.cpp (demonstrations and
+// libFuzzer target: the CSV readers of fml_io/src/demonstrations_io.cpp (demonstrations and
 // start points) on one file, then the step `eikon learn` takes next.
-#include "demo_io.hpp"
 #include "fuzz_support.hpp"
 
 #include "eikon/error.hpp"
+#include "eikon/fml_io/demonstrations_io.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string path = eikon::fuzz::writeScratch("input.csv", data, size);
   try {
-    const eikon::apps::DemoSet set = eikon::apps::readDemosCsv(path);
+    const eikon::fml_io::DemoSet set = eikon::fml_io::readDemonstrationsCsv(path);
     if (set.dims < 2 || set.dims > 4 || set.names.size() != static_cast<std::size_t>(set.dims)) std::abort();
-    if (set.dims == 2) eikon::apps::toExperience<2>(set);
-    if (set.dims == 3) eikon::apps::toExperience<3>(set);
-    if (set.dims == 4) eikon::apps::toExperience<4>(set);
+    if (set.dims == 2) eikon::fml_io::toExperience<2>(set);
+    if (set.dims == 3) eikon::fml_io::toExperience<3>(set);
+    if (set.dims == 4) eikon::fml_io::toExperience<4>(set);
   } catch (const eikon::Error&) {
   }
   try {
     std::vector<std::string> names;
-    const auto rows = eikon::apps::readPointsCsv(path, &names);
+    const auto rows = eikon::fml_io::readPointsCsv(path, &names);
     for (const auto& r : rows) {
       if (r.size() != names.size()) std::abort();
     }

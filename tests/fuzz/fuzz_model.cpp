@@ -1,4 +1,4 @@
-// libFuzzer target: the model directory loader (apps/fml_io.cpp: modelDims,
+// libFuzzer target: the model directory loader (fml_io/src/model_io.cpp: modelDims,
 // modelTiled, loadModel), as `eikon reproduce/figure --model DIR` use it.
 //
 // The input is a model directory packed into one file: model.json's text,
@@ -7,10 +7,10 @@
 // (F, F_demo, T, obstacles, speed as NAME.npy, NAME.tiles.npy or
 // NAME.tile_index.npy), so the input never names a path outside the scratch
 // directory. tests/fuzz/make_corpus.sh packs the models `eikon learn` writes.
-#include "fml_io.hpp"
 #include "fuzz_support.hpp"
 
 #include "eikon/error.hpp"
+#include "eikon/fml_io/model_io.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -70,9 +70,9 @@ bool claimsHugeTileTable(const std::string& dir) {
 template <int N>
 void load(const std::string& dir, bool tiled) {
   if (tiled) {
-    eikon::apps::loadModel<eikon::engine::TiledGrid<double, N>>(dir);
+    eikon::fml_io::loadModel<eikon::engine::TiledGrid<double, N>>(dir);
   } else {
-    eikon::apps::loadModel<eikon::engine::DenseGrid<double, N>>(dir);
+    eikon::fml_io::loadModel<eikon::engine::DenseGrid<double, N>>(dir);
   }
 }
 
@@ -84,8 +84,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   std::filesystem::create_directories(dir);
   unpack(eikon::fuzz::asText(data, size));
   try {
-    const int dims = eikon::apps::modelDims(dir);
-    const bool tiled = eikon::apps::modelTiled(dir);
+    const int dims = eikon::fml_io::modelDims(dir);
+    const bool tiled = eikon::fml_io::modelTiled(dir);
     if (tiled && claimsHugeTileTable(dir)) return 0;
     if (dims == 2) load<2>(dir, tiled);
     if (dims == 3) load<3>(dir, tiled);

@@ -1,11 +1,11 @@
 // libFuzzer target: the command line's value syntaxes (apps/cli_parse.cpp and
-// parsePoint in apps/demo_io.cpp). The first byte picks the parser, the rest
+// parsePoint in fml_io/src/demonstrations_io.cpp). The first byte picks the parser, the rest
 // is the text.
 #include "cli_parse.hpp"
-#include "demo_io.hpp"
 #include "fuzz_support.hpp"
 
 #include "eikon/error.hpp"
+#include "eikon/fml_io/demonstrations_io.hpp"
 
 #include <cmath>
 
@@ -41,7 +41,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         break;
       }
       default:
-        for (double v : eikon::apps::parsePoint(std::string(text), "fuzz")) {
+        for (double v : eikon::fml_io::parsePoint(std::string(text), "fuzz")) {
           if (!std::isfinite(v)) std::abort();
         }
     }

@@ -54,7 +54,7 @@ printf 'demo,t,x,y\n0,1,0,0\n0,0.5,1,1\n' > "$corpus/demos_csv/seed-backwards.cs
 printf 'demo,t,x,y\n0,0,1e308,-1e-308\n0,1,0x1p3,inf\n' > "$corpus/demos_csv/seed-extremes.csv"
 printf 'x,y\n1,2\n-3.5,4e1\n,\n' > "$corpus/demos_csv/seed-points.csv"
 
-# --- .mat: the three layouts readDemosMat accepts, written with libmatio ------
+# --- .mat: the three layouts readDemonstrationsMat accepts, written with libmatio ------
 cc -O1 -o "$tmp/make_mat_seeds" tests/fuzz/make_mat_seeds.c $(pkg-config --cflags --libs matio)
 "$tmp/make_mat_seeds" "$corpus/demos_mat"
 for f in "$corpus"/demos_mat/*.mat; do
