@@ -1,16 +1,28 @@
 #pragma once
-// Helpers shared by the tests: exact solutions and grid walks.
+// Helpers shared by the tests: exact solutions, grid walks, scratch folders.
 
 #include "eikon/engine/dense_grid.hpp"
 #include "eikon/solvers/problem.hpp"
 
+#include <unistd.h>
+
 #include <cmath>
+#include <filesystem>
+#include <string>
 #include <limits>
 #include <vector>
 
 namespace eikon::test {
 
 constexpr double inf = std::numeric_limits<double>::infinity();
+
+/// A scratch folder of this process, temp/eikon-TAG-PID, made if missing
+/// (ctest runs test processes in parallel: the PID keeps them apart).
+inline std::filesystem::path scratchDir(const std::string& tag) {
+  auto dir = std::filesystem::temp_directory_path() / ("eikon-" + tag + "-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  return dir;
+}
 
 /// Visits every cell of @p g with its index and coordinates.
 template <int N, class FnT>

@@ -5,11 +5,11 @@
 #include "npy_io.hpp"
 #include "speed_spec.hpp"
 
+#include "../test_support.hpp"
+
 #include "eikon/error.hpp"
 
 #include <catch2/catch.hpp>
-
-#include <unistd.h>
 
 #include <cstdio>
 #include <filesystem>
@@ -21,11 +21,7 @@ using Catch::Matchers::Contains;
 
 namespace {
 
-std::filesystem::path scratchDir() {
-  auto dir = std::filesystem::temp_directory_path() / ("eikon-tests-" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
-  return dir;
-}
+std::filesystem::path scratchDir() { return test::scratchDir("tests"); }
 
 }  // namespace
 

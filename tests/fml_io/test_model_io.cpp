@@ -4,14 +4,14 @@
 #include "eikon/fml_io/model_io.hpp"
 #include "eikon/fml_io/npy_io.hpp"
 
+#include "../test_support.hpp"
+
 #include "eikon/error.hpp"
 #include "eikon/fml/rasterise.hpp"
 #include "eikon/fml/synthetic.hpp"
 #include "eikon/fml/workspace.hpp"
 
 #include <catch2/catch.hpp>
-
-#include <unistd.h>
 
 #include <bit>
 #include <cstdint>
@@ -24,11 +24,7 @@ using Catch::Matchers::Contains;
 
 namespace {
 
-std::filesystem::path scratchDir() {
-  auto dir = std::filesystem::temp_directory_path() / ("eikon-model-tests-" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
-  return dir;
-}
+std::filesystem::path scratchDir() { return test::scratchDir("model-tests"); }
 
 // A model learned from generated demonstrations, with a ball obstacle off their path.
 template <class GridT>

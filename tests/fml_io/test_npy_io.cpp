@@ -2,11 +2,11 @@
 
 #include "eikon/fml_io/npy_io.hpp"
 
+#include "../test_support.hpp"
+
 #include "eikon/error.hpp"
 
 #include <catch2/catch.hpp>
-
-#include <unistd.h>
 
 #include <cstdint>
 #include <filesystem>
@@ -18,11 +18,7 @@ using Catch::Matchers::Contains;
 
 namespace {
 
-std::filesystem::path scratchDir() {
-  auto dir = std::filesystem::temp_directory_path() / ("eikon-npy-tests-" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
-  return dir;
-}
+std::filesystem::path scratchDir() { return test::scratchDir("npy-tests"); }
 
 // A .npy written byte by byte, as NumPy does, independent of the code under test.
 void writeRawNpy(const std::filesystem::path& path, const std::string& descr, bool fortran,
