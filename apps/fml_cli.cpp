@@ -87,7 +87,7 @@ void markFile(engine::DenseGrid<std::uint8_t, N>& mask, const std::string& file)
 }  // namespace
 
 template <int N>
-engine::DenseGrid<std::uint8_t, N> obstacleMask(const ObstacleArgs& args, const engine::GridGeometry<N>& g) {
+engine::DenseGrid<std::uint8_t, N> obstacleMask(const ObstacleOptions& args, const engine::GridGeometry<N>& g) {
   engine::DenseGrid<std::uint8_t, N> mask(g, 0);
   if (!args.file.empty()) markFile<N>(mask, args.file);
   std::vector<fml::Box<N>> boxes;
@@ -174,8 +174,8 @@ void writePathsCsv(const std::string& path, const std::vector<std::string>& name
   writeFileChecked(path, out.str());
 }
 
-template engine::DenseGrid<std::uint8_t, 2> obstacleMask<2>(const ObstacleArgs&, const engine::GridGeometry<2>&);
-template engine::DenseGrid<std::uint8_t, 3> obstacleMask<3>(const ObstacleArgs&, const engine::GridGeometry<3>&);
-template engine::DenseGrid<std::uint8_t, 4> obstacleMask<4>(const ObstacleArgs&, const engine::GridGeometry<4>&);
+template engine::DenseGrid<std::uint8_t, 2> obstacleMask<2>(const ObstacleOptions&, const engine::GridGeometry<2>&);
+template engine::DenseGrid<std::uint8_t, 3> obstacleMask<3>(const ObstacleOptions&, const engine::GridGeometry<3>&);
+template engine::DenseGrid<std::uint8_t, 4> obstacleMask<4>(const ObstacleOptions&, const engine::GridGeometry<4>&);
 
 }  // namespace eikon::apps

@@ -4,7 +4,10 @@
 
 #include "eikon/fml/fml_model.hpp"
 
+#include "commands.hpp"
 #include "figure.hpp"
+
+#include "eikon/error.hpp"
 
 #include <type_traits>
 #include <string>
@@ -12,19 +15,27 @@
 
 namespace eikon::apps {
 
-/// Obstacles given on the command line, in world coordinates or as files.
-struct ObstacleArgs {
-  std::string file;                ///< .png (2-D, stretched over the workspace) or .npy (grid's shape)
-  std::vector<std::string> boxes;  ///< "x0,y0,..:x1,y1,.."
-  std::vector<std::string> balls;  ///< "cx,cy,..:r"
-  bool any() const { return !file.empty() || !boxes.empty() || !balls.empty(); }
-};
-
 /// @brief The occupancy mask of @p args on @p g: the file's cells, and the cells
 /// whose centres lie in a box or ball (fml::rasteriseObstaclesInto).
 /// @throw eikon::InvalidArgument naming the option text that is malformed.
 template <int N>
-engine::DenseGrid<std::uint8_t, N> obstacleMask(const ObstacleArgs& args, const engine::GridGeometry<N>& g);
+engine::DenseGrid<std::uint8_t, N> obstacleMask(const ObstacleOptions& args, const engine::GridGeometry<N>& g);
+
+/// @brief @p v as an N-D point.
+/// @throw eikon::InvalidArgument naming @p what unless it has N coordinates.
+template <int N>
+engine::WorldPoint<N> toPoint(const std::vector<double>& v, const std::string& what) {
+  if (v.size() != static_cast<std::size_t>(N)) {
+    throw InvalidArgument(what + " has " + std::to_string(v.size()) + " coordinates; the model is " + std::to_string(N) +
+                          "-D");
+  }
+  engine::WorldPoint<N> p;
+  for (int a = 0; a < N; ++a) p[a] = v[static_cast<std::size_t>(a)];
+  return p;
+}
+
+/// The first @p n coordinates of @p p (a WorldPoint) as a vector.
+std::vector<double> toVector(const auto& p, int n) { return std::vector<double>(p.data(), p.data() + n); }
 
 /// A 2-D figure like the FML paper's Fig. 3/4: velocity in grey, T contours,
 /// demonstrations, streamlines from a lattice of starts, the goal.

@@ -1,0 +1,170 @@
+// eikon learn: Fast Marching Learning from a demonstrations file into a model directory.
+
+#include "cli_parse.hpp"
+#include "commands.hpp"
+#include "fml_cli.hpp"
+#include "staged_outputs.hpp"
+
+#include "eikon/engine/memory.hpp"
+#include "eikon/engine/ranges.hpp"
+#include "eikon/error.hpp"
+#include "eikon/fml/workspace.hpp"
+#include "eikon/fml_io/demonstrations_io.hpp"
+#include "eikon/fml_io/model_io.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <cstdio>
+#include <iostream>
+#include <type_traits>
+
+namespace eikon::apps {
+
+namespace {
+
+fml::FirstWave parseFirstWave(const std::string& s) {
+  if (s == "solver") return fml::FirstWave::Solver;
+  if (s == "exact") return fml::FirstWave::Exact;
+  throw InvalidArgument("--first-wave must be 'solver' or 'exact', got '" + s + "'");
+}
+
+solvers::ParamSet joinParams(const std::vector<std::string>& params) {
+  std::string text;
+  for (const auto& p : params) {
+    if (!text.empty()) text += ',';
+    text += p;
+  }
+  return solvers::ParamSet::parse(text);
+}
+
+template <int N>
+fml::WorkspaceSpec<N> workspaceSpec(const std::string& grid, std::optional<double> cellSize,
+                                    std::optional<double> margin) {
+  fml::WorkspaceSpec<N> spec;
+  if (!grid.empty() && cellSize) throw InvalidArgument("give --grid or --cell-size, not both");
+  if (!grid.empty()) {
+    const auto shape = parseShape(grid);
+    if (shape.size() != static_cast<std::size_t>(N)) {
+      throw InvalidArgument("--grid " + grid + " has " + std::to_string(shape.size()) + " axes; the demonstrations are " +
+                            std::to_string(N) + "-D");
+    }
+    engine::Coord<N> c;
+    for (int a = 0; a < N; ++a) c[a] = shape[static_cast<std::size_t>(a)];
+    spec.cells = c;
+  } else if (cellSize) {
+    spec.cellSize = engine::requireSpacing(*cellSize, "--cell-size");
+  } else {
+    engine::Coord<N> c;
+    c.fill(N == 2 ? 250 : (N == 3 ? 96 : 32));
+    spec.cells = c;
+  }
+  if (margin) spec.margin = fml::checkMargin(*margin, "--margin");
+  return spec;
+}
+
+template <int N, class GridT = engine::DenseGrid<double, N>>
+int learnImpl(const LearnArgs& args, const fml_io::DemoSet& set) {
+  constexpr bool tiled = !std::is_same_v<GridT, engine::DenseGrid<double, N>>;
+  using Model = fml::FmlModel<N, GridT>;
+  // The output is checked before the work: a directory that is not a model
+  // (nor empty) is refused, and the new model is built beside it.
+  StagedOutputs outputs;
+  outputs.stageDirectory(args.out, fml_io::isModelEntry, fml_io::isModelDirectory);
+  fml::checkAoi(args.aoi, "--aoi");
+  fml::checkSaturation(args.sat, "--sat");
+  if (args.obstacles.distance) fml::checkObstacleDistance(*args.obstacles.distance, "--obstacle-distance");
+  if (!args.obstacles.any() && args.obstacles.distance) {
+    throw InvalidArgument("--obstacle-distance needs obstacles (--obstacles, --box or --ball)");
+  }
+  const fml::Experience<N> experience = fml_io::toExperience<N>(set);
+  const auto g = fml::makeWorkspace<N>(experience.bounds(), workspaceSpec<N>(args.grid, args.cellSize, args.margin));
+  fml::LearnOptions o;
+  o.aoi = args.aoi;
+  o.sat = args.sat;
+  o.firstWave = parseFirstWave(args.firstWave);
+  if (args.variant != "paper" && args.variant != "authors") {
+    throw InvalidArgument("--variant must be 'paper' or 'authors', got '" + args.variant + "'");
+  }
+  o.variant = args.variant == "authors" ? fml::Variant::Authors : fml::Variant::Paper;
+  o.solver = args.solver;
+  o.solverParams = joinParams(args.params);
+  o.solveOptions.threads = solvers::checkThreads(args.threads, "--threads");
+  o.obstacleDistance = args.obstacles.distance.value_or(0.0);
+  // The whole job before any grid: the learn, and the copies written out.
+  engine::checkAllocation(Model::estimateLearnBytes(g, o, args.obstacles.any()) +
+                              (tiled ? 0.0 : 8.0 * static_cast<double>(g.cellCount())),
+                          "learning on the " + engine::shapeString<N>(g.shape()) +
+                              " grid (masks, F_demo, F, T, the waves' scratch and the model's files)");
+  std::optional<typename Model::Mask> obstacles;
+  if (args.obstacles.any()) {
+    const auto dense = obstacleMask<N>(args.obstacles, g);
+    typename Model::Mask m(g, 0);
+    for (engine::Index i = 0; i < dense.size(); ++i) {
+      if (dense[i]) m.set(m.layout().indexOf(dense.layout().cellOf(i)), 1);
+    }
+    obstacles = std::move(m);
+  }
+  const Model model = Model::learn(experience, g, o, obstacles ? &*obstacles : nullptr);
+  std::optional<fml::SpeedProfile<N>> speed;
+  // The learned speed is a dense per-cell table: kept for dense models only.
+  bool timed = !tiled;
+  for (const auto& d : experience.demonstrations()) timed = timed && d.times.size() > 1;
+  if (timed) speed = fml::SpeedProfile<N>::fromExperience(experience, g);
+
+  // The library writes each file where the staging says: the model appears whole or not at all.
+  fml_io::saveModel(model, args.out, set.names, speed ? &*speed : nullptr,
+                    [&](const std::string& path) { return outputs.stage(path); });
+  if constexpr (N == 2) {
+    std::vector<std::vector<engine::WorldPoint<2>>> reproductions;
+    for (const auto& d : experience.demonstrations()) reproductions.push_back(model.reproduce(d.points.front()).path);
+    fmlFigure(model, &experience, reproductions).save(outputs.stage(args.out + "/figure.png"));
+  }
+  outputs.commit();
+  const auto& r = model.report();
+  if (args.json) {
+    nlohmann::json j = {{"dims", N},
+                        {"grid", std::vector<std::int64_t>(g.shape().begin(), g.shape().end())},
+                        {"cells", r.cells},
+                        {"tube_cells", r.tubeCells},
+                        {"seconds", r.seconds},
+                        {"rasterise_seconds", r.rasteriseSeconds},
+                        {"dilate_seconds", r.dilateSeconds},
+                        {"first_wave_seconds", r.firstWaveSeconds},
+                        {"second_wave_seconds", r.secondWaveSeconds},
+                        {"goal", toVector(model.goal(), N)},
+                        {"solver", o.solver},
+                        {"status", solvers::toString(r.secondWave.status)},
+                        {"tiled", tiled},
+                        {"out", args.out}};
+    addTileCounts(j, model);
+    std::cout << j.dump() << "\n";
+  } else {
+    std::printf("learned %zu demonstrations on %s cells (%lld in the tube) in %.2f ms; model in %s\n", experience.size(),
+                engine::shapeString<N>(g.shape()).c_str(), static_cast<long long>(r.tubeCells), r.seconds * 1e3,
+                args.out.c_str());
+  }
+  return 0;
+}
+
+}  // namespace
+
+int runLearn(const LearnArgs& args) {
+  if (args.demos.empty()) throw InvalidArgument("--demos FILE is required");
+  const fml_io::DemoSet set = fml_io::readDemonstrations(args.demos);
+  if (args.tiled) {
+    switch (set.dims) {
+      case 2: return learnImpl<2, engine::TiledGrid2d>(args, set);
+      case 3: return learnImpl<3, engine::TiledGrid3d>(args, set);
+      case 4: return learnImpl<4, engine::TiledGrid4d>(args, set);
+      default: break;
+    }
+  }
+  switch (set.dims) {
+    case 2: return learnImpl<2>(args, set);
+    case 3: return learnImpl<3>(args, set);
+    case 4: return learnImpl<4>(args, set);
+    default: throw InvalidArgument(args.demos + ": " + std::to_string(set.dims) + "-D demonstrations; eikon learns in 2 to 4");
+  }
+}
+
+}  // namespace eikon::apps
