@@ -10,7 +10,7 @@ add_library(eikon_cli STATIC
   figure.cpp fml_cli.cpp cmd_learn.cpp cmd_reproduce.cpp cmd_plan.cpp cmd_fml_demo.cpp cmd_lasa.cpp planar_arm.cpp cmd_arm.cpp)
 target_include_directories(eikon_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(eikon_cli
-  PUBLIC eikon::solvers eikon::fml eikon::fml_io eikon::benchmarks
+  PUBLIC eikon::solvers eikon::fml eikon::fml_io eikon::scenarios
   PRIVATE nlohmann_json::nlohmann_json PNG::PNG)
 eikon_target_options(eikon_cli)
 

@@ -5,10 +5,10 @@
 #include "fml_cli.hpp"
 #include "staged_outputs.hpp"
 
+#include "eikon/engine/stopwatch.hpp"
 #include "eikon/fml/synthetic.hpp"
 #include "eikon/fml/workspace.hpp"
 
-#include <chrono>
 #include <cstdio>
 
 namespace eikon::apps {
@@ -31,15 +31,14 @@ int runFmlDemo(const std::string& outDir) {
   outputs.ensureDirectory(outDir);
   std::vector<std::vector<engine::WorldPoint<2>>> paths;
   std::size_t reached = 0, total = 0;
-  const auto t0 = std::chrono::steady_clock::now();
+  const engine::Stopwatch watch;
   for (const auto& d : experience.demonstrations()) {
     const auto r = model.reproduce(d.points.front());
     reached += r.reached() ? 1 : 0;
     ++total;
     paths.push_back(r.path);
   }
-  const double reproduceSeconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() / static_cast<double>(total);
+  const double reproduceSeconds = watch.seconds() / static_cast<double>(total);
   fmlFigure(model, &experience, paths).save(outputs.stage(outDir + "/fml.png"));
   model.setObstacles(disc);
   paths.clear();

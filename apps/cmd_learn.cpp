@@ -5,8 +5,10 @@
 #include "fml_cli.hpp"
 #include "staged_outputs.hpp"
 
+#include "eikon/engine/grid_convert.hpp"
 #include "eikon/engine/memory.hpp"
 #include "eikon/engine/ranges.hpp"
+#include "eikon/engine/with_dims.hpp"
 #include "eikon/error.hpp"
 #include "eikon/fml/workspace.hpp"
 #include "eikon/fml_io/demonstrations_io.hpp"
@@ -16,7 +18,6 @@
 
 #include <cstdio>
 #include <iostream>
-#include <type_traits>
 
 namespace eikon::apps {
 
@@ -26,15 +27,6 @@ fml::FirstWave parseFirstWave(const std::string& s) {
   if (s == "solver") return fml::FirstWave::Solver;
   if (s == "exact") return fml::FirstWave::Exact;
   throw InvalidArgument("--first-wave must be 'solver' or 'exact', got '" + s + "'");
-}
-
-solvers::ParamSet joinParams(const std::vector<std::string>& params) {
-  std::string text;
-  for (const auto& p : params) {
-    if (!text.empty()) text += ',';
-    text += p;
-  }
-  return solvers::ParamSet::parse(text);
 }
 
 template <int N>
@@ -64,7 +56,7 @@ fml::WorkspaceSpec<N> workspaceSpec(const std::string& grid, std::optional<doubl
 
 template <int N, class GridT = engine::DenseGrid<double, N>>
 int learnImpl(const LearnArgs& args, const fml_io::DemoSet& set) {
-  constexpr bool tiled = !std::is_same_v<GridT, engine::DenseGrid<double, N>>;
+  constexpr bool tiled = !engine::isDenseGrid<GridT>;
   using Model = fml::FmlModel<N, GridT>;
   // The output is checked before the work: a directory that is not a model
   // (nor empty) is refused, and the new model is built beside it.
@@ -87,7 +79,7 @@ int learnImpl(const LearnArgs& args, const fml_io::DemoSet& set) {
   }
   o.variant = args.variant == "authors" ? fml::Variant::Authors : fml::Variant::Paper;
   o.solver = args.solver;
-  o.solverParams = joinParams(args.params);
+  o.solverParams = parseParams(args.params);
   o.solveOptions.threads = solvers::checkThreads(args.threads, "--threads");
   o.obstacleDistance = args.obstacles.distance.value_or(0.0);
   // The whole job before any grid: the learn, and the copies written out.
@@ -97,12 +89,7 @@ int learnImpl(const LearnArgs& args, const fml_io::DemoSet& set) {
                               " grid (masks, F_demo, F, T, the waves' scratch and the model's files)");
   std::optional<typename Model::Mask> obstacles;
   if (args.obstacles.any()) {
-    const auto dense = obstacleMask<N>(args.obstacles, g);
-    typename Model::Mask m(g, 0);
-    for (engine::Index i = 0; i < dense.size(); ++i) {
-      if (dense[i]) m.set(m.layout().indexOf(dense.layout().cellOf(i)), 1);
-    }
-    obstacles = std::move(m);
+    obstacles = engine::convertGrid<typename Model::Mask>(obstacleMask<N>(args.obstacles, g), 0);
   }
   const Model model = Model::learn(experience, g, o, obstacles ? &*obstacles : nullptr);
   std::optional<fml::SpeedProfile<N>> speed;
@@ -151,20 +138,9 @@ int learnImpl(const LearnArgs& args, const fml_io::DemoSet& set) {
 int runLearn(const LearnArgs& args) {
   if (args.demos.empty()) throw InvalidArgument("--demos FILE is required");
   const fml_io::DemoSet set = fml_io::readDemonstrations(args.demos);
-  if (args.tiled) {
-    switch (set.dims) {
-      case 2: return learnImpl<2, engine::TiledGrid2d>(args, set);
-      case 3: return learnImpl<3, engine::TiledGrid3d>(args, set);
-      case 4: return learnImpl<4, engine::TiledGrid4d>(args, set);
-      default: break;
-    }
-  }
-  switch (set.dims) {
-    case 2: return learnImpl<2>(args, set);
-    case 3: return learnImpl<3>(args, set);
-    case 4: return learnImpl<4>(args, set);
-    default: throw InvalidArgument(args.demos + ": " + std::to_string(set.dims) + "-D demonstrations; eikon learns in 2 to 4");
-  }
+  return engine::withDims(set.dims, args.demos, [&]<int N>() {
+    return args.tiled ? learnImpl<N, engine::TiledGrid<double, N>>(args, set) : learnImpl<N>(args, set);
+  });
 }
 
 }  // namespace eikon::apps

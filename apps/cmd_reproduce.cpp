@@ -4,13 +4,15 @@
 #include "fml_cli.hpp"
 #include "staged_outputs.hpp"
 
+#include "eikon/engine/grid_convert.hpp"
+#include "eikon/engine/stopwatch.hpp"
+#include "eikon/engine/with_dims.hpp"
 #include "eikon/error.hpp"
 #include "eikon/fml_io/demonstrations_io.hpp"
 #include "eikon/fml_io/model_io.hpp"
 
 #include <nlohmann/json.hpp>
 
-#include <chrono>
 #include <cstdio>
 #include <iostream>
 
@@ -18,7 +20,6 @@ namespace eikon::apps {
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
 
 // Starts per reproduce call: each runs a descent (and, on a model without the
 // full T, a wave of its own); far above any data set's demonstrations.
@@ -35,11 +36,12 @@ int reproduceImpl(const ReproduceArgs& args) {
   fml_io::StoredModel<GridT> stored = fml_io::loadModel<GridT>(args.model);
   Model& model = stored.model;
   if (args.obstacles.any()) {
-    const auto dense = obstacleMask<N>(args.obstacles, model.geometry());
-    typename Model::Mask mask(model.geometry(), 0);
-    for (engine::Index i = 0; i < dense.size(); ++i) {
-      const engine::Index j = mask.layout().indexOf(dense.layout().cellOf(i));
-      if (dense[i] || (model.obstacles() && model.obstacles()->get(j))) mask.set(j, 1);
+    auto mask = engine::convertGrid<typename Model::Mask>(obstacleMask<N>(args.obstacles, model.geometry()), 0);
+    // The new obstacles join those the model already has.
+    if (const auto& old = model.obstacles()) {
+      mask.layout().forEachIndex([&](engine::Index j) {
+        if (old->get(j)) mask.set(j, 1);
+      });
     }
     fml::LearnOptions o = model.options();
     if (args.obstacles.distance) o.obstacleDistance = *args.obstacles.distance;
@@ -73,10 +75,10 @@ int reproduceImpl(const ReproduceArgs& args) {
     throw InvalidArgument("--dt needs a learned speed: the model's demonstrations had no time stamps, or the model "
                           "is tiled (its speed is not stored)");
   }
-  const auto t0 = Clock::now();
+  const engine::Stopwatch watch;
   std::vector<fml::Reproduction<N>> results;
   for (const auto& s : starts) results.push_back(model.reproduce(s));
-  const double seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+  const double seconds = watch.seconds();
 
   std::vector<std::vector<std::vector<double>>> paths;
   std::vector<std::vector<double>> times;
@@ -132,19 +134,10 @@ int reproduceImpl(const ReproduceArgs& args) {
 
 int runReproduce(const ReproduceArgs& args) {
   if (args.model.empty()) throw InvalidArgument("--model DIR is required");
-  const int dims = fml_io::modelDims(args.model);
-  if (fml_io::modelTiled(args.model)) {
-    switch (dims) {
-      case 2: return reproduceImpl<2, engine::TiledGrid2d>(args);
-      case 3: return reproduceImpl<3, engine::TiledGrid3d>(args);
-      default: return reproduceImpl<4, engine::TiledGrid4d>(args);
-    }
-  }
-  switch (dims) {
-    case 2: return reproduceImpl<2>(args);
-    case 3: return reproduceImpl<3>(args);
-    default: return reproduceImpl<4>(args);
-  }
+  const bool tiled = fml_io::modelTiled(args.model);
+  return engine::withDims(fml_io::modelDims(args.model), args.model, [&]<int N>() {
+    return tiled ? reproduceImpl<N, engine::TiledGrid<double, N>>(args) : reproduceImpl<N>(args);
+  });
 }
 
 }  // namespace eikon::apps

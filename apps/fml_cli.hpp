@@ -7,6 +7,7 @@
 #include "commands.hpp"
 #include "figure.hpp"
 
+#include "eikon/engine/dense_grid.hpp"
 #include "eikon/error.hpp"
 
 #include <type_traits>
@@ -47,7 +48,7 @@ Figure fmlFigure(const fml::FmlModel<2, GridT>& model, const fml::Experience<2>*
 template <class JsonT, class ModelT>
 void addTileCounts(JsonT& j, const ModelT& model) {
   using Grid = typename ModelT::Grid;
-  if constexpr (!std::is_same_v<Grid, engine::DenseGrid<typename Grid::value_type, Grid::dims>>) {
+  if constexpr (!engine::isDenseGrid<Grid>) {
     j["f_allocated_tiles"] = model.velocity().allocatedTiles();
     j["t_allocated_tiles"] = model.arrival().allocatedTiles();
     j["total_tiles"] = model.velocity().tileCount();

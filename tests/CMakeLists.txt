@@ -5,6 +5,12 @@ add_executable(eikon_tests
   main.cpp
   engine/test_grid_geometry.cpp
   engine/test_dense_grid.cpp
+  engine/test_median.cpp
+  engine/test_stopwatch.cpp
+  engine/test_memory.cpp
+  engine/test_grid_convert.cpp
+  engine/test_with_dims.cpp
+  engine/test_field_error.cpp
   solvers/test_local_update.cpp
   solvers/test_param_set.cpp
   solvers/test_registry.cpp
@@ -29,8 +35,8 @@ add_executable(eikon_tests
   solvers/test_races.cpp
   apps/test_cli_support.cpp
   apps/test_figure.cpp
-  benchmarks/test_scenarios.cpp)
-target_link_libraries(eikon_tests PRIVATE eikon::solvers eikon::fml eikon::fml_io eikon::benchmarks eikon_cli Catch2::Catch2)
+  scenarios/test_scenarios.cpp)
+target_link_libraries(eikon_tests PRIVATE eikon::solvers eikon::fml eikon::fml_io eikon::scenarios eikon_cli Catch2::Catch2)
 eikon_target_options(eikon_tests)
 catch_discover_tests(eikon_tests TEST_PREFIX "unit: ")
 
@@ -132,7 +138,7 @@ eikon_cli_test("solve stops at a target"
   STDOUT_REGEX "\"status\":\"stopped_early\".*\"stop_reason\":\"target_reached\"")
 eikon_cli_test("bench smoke: one row with every field"
   ARGS bench --scenario checker --dims 2 --sizes 32 --solvers fmm --threads 1 --reps 1
-  JSON_KEYS scenario solver dims grid cells threads seconds seconds_min seconds_max sweeps max_err mean_err
+  JSON_KEYS scenario solver dims grid cells threads seconds seconds_min seconds_max iterations max_err mean_err
             peak_bytes params cpu cores compiler revision)
 eikon_cli_test("bench --param reaches the solver and the row"
   ARGS bench --scenario empty --dims 3 --sizes 24 --solvers lsm --threads 1 --reps 1 --param block=4
@@ -334,6 +340,7 @@ if(EIKON_INSTALL)
   add_test(NAME "package: install" COMMAND ${CMAKE_COMMAND} --install ${PROJECT_BINARY_DIR} --prefix ${_pkg}/prefix)
   add_test(NAME "package: find_package(eikon) in a consumer project" COMMAND ${CMAKE_COMMAND}
     -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/package/consumer -DBINARY=${_pkg}/consumer -DPREFIX=${_pkg}/prefix
+    -DSCENARIOS=${EIKON_WITH_SCENARIOS}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/package/build_and_run.cmake)
   set_tests_properties("package: install" PROPERTIES FIXTURES_SETUP eikon_installed LABELS package)
   set_tests_properties("package: find_package(eikon) in a consumer project" PROPERTIES

@@ -1,24 +1,20 @@
 #include "eikon/fml/shape_evaluation.hpp"
 
+#include "eikon/engine/median.hpp"
 #include "eikon/engine/ranges.hpp"
+#include "eikon/engine/stopwatch.hpp"
 #include "eikon/error.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <optional>
 
 namespace eikon::fml {
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
 
-double median(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
+// 0 for no sample (a summary of nothing), else engine::median.
+double median(std::vector<double> v) { return v.empty() ? 0.0 : engine::median(std::move(v)); }
 
 double mean(const std::vector<double>& v) {
   double s = 0;
@@ -38,9 +34,9 @@ DemoScore scoreDemo(const FmlModel<2>& model, const Path<2>& demo, const ShapeEv
   std::vector<double> times;
   Reproduction<2> rep;
   for (int r = 0; r < protocol.reps; ++r) {
-    const auto t0 = Clock::now();
+    const engine::Stopwatch watch;
     rep = model.reproduce(demo.front());
-    times.push_back(std::chrono::duration<double>(Clock::now() - t0).count());
+    times.push_back(watch.seconds());
   }
   const auto a = resampleByArcLength<2>(demo, protocol.resampled);
   const auto b = resampleByArcLength<2>(rep.path, protocol.resampled);

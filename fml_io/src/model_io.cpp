@@ -35,7 +35,7 @@ std::vector<std::int64_t> npyShape(const engine::GridGeometry<N>& g) {
 }
 
 template <class GridT>
-constexpr bool isTiled = !std::is_same_v<GridT, engine::DenseGrid<typename GridT::value_type, GridT::dims>>;
+constexpr bool isTiled = !engine::isDenseGrid<GridT>;
 
 // A field on disk: NAME.npy (the grid's shape) for dense grids; for tiled
 // grids the allocated tiles only, NAME.tiles.npy (tiles x cells-per-tile, in

@@ -146,3 +146,18 @@ TEST_CASE("eikon solve writes the arrival field it reports", "[apps][solve]") {
   CHECK(std::filesystem::file_size(args.png) > 100);
   std::filesystem::remove_all(dir);
 }
+
+TEST_CASE("parseParams merges repeated --param entries and refuses a key given twice", "[apps][params]") {
+  const auto p = apps::parseParams({"order=2", " tolerance = 1e-9 ,block=4", ""});
+  CHECK(p.values().size() == 3);
+  CHECK(p.values().at("order") == "2");
+  CHECK(p.values().at("tolerance") == "1e-9");
+  CHECK(p.values().at("block") == "4");
+  CHECK(apps::parseParams({}).empty());
+  // Across entries and within one, naming the key and both values.
+  CHECK_THROWS_WITH(apps::parseParams({"order=1", "order=2"}),
+                    "--param 'order' is given twice (order=1 and order=2)");
+  CHECK_THROWS_WITH(apps::parseParams({"block=4,block=8"}), Contains("'block' is given twice"));
+  CHECK_THROWS_WITH(apps::parseParams({"order"}), Contains("is not of the form key=value"));
+  CHECK_THROWS_WITH(apps::parseParams({"order=1,,block=2"}), Contains("is not of the form key=value"));
+}

@@ -18,9 +18,8 @@ find_package(ZLIB REQUIRED)
 # build every subcommand).
 set(_apps ${PROJECT_SOURCE_DIR}/apps)
 add_library(eikon_fuzz_parsers STATIC
-  ${_apps}/cli_parse.cpp ${_apps}/png_image.cpp ${_apps}/speed_spec.cpp
-  ${PROJECT_SOURCE_DIR}/benchmarks/src/speed_fields.cpp)
-target_include_directories(eikon_fuzz_parsers PUBLIC ${_apps} ${PROJECT_SOURCE_DIR}/benchmarks/include)
+  ${_apps}/cli_parse.cpp ${_apps}/png_image.cpp ${_apps}/speed_spec.cpp)
+target_include_directories(eikon_fuzz_parsers PUBLIC ${_apps})
 target_link_libraries(eikon_fuzz_parsers
   PUBLIC eikon::fml eikon::fml_io
   PRIVATE PNG::PNG)

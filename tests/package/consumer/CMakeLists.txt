@@ -8,3 +8,8 @@ add_executable(consumer_engine ../consumer_engine.cpp)
 target_link_libraries(consumer_engine PRIVATE eikon::engine)
 add_executable(consumer_fml_io ../consumer_fml_io.cpp)
 target_link_libraries(consumer_fml_io PRIVATE eikon::fml_io)
+# Installed when eikon was built with its command line or benchmarks.
+if(TARGET eikon::scenarios)
+  add_executable(consumer_scenarios ../consumer_scenarios.cpp)
+  target_link_libraries(consumer_scenarios PRIVATE eikon::scenarios)
+endif()
