@@ -33,6 +33,7 @@ find_package(OpenMP REQUIRED COMPONENTS CXX)
 add_subdirectory(engine)
 add_subdirectory(solvers)
 add_subdirectory(fml)
+add_subdirectory(fml_io)  # model, demonstration and .npy files
 
 # The scenarios and benchmark runner (needs nlohmann_json): for `eikon bench`
 # and `eikon solve --json`, and for the benchmark programs' users.

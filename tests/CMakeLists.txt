@@ -23,7 +23,11 @@ add_executable(eikon_tests
   fml/test_metrics.cpp
   fml/test_fm2_speed.cpp
   fml/test_lasa.cpp
-  apps/test_demo_io.cpp
+  fml_io/test_demonstrations_io.cpp
+  fml_io/test_npy_io.cpp
+  fml_io/test_model_io.cpp
+  fml/test_rasterise_obstacles.cpp
+  apps/test_planar_arm.cpp
   engine/test_distance_transform.cpp
   engine/test_tiled_grid.cpp
   solvers/test_tiled_solvers.cpp
@@ -33,7 +37,7 @@ add_executable(eikon_tests
   apps/test_cli_support.cpp
   apps/test_figure.cpp
   scenarios/test_scenarios.cpp)
-target_link_libraries(eikon_tests PRIVATE eikon::solvers eikon::fml eikon::scenarios eikon_cli Catch2::Catch2)
+target_link_libraries(eikon_tests PRIVATE eikon::solvers eikon::fml eikon::fml_io eikon::scenarios eikon_cli Catch2::Catch2)
 eikon_target_options(eikon_tests)
 catch_discover_tests(eikon_tests TEST_PREFIX "unit: ")
 
@@ -342,7 +346,14 @@ if(EIKON_INSTALL)
     -P ${CMAKE_CURRENT_SOURCE_DIR}/package/build_and_run.cmake)
   set_tests_properties("package: install" PROPERTIES FIXTURES_SETUP eikon_installed LABELS package)
   set_tests_properties("package: find_package(eikon) in a consumer project" PROPERTIES
-    FIXTURES_REQUIRED eikon_installed LABELS package)
+    FIXTURES_REQUIRED eikon_installed FIXTURES_SETUP eikon_consumer LABELS package)
+  # eikon::fml_io without the command line: one process learns from a LASA
+  # file and saves the model, a second loads it and reproduces.
+  set(_name "package: a find_package consumer learns from LASA Angle.mat, saves; a second process loads, every start reaches the goal")
+  add_test(NAME "${_name}" COMMAND ${CMAKE_COMMAND} -DBINARY=${_pkg}/consumer -DDEMOS=${EIKON_LASA_DIR}/Angle.mat
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/package/run_fml_io.cmake)
+  set_tests_properties("${_name}" PROPERTIES FIXTURES_REQUIRED eikon_consumer LABELS package
+    SKIP_REGULAR_EXPRESSION "real data not found")
 endif()
 add_test(NAME "package: add_subdirectory(eikon) in a consumer project" COMMAND ${CMAKE_COMMAND}
   -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/package/subdir -DBINARY=${CMAKE_CURRENT_BINARY_DIR}/package/subdir
