@@ -2,6 +2,7 @@
 // obstacles, on a tiled grid; reproductions from new starts, checked for
 // collisions link by link, and a picture of the arm following one of them.
 
+#include "progress_line.hpp"
 #include "commands.hpp"
 #include "figure.hpp"
 #include "planar_arm.hpp"
@@ -69,6 +70,8 @@ int armIn(const ArmArgs& args) {
     outputs.ensureDirectory(args.out);
     picture = outputs.stage(args.out + "/arm.png");
   }
+  ProgressLine progress(ProgressLine::wanted(args.json));  // outlives the model, which refers to it
+  progress.stage("arm: scene and obstacles");
   const engine::Stopwatch total;
   const ArmScene scene = makeArmScene(args.demos, 3);
   const PlanarArm& arm = scene.arm;
@@ -105,7 +108,10 @@ int armIn(const ArmArgs& args) {
   o.solver = solver;
   o.solveOptions.threads = args.threads;
   o.fullArrival = !args.perQuery;
+  o.solveOptions.observer = progress.observer();
+  progress.stage("arm: learning on " + engine::shapeString<4>(g.shape()) + " joint cells");
   const Model model = Model::learn(scene.demonstrations, g, o, &obstacles);
+  progress.stage("arm: reproducing from " + std::to_string(args.starts) + " starts");
 
   // New starts: random configurations whose cells are free; with the full T
   // known, those in a free region cut off from the goal (joint limits and

@@ -1,3 +1,4 @@
+#include "progress_line.hpp"
 #include "cli_parse.hpp"
 #include "commands.hpp"
 #include "staged_outputs.hpp"
@@ -25,6 +26,8 @@ int runBench(const BenchArgs& args) {
   config = scenarios::expandConfig(config);  // all names checked before any solve
 
   StagedOutputs outputs;
+  // Rows go to stdout or --out; the per-row lines only to a terminal.
+  ProgressLine progress(ProgressLine::wanted(false));
   std::ofstream file;
   if (!args.out.empty()) {
     const std::string partial = outputs.stage(args.out);
@@ -38,7 +41,7 @@ int runBench(const BenchArgs& args) {
         sink << row.dump() << "\n";
         sink.flush();
       },
-      [](std::string_view line) { std::cerr << line << "\n"; });
+      [&](std::string_view line) { progress.note(line); });
   if (!args.out.empty()) {
     file.close();
     if (!file) throw IoError("cannot write '" + args.out + "'");

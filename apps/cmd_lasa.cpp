@@ -2,6 +2,7 @@
 // trajectory metrics used in the literature (the protocol is
 // fml::evaluateShape; this file finds the files, prints and writes tables).
 
+#include "progress_line.hpp"
 #include "cli_parse.hpp"
 #include "commands.hpp"
 #include "fml_cli.hpp"
@@ -111,7 +112,9 @@ int runLasa(const LasaArgs& args) {
   if (shape.size() != 2) throw InvalidArgument("--grid must be 2-D for LASA, got " + args.grid);
   fml::WorkspaceSpec<2> spec;
   spec.cells = engine::Coord<2>{shape[0], shape[1]};
-  const fml::LearnOptions o = learnOptions(args);
+  ProgressLine progress(ProgressLine::wanted(args.json));
+  fml::LearnOptions o = learnOptions(args);
+  o.solveOptions.observer = progress.observer();
 
   StagedOutputs outputs;
   outputs.ensureDirectory(args.out);
@@ -125,8 +128,10 @@ int runLasa(const LasaArgs& args) {
     std::printf("%-18s %7s %8s %9s %10s %9s %9s %10s %11s\n", "shape", "reached", "lattice", "frechet", "dtw/point",
                 "dtw_sum", "sea", "learn_ms", "repro_ms");
   }
+  std::size_t index = 0;
   for (const fs::path& file : files) {
     const std::string name = file.stem().string();
+    progress.stage("lasa: shape " + std::to_string(++index) + "/" + std::to_string(files.size()) + ": " + name);
     const fml::Experience<2> experience = fml_io::readDemonstrations<2>(file.string());
     const fml::ShapeEvaluation e = fml::evaluateShape(experience, spec, o, protocol);
     std::vector<std::vector<engine::WorldPoint<2>>> paths;

@@ -3,6 +3,7 @@
 #include "cli_parse.hpp"
 #include "commands.hpp"
 #include "fml_cli.hpp"
+#include "progress_line.hpp"
 #include "staged_outputs.hpp"
 
 #include "eikon/engine/grid_convert.hpp"
@@ -62,6 +63,7 @@ int learnImpl(const LearnArgs& args, const fml_io::DemoSet& set) {
   // (nor empty) is refused, and the new model is built beside it.
   StagedOutputs outputs;
   outputs.stageDirectory(args.out, fml_io::isModelEntry, fml_io::isModelDirectory);
+  ProgressLine progress(ProgressLine::wanted(args.json));  // outlives the model, which refers to it
   fml::checkAoi(args.aoi, "--aoi");
   fml::checkSaturation(args.sat, "--sat");
   if (args.obstacles.distance) fml::checkObstacleDistance(*args.obstacles.distance, "--obstacle-distance");
@@ -91,7 +93,10 @@ int learnImpl(const LearnArgs& args, const fml_io::DemoSet& set) {
   if (args.obstacles.any()) {
     obstacles = engine::convertGrid<typename Model::Mask>(obstacleMask<N>(args.obstacles, g), 0);
   }
+  o.solveOptions.observer = progress.observer();
+  progress.stage("learning on the " + engine::shapeString<N>(g.shape()) + " grid");
   const Model model = Model::learn(experience, g, o, obstacles ? &*obstacles : nullptr);
+  progress.stage("writing the model");
   std::optional<fml::SpeedProfile<N>> speed;
   // The learned speed is a dense per-cell table: kept for dense models only.
   bool timed = !tiled;

@@ -314,7 +314,7 @@ eikon_cli_error("stop condition for a sweeping solver" "solver 'fsm' does not su
 foreach(_case rename-failure-keeps-earlier-outputs full-disk-leaves-the-old-model full-disk-reproduce-writes-nothing
         interrupt-removes-staged-outputs no-foreign-file-replaced relearn-keeps-user-files inputs-must-be-regular-files
         corrupted-model-is-refused corrupted-tiled-model-is-refused unbounded-work-is-refused values-are-not-ignored
-        extreme-values-are-refused)
+        extreme-values-are-refused progress-only-on-a-terminal)
   add_test(NAME "cli: hardening: ${_case}"
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/hardening.sh $<TARGET_FILE:eikon> ${_data} ${_cli_out} ${_case})
   set_tests_properties("cli: hardening: ${_case}" PROPERTIES TIMEOUT 300)

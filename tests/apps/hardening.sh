@@ -177,6 +177,16 @@ PY
     run 2 "coordinate 0 is 4e.300; it must lie in .-1e.100, 1e.100." learn --demos huge.csv --out m
     run 2 "grid spacing along axis 0 is 1e.160" plan --map "$data/map_wall.png" --start 5,5 --goal 55,35 --cell-size 1e160
     [ ! -e m ] || fail "m was created" ;;
+  progress-only-on-a-terminal)
+    # Piped stderr (as in CI, logs): no progress line, nothing but errors.
+    "$eikon" learn --demos "$demos" --out m1 >out.txt 2>err.txt || fail "learn failed: $(cat err.txt)"
+    [ ! -s err.txt ] || fail "progress on a pipe: $(cat err.txt)"
+    # A terminal (script(1) gives the command a pseudo-terminal): the stage is shown ...
+    script -qec "'$eikon' learn --demos '$demos' --out m2 >/dev/null" /dev/null >tty.txt || fail "learn on a tty failed"
+    grep -q "learning on the" tty.txt || fail "no progress on a terminal: $(cat -v tty.txt)"
+    # ... but not with --json, whose reader wants stdout alone.
+    script -qec "'$eikon' learn --demos '$demos' --out m3 --json >/dev/null" /dev/null >tty.txt || fail "learn --json failed"
+    ! grep -q "learning on the" tty.txt || fail "progress with --json: $(cat -v tty.txt)" ;;
   *) echo "unknown case $case" >&2; exit 2 ;;
 esac
 echo "ok [$case]"

@@ -63,101 +63,137 @@ class FimSolver final : public EikonalSolver<GridT> {
 
  protected:
   SolveReport doSolve(const Problem<GridT>& problem, GridT& arrival, const SolveContext& context) override {
-    using Value = typename GridT::value_type;
-    enum : std::uint8_t { Idle = 0, Active = 1, Fixed = 2 };
-    const GridT& speed = problem.speed();
-    const auto& layout = speed.layout();
-    const std::array<double, n> invH2 = inverseSquaredSpacing(layout);
-
-    // Only the serial bookkeeping writes flags; the parallel loops compute values.
-    std::vector<std::uint8_t> flag(static_cast<std::size_t>(layout.indexSpace()));
-    // Padding of a tiled layout stays Fixed: no step leads there.
-    std::fill(flag.begin(), flag.end(), std::uint8_t{Fixed});
-    layout.forEachIndex([&](Index i) { flag[static_cast<std::size_t>(i)] = speed.get(i) > 0 ? Idle : Fixed; });
-    for (const Source& s : problem.sources()) flag[static_cast<std::size_t>(s.index)] = Fixed;  // values seeded by solve()
-    auto claim = [&](Index j) {
-      std::uint8_t& f = flag[static_cast<std::size_t>(j)];
-      if (f != Idle) return false;
-      f = Active;
-      return true;
-    };
-    auto value = [&](Index j) { return static_cast<double>(arrival.get(j)); };
-    auto always = [](Index) { return true; };
-    auto update = [&](Index i) {
-      const engine::Coord<n> c = layout.cellOf(i);
-      return upwindUpdate(layout, i, c, static_cast<double>(speed.get(i)), invH2, 1, value, always);
-    };
-
-    // The first active cells: the sources' updatable neighbours.
-    std::vector<Index> active;
-    for (const Source& s : problem.sources()) {
-      engine::forEachFaceNeighbour(layout, s.index, layout.cellOf(s.index), [&](Index j, const auto&, int, int) {
-        if (claim(j)) active.push_back(j);
-      });
-    }
-
+    Iteration it{problem.speed(), arrival, problem.speed().layout(), inverseSquaredSpacing(problem.speed().layout()),
+                 tolerance_, context.threads, {}, {}, {}, {}, {}, {}, {}, 0};
+    it.initialise(problem);
     SolveReport report;
-    std::vector<double> next;
-    std::vector<std::uint8_t> converged;
-    std::vector<Index> candidates, kept;
-    std::vector<double> candidateValue;
-    const double tol = tolerance_;
-    // Below this many cells a parallel loop costs more than it saves.
-    constexpr std::ptrdiff_t parallelFrom = 4096;
-    std::int64_t updates = 0;
-    std::size_t peakActive = active.size();
-    while (!active.empty()) {
+    std::size_t peakActive = it.active.size();
+    while (!it.active.empty()) {
       if (context.pollCancelled(0, report.iterations)) {
         report.stopReason = StopReason::Cancelled;
         break;
       }
       ++report.iterations;
+      it.updateActive();
+      it.retireConverged();
+      it.admitCandidates();
+      peakActive = std::max(peakActive, it.active.size());
+    }
+    report.updates = it.updates;
+    std::int64_t reached = 0;
+    it.layout.forEachIndex([&](Index i) { reached += std::isfinite(static_cast<double>(arrival.get(i))); });
+    report.acceptedCells = reached;
+    report.peakBytes = it.flag.size() + peakActive * (2 * sizeof(Index) + sizeof(double) + 1) * 2;
+    return report;
+  }
+
+ private:
+  using Value = typename GridT::value_type;
+  enum : std::uint8_t { Idle = 0, Active = 1, Fixed = 2 };
+  // Below this many cells a parallel loop costs more than it saves.
+  static constexpr std::ptrdiff_t parallelFrom = 4096;
+
+  /// One solve's active list and the three steps of an iteration. Only the
+  /// serial bookkeeping writes flags; the parallel loops compute values.
+  struct Iteration {
+    const GridT& speed;
+    GridT& arrival;
+    const typename GridT::LayoutType& layout;
+    std::array<double, n> invH2;
+    double tol;
+    int threads;
+    std::vector<std::uint8_t> flag;
+    std::vector<Index> active, candidates, kept;
+    std::vector<double> next, candidateValue;
+    std::vector<std::uint8_t> converged;
+    std::int64_t updates;
+
+    double value(Index j) const { return static_cast<double>(arrival.get(j)); }
+    double update(Index i) const {
+      auto always = [](Index) { return true; };
+      auto read = [this](Index j) { return value(j); };
+      return upwindUpdate(layout, i, layout.cellOf(i), static_cast<double>(speed.get(i)), invH2, 1, read, always);
+    }
+    bool claim(Index j) {
+      std::uint8_t& f = flag[static_cast<std::size_t>(j)];
+      if (f != Idle) return false;
+      f = Active;
+      return true;
+    }
+    template <class FnT>
+    void forEachNeighbour(Index i, FnT&& fn) const {
+      engine::forEachFaceNeighbour(layout, i, layout.cellOf(i), [&](Index j, const auto&, int, int) { fn(j); });
+    }
+
+    /// Flags (padding of a tiled layout stays Fixed: no step leads there);
+    /// the first active cells are the sources' updatable neighbours.
+    void initialise(const Problem<GridT>& problem) {
+      flag.assign(static_cast<std::size_t>(layout.indexSpace()), std::uint8_t{Fixed});
+      layout.forEachIndex([&](Index i) { flag[static_cast<std::size_t>(i)] = speed.get(i) > 0 ? Idle : Fixed; });
+      for (const Source& s : problem.sources()) flag[static_cast<std::size_t>(s.index)] = Fixed;  // seeded by solve()
+      for (const Source& s : problem.sources()) {
+        forEachNeighbour(s.index, [&](Index j) {
+          if (claim(j)) active.push_back(j);
+        });
+      }
+    }
+
+    /// 1. New values of the active cells, from the values at the iteration's start.
+    void updateActive() {
       const auto count = static_cast<std::ptrdiff_t>(active.size());
       next.resize(active.size());
       converged.resize(active.size());
-      // 1. New values of the active cells, from the values at the iteration's start.
-#pragma omp parallel for num_threads(context.threads) schedule(static) reduction(+ : updates) if (count >= parallelFrom)
+      std::int64_t done = 0;
+#pragma omp parallel for num_threads(threads) schedule(static) reduction(+ : done) if (count >= parallelFrom)
       for (std::ptrdiff_t k = 0; k < count; ++k) {
         const Index i = active[static_cast<std::size_t>(k)];
         const double old = value(i);
         const double t = std::min(old, update(i));
         next[static_cast<std::size_t>(k)] = t;
         converged[static_cast<std::size_t>(k)] = !(old - t > tol * t);
-        ++updates;
+        ++done;
       }
+      updates += done;
       for (std::ptrdiff_t k = 0; k < count; ++k) {
         arrival.set(active[static_cast<std::size_t>(k)], static_cast<Value>(next[static_cast<std::size_t>(k)]));
       }
-      // 2. Converged cells leave; their idle neighbours become candidates (once each).
+    }
+
+    /// 2. Converged cells leave; their idle neighbours become candidates,
+    /// claimed as Active now so that each is listed once.
+    void retireConverged() {
       candidates.clear();
       kept.clear();
-      for (std::ptrdiff_t k = 0; k < count; ++k) {
-        const Index i = active[static_cast<std::size_t>(k)];
-        if (!converged[static_cast<std::size_t>(k)]) {
-          kept.push_back(i);
-          continue;
+      for (std::size_t k = 0; k < active.size(); ++k) {
+        if (!converged[k]) {
+          kept.push_back(active[k]);
+        } else {
+          flag[static_cast<std::size_t>(active[k])] = Idle;
         }
-        flag[static_cast<std::size_t>(i)] = Idle;
       }
-      for (std::ptrdiff_t k = 0; k < count; ++k) {
-        if (!converged[static_cast<std::size_t>(k)]) continue;
-        const Index i = active[static_cast<std::size_t>(k)];
-        // Claimed as Active now so that it is listed once; released below if it does not improve.
-        engine::forEachFaceNeighbour(layout, i, layout.cellOf(i), [&](Index j, const auto&, int, int) {
+      for (std::size_t k = 0; k < active.size(); ++k) {
+        if (!converged[k]) continue;
+        forEachNeighbour(active[k], [&](Index j) {
           if (claim(j)) candidates.push_back(j);
         });
       }
-      // 3. Candidates the update lowers join the list (values read before any is written).
-      const auto candidateCount = static_cast<std::ptrdiff_t>(candidates.size());
+    }
+
+    /// 3. Candidates the update lowers join the list (values read before any
+    /// is written); the others are released.
+    void admitCandidates() {
+      const auto count = static_cast<std::ptrdiff_t>(candidates.size());
       candidateValue.resize(candidates.size());
-#pragma omp parallel for num_threads(context.threads) schedule(static) reduction(+ : updates) if (candidateCount >= parallelFrom)
-      for (std::ptrdiff_t k = 0; k < candidateCount; ++k) {
+      std::int64_t done = 0;
+#pragma omp parallel for num_threads(threads) schedule(static) reduction(+ : done) if (count >= parallelFrom)
+      for (std::ptrdiff_t k = 0; k < count; ++k) {
         candidateValue[static_cast<std::size_t>(k)] = update(candidates[static_cast<std::size_t>(k)]);
-        ++updates;
+        ++done;
       }
-      for (std::ptrdiff_t k = 0; k < candidateCount; ++k) {
-        const Index j = candidates[static_cast<std::size_t>(k)];
-        const double t = candidateValue[static_cast<std::size_t>(k)];
+      updates += done;
+      for (std::size_t k = 0; k < candidates.size(); ++k) {
+        const Index j = candidates[k];
+        const double t = candidateValue[k];
         const double old = value(j);
         if (t < old && old - t > tol * t) {
           arrival.set(j, static_cast<Value>(t));
@@ -167,18 +203,9 @@ class FimSolver final : public EikonalSolver<GridT> {
         }
       }
       active.swap(kept);
-      peakActive = std::max(peakActive, active.size());
     }
-    report.updates = updates;
+  };
 
-    std::int64_t reached = 0;
-    layout.forEachIndex([&](Index i) { reached += std::isfinite(static_cast<double>(arrival.get(i))); });
-    report.acceptedCells = reached;
-    report.peakBytes = flag.size() + peakActive * (2 * sizeof(Index) + sizeof(double) + 1) * 2;
-    return report;
-  }
-
- private:
   SolverInfo info_;
   double tolerance_;
 };
