@@ -89,18 +89,19 @@ struct UpwindTerm {
 ///
 /// - `rhs()`: 1/F² at the cell (> 0);
 /// - `invH2(a)`: 1/h_a²;
-/// - `neighbour(a, side)`: the value of the face neighbour on axis @p a at
-///   @p side (-1 or +1) if it is inside the grid and may be used (frozen, for
-///   a march), else +inf;
-/// - `second(a, side)`: the same for the cell two steps away on that side
-///   (read only for second order, and only where `neighbour(a, side)` is finite).
+/// - `known(a, side, steps)`: whether the cell @p steps (1 or 2) cells away
+///   on axis @p a at @p side (-1 or +1) is inside the grid and may be used
+///   (frozen, for a march; any cell, for a sweep);
+/// - `value(a, side, steps)`: that cell's arrival, read only where known.
+/// Known is asked before the value, so that a march branches on the state
+/// it has already loaded instead of waiting for both values of an axis.
 template <class T>
-concept UpwindAccess = requires(const T& access, int axis, int side) {
+concept UpwindAccess = requires(const T& access, int axis, int side, int steps) {
   { T::dims } -> std::convertible_to<int>;
   { access.rhs() } -> std::convertible_to<double>;
   { access.invH2(axis) } -> std::convertible_to<double>;
-  { access.neighbour(axis, side) } -> std::convertible_to<double>;
-  { access.second(axis, side) } -> std::convertible_to<double>;
+  { access.known(axis, side, steps) } -> std::convertible_to<bool>;
+  { access.value(axis, side, steps) } -> std::convertible_to<double>;
 };
 
 /// @brief The upwind update of one cell: per axis the smaller usable
@@ -116,15 +117,25 @@ template <UpwindAccess AccessT>
   std::array<UpwindTerm, n> terms;
   int count = 0;
   for (int a = 0; a < n; ++a) {
-    const double lo = access.neighbour(a, -1);
-    const double hi = access.neighbour(a, +1);
-    const int side = hi < lo ? +1 : -1;
-    const double best = side > 0 ? hi : lo;
+    double best = std::numeric_limits<double>::infinity();
+    int side = 0;
+    if (access.known(a, -1, 1)) {
+      best = access.value(a, -1, 1);
+      side = -1;
+    }
+    if (access.known(a, +1, 1)) {
+      const double v = access.value(a, +1, 1);
+      if (v < best) {
+        best = v;
+        side = +1;
+      }
+    }
+    // Nothing usable on this axis (a known +inf, as in a sweep, is nothing too).
     if (!(best < std::numeric_limits<double>::infinity())) continue;
     double termValue = best;
     double coef = access.invH2(a);
-    if (order >= 2) {
-      const double t2 = access.second(a, side);
+    if (order >= 2 && access.known(a, side, 2)) {
+      const double t2 = access.value(a, side, 2);
       if (t2 <= best) {
         termValue = (4.0 * best - t2) / 3.0;
         coef = 2.25 * access.invH2(a);
@@ -148,21 +159,20 @@ class LayoutUpwindAccess {
 
   double rhs() const { return rhs_; }
   double invH2(int a) const { return invH2_[a]; }
-  double neighbour(int a, int side) const {
-    if (!inside(cell_[a] + side, a)) return inf;
-    return usable(layout_.step(index_, cell_, a, side));
+  bool known(int a, int side, int steps) const {
+    const std::int64_t c = cell_[a] + steps * side;
+    return c >= 0 && c < layout_.shape()[a] && known_(at(a, side, steps));
   }
-  double second(int a, int side) const {
-    if (!inside(cell_[a] + 2 * side, a)) return inf;
-    engine::Coord<dims> mid = cell_;
-    mid[a] += side;
-    return usable(layout_.step(layout_.step(index_, cell_, a, side), mid, a, side));
-  }
+  double value(int a, int side, int steps) const { return static_cast<double>(value_(at(a, side, steps))); }
 
  private:
-  static constexpr double inf = std::numeric_limits<double>::infinity();
-  bool inside(std::int64_t c, int a) const { return c >= 0 && c < layout_.shape()[a]; }
-  double usable(engine::Index j) const { return known_(j) ? static_cast<double>(value_(j)) : inf; }
+  engine::Index at(int a, int side, int steps) const {
+    const engine::Index j = layout_.step(index_, cell_, a, side);
+    if (steps == 1) return j;
+    engine::Coord<dims> mid = cell_;
+    mid[a] += side;
+    return layout_.step(j, mid, a, side);
+  }
 
   const LayoutT& layout_;
   engine::Index index_;

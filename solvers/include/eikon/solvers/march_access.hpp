@@ -312,7 +312,7 @@ class PaddedMarch {
     double rhs;
   };
 
-  // The UpwindAccess of cell j: neighbours one stride away, frozen ones usable;
+  // The UpwindAccess of cell j: neighbours a stride away, frozen ones known;
   // the border ring makes every step inside the array (the second cell of a
   // side lies in it too, its first being a grid cell).
   struct Upwind {
@@ -323,9 +323,8 @@ class PaddedMarch {
     const std::array<double, n>& h2;
     double rhs() const { return c[j].rhs; }
     double invH2(int a) const { return h2[a]; }
-    double neighbour(int a, int side) const { return usable(c[j + side * stride[a]]); }
-    double second(int a, int side) const { return usable(c[j + 2 * side * stride[a]]); }
-    static double usable(const Cell& x) { return x.rhs == frozenCode ? x.t : inf; }
+    bool known(int a, int side, int steps) const { return c[j + steps * side * stride[a]].rhs == frozenCode; }
+    double value(int a, int side, int steps) const { return c[j + steps * side * stride[a]].t; }
   };
 
   // fn(first plain index, first padded index, length) for every row along the last axis.

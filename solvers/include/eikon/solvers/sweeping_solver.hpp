@@ -198,11 +198,12 @@ class SweepingSolver final : public EikonalSolver<GridT> {
     double rhs_;
     double rhs() const { return rhs_; }
     double invH2(int a) const { return h2[a]; }
-    double neighbour(int a, int side) const {
+    // First order: only the face neighbours are asked for.
+    bool known(int a, int side, int /*steps*/) const {
       const std::int64_t ca = c[a] + side;
-      return ca >= 0 && ca < shape[a] ? cells.value(cells.step(i, c, a, side)) : inf;
+      return ca >= 0 && ca < shape[a];
     }
-    double second(int /*a*/, int /*side*/) const { return inf; }
+    double value(int a, int side, int /*steps*/) const { return cells.value(cells.step(i, c, a, side)); }
   };
 
   /// One solve's sweeps: the grids, the plan and (lsm) the pending blocks.
