@@ -1,6 +1,7 @@
 // eikon arm: FML in the 4-D joint space of a planar 4-link arm among disc
-// obstacles, on a tiled grid; reproductions from new starts, checked for
-// collisions link by link, and a picture of the arm following one of them.
+// obstacles, on a dense or tiled grid (--storage); reproductions from new
+// starts, checked for collisions link by link, and a picture of the arm
+// following one of them.
 
 #include "progress_line.hpp"
 #include "commands.hpp"
@@ -87,7 +88,11 @@ int armIn(const ArmArgs& args) {
   const engine::Stopwatch obstacleWatch;
   double hmax = 0;
   for (double h : spacing) hmax = std::max(hmax, h);
-  const double margin = 0.5 * hmax * (0.35 + 0.3 + 0.2 + 0.15);  // a half-cell joint error moves a link at most this
+  // A half-cell error in every joint moves the last link's tip at most half a
+  // cell times the arm's total length (each joint turns all links after it).
+  double armLength = 0;
+  for (const double l : arm.lengths()) armLength += l;
+  const double margin = 0.5 * hmax * armLength;
   typename Model::Mask obstacles(g, 0);
   const engine::DenseLayout<4> cells(g);
   std::int64_t occupied = 0;

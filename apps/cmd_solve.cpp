@@ -1,6 +1,5 @@
 #include "cli_parse.hpp"
 #include "commands.hpp"
-#include "npy_io.hpp"
 #include "png_image.hpp"
 #include "speed_spec.hpp"
 #include "staged_outputs.hpp"
@@ -10,6 +9,7 @@
 #include "eikon/engine/memory.hpp"
 #include "eikon/engine/with_dims.hpp"
 #include "eikon/error.hpp"
+#include "eikon/fml_io/npy_io.hpp"
 #include "eikon/scenarios/report_json.hpp"
 #include "eikon/solvers/solve.hpp"
 #include "eikon/solvers/registry.hpp"
@@ -144,7 +144,7 @@ int solveIn(const SolveArgs& args, const std::vector<std::int64_t>& shapeVec) {
   std::optional<engine::FieldError> err;
   if (uniformSpeed && !problem.sources().empty()) err = exactError<N>(arrival, problem, *uniformSpeed);
 
-  if (!args.out.empty()) writeNpy(npyPath, shapeVec, engine::toDense(arrival).data());
+  if (!args.out.empty()) fml_io::writeNpy(npyPath, shapeVec, engine::toDense(arrival).data());
   if (!args.png.empty()) {
     engine::Coord<N> through{};
     for (int a = 0; a < N; ++a) through[a] = geometry.shape()[a] / 2;

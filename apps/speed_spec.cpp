@@ -1,8 +1,8 @@
 #include "speed_spec.hpp"
 
 #include "cli_parse.hpp"
-#include "npy_io.hpp"
 
+#include "eikon/fml_io/npy_io.hpp"
 #include "eikon/engine/speed_fields.hpp"
 #include "eikon/error.hpp"
 
@@ -93,7 +93,7 @@ SpeedField<N> makeSpeed(const std::string& spec, const engine::GridGeometry<N>& 
     }
   }
   if (endsWith(spec, ".npy")) {
-    const NpyArray a = readNpy(spec);
+    const fml_io::NpyArray a = fml_io::readNpy(spec);
     const std::vector<std::int64_t> expected(geometry.shape().begin(), geometry.shape().end());
     if (a.shape != expected) {
       std::string got;

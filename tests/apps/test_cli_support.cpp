@@ -2,7 +2,7 @@
 
 #include "cli_parse.hpp"
 #include "commands.hpp"
-#include "npy_io.hpp"
+#include "eikon/fml_io/npy_io.hpp"
 #include "speed_spec.hpp"
 
 #include "../test_support.hpp"
@@ -91,7 +91,7 @@ TEST_CASE("Speed specifications build the documented fields", "[apps][speed]") {
 TEST_CASE("A speed file must have the grid's shape", "[apps][speed][errors]") {
   const auto dir = scratchDir();
   const std::vector<double> values(6, 1.0);
-  apps::writeNpy((dir / "s.npy").string(), {2, 3}, values.data());
+  fml_io::writeNpy((dir / "s.npy").string(), {2, 3}, values.data());
   CHECK_THROWS_WITH(apps::makeSpeed<2>((dir / "s.npy").string(), engine::GridGeometry<2>({3, 2})),
                     Contains("has shape 2x3 but the grid is 3x2"));
   const auto ok = apps::makeSpeed<2>((dir / "s.npy").string(), engine::GridGeometry<2>({2, 3}));
@@ -113,7 +113,7 @@ TEST_CASE("eikon solve reports an enclosed region as unreachable and writes +inf
   // A 12x12 speed field with a ring of obstacles around the 4x4 block [4, 7]^2.
   std::vector<double> speed(144, 1.0);
   for (int k = 3; k <= 8; ++k) speed[3 * 12 + k] = speed[8 * 12 + k] = speed[k * 12 + 3] = speed[k * 12 + 8] = 0.0;
-  apps::writeNpy((dir / "ring.npy").string(), {12, 12}, speed.data());
+  fml_io::writeNpy((dir / "ring.npy").string(), {12, 12}, speed.data());
   apps::SolveArgs args;
   args.grid = "12x12";
   args.speed = (dir / "ring.npy").string();
@@ -121,7 +121,7 @@ TEST_CASE("eikon solve reports an enclosed region as unreachable and writes +inf
   args.out = (dir / "t.npy").string();
   args.json = true;
   CHECK(apps::runSolve(args) == 0);
-  const auto t = apps::readNpy(args.out);
+  const auto t = fml_io::readNpy(args.out);
   CHECK(std::isinf(t.values[5 * 12 + 5]));  // inside the ring
   CHECK(std::isinf(t.values[3 * 12 + 3]));  // an obstacle
   CHECK(std::isfinite(t.values[11 * 12 + 11]));
@@ -138,7 +138,7 @@ TEST_CASE("eikon solve writes the arrival field it reports", "[apps][solve]") {
   args.png = (dir / "t.png").string();
   args.json = true;
   CHECK(apps::runSolve(args) == 0);
-  const auto t = apps::readNpy(args.out);
+  const auto t = fml_io::readNpy(args.out);
   CHECK(t.shape == std::vector<std::int64_t>{21, 31});
   CHECK(t.values[10 * 31 + 15] == 0.0);
   CHECK(t.values[10 * 31 + 16] == Approx(0.5));  // one cell along axis 1 at h = 0.5
