@@ -1,4 +1,5 @@
 #include "eikon/solvers/fmm_solver.hpp"
+#include "eikon/solvers/ufmm_solver.hpp"
 #include "eikon/solvers/registry.hpp"
 
 #include <catch2/catch.hpp>
@@ -79,4 +80,16 @@ TEST_CASE("The registry serves concurrent creation and listing", "[solvers][regi
   }
   for (auto& w : workers) w.join();
   CHECK(created == 200);
+}
+
+TEST_CASE("A kind registers under the info it states, with its typed parameters", "[solvers][registry]") {
+  solvers::Registry registry;
+  registry.add<solvers::UfmmKind>();
+  const auto info = registry.info("ufmm");
+  CHECK(info.summary == solvers::Registry::global().info("ufmm").summary);
+  REQUIRE(info.params.size() == 1);
+  CHECK(info.params[0].name == "width");
+  CHECK(info.params[0].type == solvers::ParamType::Real);
+  CHECK_THROWS_WITH(registry.create<engine::TiledGrid2d>("ufmm", solvers::ParamSet::parse("width=1000")),
+                    Contains("width=1000 is outside [0.001, 100]"));
 }

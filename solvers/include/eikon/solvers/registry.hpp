@@ -88,12 +88,6 @@ class Registry {
   /// @throw eikon::InvalidArgument as add<SolverT>().
   void add(SolverInfo info, FactorySet factories) { addEntry(Entry{std::move(info), std::move(factories)}); }
 
-  /// The factory set of `SolverT<G>` for every grid G: what add<SolverT>() registers.
-  template <template <class> class SolverT>
-  static FactorySet factoriesOf() {
-    return makeFactories<SolverT>(SupportedGrids{});
-  }
-
   /// @brief Creates the solver @p name for grids of type @p GridT.
   /// @throw eikon::InvalidArgument for an unknown name (listing the known
   ///        ones), an undeclared parameter, or a parameter value out of range.

@@ -73,7 +73,6 @@ class UntidyQueue {
 
   /// The current bucket: the caller reads it front to back while pushing.
   Bucket& currentBucket() { return slot(current_); }
-  const Bucket& currentBucket() const { return buckets_[static_cast<std::size_t>(current_ % geometry_.count)]; }
 
   /// Drops the current bucket's entries (all taken) and moves to the next bucket.
   void advance() {
