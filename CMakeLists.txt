@@ -20,6 +20,9 @@ option(EIKON_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 # configures build-fuzz with it). Off by default: they need clang's runtime.
 option(EIKON_BUILD_FUZZERS "Build the libFuzzer parser targets (tests/fuzz, needs clang)" OFF)
 set(EIKON_SANITIZE "" CACHE STRING "Sanitizers for eikon's own targets, e.g. address,undefined")
+# The Python package (apps/python): built when Python's development files and
+# pybind11 are found, for Debian's /usr/bin/python3 unless Python_EXECUTABLE says otherwise.
+option(EIKON_BUILD_PYTHON "Build the Python package eikon (needs python3-dev, pybind11-dev, python3-numpy)" ${_eikon_top})
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 # Before any target: the install include directory of every library comes from it.
@@ -29,6 +32,7 @@ include(EikonTargetOptions)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
+include(EikonPython)  # sets EIKON_WITH_PYTHON; before the libraries, which it makes position-independent
 
 add_subdirectory(engine)
 add_subdirectory(solvers)
@@ -37,7 +41,7 @@ add_subdirectory(fml_io)  # model, demonstration and .npy files
 
 # The scenarios and benchmark runner (needs nlohmann_json): for `eikon bench`
 # and `eikon solve --json`, and for the benchmark programs' users.
-if(EIKON_BUILD_APPS OR EIKON_BUILD_BENCHMARKS)
+if(EIKON_BUILD_APPS OR EIKON_BUILD_BENCHMARKS OR EIKON_WITH_PYTHON)
   set(EIKON_WITH_SCENARIOS ON)
   add_subdirectory(scenarios)
 else()
@@ -48,6 +52,9 @@ if(EIKON_BUILD_BENCHMARKS)
 endif()
 if(EIKON_BUILD_APPS)
   add_subdirectory(apps)
+endif()
+if(EIKON_WITH_PYTHON)
+  add_subdirectory(apps/python)  # the Python front end, beside the command line
 endif()
 if(EIKON_BUILD_FUZZERS)
   add_subdirectory(tests/fuzz)

@@ -84,21 +84,7 @@ int solveIn(const SolveArgs& args, const std::vector<std::int64_t>& shapeVec) {
   // Cheap checks first, so that bad input fails before large allocations.
   solvers::ParamSet params = parseParams(args.params);
   const auto info = solvers::Registry::global().info(args.solver);
-  if (args.order != 0) {
-    if (args.order < 1 || args.order > info.traits.order) {
-      throw InvalidArgument("solver '" + info.name + "' offers order 1" +
-                            (info.traits.order > 1 ? " to " + std::to_string(info.traits.order) : "") +
-                            ", not " + std::to_string(args.order));
-    }
-    if (params.has("order") && params.getInt("order", 0, 0, 99) != args.order) {
-      throw InvalidArgument("--order " + std::to_string(args.order) + " contradicts --param order=" +
-                            params.values().find("order")->second);
-    }
-    // A solver offering order 2 declares the `order` parameter; first-order solvers need none.
-    const bool declares = std::any_of(info.params.begin(), info.params.end(),
-                                      [](const solvers::ParamSpec& p) { return p.name == "order"; });
-    if (declares) params.set("order", std::to_string(args.order));
-  }
+  solvers::requestOrder(info, params, args.order);
   std::vector<engine::Coord<N>> sources;
   for (const auto& s : args.sources) sources.push_back(toCoord<N>(parseCell(s, N, "--source")));
   std::vector<engine::Coord<N>> targets;

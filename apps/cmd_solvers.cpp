@@ -1,5 +1,6 @@
 #include "commands.hpp"
 
+#include "eikon/scenarios/report_json.hpp"
 #include "eikon/solvers/registry.hpp"
 
 #include <nlohmann/json.hpp>
@@ -13,31 +14,7 @@ int runSolvers(bool json) {
   const auto solvers = solvers::Registry::global().list();
   if (json) {
     nlohmann::json out = nlohmann::json::array();
-    for (const auto& s : solvers) {
-      nlohmann::json params = nlohmann::json::array();
-      for (const auto& p : s.params) {
-        nlohmann::json param{{"name", p.name},
-                             {"type", p.type == solvers::ParamType::Integer ? "integer" : "real"},
-                             {"min", p.min},
-                             {"max", p.max},
-                             {"description", p.description}};
-        if (p.defaultNote.empty()) {
-          param["default"] = p.defaultValue;
-        } else {
-          param["default"] = nullptr;  // chosen from the problem
-          param["default_note"] = p.defaultNote;
-        }
-        params.push_back(std::move(param));
-      }
-      out.push_back({{"name", s.name},
-                     {"summary", s.summary},
-                     {"parallel", s.traits.parallel},
-                     {"exact", s.traits.exact},
-                     {"order", s.traits.order},
-                     {"early_stop", s.traits.earlyStop},
-                     {"scratch_bytes_per_cell", s.traits.scratchBytesPerCell},
-                     {"params", params}});
-    }
+    for (const auto& s : solvers) out.push_back(scenarios::toJson(s));
     std::cout << out.dump(2) << "\n";
     return 0;
   }

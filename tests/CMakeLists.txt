@@ -305,7 +305,7 @@ eikon_cli_test("error: a failing picture leaves no .npy either"
   ARGS solve --grid 20x20 --source 1,1 --out ${_cli_out}/staged.npy --png ${_cli_out}/no/such/dir/t.png
   EXPECT_CODE 2 STDERR_REGEX "^eikon: error: cannot write .*t.png" ABSENT_FILE ${_cli_out}/staged.npy)
 eikon_cli_error("bad time budget" "time budget must be a positive number of seconds" solve --grid 10x10 --source 1,1 --time-budget -1)
-eikon_cli_error("order contradicting a parameter" "--order 1 contradicts --param order=2"
+eikon_cli_error("order contradicting a parameter" "order 1 contradicts the parameter order=2"
   solve --grid 10x10 --source 1,1 --order 1 --param order=2)
 eikon_cli_error("stop condition for a sweeping solver" "solver 'fsm' does not support stop conditions"
   solve --solver fsm --grid 10x10 --source 1,1 --stop-at 5,5)

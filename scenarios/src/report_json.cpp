@@ -16,4 +16,30 @@ nlohmann::json toJson(const solvers::SolveReport& report) {
           {"threads", report.threads}};
 }
 
+nlohmann::json toJson(const solvers::SolverInfo& info) {
+  nlohmann::json params = nlohmann::json::array();
+  for (const auto& p : info.params) {
+    nlohmann::json param{{"name", p.name},
+                         {"type", p.type == solvers::ParamType::Integer ? "integer" : "real"},
+                         {"min", p.min},
+                         {"max", p.max},
+                         {"description", p.description}};
+    if (p.defaultNote.empty()) {
+      param["default"] = p.defaultValue;
+    } else {
+      param["default"] = nullptr;  // chosen from the problem
+      param["default_note"] = p.defaultNote;
+    }
+    params.push_back(std::move(param));
+  }
+  return {{"name", info.name},
+          {"summary", info.summary},
+          {"parallel", info.traits.parallel},
+          {"exact", info.traits.exact},
+          {"order", info.traits.order},
+          {"early_stop", info.traits.earlyStop},
+          {"scratch_bytes_per_cell", info.traits.scratchBytesPerCell},
+          {"params", params}};
+}
+
 }  // namespace eikon::scenarios

@@ -7,6 +7,7 @@
 #include <catch2/catch.hpp>
 
 #include <set>
+#include <vector>
 #include <type_traits>
 
 using namespace eikon;
@@ -110,4 +111,36 @@ TEST_CASE("Layouts index beyond 2^31 cells without overflow", "[engine][dense]")
   CHECK(i > (std::int64_t{1} << 40));
   CHECK(layout.cellOf(i) == far);
   CHECK(layout.step(i, far, 0, -1) == layout.indexOf({4094, 4000, 3, 255}));
+}
+
+TEST_CASE("A borrowing DenseGrid reads and writes the caller's values; its copies own theirs", "[engine][dense]") {
+  std::vector<double> storage(12, 1.5);
+  const engine::DenseLayout<2> layout(engine::GridGeometry<2>({3, 4}));
+  auto view = engine::DenseGrid2d::borrow(layout, storage.data());
+  CHECK(view.borrowed());
+  CHECK(view.data() == storage.data());
+  view.at({2, 3}) = 7.0;
+  CHECK(storage[11] == 7.0);
+  view.fill(2.0);
+  CHECK(storage[0] == 2.0);
+  CHECK(view.bytes() == 12 * sizeof(double));
+
+  engine::DenseGrid2d copy = view;  // a deep copy
+  CHECK_FALSE(copy.borrowed());
+  copy.set(0, 9.0);
+  CHECK(storage[0] == 2.0);
+  CHECK(copy.get(1) == 2.0);
+
+  engine::DenseGrid2d moved = std::move(view);  // still the caller's values
+  CHECK(moved.borrowed());
+  CHECK(moved.data() == storage.data());
+
+  engine::DenseGrid2d owner(layout, 4.0);
+  const double* before = owner.data();
+  engine::DenseGrid2d taken = std::move(owner);  // an owning move keeps the buffer
+  CHECK_FALSE(taken.borrowed());
+  CHECK(taken.data() == before);
+  taken = moved;  // copy-assigning a view owns a copy
+  CHECK_FALSE(taken.borrowed());
+  CHECK(taken.get(5) == 2.0);
 }

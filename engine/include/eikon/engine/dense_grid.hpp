@@ -46,29 +46,60 @@ class DenseGrid {
     } catch (const std::bad_alloc&) {
       throw ResourceError(what + " (" + formatBytes(bytes) + ") could not be allocated");
     }
+    data_ = values_.data();
   }
+
+  /// @brief A grid over values its caller owns (a NumPy array, a mapped file):
+  /// no allocation, no copy, the same solver code as an owning grid.
+  /// @param values layout.indexSpace() values in row-major order; they must
+  ///        outlive the grid (and whatever it is moved into). Copies of a
+  ///        borrowing grid own their values; a const grid over read-only
+  ///        memory is the caller's to keep const.
+  static DenseGrid borrow(const LayoutType& layout, T* values) { return DenseGrid(BorrowTag{}, layout, values); }
+
+  DenseGrid(const DenseGrid& other)
+      : layout_(other.layout_), values_(other.data_, other.data_ + other.size()), data_(values_.data()) {}
+  DenseGrid(DenseGrid&& other) noexcept
+      : layout_(std::move(other.layout_)), values_(std::move(other.values_)), data_(other.data_) {
+    other.data_ = other.values_.data();
+  }
+  DenseGrid& operator=(const DenseGrid& other) {
+    if (this != &other) *this = DenseGrid(other);
+    return *this;
+  }
+  DenseGrid& operator=(DenseGrid&& other) noexcept {
+    layout_ = std::move(other.layout_);
+    values_ = std::move(other.values_);
+    data_ = other.data_;
+    other.data_ = other.values_.data();
+    return *this;
+  }
+  ~DenseGrid() = default;
+
+  /// Whether the values are the caller's (borrow) rather than the grid's own.
+  bool borrowed() const { return data_ != values_.data(); }
 
   const LayoutType& layout() const { return layout_; }
   const GridGeometry<N>& geometry() const { return layout_.geometry(); }
   Index size() const { return layout_.indexSpace(); }
-  std::size_t bytes() const { return values_.size() * sizeof(T); }
+  std::size_t bytes() const { return static_cast<std::size_t>(size()) * sizeof(T); }
 
-  T get(Index i) const { return values_[static_cast<std::size_t>(i)]; }
-  void set(Index i, const T& v) { values_[static_cast<std::size_t>(i)] = v; }
-  T& operator[](Index i) { return values_[static_cast<std::size_t>(i)]; }
-  const T& operator[](Index i) const { return values_[static_cast<std::size_t>(i)]; }
+  T get(Index i) const { return data_[i]; }
+  void set(Index i, const T& v) { data_[i] = v; }
+  T& operator[](Index i) { return data_[i]; }
+  const T& operator[](Index i) const { return data_[i]; }
 
   /// Bounds-checked access by cell.
   /// @throw eikon::InvalidArgument if @p cell is outside the grid.
-  const T& at(const Coord<N>& cell) const { return values_[checkedIndex(cell)]; }
-  T& at(const Coord<N>& cell) { return values_[checkedIndex(cell)]; }
+  const T& at(const Coord<N>& cell) const { return data_[checkedIndex(cell)]; }
+  T& at(const Coord<N>& cell) { return data_[checkedIndex(cell)]; }
 
-  void fill(const T& v) { std::fill(values_.begin(), values_.end(), v); }
+  void fill(const T& v) { std::fill(data_, data_ + size(), v); }
 
-  T* data() { return values_.data(); }
-  const T* data() const { return values_.data(); }
-  std::span<T> values() { return values_; }
-  std::span<const T> values() const { return values_; }
+  T* data() { return data_; }
+  const T* data() const { return data_; }
+  std::span<T> values() { return {data_, static_cast<std::size_t>(size())}; }
+  std::span<const T> values() const { return {data_, static_cast<std::size_t>(size())}; }
 
  private:
   std::size_t checkedIndex(const Coord<N>& cell) const {
@@ -79,8 +110,12 @@ class DenseGrid {
     return static_cast<std::size_t>(layout_.indexOf(cell));
   }
 
+  struct BorrowTag {};  // keeps borrow's constructor apart from (layout, initial value 0)
+  DenseGrid(BorrowTag /*tag*/, const LayoutType& layout, T* values) : layout_(layout), data_(values) {}
+
   LayoutType layout_;
   std::vector<T, LargePageAllocator<T>> values_;
+  T* data_ = nullptr;  // values_.data(), or the borrowed values
 };
 
 using DenseGrid2d = DenseGrid<double, 2>;

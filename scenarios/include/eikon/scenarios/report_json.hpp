@@ -4,6 +4,7 @@
 /// and the benchmark rows, so that a field has one name wherever it is written.
 
 #include "eikon/solvers/solve_report.hpp"
+#include "eikon/solvers/solver_traits.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -14,5 +15,12 @@ namespace eikon::scenarios {
 /// seconds, peak_bytes, threads. Callers add their own fields beside them
 /// (a benchmark row replaces seconds with the median of its reps).
 nlohmann::json toJson(const solvers::SolveReport& report);
+
+/// @brief A registered solver as `eikon solvers --json` and `eikon.solvers()`
+/// list it: name, summary, parallel, exact, order, early_stop,
+/// scratch_bytes_per_cell and params (name, type "integer"/"real", min, max,
+/// description, default; a default chosen from the problem is null with a
+/// default_note).
+nlohmann::json toJson(const solvers::SolverInfo& info);
 
 }  // namespace eikon::scenarios

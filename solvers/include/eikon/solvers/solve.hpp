@@ -5,10 +5,34 @@
 #include "eikon/engine/memory.hpp"
 #include "eikon/solvers/registry.hpp"
 
+#include <algorithm>
 #include <limits>
+#include <string>
 #include <string_view>
 
 namespace eikon::solvers {
+
+/// @brief The one check of a requested order of accuracy, shared by the
+/// command line (--order) and the Python front end (order=): sets the solver's
+/// `order` parameter in @p params when it declares one (first-order solvers
+/// declare none and need none). Order 0 asks for nothing.
+/// @throw eikon::InvalidArgument unless 1 <= @p order <= info.traits.order, or
+///        if @p params already holds a different `order`.
+inline void requestOrder(const SolverInfo& info, ParamSet& params, long long order) {
+  if (order == 0) return;
+  if (order < 1 || order > info.traits.order) {
+    std::string range = "1";
+    if (info.traits.order > 1) range.append(" to ").append(std::to_string(info.traits.order));
+    throw InvalidArgument("solver '" + info.name + "' offers order " + range + ", not " + std::to_string(order));
+  }
+  if (params.has("order") && params.getInt("order", 0, 0, 99) != order) {
+    throw InvalidArgument("order " + std::to_string(order) + " contradicts the parameter order=" +
+                          params.values().find("order")->second);
+  }
+  const bool declares =
+      std::any_of(info.params.begin(), info.params.end(), [](const ParamSpec& p) { return p.name == "order"; });
+  if (declares) params.set("order", std::to_string(order));
+}
 
 /// @brief Bytes a solve on @p geometry with the solver @p info needs at most,
 /// the speed grid included: speed and arrival (8 bytes a cell each) and the

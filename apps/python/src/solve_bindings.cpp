@@ -1,0 +1,418 @@
+// eikon.solvers(), eikon.solve() and eikon.Solver: the solver registry from Python.
+
+#include "py_common.hpp"
+#include "solve_bindings.hpp"
+
+#include "eikon/engine/field_error.hpp"
+#include "eikon/engine/grid_convert.hpp"
+#include "eikon/engine/memory.hpp"
+#include "eikon/engine/tiled_grid.hpp"
+#include "eikon/engine/with_dims.hpp"
+#include "eikon/scenarios/report_json.hpp"
+#include "eikon/solvers/registry.hpp"
+#include "eikon/solvers/solve.hpp"
+
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <tuple>
+
+namespace eikon::python {
+
+namespace {
+
+// Everything of a solve call but the speed and the solver.
+struct SolveCall {
+  py::object sources;
+  py::object spacing;
+  py::object origin;
+  py::object threads;
+  py::object stopAt;
+  py::object timeBudget;
+  py::object arrivalLimit;
+  bool tiled = false;
+  bool exactError = false;
+};
+
+// An integer (Python's or NumPy's: anything with __index__ but a bool).
+std::int64_t toIndex(py::handle v, const std::string& what) {
+  const bool boolean = py::isinstance<py::bool_>(v) || py::isinstance(v, py::module_::import("numpy").attr("bool_"));
+  if (boolean || !PyIndex_Check(v.ptr())) {
+    throw InvalidArgument(what + " must hold integers, got " + std::string(py::str(py::repr(v))));
+  }
+  const py::int_ i = py::reinterpret_steal<py::int_>(PyNumber_Index(v.ptr()));
+  int overflow = 0;
+  const long long x = PyLong_AsLongLongAndOverflow(i.ptr(), &overflow);
+  if (overflow != 0) throw InvalidArgument(what + ": " + std::string(py::repr(i)) + " is not a cell index (too large)");
+  return x;
+}
+
+template <int N>
+engine::Coord<N> toCell(py::handle v, const std::string& what) {
+  if (!py::isinstance<py::sequence>(v) && !py::isinstance<py::array>(v)) {
+    throw InvalidArgument(what + " must be an index tuple of " + std::to_string(N) + " integers, got " +
+                          std::string(py::str(py::repr(v))));
+  }
+  const py::list items = py::module_::import("builtins").attr("list")(v);
+  if (items.size() != static_cast<std::size_t>(N)) {
+    throw InvalidArgument(what + " " + std::string(py::str(py::repr(v))) + " has " + std::to_string(items.size()) +
+                          " indices; the grid is " + std::to_string(N) + "-D");
+  }
+  engine::Coord<N> c;
+  for (int a = 0; a < N; ++a) c[a] = toIndex(items[static_cast<std::size_t>(a)], what);
+  return c;
+}
+
+// One index (a sequence of integers) or many: a sequence of indices, or a (k, N) array.
+template <int N>
+std::vector<engine::Coord<N>> toCells(py::handle v, const std::string& what) {
+  std::vector<engine::Coord<N>> out;
+  if (v.is_none()) return out;
+  if (py::isinstance<py::array>(v)) {
+    const py::array a = py::reinterpret_borrow<py::array>(v);
+    if (a.ndim() == 1) return {toCell<N>(a, what)};
+    if (a.ndim() != 2 || a.shape(1) != N) {
+      throw InvalidArgument(what + " as an array must have shape (k, " + std::to_string(N) + "), got " +
+                            std::string(py::str(py::getattr(a, "shape"))));
+    }
+    for (const py::handle row : a) out.push_back(toCell<N>(row, what));
+    return out;
+  }
+  if (!py::isinstance<py::sequence>(v) || py::isinstance<py::str>(v)) {
+    throw InvalidArgument(what + " must be an index tuple, a list of them or a (k, " + std::to_string(N) +
+                          ") array, got " + std::string(py::str(py::repr(v))));
+  }
+  const py::sequence seq = py::reinterpret_borrow<py::sequence>(v);
+  if (seq.size() > 0 && !py::isinstance<py::sequence>(seq[0]) && !py::isinstance<py::array>(seq[0])) {
+    return {toCell<N>(v, what)};  // a single index such as (3, 4)
+  }
+  for (const py::handle item : seq) out.push_back(toCell<N>(item, what));
+  return out;
+}
+
+template <int N>
+std::vector<std::pair<engine::Coord<N>, double>> toSources(py::handle v) {
+  std::vector<std::pair<engine::Coord<N>, double>> out;
+  if (py::isinstance<py::dict>(v) || py::hasattr(v, "items")) {
+    for (const py::handle item : v.attr("items")()) {
+      const py::tuple kv = py::reinterpret_borrow<py::tuple>(item);
+      out.emplace_back(toCell<N>(kv[0], "source"), toDouble(kv[1], "the value of source " + std::string(py::str(kv[0]))));
+    }
+    return out;
+  }
+  for (const auto& c : toCells<N>(v, "source")) out.emplace_back(c, 0.0);
+  return out;
+}
+
+solvers::ParamSet toParams(py::handle v) {
+  solvers::ParamSet params;
+  if (v.is_none()) return params;
+  if (!py::isinstance<py::dict>(v)) {
+    throw InvalidArgument("params must be a dict of parameter names to values, got " + std::string(py::str(py::repr(v))));
+  }
+  for (const auto& [key, value] : py::reinterpret_borrow<py::dict>(v)) {
+    const std::string name = py::str(key);
+    if (py::isinstance<py::bool_>(value) || !(PyNumber_Check(value.ptr()) || py::isinstance<py::str>(value))) {
+      throw InvalidArgument("parameter " + name + " must be a number, got " + std::string(py::str(py::repr(value))));
+    }
+    // repr of a float is its shortest exact form; the registry parses and range-checks it.
+    params.set(name, py::isinstance<py::str>(value) ? std::string(py::str(value)) : std::string(py::repr(value)));
+  }
+  return params;
+}
+
+int toThreads(py::handle v) {
+  if (v.is_none()) return 0;
+  return solvers::checkThreads(toIndex(v, "threads"), "threads");
+}
+
+// One solver per grid type, made on first use: a planner's repeated solves reuse its scratch.
+class CachedSolvers {
+ public:
+  CachedSolvers(std::string name, solvers::ParamSet params, long long order)
+      : name_(std::move(name)), info_(solvers::Registry::global().info(name_)), params_(std::move(params)) {
+    solvers::requestOrder(info_, params_, order);
+    order_ = static_cast<int>(params_.getInt("order", 1, 1, 9));
+    // Created now for the 2-D dense grid, so that bad parameters fail at construction.
+    get<engine::DenseGrid2d>();
+  }
+
+  template <class GridT>
+  solvers::EikonalSolver<GridT>& get() {
+    auto& slot = std::get<std::unique_ptr<solvers::EikonalSolver<GridT>>>(solvers_);
+    if (!slot) slot = solvers::Registry::global().create<GridT>(name_, params_);
+    return *slot;
+  }
+  const solvers::SolverInfo& info() const { return info_; }
+  const solvers::ParamSet& params() const { return params_; }
+  int order() const { return order_; }
+  std::mutex& mutex() { return mutex_; }
+
+ private:
+  std::string name_;
+  solvers::SolverInfo info_;
+  solvers::ParamSet params_;
+  int order_ = 1;
+  std::tuple<std::unique_ptr<solvers::EikonalSolver<engine::DenseGrid2d>>,
+             std::unique_ptr<solvers::EikonalSolver<engine::DenseGrid3d>>,
+             std::unique_ptr<solvers::EikonalSolver<engine::DenseGrid4d>>,
+             std::unique_ptr<solvers::EikonalSolver<engine::TiledGrid2d>>,
+             std::unique_ptr<solvers::EikonalSolver<engine::TiledGrid3d>>,
+             std::unique_ptr<solvers::EikonalSolver<engine::TiledGrid4d>>>
+      solvers_;
+  std::mutex mutex_;  // one solve at a time per solver object
+};
+
+// Whether every cell has the speed of the first (exact distances are known then).
+std::optional<double> uniformSpeed(const double* f, engine::Index n) {
+  for (engine::Index i = 1; i < n; ++i) {
+    if (f[i] != f[0]) return std::nullopt;
+  }
+  return f[0];
+}
+
+template <int N, class GridT>
+py::dict reportDict(const solvers::SolveReport& report, CachedSolvers& solvers, const engine::GridGeometry<N>& g,
+                    const Float64Array& speed, const GridT& speedGrid, const GridT& arrival,
+                    const solvers::Problem<GridT>& problem, bool exactError) {
+  nlohmann::json j = scenarios::toJson(report);
+  const auto& shape = g.shape();
+  j.update({{"solver", solvers.info().name},
+            {"dims", N},
+            {"grid", std::vector<std::int64_t>(shape.begin(), shape.end())},
+            {"spacing", g.spacing()},
+            {"origin", std::vector<double>(g.origin().data(), g.origin().data() + N)},
+            {"cells", g.cellCount()},
+            {"order", solvers.order()},
+            {"speed", "array"},
+            {"speed_copied", speed.needsCopy()},
+            {"tiled", !engine::isDenseGrid<GridT>},
+            {"grid_bytes", speedGrid.bytes() + arrival.bytes()},
+            {"rss_peak_bytes", engine::peakRssBytes()}});
+  if constexpr (!engine::isDenseGrid<GridT>) {
+    j["allocated_tiles"] = arrival.allocatedTiles();
+    j["total_tiles"] = arrival.tileCount();
+    j["speed_allocated_tiles"] = speedGrid.allocatedTiles();
+  }
+  if (exactError && !problem.sources().empty()) {
+    if (const auto f = uniformSpeed(speed.data(), g.cellCount()); f && *f > 0.0) {
+      std::vector<engine::DistanceSource<N>> at;
+      for (const auto& s : problem.sources()) at.push_back({arrival.layout().cellOf(s.index), s.value});
+      const auto err = engine::exactDistanceError(arrival, std::span<const engine::DistanceSource<N>>(at), *f);
+      j["max_err"] = err.maxErr;
+      j["mean_err"] = err.meanErr;
+    }
+  }
+  return py::reinterpret_steal<py::dict>(toPython(j).release());
+}
+
+template <int N, class GridT>
+py::tuple solveOn(CachedSolvers& cached, Float64Array& speed, const SolveCall& call) {
+  const engine::GridGeometry<N> g = geometryOf<N>(shapeOf<N>(speed.source()), call.spacing, call.origin);
+  const auto sources = toSources<N>(call.sources);
+  const auto targets = toCells<N>(call.stopAt, "stop_at");
+  solvers::SolveOptions options;
+  options.threads = toThreads(call.threads);
+  std::optional<double> budget, limit;
+  if (!call.timeBudget.is_none()) budget = toDouble(call.timeBudget, "time_budget");
+  if (!call.arrivalLimit.is_none()) limit = toDouble(call.arrivalLimit, "arrival_limit");
+  solvers::EikonalSolver<GridT>& solver = cached.template get<GridT>();
+
+  // The whole job before any allocation: the copy of the speed (if one is
+  // needed), a tiled run's conversions, arrival and the solver's scratch.
+  constexpr bool tiled = !engine::isDenseGrid<GridT>;
+  const double cells = static_cast<double>(g.cellCount());
+  const double extra = (speed.needsCopy() ? 8.0 : 0.0) * cells + (tiled ? 16.0 : 0.0) * cells;
+  engine::checkAllocation(solvers::estimateSolveBytes(cached.info(), g) - 8.0 * cells + extra,
+                          "a " + cached.info().name + " solve on the " + engine::shapeString<N>(g.shape()) +
+                              " grid (arrival, the solver's scratch and a copy of the speed)");
+  speed.materialise();
+  const engine::DenseLayout<N> layout(g);
+  // The speed is only read: the borrowed grid stays const.
+  const engine::DenseGrid<double, N> dense =
+      engine::DenseGrid<double, N>::borrow(layout, const_cast<double*>(speed.data()));
+  std::optional<GridT> tiledSpeed;
+  if constexpr (tiled) tiledSpeed = engine::toTiled(dense);
+  const GridT& speedGrid = [&]() -> const GridT& {
+    if constexpr (tiled) {
+      return *tiledSpeed;
+    } else {
+      return dense;
+    }
+  }();
+  solvers::Problem<GridT> problem(speedGrid);
+  for (const auto& [cell, value] : sources) problem.addSource(cell, value);
+  for (const auto& cell : targets) problem.stopWhenAccepted(cell);
+  if (budget) problem.setTimeBudget(*budget);
+  if (limit) problem.setArrivalLimit(*limit);
+
+  py::array_t<double> out;
+  std::optional<GridT> arrival;
+  if constexpr (tiled) {
+    arrival.emplace(g, std::numeric_limits<double>::infinity());
+  } else {
+    out = newArray<double, N>(g.shape());
+    arrival.emplace(GridT::borrow(layout, out.mutable_data()));  // solved straight into the result
+  }
+  InterruptObserver interrupt;
+  options.observer = &interrupt;
+  solvers::SolveReport report;
+  {
+    py::gil_scoped_release release;
+    const std::lock_guard<std::mutex> lock(cached.mutex());
+    report = solver.solve(problem, *arrival, options);
+  }
+  interrupt.raiseIfInterrupted();
+  if constexpr (tiled) out = toNumpy(*arrival);
+  return py::make_tuple(out, reportDict<N>(report, cached, g, speed, speedGrid, *arrival, problem, call.exactError));
+}
+
+py::tuple solveAny(CachedSolvers& cached, py::handle speedArg, const SolveCall& call) {
+  Float64Array speed(speedArg, "speed");
+  return engine::withDims(speed.ndim(), "speed", [&]<int N>() {
+    return call.tiled ? solveOn<N, engine::TiledGrid<double, N>>(cached, speed, call)
+                      : solveOn<N, engine::DenseGrid<double, N>>(cached, speed, call);
+  });
+}
+
+constexpr const char* solveDoc = R"doc(Solve the Eikonal equation |grad T| F = 1 on a grid.
+
+Parameters
+----------
+speed : array_like, 2-D to 4-D
+    The speed F of every cell: 0 is an obstacle, otherwise within
+    [1e-50, 1e50]. float64 C-contiguous arrays are read without a copy;
+    float32, integer, bool, Fortran-order and strided arrays are converted
+    once (the report's ``speed_copied`` says which happened).
+sources : index tuple, list of index tuples, (k, N) integer array, or dict
+    The source cells, T = 0 there; a dict maps each index tuple to its
+    initial value (Dirichlet data, within +-1e100). None: no source.
+spacing : float or sequence of N floats
+    Cell size per axis (default 1.0).
+origin : sequence of N floats, optional
+    World position of cell (0, ..., 0); reported, not used by the solve.
+solver : str
+    A registered solver (``eikon.solvers()``): fmm, fmm-binary, ufmm,
+    pufmm, fsm, lsm, fim.
+order : int
+    1 or, for solvers that offer it (fmm, fmm-binary), 2.
+threads : int, optional
+    Threads for the parallel solvers, 1 to 256; None: OpenMP's default.
+stop_at : index tuple or list of them, optional
+    Stop once every one of these cells has its final value.
+time_budget : float, optional
+    Stop after this many seconds (marching solvers).
+arrival_limit : float, optional
+    Accept no cell whose arrival exceeds this (a band of that width).
+params : dict, optional
+    Solver parameters by name, as ``eikon.solvers()`` lists them.
+tiled : bool
+    Solve on a sparse tiled grid (memory only where the wave goes).
+exact_error : bool
+    With a uniform speed, add max_err and mean_err against the exact
+    distance from the sources (a pass over every cell per source).
+
+Returns
+-------
+(T, report)
+    T: a new float64 array of the speed's shape, +inf where no wave arrived
+    (obstacles, unreachable cells, cells beyond a stop). report: a dict with
+    the fields of ``eikon solve --json`` (status, stop_reason, accepted,
+    unreachable, iterations, updates, seconds, peak_bytes, threads, solver,
+    dims, grid, spacing, cells, order, grid_bytes, rss_peak_bytes, ...).
+
+Raises
+------
+eikon.InvalidArgument (a ValueError)
+    Bad speeds, sources, parameters; the message names the value.
+eikon.ResourceError (a MemoryError)
+    The solve would not fit in memory (checked before allocating).
+KeyboardInterrupt
+    Ctrl-C during the solve, which stops it.
+
+The GIL is released while the solver runs.)doc";
+
+}  // namespace
+
+void bindSolve(py::module_& m) {
+  m.def(
+      "solvers",
+      [] {
+        py::list out;
+        for (const auto& info : solvers::Registry::global().list()) out.append(toPython(scenarios::toJson(info)));
+        return out;
+      },
+      "The registered solvers: a list of dicts with name, summary, parallel, exact, order, early_stop,\n"
+      "scratch_bytes_per_cell and params (each with name, type, min, max, default, description).");
+
+  m.def(
+      "solve",
+      [](py::handle speed, py::object sources, py::object spacing, py::object origin, const std::string& solver,
+         long long order, py::object threads, py::object stopAt, py::object timeBudget, py::object arrivalLimit,
+         py::object params, bool tiled, bool exactError) {
+        CachedSolvers cached(solver, toParams(params), order);
+        return solveAny(cached, speed,
+                        {std::move(sources), std::move(spacing), std::move(origin), std::move(threads), std::move(stopAt),
+                         std::move(timeBudget), std::move(arrivalLimit), tiled, exactError});
+      },
+      py::arg("speed"), py::arg("sources"), py::kw_only(), py::arg("spacing") = 1.0, py::arg("origin") = py::none(),
+      py::arg("solver") = "fmm", py::arg("order") = 1, py::arg("threads") = py::none(),
+      py::arg("stop_at") = py::none(), py::arg("time_budget") = py::none(), py::arg("arrival_limit") = py::none(),
+      py::arg("params") = py::none(), py::arg("tiled") = false, py::arg("exact_error") = false, solveDoc);
+
+  py::class_<CachedSolvers>(m, "Solver",
+                            "A configured solver, reused over repeated solves (as a planner would): its scratch\n"
+                            "is kept between solves of the same dimension and grid kind. One solve runs at a\n"
+                            "time on one Solver; a second thread calling solve waits. Make one per thread to\n"
+                            "solve concurrently.")
+      .def(py::init([](const std::string& name, py::object params, long long order) {
+             return std::make_unique<CachedSolvers>(name, toParams(params), order);
+           }),
+           py::arg("name") = "fmm", py::arg("params") = py::none(), py::kw_only(), py::arg("order") = 1,
+           "Solver(name='fmm', params=None, *, order=1): a registered solver with its parameters.\n"
+           "Raises eikon.InvalidArgument for an unknown name, parameter or value.")
+      .def_property_readonly("name", [](const CachedSolvers& s) { return s.info().name; })
+      .def_property_readonly("order", &CachedSolvers::order)
+      .def_property_readonly(
+          "info", [](const CachedSolvers& s) { return toPython(scenarios::toJson(s.info())); },
+          "The solver's entry in eikon.solvers().")
+      .def_property_readonly(
+          "params",
+          [](const CachedSolvers& s) {
+            py::dict d;
+            for (const auto& [k, v] : s.params().values()) d[py::str(k)] = v;
+            return d;
+          },
+          "The parameters it was made with, as given (strings).")
+      .def(
+          "solve",
+          [](CachedSolvers& self, py::handle speed, py::object sources, py::object spacing, py::object origin,
+             py::object threads, py::object stopAt, py::object timeBudget, py::object arrivalLimit, bool tiled,
+             bool exactError) {
+            return solveAny(self, speed,
+                            {std::move(sources), std::move(spacing), std::move(origin), std::move(threads),
+                             std::move(stopAt), std::move(timeBudget), std::move(arrivalLimit), tiled, exactError});
+          },
+          py::arg("speed"), py::arg("sources"), py::kw_only(), py::arg("spacing") = 1.0, py::arg("origin") = py::none(),
+          py::arg("threads") = py::none(), py::arg("stop_at") = py::none(), py::arg("time_budget") = py::none(),
+          py::arg("arrival_limit") = py::none(), py::arg("tiled") = false, py::arg("exact_error") = false,
+          "solve(speed, sources, *, spacing=1.0, origin=None, threads=None, stop_at=None, time_budget=None,\n"
+          "      arrival_limit=None, tiled=False, exact_error=False) -> (T, report)\n\n"
+          "As eikon.solve, with this solver.")
+      .def("__repr__", [](const CachedSolvers& s) {
+        std::string r = "eikon.Solver('" + s.info().name + "'";
+        if (!s.params().empty()) {
+          r += ", {";
+          bool first = true;
+          for (const auto& [k, v] : s.params().values()) {
+            if (!first) r += ", ";
+            first = false;
+            r.append("'").append(k).append("': ").append(v);
+          }
+          r += "}";
+        }
+        return r + ")";
+      });
+}
+
+}  // namespace eikon::python
