@@ -336,6 +336,26 @@ foreach(_set lasa seds kuka)
   endforeach()
 endforeach()
 
+# --- The Python package (pytest, one ctest per test file) ------------------
+if(EIKON_WITH_PYTHON AND EIKON_BUILD_APPS)
+  execute_process(COMMAND ${Python_EXECUTABLE} -c "import pytest" RESULT_VARIABLE _eikon_pytest OUTPUT_QUIET ERROR_QUIET)
+  file(GLOB _eikon_py_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py)
+  foreach(_file IN LISTS _eikon_py_tests)
+    get_filename_component(_stem ${_file} NAME_WE)
+    set(_name "python: ${_stem}")
+    if(_eikon_pytest EQUAL 0)
+      add_test(NAME "${_name}" COMMAND ${Python_EXECUTABLE} -m pytest ${_file} -q -rs -p no:cacheprovider
+        WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+      set_tests_properties("${_name}" PROPERTIES LABELS python TIMEOUT 900 ENVIRONMENT
+        "PYTHONPATH=${PROJECT_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1;EIKON_CLI=$<TARGET_FILE:eikon>;EIKON_DATA_DIR=${EIKON_DATA_DIR}")
+    else()
+      # The README's test command must not pass silently without the Python tests.
+      add_test(NAME "${_name}" COMMAND ${CMAKE_COMMAND} -E echo "pytest is missing: scripts/install-deps installs python3-pytest")
+      set_tests_properties("${_name}" PROPERTIES LABELS python WILL_FAIL ON)
+    endif()
+  endforeach()
+endif()
+
 # --- Consuming eikon as a package ------------------------------------------
 if(EIKON_INSTALL)
   set(_pkg ${CMAKE_CURRENT_BINARY_DIR}/package)
@@ -354,6 +374,13 @@ if(EIKON_INSTALL)
     -P ${CMAKE_CURRENT_SOURCE_DIR}/package/run_fml_io.cmake)
   set_tests_properties("${_name}" PROPERTIES FIXTURES_REQUIRED eikon_consumer LABELS package
     SKIP_REGULAR_EXPRESSION "real data not found")
+  if(EIKON_WITH_PYTHON)
+    # The installed Python package, in a fresh process, from the prefix alone.
+    set(_name "package: the installed Python package imports and solves from the prefix")
+    add_test(NAME "${_name}" COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${_pkg}/prefix/${EIKON_PYTHON_INSTALL_DIR}
+      ${Python_EXECUTABLE} -c "import numpy, eikon, eikon.skfmm, eikon.fml; assert eikon.__file__.startswith('${_pkg}/prefix'), eikon.__file__; T, r = eikon.solve(numpy.ones((9, 9)), (4, 4)); assert r['status'] == 'converged' and T[4, 8] == 4.0; print('ok', eikon.__file__)")
+    set_tests_properties("${_name}" PROPERTIES FIXTURES_REQUIRED eikon_installed LABELS package PASS_REGULAR_EXPRESSION "^ok ")
+  endif()
 endif()
 add_test(NAME "package: add_subdirectory(eikon) in a consumer project" COMMAND ${CMAKE_COMMAND}
   -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/package/subdir -DBINARY=${CMAKE_CURRENT_BINARY_DIR}/package/subdir

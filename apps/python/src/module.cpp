@@ -6,6 +6,9 @@
 #include "solve_bindings.hpp"
 
 PYBIND11_MODULE(_eikon, m) {
+  // Docstrings carry their own Python signatures (the .pyi stubs carry the types).
+  pybind11::options options;
+  options.disable_function_signatures();
   m.doc() = "eikon's compiled core: the solver registry, solves and Fast Marching Learning.";
   m.attr("__version__") = EIKON_VERSION;
   eikon::python::registerErrors(m);

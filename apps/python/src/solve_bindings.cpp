@@ -24,6 +24,7 @@ namespace {
 // Everything of a solve call but the speed and the solver.
 struct SolveCall {
   py::object sources;
+  py::object sourceValues;
   py::object spacing;
   py::object origin;
   py::object threads;
@@ -75,7 +76,18 @@ std::vector<engine::Coord<N>> toCells(py::handle v, const std::string& what) {
       throw InvalidArgument(what + " as an array must have shape (k, " + std::to_string(N) + "), got " +
                             std::string(py::str(py::getattr(a, "shape"))));
     }
-    for (const py::handle row : a) out.push_back(toCell<N>(row, what));
+    const char kind = a.dtype().kind();
+    if (kind != 'i' && kind != 'u') {
+      throw InvalidArgument(what + " as an array must hold integers, got dtype " + std::string(py::str(a.dtype())));
+    }
+    // Read in bulk: an interface band can hold millions of cells.
+    const auto rows = py::array_t<std::int64_t, py::array::c_style | py::array::forcecast>::ensure(a);
+    if (!rows) throw py::error_already_set();
+    const std::int64_t* p = rows.data();
+    out.resize(static_cast<std::size_t>(a.shape(0)));
+    for (auto& c : out) {
+      for (int k = 0; k < N; ++k) c[k] = *p++;
+    }
     return out;
   }
   if (!py::isinstance<py::sequence>(v) || py::isinstance<py::str>(v)) {
@@ -91,9 +103,10 @@ std::vector<engine::Coord<N>> toCells(py::handle v, const std::string& what) {
 }
 
 template <int N>
-std::vector<std::pair<engine::Coord<N>, double>> toSources(py::handle v) {
+std::vector<std::pair<engine::Coord<N>, double>> toSources(py::handle v, py::handle values) {
   std::vector<std::pair<engine::Coord<N>, double>> out;
   if (py::isinstance<py::dict>(v) || py::hasattr(v, "items")) {
+    if (!values.is_none()) throw InvalidArgument("give source_values with an array of sources, not with a dict");
     for (const py::handle item : v.attr("items")()) {
       const py::tuple kv = py::reinterpret_borrow<py::tuple>(item);
       out.emplace_back(toCell<N>(kv[0], "source"), toDouble(kv[1], "the value of source " + std::string(py::str(kv[0]))));
@@ -101,6 +114,19 @@ std::vector<std::pair<engine::Coord<N>, double>> toSources(py::handle v) {
     return out;
   }
   for (const auto& c : toCells<N>(v, "source")) out.emplace_back(c, 0.0);
+  if (values.is_none()) return out;
+  const py::array given = py::module_::import("numpy").attr("asarray")(values);
+  const char kind = given.dtype().kind();
+  if ((kind != 'f' && kind != 'i' && kind != 'u') || given.ndim() != 1) {
+    throw InvalidArgument("source_values must be a 1-D array of numbers, got " + std::to_string(given.ndim()) +
+                          "-D of dtype " + std::string(py::str(given.dtype())));
+  }
+  if (static_cast<std::size_t>(given.shape(0)) != out.size()) {
+    throw InvalidArgument("source_values has " + std::to_string(given.shape(0)) + " values for " +
+                          std::to_string(out.size()) + " sources");
+  }
+  const auto vals = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(given);
+  for (std::size_t k = 0; k < out.size(); ++k) out[k].second = vals.data()[k];
   return out;
 }
 
@@ -209,7 +235,7 @@ py::dict reportDict(const solvers::SolveReport& report, CachedSolvers& solvers, 
 template <int N, class GridT>
 py::tuple solveOn(CachedSolvers& cached, Float64Array& speed, const SolveCall& call) {
   const engine::GridGeometry<N> g = geometryOf<N>(shapeOf<N>(speed.source()), call.spacing, call.origin);
-  const auto sources = toSources<N>(call.sources);
+  const auto sources = toSources<N>(call.sources, call.sourceValues);
   const auto targets = toCells<N>(call.stopAt, "stop_at");
   solvers::SolveOptions options;
   options.threads = toThreads(call.threads);
@@ -275,7 +301,9 @@ py::tuple solveAny(CachedSolvers& cached, py::handle speedArg, const SolveCall& 
   });
 }
 
-constexpr const char* solveDoc = R"doc(Solve the Eikonal equation |grad T| F = 1 on a grid.
+constexpr const char* solveDoc = R"doc(solve(speed, sources, *, source_values=None, spacing=1.0, origin=None, solver="fmm", order=1, threads=None, stop_at=None, time_budget=None, arrival_limit=None, params=None, tiled=False, exact_error=False) -> (T, report)
+
+Solve the Eikonal equation |grad T| F = 1 on a grid.
 
 Parameters
 ----------
@@ -287,6 +315,9 @@ speed : array_like, 2-D to 4-D
 sources : index tuple, list of index tuples, (k, N) integer array, or dict
     The source cells, T = 0 there; a dict maps each index tuple to its
     initial value (Dirichlet data, within +-1e100). None: no source.
+source_values : 1-D array of k numbers, optional
+    The initial value of each of k sources given as a list or (k, N) array
+    (read in bulk: the fast way to pass an interface band). Default 0.
 spacing : float or sequence of N floats
     Cell size per axis (default 1.0).
 origin : sequence of N floats, optional
@@ -342,21 +373,23 @@ void bindSolve(py::module_& m) {
         for (const auto& info : solvers::Registry::global().list()) out.append(toPython(scenarios::toJson(info)));
         return out;
       },
+      "solvers() -> list of dict\n\n"
       "The registered solvers: a list of dicts with name, summary, parallel, exact, order, early_stop,\n"
       "scratch_bytes_per_cell and params (each with name, type, min, max, default, description).");
 
   m.def(
       "solve",
-      [](py::handle speed, py::object sources, py::object spacing, py::object origin, const std::string& solver,
+      [](py::handle speed, py::object sources, py::object sourceValues, py::object spacing, py::object origin,
+         const std::string& solver,
          long long order, py::object threads, py::object stopAt, py::object timeBudget, py::object arrivalLimit,
          py::object params, bool tiled, bool exactError) {
         CachedSolvers cached(solver, toParams(params), order);
         return solveAny(cached, speed,
-                        {std::move(sources), std::move(spacing), std::move(origin), std::move(threads), std::move(stopAt),
-                         std::move(timeBudget), std::move(arrivalLimit), tiled, exactError});
+                        {std::move(sources), std::move(sourceValues), std::move(spacing), std::move(origin), std::move(threads),
+                         std::move(stopAt), std::move(timeBudget), std::move(arrivalLimit), tiled, exactError});
       },
-      py::arg("speed"), py::arg("sources"), py::kw_only(), py::arg("spacing") = 1.0, py::arg("origin") = py::none(),
-      py::arg("solver") = "fmm", py::arg("order") = 1, py::arg("threads") = py::none(),
+      py::arg("speed"), py::arg("sources"), py::kw_only(), py::arg("source_values") = py::none(),
+      py::arg("spacing") = 1.0, py::arg("origin") = py::none(), py::arg("solver") = "fmm", py::arg("order") = 1, py::arg("threads") = py::none(),
       py::arg("stop_at") = py::none(), py::arg("time_budget") = py::none(), py::arg("arrival_limit") = py::none(),
       py::arg("params") = py::none(), py::arg("tiled") = false, py::arg("exact_error") = false, solveDoc);
 
@@ -369,7 +402,7 @@ void bindSolve(py::module_& m) {
              return std::make_unique<CachedSolvers>(name, toParams(params), order);
            }),
            py::arg("name") = "fmm", py::arg("params") = py::none(), py::kw_only(), py::arg("order") = 1,
-           "Solver(name='fmm', params=None, *, order=1): a registered solver with its parameters.\n"
+           "Solver(name='fmm', params=None, *, order=1)\n\nA registered solver with its parameters (see eikon.solvers()).\n"
            "Raises eikon.InvalidArgument for an unknown name, parameter or value.")
       .def_property_readonly("name", [](const CachedSolvers& s) { return s.info().name; })
       .def_property_readonly("order", &CachedSolvers::order)
@@ -386,17 +419,18 @@ void bindSolve(py::module_& m) {
           "The parameters it was made with, as given (strings).")
       .def(
           "solve",
-          [](CachedSolvers& self, py::handle speed, py::object sources, py::object spacing, py::object origin,
+          [](CachedSolvers& self, py::handle speed, py::object sources, py::object sourceValues, py::object spacing,
+             py::object origin,
              py::object threads, py::object stopAt, py::object timeBudget, py::object arrivalLimit, bool tiled,
              bool exactError) {
             return solveAny(self, speed,
-                            {std::move(sources), std::move(spacing), std::move(origin), std::move(threads),
-                             std::move(stopAt), std::move(timeBudget), std::move(arrivalLimit), tiled, exactError});
+                            {std::move(sources), std::move(sourceValues), std::move(spacing), std::move(origin),
+                             std::move(threads), std::move(stopAt), std::move(timeBudget), std::move(arrivalLimit), tiled, exactError});
           },
-          py::arg("speed"), py::arg("sources"), py::kw_only(), py::arg("spacing") = 1.0, py::arg("origin") = py::none(),
-          py::arg("threads") = py::none(), py::arg("stop_at") = py::none(), py::arg("time_budget") = py::none(),
+          py::arg("speed"), py::arg("sources"), py::kw_only(), py::arg("source_values") = py::none(),
+          py::arg("spacing") = 1.0, py::arg("origin") = py::none(), py::arg("threads") = py::none(), py::arg("stop_at") = py::none(), py::arg("time_budget") = py::none(),
           py::arg("arrival_limit") = py::none(), py::arg("tiled") = false, py::arg("exact_error") = false,
-          "solve(speed, sources, *, spacing=1.0, origin=None, threads=None, stop_at=None, time_budget=None,\n"
+          "solve(speed, sources, *, source_values=None, spacing=1.0, origin=None, threads=None, stop_at=None, time_budget=None,\n"
           "      arrival_limit=None, tiled=False, exact_error=False) -> (T, report)\n\n"
           "As eikon.solve, with this solver.")
       .def("__repr__", [](const CachedSolvers& s) {
