@@ -17,3 +17,8 @@ find_package(Catch2 2 REQUIRED)
 add_executable(eikon_kernels kernels.cpp)
 target_link_libraries(eikon_kernels PRIVATE eikon::solvers Catch2::Catch2)
 eikon_target_options(eikon_kernels)
+
+# The C++ reference of the Python overhead benchmark (benchmarks/python/overhead.py).
+add_executable(solve_call solve_call.cpp)
+target_link_libraries(solve_call PRIVATE eikon::solvers eikon::fml_io)
+eikon_target_options(solve_call)

@@ -1,0 +1,607 @@
+"""eikon.skfmm against scikit-fmm itself and against exact distances.
+
+What is asserted, and why the tolerances are what they are (measured with
+scikit-fmm 2022.08.15; h is the cell width):
+
+- The frozen interface values (scikit-fmm's sub-cell initialisation) are
+  bit for bit scikit-fmm's, 2-D to 4-D, any dx, with masks.
+- First order, 2-D: the march agrees with scikit-fmm to round-off (measured
+  <= 2.3e-13; asserted 1e-11). In 3-D and 4-D scikit-fmm solves the
+  quadratic over every frozen neighbour, also one above the solution (not
+  upwind), near the interface; there the two differ by up to ~0.03 h.
+- Second order: scikit-fmm's gather differs in three more ways (it re-updates
+  a cell two steps from a newly frozen one, replaces a queued value by a
+  larger one, and may pair one side's nearer neighbour with the other side's
+  second neighbour); measured differences are listed per case.
+- A slow reference march in this file, written from scikit-fmm's algorithm,
+  reproduces scikit-fmm to round-off with scikit-fmm's rules and eikon.skfmm
+  to round-off with upwind rules (order 1 and 2, 2-D to 4-D, masks, narrow
+  band): the differences above are exactly those rules.
+- Against exact circle/sphere distances: the interface initialisation is
+  first-order accurate, so both orders converge at O(h) in the max norm
+  (second order with a smaller constant); the bounds are measured constants.
+"""
+
+import heapq
+import math
+
+import numpy as np
+import pytest
+
+skfmm = pytest.importorskip("skfmm")
+import eikon  # noqa: E402
+import eikon.skfmm as ek  # noqa: E402
+
+
+# --------------------------------------------------------------------------
+# Cases
+
+
+def _axes(n, dim):
+    """Cell centres on [-1, 1]^dim with n per axis, and the cell width."""
+    x = np.linspace(-1.0, 1.0, n)
+    return np.meshgrid(*[x] * dim, indexing="ij", sparse=True), float(x[1] - x[0])
+
+
+def _ball(n, dim, radius=0.5, stretch=None):
+    """phi = |x| - radius (a signed distance already), cell width h."""
+    X, h = _axes(n, dim)
+    stretch = stretch or [1.0] * dim
+    return np.sqrt(sum((s * x) ** 2 for s, x in zip(stretch, X))) - radius, h
+
+
+def _case(name):
+    """(phi, dx) of a named case."""
+    if name == "circle":
+        return _ball(101, 2)
+    if name == "circle-quadratic":  # phi not a distance: tests the interpolated crossing
+        X, h = _axes(101, 2)
+        return X[0] ** 2 + X[1] ** 2 - 0.5**2, h
+    if name == "two-circles":
+        X, h = _axes(101, 2)
+        a = np.hypot(X[0] - 0.4, X[1]) - 0.3
+        b = np.hypot(X[0] + 0.4, X[1] + 0.2) - 0.25
+        return np.minimum(a, b), h
+    if name == "ellipse-anisotropic":
+        X, h = _axes(101, 2)
+        return np.hypot(X[0], 0.5 * X[1]) - 0.3, [h, 0.6 * h]
+    if name == "masked":
+        phi, h = _ball(101, 2, 0.3)
+        X, _ = _axes(101, 2)
+        wall = (np.abs(X[0] - 0.5) < 0.05) & (X[1] < 0.6)
+        return np.ma.MaskedArray(phi, wall), h
+    if name == "random":  # many small interfaces
+        return np.random.default_rng(1).standard_normal((40, 50)), 1.0
+    if name == "line-1d":  # phi == 0 exactly at one cell
+        return np.linspace(-1.0, 2.0, 31), 0.1
+    if name == "sphere":
+        return _ball(31, 3)
+    if name == "sphere-anisotropic":
+        phi, h = _ball(31, 3, 0.4)
+        return phi, [h, 1.3 * h, 0.7 * h]
+    if name == "hypersphere":
+        return _ball(13, 4)
+    raise KeyError(name)
+
+
+def _max_diff(a, b):
+    """max |a - b| after checking that both are the same kind of result with the same mask."""
+    assert type(a) is type(b)
+    assert a.dtype == b.dtype == np.float64
+    assert np.array_equal(np.ma.getmaskarray(a), np.ma.getmaskarray(b))
+    return float(np.max(np.abs(np.ma.getdata(a) - np.ma.getdata(b)), initial=0.0))
+
+
+# --------------------------------------------------------------------------
+# Against scikit-fmm
+
+
+@pytest.mark.parametrize("name", ["circle", "two-circles", "ellipse-anisotropic", "masked", "random", "sphere",
+                                  "sphere-anisotropic", "hypersphere", "line-1d"])
+def test_interface_values_are_scikit_fmms_bits(name):
+    # A band narrower than any value keeps only the frozen interface cells.
+    phi, dx = _case(name)
+    ours = ek.distance(phi, dx=dx, order=1, narrow=1e-300)
+    theirs = skfmm.distance(phi, dx=dx, order=1, narrow=1e-300)
+    assert isinstance(ours, np.ma.MaskedArray)
+    np.testing.assert_array_equal(np.ma.getmaskarray(ours), np.ma.getmaskarray(theirs))
+    np.testing.assert_array_equal(ours.data, theirs.data)
+    assert np.count_nonzero(~ours.mask) > 0
+
+
+# Measured max |eikon - skfmm| (order 1, order 2) per case, for the record;
+# the asserted bounds are about twice these, 1e-11 where the measurement is round-off.
+AGREEMENT = {
+    "circle": (2.3e-14, 1.04e-4),
+    "circle-quadratic": (3.0e-14, 1.04e-4),
+    "two-circles": (5.0e-14, 5.8e-5),
+    "ellipse-anisotropic": (5.0e-14, 1.6e-5),
+    "masked": (2.3e-13, 3.8e-7),
+    "line-1d": (0.0, 1.0e-13),
+    "sphere": (1.0e-3, 3.6e-3),
+    "sphere-anisotropic": (5.1e-3, 6.4e-3),
+    "hypersphere": (1.0e-14, 2.2e-3),
+}
+
+
+def _bound(measured):
+    """The asserted bound for a measured difference: 1e-11 for round-off, else twice it."""
+    return 1e-11 if measured < 1e-12 else 2.0 * measured
+
+
+@pytest.mark.parametrize("order", [1, 2])
+@pytest.mark.parametrize("name", sorted(AGREEMENT))
+def test_distance_agrees_with_scikit_fmm(name, order):
+    phi, dx = _case(name)
+    diff = _max_diff(ek.distance(phi, dx=dx, order=order), skfmm.distance(phi, dx=dx, order=order))
+    assert diff <= _bound(AGREEMENT[name][order - 1])
+
+
+def test_random_field_first_order_agrees_with_scikit_fmm():
+    # Second order on this field meets scikit-fmm's side-mixing gather
+    # (differences up to 0.44 cell): see the reference tests.
+    phi, dx = _case("random")
+    assert _max_diff(ek.distance(phi, dx=dx, order=1), skfmm.distance(phi, dx=dx, order=1)) <= 1e-11
+
+
+def _speeds(phi):
+    """Named speed fields of phi's shape."""
+    X = np.meshgrid(*[np.linspace(-1.0, 1.0, n) for n in phi.shape], indexing="ij")
+    slow = np.ones(phi.shape)
+    slow[(np.abs(X[0] - 0.7) < 0.05) & (X[1] < 0.5)] = 0.0  # an obstacle by speed
+    return {"unit": np.ones(phi.shape), "ramp": 1.0 + 0.5 * X[0], "wave": 1.0 + 0.5 * np.sin(3.0 * X[1]),
+            "zero-speed": slow}
+
+
+# Measured max |eikon - skfmm| (order 1, order 2) of travel_time on the circle.
+TRAVEL_AGREEMENT = {"unit": (1.8e-14, 1.27e-4), "ramp": (3.0e-14, 3.56e-4), "wave": (5.0e-14, 2.5e-4),
+                    "zero-speed": (2.2e-13, 1.27e-4)}
+
+
+@pytest.mark.parametrize("order", [1, 2])
+@pytest.mark.parametrize("speed", sorted(TRAVEL_AGREEMENT))
+def test_travel_time_agrees_with_scikit_fmm(speed, order):
+    phi, h = _case("circle")
+    F = _speeds(phi)[speed]
+    diff = _max_diff(ek.travel_time(phi, F, dx=h, order=order), skfmm.travel_time(phi, F, dx=h, order=order))
+    assert diff <= _bound(TRAVEL_AGREEMENT[speed][order - 1])
+
+
+@pytest.mark.parametrize("order", [1, 2])
+def test_travel_time_anisotropic_3d_agrees_with_scikit_fmm(order):
+    phi, h = _ball(25, 3)
+    X, _ = _axes(25, 3)
+    F = np.broadcast_to(1.0 + 0.3 * X[2], phi.shape)
+    dx = [h, 0.8 * h, 1.2 * h]
+    diff = _max_diff(ek.travel_time(phi, F, dx=dx, order=order), skfmm.travel_time(phi, F, dx=dx, order=order))
+    assert diff <= _bound(TRAVEL_3D_AGREEMENT[order - 1])
+
+
+TRAVEL_3D_AGREEMENT = (1.0e-3, 1.0e-3)  # measured, order 1 and 2
+
+
+@pytest.mark.parametrize("order", [1, 2])
+def test_narrow_band_matches_scikit_fmm(order):
+    phi, h = _case("circle")
+    # A band edge between cell values: a value on it would be a round-off tie.
+    ours = ek.distance(phi, dx=h, order=order, narrow=0.213)
+    theirs = skfmm.distance(phi, dx=h, order=order, narrow=0.213)
+    assert isinstance(ours, np.ma.MaskedArray) and isinstance(theirs, np.ma.MaskedArray)
+    if order == 1:
+        assert _max_diff(ours, theirs) <= 1e-11
+    else:
+        # The band edge may fall either side of a cell whose values differ by ~1e-4.
+        edge = np.abs(np.abs(np.ma.getdata(theirs)) - 0.213) < 2e-4
+        assert np.array_equal(ours.mask | edge, theirs.mask | edge)
+        both = ~ours.mask & ~theirs.mask
+        assert np.max(np.abs(ours.data - theirs.data)[both]) <= _bound(AGREEMENT["circle"][1])
+    assert np.all(np.abs(ours[~ours.mask]) <= 0.213 + h)  # interface cells may exceed the band, as in scikit-fmm
+    assert np.all(ours.data[ours.mask] == 0.0)
+
+
+# --------------------------------------------------------------------------
+# A reference march: scikit-fmm's algorithm, with its rules or upwind rules
+
+
+def _reference(phi, dx, order, upwind, narrow=0.0):
+    """A slow fast march written from scikit-fmm's algorithm (2-D to 4-D, C order, flat indices).
+
+    upwind=False follows scikit-fmm's rules: one quadratic over the nearest
+    frozen neighbour of every axis, the root chosen by the sign of phi, a
+    queued value replaced by each new update, the second neighbour kept from
+    the first side that offered one, and cells two steps beyond a newly
+    frozen one re-updated, cells of equal value frozen together. upwind=True
+    uses eikon's: axes whose value is not
+    below the solution drop out, a queued value only decreases, the second
+    neighbour comes from the side of the first, no re-update two steps out.
+    Returns the signed distance, NaN where there is none (masked, beyond narrow).
+    """
+    mask = np.ma.getmaskarray(phi).ravel()
+    data = np.ma.getdata(phi).astype(float).ravel()
+    shape = np.shape(phi)
+    dims = range(len(shape))
+    dx = np.broadcast_to(np.asarray(dx, dtype=float), (len(shape),))
+    strides = [int(np.prod(shape[a + 1:])) for a in dims]
+    coords = np.stack(np.unravel_index(np.arange(data.size), shape), axis=1)
+    value = np.zeros(data.size)
+    frozen = (data == 0) & ~mask
+
+    def neighbour(i, axis, step):
+        c = coords[i][axis] + step
+        if c < 0 or c >= shape[axis] or mask[i + step * strides[axis]]:
+            return -1
+        return i + step * strides[axis]
+
+    # 1. Frozen cells: phi == 0 (value 0), and 1/d^2 = sum_a 1/d_a^2 next to a sign change.
+    for i in np.flatnonzero(~frozen & ~mask):
+        dsum, border = 0.0, False
+        for axis in dims:
+            nearest = math.inf
+            for step in (-1, 1):
+                j = neighbour(i, axis, step)
+                if j >= 0 and data[i] * data[j] < 0:
+                    border = True
+                    nearest = min(nearest, dx[axis] * data[i] / (data[i] - data[j]))
+            if 0 < nearest < math.inf:
+                dsum += 1 / nearest / nearest
+        if border:
+            value[i] = math.copysign(math.sqrt(1 / dsum), data[i])
+            frozen[i] = True
+
+    initial = frozen.copy()
+
+    def usable(i, k, first):
+        """Whether frozen k, two steps from i beyond first, gives the second-order term."""
+        if not upwind:  # scikit-fmm: not farther from the interface than first, signs as they are
+            return (value[k] <= first and first >= 0) or (value[k] >= first and first <= 0)
+        # eikon: a side reads its own cells and the interface cells of the other side.
+        sign = 1.0 if data[i] > 0 else -1.0
+        return sign * value[k] <= sign * first and (data[k] * data[i] >= 0 or initial[k])
+
+    def terms(i, order):
+        """(value, 1/dx^2 of the axis, second order?) per axis with a frozen neighbour."""
+        out = []
+        for axis in dims:
+            first = second = None
+            for step in (-1, 1):
+                j = neighbour(i, axis, step)
+                if j >= 0 and frozen[j] and (first is None or abs(value[j]) < abs(first)):
+                    first = value[j]
+                    if upwind:
+                        second = None
+                    k = neighbour(i, axis, 2 * step) if order == 2 else -1
+                    if k >= 0 and frozen[k] and usable(i, k, first):
+                        second = value[k]
+            idx2 = 1 / dx[axis] / dx[axis]
+            if second is not None:
+                out.append(((1.0 / 3.0) * (4 * first - second), idx2, True))
+            elif first is not None:
+                out.append((first, idx2, False))
+        return out
+
+    def update(i, order):
+        sign = 1.0 if data[i] > np.finfo(float).eps else -1.0
+        if upwind:  # add axes in increasing |value| while they are below the solution
+            a = b = c = 0.0
+            s = None
+            for v, coef in sorted((sign * v, idx2 * (2.25 if two else 1.0)) for v, idx2, two in terms(i, order)):
+                if s is not None and s <= v:
+                    break
+                a, b, c = a + coef, b + coef * v, c + coef * v * v
+                s = (b + math.sqrt(max(b * b - a * (c - 1), 0.0))) / a
+            return sign * s
+        # scikit-fmm's quadratic, in its order of operations (ties between values decide the march).
+        a = b = c = 0.0
+        for v, idx2, two in terms(i, order):
+            f = 2.25 if two else 1.0
+            a += idx2 * f
+            b -= idx2 * 2 * f * v
+            c += idx2 * f * (v * v)
+        c -= 1
+        det = b * b - 4 * a * c
+        if det >= 0:
+            return (-b + sign * math.sqrt(det)) / 2.0 / a
+        # scikit-fmm's fallbacks: second order to first, first to the quadratic's minimum.
+        return update(i, 1) if order == 2 else -b / (2.0 * a)
+
+    heap, queued = [], {}
+
+    def offer(i, d):
+        if upwind and i in queued and abs(d) >= abs(queued[i]):
+            return
+        queued[i] = value[i] = d
+        heapq.heappush(heap, (abs(d), i))
+
+    # 2. The first narrow band, from the frozen cells only.
+    for i in np.flatnonzero(~frozen & ~mask):
+        if any(neighbour(i, a, s) >= 0 and frozen[neighbour(i, a, s)] for a in dims for s in (-1, 1)):
+            offer(i, update(i, order))
+    def live_top():
+        """The smallest live queued (key, cell), left queued; None if there is none."""
+        while heap and (frozen[heap[0][1]] or abs(queued[heap[0][1]]) != heap[0][0]):
+            heapq.heappop(heap)  # a stale entry
+        return heap[0] if heap else None
+
+    # 3. March.
+    while (top := live_top()) is not None and not (narrow and top[0] > narrow):
+        key, batch = top[0], []
+        # scikit-fmm freezes every cell of this value before updating neighbours; eikon one at a time.
+        while (top := live_top()) is not None and top[0] == key and not (upwind and batch):
+            heapq.heappop(heap)
+            frozen[top[1]] = True
+            batch.append(top[1])
+        for i in batch:
+            for axis in dims:
+                for step in (-1, 1):
+                    j = neighbour(i, axis, step)
+                    if j >= 0 and not frozen[j] and (d := update(j, order)):
+                        offer(j, d)
+                    if order == 2 and not upwind and j >= 0 and frozen[j]:
+                        k = neighbour(i, axis, 2 * step)
+                        if k >= 0 and not frozen[k] and k in queued and (d := update(k, 2)):
+                            offer(k, d)
+    value[~frozen] = np.nan
+    return value.reshape(shape)
+
+
+def _reference_case(name):
+    """Small cases for the slow reference march."""
+    if name == "circle":
+        return _ball(41, 2)
+    if name == "circle-anisotropic":
+        phi, h = _ball(41, 2, 0.45)
+        return phi, [h, 0.7 * h]
+    if name == "masked":
+        phi, h = _ball(41, 2, 0.3)
+        X, _ = _axes(41, 2)
+        return np.ma.MaskedArray(phi, (np.abs(X[0] - 0.5) < 0.06) & (X[1] < 0.6)), h
+    if name == "random":
+        return np.random.default_rng(1).standard_normal((20, 25)), 1.0
+    if name == "sphere":  # scikit-fmm's first order is not upwind here
+        return _ball(21, 3)
+    if name == "hypersphere":
+        phi, h = _ball(9, 4)
+        return phi, [h, 1.1 * h, 0.9 * h, 1.2 * h]
+    raise KeyError(name)
+
+
+def _nan_max_diff(a, b):
+    """max |a - b| where both have values, after checking that they have values at the same cells."""
+    assert np.array_equal(np.isnan(a), np.isnan(b))
+    return float(np.nanmax(np.abs(a - b)))
+
+
+REFERENCE_CASES = ["circle", "circle-anisotropic", "masked", "random", "sphere", "hypersphere"]
+
+
+@pytest.mark.parametrize("order", [1, 2])
+@pytest.mark.parametrize("name", REFERENCE_CASES)
+def test_reference_with_scikit_fmm_rules_is_scikit_fmm(name, order):
+    phi, dx = _reference_case(name)
+    theirs = np.ma.filled(skfmm.distance(phi, dx=dx, order=order), np.nan)
+    assert _nan_max_diff(_reference(phi, dx, order, upwind=False), theirs) <= 1e-12
+
+
+@pytest.mark.parametrize("order", [1, 2])
+@pytest.mark.parametrize("name", REFERENCE_CASES)
+def test_eikon_is_the_reference_with_upwind_rules(name, order):
+    phi, dx = _reference_case(name)
+    ours = np.ma.filled(ek.distance(phi, dx=dx, order=order), np.nan)
+    assert _nan_max_diff(_reference(phi, dx, order, upwind=True), ours) <= 1e-12
+
+
+def test_reference_narrow_band_with_upwind_rules():
+    phi, h = _reference_case("circle")
+    ours = np.ma.filled(ek.distance(phi, dx=h, order=2, narrow=0.163), np.nan)
+    assert _nan_max_diff(_reference(phi, h, 2, upwind=True, narrow=0.163), ours) <= 1e-12
+
+
+# --------------------------------------------------------------------------
+# Against exact distances
+
+
+# Measured max |d - exact| / h away from the centre (|x| > 0.2), per (dim, order),
+# at the resolutions tested; both orders are O(h) because the interface
+# initialisation is first-order accurate.
+EXACT_ERROR = {(2, 1): 0.41, (2, 2): 0.21, (3, 1): 0.77, (3, 2): 0.33, (4, 1): 1.07, (4, 2): 0.31}
+
+
+@pytest.mark.parametrize("dim,sizes", [(2, (51, 101, 201)), (3, (21, 41)), (4, (9, 13))])
+@pytest.mark.parametrize("order", [1, 2])
+def test_distance_to_circle_sphere_and_hypersphere(dim, sizes, order):
+    errors = []
+    for n in sizes:
+        phi, h = _ball(n, dim)
+        d = ek.distance(phi, dx=h, order=order)
+        away = phi > 0.2 - 0.5  # |x| > 0.2: the centre is a kink of the distance
+        error = float(np.max(np.abs(d - phi)[away]))
+        assert error <= 1.1 * EXACT_ERROR[(dim, order)] * h
+        errors.append(error)
+    # Halving h must shrink the error (first-order convergence).
+    assert errors[-1] < 0.75 * errors[0]
+
+
+@pytest.mark.parametrize("dim,n", [(2, 201), (3, 41)])
+def test_second_order_is_more_accurate_than_first(dim, n):
+    phi, h = _ball(n, dim)
+    away = phi > 0.2 - 0.5
+    error = [float(np.max(np.abs(ek.distance(phi, dx=h, order=o) - phi)[away])) for o in (1, 2)]
+    assert error[1] < 0.6 * error[0]
+
+
+# --------------------------------------------------------------------------
+# scikit-fmm's semantics
+
+
+def test_signs_follow_phi_and_zero_stays_zero():
+    phi, h = _case("line-1d")
+    d = ek.distance(phi, dx=h)
+    assert isinstance(d, np.ndarray) and not isinstance(d, np.ma.MaskedArray)
+    assert d.shape == phi.shape
+    assert np.all(np.sign(d) == np.sign(phi))
+    np.testing.assert_allclose(d, phi, atol=1e-12)  # phi is already a distance on a line
+
+
+def test_travel_time_is_non_negative_on_both_sides():
+    phi, h = _case("circle")
+    t = ek.travel_time(phi, np.full(phi.shape, 2.0), dx=h, order=1)
+    assert np.all(t >= 0)
+    np.testing.assert_allclose(t, np.abs(ek.distance(phi, dx=h, order=1)) / 2.0, rtol=1e-14)
+
+
+def test_unit_speed_travel_time_is_the_distance_bit_for_bit():
+    phi, h = _case("two-circles")
+    np.testing.assert_array_equal(ek.travel_time(phi, np.ones(phi.shape), dx=h, order=1),
+                                  np.abs(ek.distance(phi, dx=h, order=1)))
+
+
+def test_masked_cells_are_obstacles_and_masked_in_the_result():
+    phi, h = _case("masked")
+    d = ek.distance(phi, dx=h)
+    assert isinstance(d, np.ma.MaskedArray)
+    np.testing.assert_array_equal(d.mask, phi.mask)
+    assert np.all(d.data[d.mask] == 0.0)
+    # Behind the wall the distance is longer than the straight line.
+    unmasked = ek.distance(phi.data, dx=h)
+    assert np.max(d - unmasked) > 0.1
+
+
+def test_speeds_below_epsilon_are_obstacles():
+    phi, h = _case("circle")
+    F = np.ones(phi.shape)
+    F[10:20, 10:20] = 1e-17
+    F[30:35, 80:85] = -1.0
+    t = ek.travel_time(phi, F, dx=h)
+    theirs = skfmm.travel_time(phi, F, dx=h)
+    np.testing.assert_array_equal(t.mask, theirs.mask)
+    assert t.mask[15, 15] and t.mask[32, 82] and not t.mask[50, 50]
+
+
+def test_unreachable_region_is_masked():
+    phi, h = _ball(41, 2, 0.3)
+    ring = np.abs(phi - 0.4) < 0.05  # a closed ring around the circle
+    d = ek.distance(np.ma.MaskedArray(phi, ring), dx=h, order=1)
+    theirs = skfmm.distance(np.ma.MaskedArray(phi, ring), dx=h, order=1)
+    outside = phi > 0.45
+    assert np.all(d.mask[outside]) and np.array_equal(d.mask, theirs.mask)
+
+
+def test_plain_array_unless_some_cell_has_no_value():
+    phi, h = _case("circle")
+    assert type(ek.distance(np.ma.MaskedArray(phi), dx=h)) is np.ndarray
+    assert type(ek.distance(np.ma.MaskedArray(phi, np.zeros(phi.shape, bool)), dx=h)) is np.ndarray
+    assert type(ek.distance(phi, dx=h, narrow=10.0)) is np.ndarray
+    assert type(ek.distance(phi, dx=h, narrow=0.1)) is np.ma.MaskedArray
+
+
+def test_inputs_are_not_modified_and_any_array_like_is_taken():
+    phi, h = _case("circle")
+    before = phi.copy()
+    ek.distance(phi, dx=h)
+    np.testing.assert_array_equal(phi, before)
+    as_list = ek.distance(phi.tolist(), dx=h, order=1)
+    as_float32 = ek.distance(phi.astype(np.float32), dx=h, order=1)
+    assert as_list.dtype == as_float32.dtype == np.float64
+    np.testing.assert_array_equal(as_list, ek.distance(phi, dx=h, order=1))
+    assert _max_diff(as_float32, skfmm.distance(phi.astype(np.float32), dx=h, order=1)) <= 1e-11
+
+
+def test_all_zero_phi_is_zero_everywhere():
+    np.testing.assert_array_equal(ek.distance(np.zeros((4, 5))), skfmm.distance(np.zeros((4, 5))))
+
+
+def test_scalar_dx_as_numpy_float_is_accepted():
+    phi, h = _case("circle")
+    np.testing.assert_array_equal(ek.distance(phi, dx=np.float64(h)), ek.distance(phi, dx=h))
+
+
+def test_positional_arguments_follow_scikit_fmm():
+    phi, h = _case("circle")
+    # distance(phi, dx, self_test, order, narrow, periodic)
+    np.testing.assert_array_equal(ek.distance(phi, h, False, 1, 0.0, False), ek.distance(phi, dx=h, order=1))
+    F = np.ones(phi.shape)
+    np.testing.assert_array_equal(ek.travel_time(phi, F, h, True, 1), ek.travel_time(phi, F, dx=h, order=1))
+
+
+# --------------------------------------------------------------------------
+# Errors, as scikit-fmm raises them
+
+
+@pytest.mark.parametrize("call", [
+    lambda m: m.distance(np.ones((5, 5))),
+    lambda m: m.distance(np.ma.MaskedArray(np.array([[-1.0, 1.0]]), [[True, True]])),
+    lambda m: m.travel_time(np.ones((5, 5)), np.ones((5, 5))),
+])
+def test_no_zero_contour_raises_value_error_like_scikit_fmm(call):
+    with pytest.raises(ValueError) as theirs:
+        call(skfmm)
+    with pytest.raises(eikon.InvalidArgument) as ours:
+        call(ek)
+    assert isinstance(ours.value, ValueError)
+    assert str(ours.value) == str(theirs.value)
+
+
+@pytest.mark.parametrize("kwargs", [{"order": 3}, {"narrow": -1.0}, {"dx": [1.0, 2.0, 3.0]}, {"dx": 0.0},
+                                    {"dx": [1.0, -1.0]}])
+def test_bad_arguments_raise_value_error_like_scikit_fmm(kwargs):
+    phi, _ = _ball(11, 2)
+    with pytest.raises(ValueError) as theirs:
+        skfmm.distance(phi, **kwargs)
+    with pytest.raises(eikon.InvalidArgument) as ours:
+        ek.distance(phi, **kwargs)
+    assert str(ours.value) == str(theirs.value)
+
+
+def test_speed_of_another_shape_raises_value_error_like_scikit_fmm():
+    phi, _ = _ball(11, 2)
+    with pytest.raises(ValueError, match="same shape"):
+        skfmm.travel_time(phi, np.ones((3, 3)))
+    with pytest.raises(eikon.InvalidArgument, match="phi and speed must have the same shape"):
+        ek.travel_time(phi, np.ones((3, 3)))
+
+
+@pytest.mark.parametrize("periodic", [True, (True, False), [0, 1]])
+def test_periodic_boundaries_are_refused(periodic):
+    phi, _ = _ball(11, 2)
+    with pytest.raises(eikon.InvalidArgument, match="not supported"):
+        ek.distance(phi, periodic=periodic)
+    with pytest.raises(eikon.InvalidArgument, match="not supported"):
+        ek.travel_time(phi, np.ones(phi.shape), periodic=periodic)
+
+
+def test_periodic_false_per_axis_is_accepted():
+    phi, h = _ball(11, 2)
+    np.testing.assert_array_equal(ek.distance(phi, dx=h, periodic=(False, False)), ek.distance(phi, dx=h))
+
+
+def test_five_dimensions_are_refused():
+    phi = np.ones((3,) * 5)
+    phi[0] = -1.0
+    with pytest.raises(eikon.InvalidArgument, match="1-D to 4-D"):
+        ek.distance(phi)
+
+
+# --------------------------------------------------------------------------
+# eikon extensions: solver= and threads=
+
+
+@pytest.mark.parametrize("solver", ["fmm-binary", "fsm", "lsm", "fim"])
+def test_other_exact_solvers_give_the_first_order_solution(solver):
+    phi, h = _case("masked")
+    reference = ek.distance(phi, dx=h, order=1)
+    other = ek.distance(phi, dx=h, order=1, solver=solver, threads=2)
+    # fmm-binary is the same march; the iterative solvers converge to 1e-12 relative.
+    assert _max_diff(other, reference) <= (0.0 if solver == "fmm-binary" else 1e-10)
+
+
+@pytest.mark.parametrize("solver", ["fsm", "lsm"])
+def test_narrow_band_with_a_solver_that_cannot_stop_early(solver):
+    phi, h = _case("circle")
+    reference = ek.distance(phi, dx=h, order=1, narrow=0.2)
+    assert _max_diff(ek.distance(phi, dx=h, order=1, narrow=0.2, solver=solver, threads=2), reference) <= 1e-10
+
+
+def test_second_order_with_a_first_order_solver_is_refused():
+    phi, h = _case("circle")
+    with pytest.raises(eikon.InvalidArgument):
+        ek.distance(phi, dx=h, order=2, solver="fsm")
