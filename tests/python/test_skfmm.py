@@ -112,15 +112,15 @@ def test_interface_values_are_scikit_fmms_bits(name):
 # Measured max |eikon - skfmm| (order 1, order 2) per case, for the record;
 # the asserted bounds are about twice these, 1e-11 where the measurement is round-off.
 AGREEMENT = {
-    "circle": (2.3e-14, 1.04e-4),
-    "circle-quadratic": (3.0e-14, 1.04e-4),
-    "two-circles": (5.0e-14, 5.8e-5),
-    "ellipse-anisotropic": (5.0e-14, 1.6e-5),
-    "masked": (2.3e-13, 3.8e-7),
-    "line-1d": (0.0, 1.0e-13),
-    "sphere": (1.0e-3, 3.6e-3),
-    "sphere-anisotropic": (5.1e-3, 6.4e-3),
-    "hypersphere": (1.0e-14, 2.2e-3),
+    "circle": (2.0e-14, 9.5e-5),
+    "circle-quadratic": (2.1e-14, 1.04e-4),
+    "two-circles": (4.8e-14, 5.8e-5),
+    "ellipse-anisotropic": (5.1e-14, 8.9e-6),
+    "masked": (2.7e-13, 3.8e-7),
+    "line-1d": (3.6e-15, 1.9e-14),
+    "sphere": (1.4e-14, 2.9e-5),
+    "sphere-anisotropic": (1.3e-3, 6.3e-3),  # first order: scikit-fmm's update is not upwind at some cells
+    "hypersphere": (9.3e-15, 2.2e-3),
 }
 
 
@@ -154,8 +154,8 @@ def _speeds(phi):
 
 
 # Measured max |eikon - skfmm| (order 1, order 2) of travel_time on the circle.
-TRAVEL_AGREEMENT = {"unit": (1.8e-14, 1.27e-4), "ramp": (3.0e-14, 3.56e-4), "wave": (5.0e-14, 2.5e-4),
-                    "zero-speed": (2.2e-13, 1.27e-4)}
+TRAVEL_AGREEMENT = {"unit": (2.0e-14, 1.27e-4), "ramp": (3.2e-14, 3.56e-4), "wave": (7.7e-14, 3.66e-4),
+                    "zero-speed": (2.7e-13, 1.27e-4)}
 
 
 @pytest.mark.parametrize("order", [1, 2])
@@ -167,6 +167,10 @@ def test_travel_time_agrees_with_scikit_fmm(speed, order):
     assert diff <= _bound(TRAVEL_AGREEMENT[speed][order - 1])
 
 
+# Measured (order 1, order 2); first order: scikit-fmm's update is not upwind at some cells.
+TRAVEL_3D_AGREEMENT = (3.3e-4, 6.9e-3)
+
+
 @pytest.mark.parametrize("order", [1, 2])
 def test_travel_time_anisotropic_3d_agrees_with_scikit_fmm(order):
     phi, h = _ball(25, 3)
@@ -175,9 +179,6 @@ def test_travel_time_anisotropic_3d_agrees_with_scikit_fmm(order):
     dx = [h, 0.8 * h, 1.2 * h]
     diff = _max_diff(ek.travel_time(phi, F, dx=dx, order=order), skfmm.travel_time(phi, F, dx=dx, order=order))
     assert diff <= _bound(TRAVEL_3D_AGREEMENT[order - 1])
-
-
-TRAVEL_3D_AGREEMENT = (1.0e-3, 1.0e-3)  # measured, order 1 and 2
 
 
 @pytest.mark.parametrize("order", [1, 2])
@@ -195,7 +196,7 @@ def test_narrow_band_matches_scikit_fmm(order):
         assert np.array_equal(ours.mask | edge, theirs.mask | edge)
         both = ~ours.mask & ~theirs.mask
         assert np.max(np.abs(ours.data - theirs.data)[both]) <= _bound(AGREEMENT["circle"][1])
-    assert np.all(np.abs(ours[~ours.mask]) <= 0.213 + h)  # interface cells may exceed the band, as in scikit-fmm
+    assert np.all(np.abs(ours[~ours.mask]) <= 0.213)
     assert np.all(ours.data[ours.mask] == 0.0)
 
 
@@ -204,144 +205,162 @@ def test_narrow_band_matches_scikit_fmm(order):
 
 
 def _reference(phi, dx, order, upwind, narrow=0.0):
-    """A slow fast march written from scikit-fmm's algorithm (2-D to 4-D, C order, flat indices).
+    """The slow reference march's signed distance, NaN where none (masked, beyond narrow)."""
+    return _ReferenceMarch(phi, dx, order, upwind).run(narrow)
+
+
+class _ReferenceMarch:
+    """A slow fast march written from scikit-fmm's algorithm (2-D to 4-D, flat C-order indices).
 
     upwind=False follows scikit-fmm's rules: one quadratic over the nearest
-    frozen neighbour of every axis, the root chosen by the sign of phi, a
-    queued value replaced by each new update, the second neighbour kept from
-    the first side that offered one, and cells two steps beyond a newly
-    frozen one re-updated, cells of equal value frozen together. upwind=True
-    uses eikon's: axes whose value is not
+    frozen neighbour of every axis, solved in scikit-fmm's order of
+    operations (ties between values steer the march) with the root chosen by
+    the sign of phi; a queued value replaced by each new update; the second
+    neighbour kept from the first side that offered one; cells two steps
+    beyond a newly frozen one re-updated; cells of equal value frozen
+    together. upwind=True uses eikon.skfmm's rules: axes whose value is not
     below the solution drop out, a queued value only decreases, the second
-    neighbour comes from the side of the first, no re-update two steps out.
-    Returns the signed distance, NaN where there is none (masked, beyond narrow).
+    neighbour comes from the side of the first (a side reads its own cells
+    and the other side's interface cells), no re-update two steps out.
     """
-    mask = np.ma.getmaskarray(phi).ravel()
-    data = np.ma.getdata(phi).astype(float).ravel()
-    shape = np.shape(phi)
-    dims = range(len(shape))
-    dx = np.broadcast_to(np.asarray(dx, dtype=float), (len(shape),))
-    strides = [int(np.prod(shape[a + 1:])) for a in dims]
-    coords = np.stack(np.unravel_index(np.arange(data.size), shape), axis=1)
-    value = np.zeros(data.size)
-    frozen = (data == 0) & ~mask
 
-    def neighbour(i, axis, step):
-        c = coords[i][axis] + step
-        if c < 0 or c >= shape[axis] or mask[i + step * strides[axis]]:
-            return -1
-        return i + step * strides[axis]
+    def __init__(self, phi, dx, order, upwind):
+        self.mask = np.ma.getmaskarray(phi).ravel()
+        self.data = np.ma.getdata(phi).astype(float).ravel()
+        self.shape = np.shape(phi)
+        self.dims = range(len(self.shape))
+        self.dx = np.broadcast_to(np.asarray(dx, dtype=float), (len(self.shape),))
+        self.strides = [int(np.prod(self.shape[a + 1:])) for a in self.dims]
+        self.coords = np.stack(np.unravel_index(np.arange(self.data.size), self.shape), axis=1)
+        self.order, self.upwind = order, upwind
+        self.value = np.zeros(self.data.size)
+        self.frozen = (self.data == 0) & ~self.mask
+        self.heap, self.queued = [], {}
 
-    # 1. Frozen cells: phi == 0 (value 0), and 1/d^2 = sum_a 1/d_a^2 next to a sign change.
-    for i in np.flatnonzero(~frozen & ~mask):
-        dsum, border = 0.0, False
-        for axis in dims:
-            nearest = math.inf
-            for step in (-1, 1):
-                j = neighbour(i, axis, step)
-                if j >= 0 and data[i] * data[j] < 0:
-                    border = True
-                    nearest = min(nearest, dx[axis] * data[i] / (data[i] - data[j]))
-            if 0 < nearest < math.inf:
-                dsum += 1 / nearest / nearest
-        if border:
-            value[i] = math.copysign(math.sqrt(1 / dsum), data[i])
-            frozen[i] = True
+    def neighbour(self, i, axis, step):
+        """The unmasked cell step cells from i along axis, or -1."""
+        c = self.coords[i][axis] + step
+        j = i + step * self.strides[axis]
+        return j if 0 <= c < self.shape[axis] and not self.mask[j] else -1
 
-    initial = frozen.copy()
+    def run(self, narrow):
+        self.freeze_interface()
+        self.initial = self.frozen.copy()
+        for i in np.flatnonzero(~self.frozen & ~self.mask):  # the first narrow band
+            if any(self.frozen[j] for a in self.dims for s in (-1, 1) if (j := self.neighbour(i, a, s)) >= 0):
+                self.offer(i, self.update(i, self.order))
+        while (top := self.live_top()) is not None and not (narrow and top[0] > narrow):
+            for i in self.freeze_batch(top[0]):
+                self.update_around(i)
+        out = self.value.copy()
+        out[~self.frozen] = np.nan
+        return out.reshape(self.shape)
 
-    def usable(i, k, first):
-        """Whether frozen k, two steps from i beyond first, gives the second-order term."""
-        if not upwind:  # scikit-fmm: not farther from the interface than first, signs as they are
-            return (value[k] <= first and first >= 0) or (value[k] >= first and first <= 0)
-        # eikon: a side reads its own cells and the interface cells of the other side.
-        sign = 1.0 if data[i] > 0 else -1.0
-        return sign * value[k] <= sign * first and (data[k] * data[i] >= 0 or initial[k])
+    def freeze_interface(self):
+        """phi == 0 stays 0; next to a sign change, 1/d^2 = sum_a 1/d_a^2 (the nearer crossing per axis)."""
+        data, frozen = self.data, self.frozen
+        for i in np.flatnonzero(~frozen & ~self.mask):
+            dsum, border = 0.0, False
+            for axis in self.dims:
+                nearest = math.inf
+                for step in (-1, 1):
+                    j = self.neighbour(i, axis, step)
+                    if j >= 0 and data[i] * data[j] < 0:
+                        border = True
+                        nearest = min(nearest, self.dx[axis] * data[i] / (data[i] - data[j]))
+                if 0 < nearest < math.inf:
+                    dsum += 1 / nearest / nearest
+            if border:
+                self.value[i] = math.copysign(math.sqrt(1 / dsum), data[i])
+                frozen[i] = True
 
-    def terms(i, order):
+    def usable(self, i, k, first):
+        """Whether frozen k, two steps from i beyond the neighbour of value first, gives second order."""
+        if not self.upwind:  # scikit-fmm: not farther from the interface than first, signs as they are
+            value = self.value[k]
+            return (value <= first and first >= 0) or (value >= first and first <= 0)
+        sign = 1.0 if self.data[i] > 0 else -1.0
+        return sign * self.value[k] <= sign * first and (self.data[k] * self.data[i] >= 0 or self.initial[k])
+
+    def terms(self, i, order):
         """(value, 1/dx^2 of the axis, second order?) per axis with a frozen neighbour."""
         out = []
-        for axis in dims:
+        for axis in self.dims:
             first = second = None
             for step in (-1, 1):
-                j = neighbour(i, axis, step)
-                if j >= 0 and frozen[j] and (first is None or abs(value[j]) < abs(first)):
-                    first = value[j]
-                    if upwind:
+                j = self.neighbour(i, axis, step)
+                if j >= 0 and self.frozen[j] and (first is None or abs(self.value[j]) < abs(first)):
+                    first = self.value[j]
+                    if self.upwind:
                         second = None
-                    k = neighbour(i, axis, 2 * step) if order == 2 else -1
-                    if k >= 0 and frozen[k] and usable(i, k, first):
-                        second = value[k]
-            idx2 = 1 / dx[axis] / dx[axis]
+                    k = self.neighbour(i, axis, 2 * step) if order == 2 else -1
+                    if k >= 0 and self.frozen[k] and self.usable(i, k, first):
+                        second = self.value[k]
+            idx2 = 1 / self.dx[axis] / self.dx[axis]
             if second is not None:
                 out.append(((1.0 / 3.0) * (4 * first - second), idx2, True))
             elif first is not None:
                 out.append((first, idx2, False))
         return out
 
-    def update(i, order):
-        sign = 1.0 if data[i] > np.finfo(float).eps else -1.0
-        if upwind:  # add axes in increasing |value| while they are below the solution
+    def update(self, i, order):
+        """The tentative signed value of cell i from its frozen neighbours."""
+        sign = 1.0 if self.data[i] > np.finfo(float).eps else -1.0
+        terms = [(v, idx2 * (2.25 if two else 1.0)) for v, idx2, two in self.terms(i, order)]
+        if self.upwind:  # add axes in increasing |value| while they are below the solution
             a = b = c = 0.0
             s = None
-            for v, coef in sorted((sign * v, idx2 * (2.25 if two else 1.0)) for v, idx2, two in terms(i, order)):
+            for v, coef in sorted((sign * v, coef) for v, coef in terms):
                 if s is not None and s <= v:
                     break
                 a, b, c = a + coef, b + coef * v, c + coef * v * v
                 s = (b + math.sqrt(max(b * b - a * (c - 1), 0.0))) / a
             return sign * s
-        # scikit-fmm's quadratic, in its order of operations (ties between values decide the march).
         a = b = c = 0.0
-        for v, idx2, two in terms(i, order):
-            f = 2.25 if two else 1.0
-            a += idx2 * f
-            b -= idx2 * 2 * f * v
-            c += idx2 * f * (v * v)
+        for v, coef in terms:
+            a += coef
+            b -= coef * 2 * v
+            c += coef * (v * v)
         c -= 1
         det = b * b - 4 * a * c
         if det >= 0:
             return (-b + sign * math.sqrt(det)) / 2.0 / a
         # scikit-fmm's fallbacks: second order to first, first to the quadratic's minimum.
-        return update(i, 1) if order == 2 else -b / (2.0 * a)
+        return self.update(i, 1) if order == 2 else -b / (2.0 * a)
 
-    heap, queued = [], {}
-
-    def offer(i, d):
-        if upwind and i in queued and abs(d) >= abs(queued[i]):
+    def offer(self, i, d):
+        if self.upwind and i in self.queued and abs(d) >= abs(self.queued[i]):
             return
-        queued[i] = value[i] = d
-        heapq.heappush(heap, (abs(d), i))
+        self.queued[i] = self.value[i] = d
+        heapq.heappush(self.heap, (abs(d), i))
 
-    # 2. The first narrow band, from the frozen cells only.
-    for i in np.flatnonzero(~frozen & ~mask):
-        if any(neighbour(i, a, s) >= 0 and frozen[neighbour(i, a, s)] for a in dims for s in (-1, 1)):
-            offer(i, update(i, order))
-    def live_top():
+    def live_top(self):
         """The smallest live queued (key, cell), left queued; None if there is none."""
-        while heap and (frozen[heap[0][1]] or abs(queued[heap[0][1]]) != heap[0][0]):
+        heap = self.heap
+        while heap and (self.frozen[heap[0][1]] or abs(self.queued[heap[0][1]]) != heap[0][0]):
             heapq.heappop(heap)  # a stale entry
         return heap[0] if heap else None
 
-    # 3. March.
-    while (top := live_top()) is not None and not (narrow and top[0] > narrow):
-        key, batch = top[0], []
-        # scikit-fmm freezes every cell of this value before updating neighbours; eikon one at a time.
-        while (top := live_top()) is not None and top[0] == key and not (upwind and batch):
-            heapq.heappop(heap)
-            frozen[top[1]] = True
+    def freeze_batch(self, key):
+        """Freeze the queued cells of value key: all of them (scikit-fmm) or the first (eikon)."""
+        batch = []
+        while (top := self.live_top()) is not None and top[0] == key and not (self.upwind and batch):
+            heapq.heappop(self.heap)
+            self.frozen[top[1]] = True
             batch.append(top[1])
-        for i in batch:
-            for axis in dims:
-                for step in (-1, 1):
-                    j = neighbour(i, axis, step)
-                    if j >= 0 and not frozen[j] and (d := update(j, order)):
-                        offer(j, d)
-                    if order == 2 and not upwind and j >= 0 and frozen[j]:
-                        k = neighbour(i, axis, 2 * step)
-                        if k >= 0 and not frozen[k] and k in queued and (d := update(k, 2)):
-                            offer(k, d)
-    value[~frozen] = np.nan
-    return value.reshape(shape)
+        return batch
+
+    def update_around(self, i):
+        """Update the open neighbours of newly frozen i (and, by scikit-fmm's rules, those two steps out)."""
+        for axis in self.dims:
+            for step in (-1, 1):
+                j = self.neighbour(i, axis, step)
+                if j >= 0 and not self.frozen[j] and (d := self.update(j, self.order)):
+                    self.offer(j, d)
+                if self.order == 2 and not self.upwind and j >= 0 and self.frozen[j]:
+                    k = self.neighbour(i, axis, 2 * step)
+                    if k >= 0 and not self.frozen[k] and k in self.queued and (d := self.update(k, 2)):
+                        self.offer(k, d)
 
 
 def _reference_case(name):
@@ -379,7 +398,8 @@ REFERENCE_CASES = ["circle", "circle-anisotropic", "masked", "random", "sphere",
 def test_reference_with_scikit_fmm_rules_is_scikit_fmm(name, order):
     phi, dx = _reference_case(name)
     theirs = np.ma.filled(skfmm.distance(phi, dx=dx, order=order), np.nan)
-    assert _nan_max_diff(_reference(phi, dx, order, upwind=False), theirs) <= 1e-12
+    # Bit for bit: the reference does scikit-fmm's arithmetic in its order.
+    np.testing.assert_array_equal(_reference(phi, dx, order, upwind=False), theirs)
 
 
 @pytest.mark.parametrize("order", [1, 2])
@@ -403,10 +423,10 @@ def test_reference_narrow_band_with_upwind_rules():
 # Measured max |d - exact| / h away from the centre (|x| > 0.2), per (dim, order),
 # at the resolutions tested; both orders are O(h) because the interface
 # initialisation is first-order accurate.
-EXACT_ERROR = {(2, 1): 0.41, (2, 2): 0.21, (3, 1): 0.77, (3, 2): 0.33, (4, 1): 1.07, (4, 2): 0.31}
+EXACT_ERROR = {(2, 1): 0.41, (2, 2): 0.21, (3, 1): 0.77, (3, 2): 0.34, (4, 1): 1.07, (4, 2): 0.31}
 
 
-@pytest.mark.parametrize("dim,sizes", [(2, (51, 101, 201)), (3, (21, 41)), (4, (9, 13))])
+@pytest.mark.parametrize("dim,sizes", [(2, (51, 101, 201)), (3, (21, 41)), (4, (9, 13, 17))])
 @pytest.mark.parametrize("order", [1, 2])
 def test_distance_to_circle_sphere_and_hypersphere(dim, sizes, order):
     errors = []

@@ -394,3 +394,24 @@ def test_help_reads_well():
         assert word in doc
     assert eikon.Solver.__doc__ and eikon.Solver.solve.__doc__ and eikon.solvers.__doc__
     assert eikon.__doc__.startswith("eikon: Eikonal solvers")
+
+
+# --- no input crashes it ---------------------------------------------------
+
+def test_random_garbage_inputs_raise_python_exceptions_and_never_crash():
+    rng = np.random.default_rng(2026)
+    values = [None, 0, -1, 2**63, 1.5, float("nan"), float("inf"), "x", b"x", [], [[]], (), {}, {1: 2}, object(),
+              np.array([]), np.zeros((0, 3), dtype=int), np.ones((2, 2)), np.array([[1, 2]]), np.array([[-5, 2]]),
+              np.array([1e308, -1e308]), slice(1), [(1, 2), "a"], [(1, 2), (1,)]]
+    names = ["sources", "source_values", "spacing", "origin", "threads", "stop_at", "time_budget", "arrival_limit",
+             "params", "solver", "order"]
+    for _ in range(600):
+        kwargs = {}
+        for name in rng.choice(names, size=rng.integers(1, 4), replace=False):
+            kwargs[str(name)] = values[rng.integers(len(values))]
+        sources = kwargs.pop("sources", (1, 1))
+        shape = tuple(int(n) for n in rng.integers(1, 5, size=rng.integers(1, 6)))
+        try:
+            eikon.solve(rng.uniform(-0.5, 2.0, size=shape), sources, **kwargs)
+        except (ValueError, TypeError, MemoryError, OverflowError):
+            pass  # each a clear Python exception; anything else (or a crash) fails the test

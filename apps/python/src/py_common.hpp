@@ -4,6 +4,7 @@
 // into eikon's (each defers to the library's one range check).
 
 #include "eikon/engine/dense_grid.hpp"
+#include "eikon/engine/grid_convert.hpp"
 #include "eikon/engine/grid_geometry.hpp"
 #include "eikon/engine/ranges.hpp"
 #include "eikon/error.hpp"
@@ -141,13 +142,8 @@ py::array_t<typename GridT::value_type> toNumpy(const GridT& grid) {
   using T = typename GridT::value_type;
   constexpr int n = GridT::dims;
   auto out = newArray<T, n>(grid.geometry().shape());
-  T* dst = out.mutable_data();
-  if constexpr (engine::isDenseGrid<GridT>) {
-    std::memcpy(dst, grid.data(), grid.bytes());
-  } else {
-    const engine::DenseLayout<n> dense(grid.geometry());
-    for (engine::Index i = 0; i < dense.indexSpace(); ++i) dst[i] = grid.get(grid.layout().indexOf(dense.cellOf(i)));
-  }
+  auto view = engine::DenseGrid<T, n>::borrow(engine::DenseLayout<n>(grid.geometry()), out.mutable_data());
+  engine::copyValues(grid, view);
   return out;
 }
 

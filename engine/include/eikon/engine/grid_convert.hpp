@@ -9,6 +9,21 @@
 
 namespace eikon::engine {
 
+/// @brief Writes every cell's value of @p from into the same cell of @p to
+/// (any grid kinds, same geometry; a borrowed DenseGrid fills its caller's memory).
+/// Complexity: O(cells); dense to dense copies by index without coordinates.
+template <class ToT, class FromT>
+void copyValues(const FromT& from, ToT& to) {
+  static_assert(ToT::dims == FromT::dims, "copyValues keeps the dimension");
+  using V = typename ToT::value_type;
+  const auto& layout = from.layout();
+  if constexpr (isDenseGrid<ToT> && isDenseGrid<FromT>) {
+    for (Index i = 0; i < from.size(); ++i) to[i] = static_cast<V>(from[i]);
+  } else {
+    layout.forEachIndex([&](Index i) { to.set(to.layout().indexOf(layout.cellOf(i)), static_cast<V>(from.get(i))); });
+  }
+}
+
 /// @brief A grid of type @p ToT on @p from's geometry holding every cell's value
 /// of @p from, cast to ToT's value type; the cells are matched by coordinates,
 /// so any two index schemes (dense row-major, tiled) convert exactly.
@@ -22,14 +37,9 @@ template <class ToT, class FromT>
 ToT convertGrid(const FromT& from, std::optional<typename ToT::value_type> background = std::nullopt) {
   static_assert(ToT::dims == FromT::dims, "convertGrid keeps the dimension");
   using V = typename ToT::value_type;
-  const auto& layout = from.layout();
-  const V initial = background ? *background : static_cast<V>(from.get(layout.indexOf(Coord<FromT::dims>{})));
+  const V initial = background ? *background : static_cast<V>(from.get(from.layout().indexOf(Coord<FromT::dims>{})));
   ToT to(from.geometry(), initial);
-  if constexpr (isDenseGrid<ToT> && isDenseGrid<FromT>) {
-    for (Index i = 0; i < from.size(); ++i) to[i] = static_cast<V>(from[i]);
-  } else {
-    layout.forEachIndex([&](Index i) { to.set(to.layout().indexOf(layout.cellOf(i)), static_cast<V>(from.get(i))); });
-  }
+  copyValues(from, to);
   return to;
 }
 
