@@ -2,8 +2,8 @@
 # the pure-Python modules beside it, assembled in build/python/eikon so that
 # `PYTHONPATH=build/python /usr/bin/python3 -c "import eikon"` works after a
 # build; `cmake --install` puts the package in EIKON_PYTHON_INSTALL_DIR.
-# NO_EXTRAS: no link-time optimisation (the libraries it links are not LTO objects, and a
-# serial LTO link of the bindings costs a minute of CI for nothing measurable).
+# NO_EXTRAS: no link-time optimisation. The time of a call is spent in the libraries it links,
+# which are not LTO objects, and a serial LTO link of the bindings costs a minute of build.
 pybind11_add_module(eikon_python MODULE NO_EXTRAS
   src/module.cpp src/py_common.cpp src/solve_bindings.cpp src/fml_bindings.cpp)
 set(EIKON_PYTHON_PACKAGE_DIR ${PROJECT_BINARY_DIR}/python/eikon)

@@ -4,22 +4,24 @@ What is asserted, and why the tolerances are what they are (measured with
 scikit-fmm 2022.08.15; h is the cell width):
 
 - The frozen interface values (scikit-fmm's sub-cell initialisation) are
-  bit for bit scikit-fmm's, 2-D to 4-D, any dx, with masks.
-- First order, 2-D: the march agrees with scikit-fmm to round-off (measured
-  <= 2.3e-13; asserted 1e-11). In 3-D and 4-D scikit-fmm solves the
-  quadratic over every frozen neighbour, also one above the solution (not
-  upwind), near the interface; there the two differ by up to ~0.03 h.
-- Second order: scikit-fmm's gather differs in three more ways (it re-updates
-  a cell two steps from a newly frozen one, replaces a queued value by a
-  larger one, and may pair one side's nearer neighbour with the other side's
-  second neighbour); measured differences are listed per case.
-- A slow reference march in this file, written from scikit-fmm's algorithm,
-  reproduces scikit-fmm to round-off with scikit-fmm's rules and eikon.skfmm
-  to round-off with upwind rules (order 1 and 2, 2-D to 4-D, masks, narrow
-  band): the differences above are exactly those rules.
-- Against exact circle/sphere distances: the interface initialisation is
-  first-order accurate, so both orders converge at O(h) in the max norm
-  (second order with a smaller constant); the bounds are measured constants.
+  bit for bit scikit-fmm's, 1-D to 4-D, any dx, with masks.
+- First order in 2-D the march agrees with scikit-fmm to round-off
+  (measured <= 2.7e-13, asserted 1e-11). In 3-D and 4-D too, except where
+  scikit-fmm's quadratic takes in a frozen neighbour above the solution (it
+  is not upwind there, e.g. spheres through grid nodes): up to 0.3 h.
+- Second order: scikit-fmm's gather differs in more ways (it re-updates a
+  cell two steps from a newly frozen one, replaces a queued value by a
+  larger one, may pair one side's nearer neighbour with the other side's
+  second neighbour); the measured differences are listed per case and
+  asserted at twice the measurement.
+- A slow reference march written here from scikit-fmm's algorithm
+  reproduces scikit-fmm bit for bit with scikit-fmm's rules, and eikon.skfmm
+  to 1e-12 (measured <= 8e-14) with upwind rules, at first and second order,
+  2-D to 4-D, masks, narrow band: those rules are the whole difference.
+- Against exact circle, sphere and hypersphere distances: the interface
+  estimate is first-order accurate, so either order converges at O(h) in the
+  max norm (second order with a smaller constant); the bounds are the
+  measured constants.
 """
 
 import heapq

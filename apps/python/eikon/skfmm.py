@@ -9,41 +9,58 @@
 
 What matches scikit-fmm
 -----------------------
-- The call signatures, keyword names and defaults (``order=2``), so that
-  ``import eikon.skfmm as skfmm`` runs existing code.
-- The interface: the zero level set of ``phi``. Cells where ``phi == 0`` are
-  fixed at 0; every other cell with a neighbour of opposite sign is fixed at
-  scikit-fmm's sub-cell estimate ``1/d^2 = sum_a 1/d_a^2``, d_a the linearly
-  interpolated distance to the crossing along axis a (``dx`` per axis).
-  These values are bit for bit scikit-fmm's.
-- Signed distances (the sign of ``phi``); travel times are non-negative on
-  both sides, with the interface values ``|d| / speed``.
-- Masked ``phi`` entries and speeds below machine epsilon are obstacles: never
-  entered, and they do not form an interface.
-- ``narrow``: cells whose |value| exceeds it are left out. The result is a
-  ``numpy.ma.MaskedArray`` exactly when some cell is left out (masked input,
-  obstacles, narrow band, unreachable regions), with 0 under the mask; else a
-  plain float64 ndarray, as scikit-fmm returns.
-- Errors: ``ValueError`` with scikit-fmm's messages (raised as
-  ``eikon.InvalidArgument``, a ``ValueError`` subclass), e.g. "the array phi
-  contains no zero contour (no zero level set)".
+- The signatures, keyword names, positional order and defaults
+  (``order=2``), so that ``import eikon.skfmm as skfmm`` runs existing code.
+- The interface is the zero level set of ``phi``. Cells where ``phi == 0``
+  are fixed at 0; every other cell with a neighbour of the opposite sign is
+  fixed at scikit-fmm's sub-cell estimate ``1/d^2 = sum_a 1/d_a^2``, d_a the
+  linearly interpolated distance to the nearer crossing along axis a (``dx``
+  per axis). These values are bit for bit scikit-fmm's.
+- Distances are signed (the sign of ``phi``); travel times are non-negative
+  on both sides, the interface cells at ``|d| / speed``.
+- Masked ``phi`` entries and speeds below machine epsilon (zero, negative)
+  are obstacles: never entered, and no interface forms across them.
+- ``narrow``: cells whose |value| exceeds it get no value (interface cells
+  always keep theirs). The result is a ``numpy.ma.MaskedArray`` exactly when
+  some cell has no value (masked, an obstacle, beyond the band, unreachable),
+  holding 0 under the mask; else a plain float64 ndarray.
+- Errors: scikit-fmm's ``ValueError`` messages, raised as
+  ``eikon.InvalidArgument`` (a ``ValueError``), e.g. "the array phi contains
+  no zero contour (no zero level set)".
 
 What differs
 ------------
-- 1-D to 4-D only (scikit-fmm goes to 12-D); no ``extension_velocities``;
-  ``periodic=True`` raises ``eikon.InvalidArgument``; ``self_test`` is ignored.
-- The march is eikon's fast marching: a causal upwind update (an axis whose
-  neighbour is not below the solution drops out) where scikit-fmm solves the
-  quadratic over every frozen neighbour. Measured against scikit-fmm 2022.08.15
-  (tests/python/test_skfmm.py), the largest |eikon - skfmm| over the grid:
-  first order up to a few ulp of the distance (<= 1e-13 on 2-D to 4-D circles,
-  spheres, masks, anisotropic dx); second order up to about 1e-3 of a cell
-  width near a few interface cells, where scikit-fmm's second-order gather
-  differs (it may pair the nearer neighbour of one side with the second
-  neighbour of the other, and re-updates cells two steps from a frozen one).
-- Extensions, keyword-only: ``solver=`` (any eikon solver offering the order;
-  the default is ``"fmm"``) and ``threads=`` for the parallel solvers.
-- NaN in ``phi`` is treated as an obstacle.
+- 1-D to 4-D only (scikit-fmm: to 12-D); no ``extension_velocities``;
+  ``periodic`` other than False raises ``eikon.InvalidArgument``;
+  ``self_test`` is ignored; NaN in ``phi`` is an obstacle; a NumPy scalar
+  ``dx`` is taken (scikit-fmm refuses ``np.float64``).
+- The march is eikon's fast marching, an upwind update: an axis whose
+  neighbour is not below the solution drops out of the quadratic, and a
+  queued value only decreases. scikit-fmm solves one quadratic over every
+  frozen neighbour, replaces a queued value by each new update, and at
+  second order also re-updates cells two steps from a newly frozen one and
+  may pair one side's nearer neighbour with the other side's second
+  neighbour. Measured against scikit-fmm 2022.08.15 (largest |eikon - skfmm|
+  over the grid, h the cell width; tests/python/test_skfmm.py):
+
+  ===========================  ==========================  ==================
+  case                         first order                 second order
+  ===========================  ==========================  ==================
+  2-D circles, masks, any dx   <= 3e-13 (round-off)        <= 1.2e-4 (0.006 h)
+  3-D, 4-D spheres, any dx     round-off; up to 0.3 h at   up to 0.35 h
+                               spheres through grid nodes
+                               (scikit-fmm not upwind)
+  travel_time, 2-D             <= 3e-13                    <= 3.6e-4 (0.02 h)
+  ===========================  ==========================  ==================
+
+  A reference march that follows scikit-fmm's rules reproduces scikit-fmm bit
+  for bit, and with the upwind rules reproduces eikon.skfmm to 1e-13: these
+  rules are the whole difference. Against exact circle and sphere distances
+  the two are equally accurate (the interface estimate is first order, so
+  the max error is O(h) at either order, smaller at second order).
+- eikon extensions, keyword-only: ``solver=`` (an eikon solver offering the
+  order; default ``"fmm"``; ``"lsm"`` is often faster for first order on 2
+  threads) and ``threads=`` (for the parallel solvers).
 """
 
 from __future__ import annotations
@@ -56,7 +73,7 @@ from ._eikon import InvalidArgument, solve, solvers
 
 __all__ = ["distance", "travel_time"]
 
-# scikit-fmm masks speeds below this (its doubleEpsilon).
+# scikit-fmm treats speeds below this (its doubleEpsilon) as masked.
 _EPS = np.finfo(np.float64).eps
 _NO_ZERO_CONTOUR = "the array phi contains no zero contour (no zero level set)"
 
@@ -74,33 +91,33 @@ def distance(phi, dx=1.0, self_test=False, order=2, narrow=0.0, periodic=False, 
     self_test : bool, optional
         Accepted for scikit-fmm compatibility and ignored.
     order : {1, 2}, optional
-        Order of the upwind stencil (default 2, as scikit-fmm).
+        Order of the upwind stencil (default 2, as in scikit-fmm).
     narrow : float, optional
         Narrow band half-width: cells farther than this from the interface
-        are left out (masked). 0 (default): no band.
+        get no value (masked). 0 (default): no band.
     periodic : bool or sequence of bool, optional
         Must be False: periodic boundaries are not supported.
     solver : str, optional
-        eikon extension: an eikon solver (see ``eikon.solvers()``) offering
-        ``order``; default ``"fmm"``.
+        eikon extension: the eikon solver (``eikon.solvers()``), one that
+        offers ``order``; default ``"fmm"``.
     threads : int, optional
         eikon extension: threads for the parallel solvers (fsm, lsm, fim,
-        pufmm, first order only).
+        pufmm: first order only).
 
     Returns
     -------
-    d : numpy.ndarray or numpy.ma.MaskedArray, float64, the shape of phi
-        The signed distance (the sign of phi) to the zero contour; a masked
-        array, 0 under the mask, if any cell is masked, beyond the band or
-        unreachable.
+    d : numpy.ndarray or numpy.ma.MaskedArray of float64, the shape of phi
+        The distance to the zero contour, with the sign of phi. A masked
+        array, 0 under the mask, if some cell has no value (masked, beyond
+        the band, or cut off by masked cells).
 
     Raises
     ------
     eikon.InvalidArgument (a ValueError)
-        No zero contour, bad dx, order, narrow, periodic, or dimension.
+        No zero contour; bad dx, order, narrow or dimension; periodic set.
     """
     problem = _Problem(phi, dx, order, narrow, periodic)
-    return problem.run(None, order, narrow, solver, threads, signed=True)
+    return problem.solve(None, order, narrow, solver, threads, signed=True)
 
 
 def travel_time(phi, speed, dx=1.0, self_test=False, order=2, narrow=0.0, periodic=False, *, solver=None,
@@ -113,39 +130,40 @@ def travel_time(phi, speed, dx=1.0, self_test=False, order=2, narrow=0.0, period
         The zero contour of this array is the interface. Masked entries are
         obstacles.
     speed : array_like, the shape of phi
-        The propagation speed per cell; cells with speed below machine
-        epsilon (including zero and negative speeds) are obstacles.
+        The propagation speed per cell. Cells with a speed below machine
+        epsilon (so zero and negative speeds) are obstacles.
     dx : float or sequence of phi.ndim floats, optional
         The cell length per axis (default 1.0).
     self_test : bool, optional
         Accepted for scikit-fmm compatibility and ignored.
     order : {1, 2}, optional
-        Order of the upwind stencil (default 2, as scikit-fmm).
+        Order of the upwind stencil (default 2, as in scikit-fmm).
     narrow : float, optional
-        Cells whose travel time exceeds this are left out (masked). 0
+        Cells whose travel time exceeds this get no value (masked). 0
         (default): no limit.
     periodic : bool or sequence of bool, optional
         Must be False: periodic boundaries are not supported.
     solver : str, optional
-        eikon extension: an eikon solver offering ``order``; default ``"fmm"``.
+        eikon extension: the eikon solver, one that offers ``order``;
+        default ``"fmm"``.
     threads : int, optional
         eikon extension: threads for the parallel solvers.
 
     Returns
     -------
-    t : numpy.ndarray or numpy.ma.MaskedArray, float64, the shape of phi
-        The travel time (non-negative on both sides of the interface); a
-        masked array, 0 under the mask, if any cell is masked, an obstacle,
-        beyond ``narrow`` or unreachable.
+    t : numpy.ndarray or numpy.ma.MaskedArray of float64, the shape of phi
+        The travel time, non-negative on both sides of the interface. A
+        masked array, 0 under the mask, if some cell has no value (masked,
+        an obstacle, beyond ``narrow``, or unreachable).
 
     Raises
     ------
     eikon.InvalidArgument (a ValueError)
-        No zero contour, mismatched shapes, bad dx, order, narrow, periodic,
-        or dimension.
+        No zero contour; speed of another shape; bad dx, order, narrow or
+        dimension; periodic set.
     """
     problem = _Problem(phi, dx, order, narrow, periodic)
-    return problem.run(problem.speed_of(speed), order, narrow, solver, threads, signed=False)
+    return problem.solve(problem.take_speed(speed), order, narrow, solver, threads, signed=False)
 
 
 class _Problem:
@@ -154,12 +172,13 @@ class _Problem:
     Attributes
     ----------
     phi : numpy.ndarray
-        float64, C-contiguous (the caller's array when it already is); a 1-D
-        phi gains a leading axis of extent 1, since eikon starts at 2-D.
+        float64, C-contiguous (the caller's array when it already is, never
+        written); a 1-D phi gains a leading axis of extent 1, since eikon
+        starts at 2-D.
     spacing : tuple of float
         dx per axis of ``phi``.
     mask : numpy.ndarray of bool or None
-        The obstacles (masked entries), None if there are none.
+        The obstacles; None if there are none.
     shape : tuple of int
         The caller's shape, that of the result.
     """
@@ -172,7 +191,7 @@ class _Problem:
             raise InvalidArgument(f"eikon.skfmm takes a 1-D to 4-D phi, got {data.ndim}-D")
         self.shape = data.shape
         self.spacing = _spacing(dx, data.ndim)
-        # np.ma.nomask, or an all-False mask, is no obstacle at all.
+        # np.ma.nomask, or a mask of no True, is no obstacle at all.
         self.mask = np.asarray(mask, dtype=bool) if mask is not np.ma.nomask and mask.any() else None
         if data.ndim == 1:
             data = data[np.newaxis, :]
@@ -180,10 +199,10 @@ class _Problem:
             self.mask = None if self.mask is None else self.mask[np.newaxis, :]
         self.phi = data
 
-    def speed_of(self, speed):
-        """The speed as float64 C order of phi's shape; speeds below epsilon join the obstacles.
+    def take_speed(self, speed):
+        """The speed, float64 in C order, in phi's shape; its cells below epsilon join the obstacles.
 
-        The caller's array is returned as it is when it needs no change, so
+        The caller's array itself when it is float64 and C-contiguous, so
         that eikon reads it without a copy.
         """
         speed = np.ascontiguousarray(np.ma.getdata(speed), dtype=np.float64)
@@ -195,35 +214,21 @@ class _Problem:
             self.mask = slow if self.mask is None else self.mask | slow
         return speed
 
-    def run(self, speed, order, narrow, solver, threads, signed):
-        """Solve from the interface; the scikit-fmm-shaped result (see distance)."""
+    def solve(self, speed, order, narrow, solver, threads, signed):
+        """March from the interface; the scikit-fmm-shaped result (see distance)."""
         front = _Front(self.phi, self.mask, self.spacing)
-        # Unsigned: each side marches |T|; the sign comes back at the end.
+        # Each side marches |T|; the sign comes back at the end.
         values = np.abs(front.values if speed is None else front.values / speed.ravel()[front.flat])
-        options = {"solver": solver or "fmm", "threads": threads, "spacing": self.spacing,
-                   "order": order, "limit": narrow if narrow > 0 else None}
+        options = {"solver": solver or "fmm", "threads": threads, "spacing": self.spacing, "order": order,
+                   "limit": narrow if narrow > 0 else None}
         if order == 1:
-            T, complete = _march_once(self.speed_for(speed, None, front), front.cells, values, options)
+            T, complete = _march_once(_speed_for(speed, front.open, self.phi.shape), front.cells, values, options)
         else:
             across = None if speed is None else _readable_across(front, values)
-            T, complete = _march_sides(self, speed, front, values, options, across)
+            T, complete = _march_sides(front, speed, values, options, across)
         if signed:
             np.negative(T, out=T, where=front.neg)
         return _result(T, complete, self.shape)
-
-    def speed_for(self, speed, keep, front):
-        """The eikon speed: the given one (ones for a distance), 0 where no cell may be entered.
-
-        keep: cells a one-sided solve may enter (None: all). Obstacles and
-        NaN phi are never entered. Returns the caller's speed untouched when
-        nothing is closed.
-        """
-        closed = ~front.known if keep is None else ~(keep & front.known)
-        if speed is None:
-            return (~closed).astype(np.float64)
-        if not closed.any():
-            return speed
-        return np.where(closed, 0.0, speed)
 
 
 class _Front:
@@ -232,29 +237,30 @@ class _Front:
     Attributes
     ----------
     pos, neg : numpy.ndarray of bool
-        phi > 0, phi < 0 outside the obstacles.
-    known : numpy.ndarray of bool
-        Cells that are neither obstacles nor NaN.
+        phi > 0 and phi < 0, outside the obstacles.
+    open : numpy.ndarray of bool or None
+        The cells a march may enter (not masked, not NaN); None: all.
     flat : numpy.ndarray of int64, (k,)
-        Flat indices of the frozen cells: phi == 0, then the interface cells.
+        Flat indices of the frozen cells: phi == 0, then the interface.
     cells : numpy.ndarray of int64, (k, N)
-        The same as index rows, for eikon.solve.
+        The same cells as index rows, for eikon.solve.
     values : numpy.ndarray of float64, (k,)
-        Their signed distances: 0 at phi == 0, else sign(phi) sqrt(1 / sum_a 1/d_a^2).
+        Their signed distances: 0 where phi == 0, else
+        sign(phi) sqrt(1 / sum_a 1/d_a^2).
     """
 
     def __init__(self, phi, mask, spacing):
-        pos, neg = phi > 0, phi < 0
+        pos, neg, zero = phi > 0, phi < 0, phi == 0
         if mask is not None:
-            pos &= ~mask
-            neg &= ~mask
-        zero = phi == 0
-        if mask is not None:
-            zero &= ~mask
+            keep = ~mask
+            for part in (pos, neg, zero):
+                part &= keep
         self.pos, self.neg = pos, neg
-        self.known = pos | neg | zero
+        entered = np.count_nonzero(pos) + np.count_nonzero(neg) + np.count_nonzero(zero)
+        self.open = None if entered == phi.size else pos | neg | zero
         zeros = np.flatnonzero(zero)
-        border, values = _interface(phi, mask, pos, neg, spacing)
+        del zero
+        border, values = _interface(phi, mask, neg, spacing)
         if zeros.size == 0 and border.size == 0:
             raise InvalidArgument(_NO_ZERO_CONTOUR)
         self.flat = np.concatenate([zeros, border])
@@ -262,39 +268,38 @@ class _Front:
         self.cells = np.stack(np.unravel_index(self.flat, phi.shape), axis=1)
 
 
-def _interface(phi, mask, pos, neg, spacing):
+def _interface(phi, mask, neg, spacing):
     """scikit-fmm's interface cells and signed sub-cell distances.
 
-    A cell is on the interface when a neighbour along some axis has phi of
-    the opposite sign (product < 0, as scikit-fmm tests it). Along axis a
-    the crossing lies at d = dx_a phi_i / (phi_i - phi_j); the nearer of the
-    two sides counts, and the axes combine as 1/d^2 = sum_a 1/d_a^2, in
-    scikit-fmm's order of operations so that the values are its bits.
+    A cell is on the interface when a neighbour along some axis, neither
+    masked, has phi of the opposite sign (product < 0, scikit-fmm's test).
+    Along axis a the crossing lies at d = dx_a phi_i / (phi_i - phi_j); the
+    nearer side counts, and the axes combine as 1/d^2 = sum_a 1/d_a^2, in
+    scikit-fmm's order of operations so that the values are its bits. Only
+    the few cells next to a sign change are looked at.
 
     Returns
     -------
     (flat, values) : int64 (k,), float64 (k,)
     """
-    candidates = _sign_change(pos, neg)
-    flat = np.flatnonzero(candidates)
-    del candidates
+    flat = _sign_change_cells(neg, mask)
     data = phi.ravel()
     here = data[flat]
     dsum = np.zeros(flat.size)
     crossed = np.zeros(flat.size, dtype=bool)
-    unmasked = None if mask is None else ~mask.ravel()
+    open_ = None if mask is None else ~mask.ravel()
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
         for axis, h in enumerate(spacing):
             stride = phi.strides[axis] // phi.itemsize
             coord = (flat // stride) % phi.shape[axis]
             nearest = np.full(flat.size, np.inf)
             for step, inside in ((-1, coord > 0), (1, coord < phi.shape[axis] - 1)):
-                other = data[np.where(inside, flat + step * stride, flat)]
+                at = np.where(inside, flat + step * stride, flat)
+                other = data[at]
                 cross = inside & (here * other < 0)
-                if unmasked is not None:
-                    cross &= unmasked[np.where(inside, flat + step * stride, flat)]
-                d = np.where(cross, h * here / (here - other), np.inf)
-                nearest = np.minimum(nearest, d)
+                if open_ is not None:
+                    cross &= open_[at]
+                nearest = np.minimum(nearest, np.where(cross, h * here / (here - other), np.inf))
                 crossed |= cross
             dsum += np.where((nearest > 0) & (nearest < np.inf), 1 / nearest / nearest, 0.0)
         # dsum == 0 only when phi_i / (phi_i - phi_j) underflows: the crossing is at the cell.
@@ -303,39 +308,56 @@ def _interface(phi, mask, pos, neg, spacing):
     return flat[crossed], values[crossed]
 
 
-def _sign_change(pos, neg):
-    """Cells with a neighbour of the opposite sign along some axis (a superset of the interface)."""
-    out = np.zeros(pos.shape, dtype=bool)
-    for axis in range(pos.ndim):
-        lo = tuple(slice(None, -1) if a == axis else slice(None) for a in range(pos.ndim))
-        hi = tuple(slice(1, None) if a == axis else slice(None) for a in range(pos.ndim))
-        change = (pos[lo] & neg[hi]) | (neg[lo] & pos[hi])
+def _sign_change_cells(neg, mask):
+    """Flat indices of the unmasked cells whose neighbour along some axis differs in phi < 0.
+
+    A superset of the interface (a zero or NaN neighbour also counts), at
+    three boolean passes per axis; _interface keeps the true crossings.
+    """
+    out = np.zeros(neg.shape, dtype=bool)
+    for axis in range(neg.ndim):
+        lo = tuple(slice(None, -1) if a == axis else slice(None) for a in range(neg.ndim))
+        hi = tuple(slice(1, None) if a == axis else slice(None) for a in range(neg.ndim))
+        change = neg[lo] != neg[hi]
         out[lo] |= change
         out[hi] |= change
-    return out
+    if mask is not None:
+        out &= ~mask
+    return np.flatnonzero(out)
+
+
+def _speed_for(speed, region, shape):
+    """The speed eikon solves with: the given one (1 for a distance), 0 outside region.
+
+    region: the cells the march may enter, None for all. The caller's speed
+    is passed on untouched when no cell is closed.
+    """
+    if speed is None:
+        return np.ones(shape) if region is None else region.astype(np.float64)
+    return speed if region is None else np.where(region, speed, 0.0)
 
 
 def _march_once(speed, cells, values, options):
     """First order: one solve of |T| from every frozen cell.
 
     A cell off the interface has no neighbour of the other sign, so the two
-    sides never meet in a first-order stencil and one solve is both.
+    sides never meet in a first-order stencil and one solve marches both.
 
     Returns
     -------
-    (T, complete) : unsigned arrival (inf where not reached), and whether every cell was reached
+    (T, complete) : unsigned arrival (inf where none), and whether every cell has one
     """
     T, report = _solve(speed, cells, values, options, 0.0)
     return T, report["accepted"] == T.size
 
 
-def _march_sides(problem, speed, front, values, options, across):
+def _march_sides(front, speed, values, options, across):
     """Second order: one solve per side, each seeing the other side's frozen cells negative.
 
     scikit-fmm's second-order stencil reads signed values two cells away, so
     a cell next to the interface extrapolates across it, (4 T1 - T2) / 3
-    with T2 < 0. Each side is solved with the other side closed but its
-    frozen cells kept as sources of value -|v|. The side's values are
+    with T2 < 0. Each side is solved with the other side closed but for its
+    frozen cells, kept as sources of value -|v|. The side's values are
     shifted by the largest such |v|, since eikon's fmm heap orders
     non-negative arrivals only.
 
@@ -348,7 +370,7 @@ def _march_sides(problem, speed, front, values, options, across):
 
     Returns
     -------
-    (T, complete) : unsigned arrival (inf where not reached), and False (not counted here)
+    (T, complete) : unsigned arrival (inf where none), and False (not counted here)
     """
     T = None
     # phi == 0 cells (value 0) belong to both sides.
@@ -362,7 +384,9 @@ def _march_sides(problem, speed, front, values, options, across):
             seeds, cells, flat = seeds[seen], cells[seen], flat[seen]
         region = side.copy()
         region.ravel()[flat] = True
-        part, _ = _solve(problem.speed_for(speed, region, front), cells, seeds, options, shift)
+        if front.open is not None:
+            region &= front.open
+        part, _ = _solve(_speed_for(speed, region, region.shape), cells, seeds, options, shift)
         part -= shift
         if T is None:
             T = part
@@ -377,9 +401,9 @@ def _readable_across(front, values):
     scikit-fmm's travel-time marcher holds non-negative times and negates a
     second neighbour across the interface, but reads it only when it is not
     larger than the first neighbour it is read through (T2 <= T1). One solve
-    per side cannot make that choice per direction, so a frozen cell is made
-    readable when it holds through any of its frozen neighbours of the
-    opposite sign (measured closer to scikit-fmm than requiring all).
+    per side cannot choose per direction, so a frozen cell is readable when
+    that holds through any of its frozen neighbours of the opposite sign
+    (measured closer to scikit-fmm than requiring all).
 
     Returns
     -------
@@ -402,11 +426,11 @@ def _readable_across(front, values):
 
 
 def _solve(speed, cells, values, options, shift):
-    """One eikon.solve with the frozen cells as Dirichlet sources, values shifted by shift.
+    """One eikon.solve with the frozen cells as Dirichlet sources, their values shifted by shift.
 
     The narrow band is eikon's arrival limit where the solver can stop
-    early, else the converged values beyond it are dropped afterwards (the
-    same cells: both keep exactly the arrivals within the band).
+    early; otherwise the converged values beyond it are dropped afterwards
+    (the same cells: both keep exactly the arrivals within the band).
     """
     limit = options["limit"]
     early = limit is not None and _stops_early(options["solver"])
@@ -415,7 +439,7 @@ def _solve(speed, cells, values, options, shift):
                       arrival_limit=limit + shift if early else None)
     if limit is not None and not early:
         beyond = T > limit + shift
-        beyond.ravel()[np.ravel_multi_index(cells.T, T.shape)] = False  # frozen cells stay, as in scikit-fmm
+        beyond.ravel()[np.ravel_multi_index(cells.T, T.shape)] = False  # frozen cells keep theirs
         T[beyond] = np.inf
         report["accepted"] -= int(np.count_nonzero(beyond))
     return T, report
@@ -423,7 +447,7 @@ def _solve(speed, cells, values, options, shift):
 
 @functools.cache
 def _stops_early(name):
-    """Whether eikon solver name honours an arrival limit (marching solvers do)."""
+    """Whether the eikon solver name honours an arrival limit (the marching ones do)."""
     return any(info["name"] == name and info["early_stop"] for info in solvers())
 
 
@@ -440,7 +464,7 @@ def _result(T, complete, shape):
 
 
 def _check_options(order, narrow, periodic):
-    """scikit-fmm's checks of order, narrow and periodic, with its messages."""
+    """scikit-fmm's checks of order and narrow, with its messages; periodic is refused."""
     if order not in (1, 2):
         raise InvalidArgument("order must be 1 or 2")
     if narrow < 0:
