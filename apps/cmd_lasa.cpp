@@ -11,6 +11,7 @@
 #include "eikon/error.hpp"
 #include "eikon/fml/shape_evaluation.hpp"
 #include "eikon/fml_io/demonstrations_io.hpp"
+#include "eikon/fml_io/report_json.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -58,10 +59,7 @@ fml::LearnOptions learnOptions(const LasaArgs& args) {
   o.aoi = args.aoi;
   o.sat = args.sat;
   o.solver = args.solver;
-  if (args.firstWave != "exact" && args.firstWave != "solver") {
-    throw InvalidArgument("--first-wave must be 'solver' or 'exact', got '" + args.firstWave + "'");
-  }
-  o.firstWave = args.firstWave == "exact" ? fml::FirstWave::Exact : fml::FirstWave::Solver;
+  o.firstWave = fml::parseFirstWave(args.firstWave, "--first-wave");
   return o;
 }
 
@@ -75,30 +73,6 @@ std::string demoRowsCsv(const fml::ShapeEvaluation& e) {
          << s.sea << "," << s.finalDistance << "," << s.length << "," << s.steps << "," << s.reproduceSeconds << "\n";
   }
   return rows.str();
-}
-
-nlohmann::json shapeJson(const std::string& name, const fml::ShapeEvaluation& e, const std::vector<std::int64_t>& grid) {
-  nlohmann::json demos = nlohmann::json::array();
-  for (std::size_t d = 0; d < e.demos.size(); ++d) {
-    const fml::DemoScore& s = e.demos[d];
-    demos.push_back({{"demo", d}, {"reached", s.reached}, {"frechet", s.frechet}, {"dtw_sum", s.dtw.sum},
-                     {"dtw_per_point", s.dtw.perPoint}, {"sea", s.sea}, {"final_distance", s.finalDistance},
-                     {"length", s.length}, {"steps", s.steps}, {"reproduce_seconds", s.reproduceSeconds}});
-  }
-  return {{"shape", name},
-          {"demos", e.demos.size()},
-          {"reached", e.reached},
-          {"lattice", e.latticeStarts},
-          {"lattice_reached", e.latticeReached},
-          {"frechet_mean", e.frechetMean},
-          {"dtw_sum_mean", e.dtwSumMean},
-          {"dtw_per_point_mean", e.dtwPerPointMean},
-          {"sea_mean", e.seaMean},
-          {"final_distance_max", e.finalDistanceMax},
-          {"learn_seconds", e.learnSeconds},
-          {"reproduce_seconds", e.reproduceSeconds},
-          {"grid", grid},
-          {"demonstrations", demos}};
 }
 
 }  // namespace
@@ -137,7 +111,7 @@ int runLasa(const LasaArgs& args) {
     std::vector<std::vector<engine::WorldPoint<2>>> paths;
     for (const fml::DemoScore& s : e.demos) paths.push_back(s.path);
     fmlFigure(e.model, &experience, paths).save(outputs.stage(args.out + "/" + name + ".png"));
-    nlohmann::json j = shapeJson(name, e, shape);
+    nlohmann::json j = nlohmann::json::parse(fml_io::shapeEvaluationJson(name, e));
     writeFileChecked(outputs.stage(args.out + "/" + name + ".csv"), demoRowsCsv(e));
     writeFileChecked(outputs.stage(args.out + "/" + name + ".json"), j.dump(2) + "\n");
     j.erase("demonstrations");
@@ -153,25 +127,7 @@ int runLasa(const LasaArgs& args) {
     }
   }
   const fml::EvaluationSummary all = totals.summary();
-  const nlohmann::json overall = {{"shapes", all.shapes},
-                                  {"demos", all.demos},
-                                  {"reached", all.reached},
-                                  {"lattice", all.latticeStarts},
-                                  {"lattice_reached", all.latticeReached},
-                                  {"frechet_mean", all.frechetMean},
-                                  {"dtw_sum_mean", all.dtwSumMean},
-                                  {"dtw_per_point_mean", all.dtwPerPointMean},
-                                  {"sea_mean", all.seaMean},
-                                  {"learn_seconds_mean", all.learnSecondsMean},
-                                  {"learn_seconds_median", all.learnSecondsMedian},
-                                  {"reproduce_seconds_mean", all.reproduceSecondsMean},
-                                  {"reproduce_seconds_median", all.reproduceSecondsMedian},
-                                  {"grid", shape},
-                                  {"aoi", args.aoi},
-                                  {"sat", args.sat},
-                                  {"solver", args.solver},
-                                  {"first_wave", args.firstWave},
-                                  {"resampled_points", protocol.resampled}};
+  const nlohmann::json overall = nlohmann::json::parse(fml_io::evaluationSummaryJson(all, spec, o, protocol));
   writeFileChecked(outputs.stage(args.out + "/summary.json"),
                    nlohmann::json{{"overall", overall}, {"shapes", shapesJson}}.dump(2) + "\n");
   writeFileChecked(summaryPath, summary.str());

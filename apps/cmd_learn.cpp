@@ -14,6 +14,7 @@
 #include "eikon/fml/workspace.hpp"
 #include "eikon/fml_io/demonstrations_io.hpp"
 #include "eikon/fml_io/model_io.hpp"
+#include "eikon/fml_io/report_json.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -24,35 +25,10 @@ namespace eikon::apps {
 
 namespace {
 
-fml::FirstWave parseFirstWave(const std::string& s) {
-  if (s == "solver") return fml::FirstWave::Solver;
-  if (s == "exact") return fml::FirstWave::Exact;
-  throw InvalidArgument("--first-wave must be 'solver' or 'exact', got '" + s + "'");
-}
-
-template <int N>
-fml::WorkspaceSpec<N> workspaceSpec(const std::string& grid, std::optional<double> cellSize,
-                                    std::optional<double> margin) {
-  fml::WorkspaceSpec<N> spec;
-  if (!grid.empty() && cellSize) throw InvalidArgument("give --grid or --cell-size, not both");
-  if (!grid.empty()) {
-    const auto shape = parseShape(grid);
-    if (shape.size() != static_cast<std::size_t>(N)) {
-      throw InvalidArgument("--grid " + grid + " has " + std::to_string(shape.size()) + " axes; the demonstrations are " +
-                            std::to_string(N) + "-D");
-    }
-    engine::Coord<N> c;
-    for (int a = 0; a < N; ++a) c[a] = shape[static_cast<std::size_t>(a)];
-    spec.cells = c;
-  } else if (cellSize) {
-    spec.cellSize = engine::requireSpacing(*cellSize, "--cell-size");
-  } else {
-    engine::Coord<N> c;
-    c.fill(N == 2 ? 250 : (N == 3 ? 96 : 32));
-    spec.cells = c;
-  }
-  if (margin) spec.margin = fml::checkMargin(*margin, "--margin");
-  return spec;
+// The --grid text as cells per axis (the library checks them against the dimension).
+std::optional<std::vector<std::int64_t>> gridCells(const std::string& grid) {
+  if (grid.empty()) return std::nullopt;
+  return parseShape(grid);
 }
 
 template <int N, class GridT = engine::DenseGrid<double, N>>
@@ -71,15 +47,14 @@ int learnImpl(const LearnArgs& args, const fml_io::DemoSet& set) {
     throw InvalidArgument("--obstacle-distance needs obstacles (--obstacles, --box or --ball)");
   }
   const fml::Experience<N> experience = fml_io::toExperience<N>(set);
-  const auto g = fml::makeWorkspace<N>(experience.bounds(), workspaceSpec<N>(args.grid, args.cellSize, args.margin));
+  const auto g = fml::makeWorkspace<N>(
+      experience.bounds(),
+      fml::workspaceSpec<N>(gridCells(args.grid), args.cellSize, args.margin, {"--grid", "--cell-size", "--margin"}));
   fml::LearnOptions o;
   o.aoi = args.aoi;
   o.sat = args.sat;
-  o.firstWave = parseFirstWave(args.firstWave);
-  if (args.variant != "paper" && args.variant != "authors") {
-    throw InvalidArgument("--variant must be 'paper' or 'authors', got '" + args.variant + "'");
-  }
-  o.variant = args.variant == "authors" ? fml::Variant::Authors : fml::Variant::Paper;
+  o.firstWave = fml::parseFirstWave(args.firstWave, "--first-wave");
+  o.variant = fml::parseVariant(args.variant, "--variant");
   o.solver = args.solver;
   o.solverParams = parseParams(args.params);
   o.solveOptions.threads = solvers::checkThreads(args.threads, "--threads");
@@ -99,9 +74,7 @@ int learnImpl(const LearnArgs& args, const fml_io::DemoSet& set) {
   progress.stage("writing the model");
   std::optional<fml::SpeedProfile<N>> speed;
   // The learned speed is a dense per-cell table: kept for dense models only.
-  bool timed = !tiled;
-  for (const auto& d : experience.demonstrations()) timed = timed && d.times.size() > 1;
-  if (timed) speed = fml::SpeedProfile<N>::fromExperience(experience, g);
+  if (!tiled && experience.timed()) speed = fml::SpeedProfile<N>::fromExperience(experience, g);
 
   // The library writes each file where the staging says: the model appears whole or not at all.
   fml_io::saveModel(model, args.out, set.names, speed ? &*speed : nullptr,
@@ -114,21 +87,8 @@ int learnImpl(const LearnArgs& args, const fml_io::DemoSet& set) {
   outputs.commit();
   const auto& r = model.report();
   if (args.json) {
-    nlohmann::json j = {{"dims", N},
-                        {"grid", std::vector<std::int64_t>(g.shape().begin(), g.shape().end())},
-                        {"cells", r.cells},
-                        {"tube_cells", r.tubeCells},
-                        {"seconds", r.seconds},
-                        {"rasterise_seconds", r.rasteriseSeconds},
-                        {"dilate_seconds", r.dilateSeconds},
-                        {"first_wave_seconds", r.firstWaveSeconds},
-                        {"second_wave_seconds", r.secondWaveSeconds},
-                        {"goal", toVector(model.goal(), N)},
-                        {"solver", o.solver},
-                        {"status", solvers::toString(r.secondWave.status)},
-                        {"tiled", tiled},
-                        {"out", args.out}};
-    addTileCounts(j, model);
+    nlohmann::json j = nlohmann::json::parse(fml_io::learnReportJson(model));
+    j["out"] = args.out;
     std::cout << j.dump() << "\n";
   } else {
     std::printf("learned %zu demonstrations on %s cells (%lld in the tube) in %.2f ms; model in %s\n", experience.size(),

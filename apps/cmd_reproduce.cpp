@@ -20,11 +20,6 @@ namespace eikon::apps {
 
 namespace {
 
-
-// Starts per reproduce call: each runs a descent (and, on a model without the
-// full T, a wave of its own); far above any data set's demonstrations.
-constexpr std::size_t maxStarts = 100000;
-
 template <int N, class GridT = engine::DenseGrid<double, N>>
 int reproduceImpl(const ReproduceArgs& args) {
   using Model = fml::FmlModel<N, GridT>;
@@ -67,10 +62,7 @@ int reproduceImpl(const ReproduceArgs& args) {
   if (starts.empty()) {
     throw InvalidArgument("give a start with --from x,y[,...], --starts FILE.csv or --demos FILE");
   }
-  if (starts.size() > maxStarts) {
-    throw InvalidArgument("reproduce was given " + std::to_string(starts.size()) + " starts; at most " +
-                          std::to_string(maxStarts) + " per call");
-  }
+  fml::checkStartCount(starts.size(), "reproduce");
   if (args.dt != 0.0 && !stored.speed) {
     throw InvalidArgument("--dt needs a learned speed: the model's demonstrations had no time stamps, or the model "
                           "is tiled (its speed is not stored)");

@@ -41,6 +41,14 @@ Experience<N>::Experience(std::vector<Demonstration<N>> demonstrations)
 }
 
 template <int N>
+bool Experience<N>::timed() const {
+  for (const Demonstration<N>& demo : demonstrations_) {
+    if (demo.times.size() < 2) return false;
+  }
+  return true;
+}
+
+template <int N>
 engine::WorldPoint<N> Experience<N>::goal() const {
   engine::WorldPoint<N> sum = engine::WorldPoint<N>::Zero();
   for (const Demonstration<N>& demo : demonstrations_) sum += demo.points.back();

@@ -68,6 +68,12 @@ void joinAroundObstacles(engine::DenseGrid<std::uint8_t, N>& cells, const Experi
 
 }  // namespace
 
+Variant parseVariant(std::string_view name, std::string_view what) {
+  if (name == "paper") return Variant::Paper;
+  if (name == "authors") return Variant::Authors;
+  throw InvalidArgument(std::string(what) + " must be 'paper' or 'authors', got '" + std::string(name) + "'");
+}
+
 template <int N, class GridT>
 FmlModel<N, GridT>::FmlModel(Grid demoVelocity, const engine::WorldPoint<N>& goal, const LearnOptions& options,
                       LearnReport report)

@@ -7,6 +7,12 @@
 
 namespace eikon::fml {
 
+FirstWave parseFirstWave(std::string_view name, std::string_view what) {
+  if (name == "solver") return FirstWave::Solver;
+  if (name == "exact") return FirstWave::Exact;
+  throw InvalidArgument(std::string(what) + " must be 'solver' or 'exact', got '" + std::string(name) + "'");
+}
+
 double checkAoi(double aoi, std::string_view what) { return engine::requireInRange(aoi, 0.0, maxAoi, what); }
 
 double checkObstacleDistance(double distance, std::string_view what) {

@@ -13,6 +13,35 @@ double checkMargin(double margin, std::string_view what) {
 }
 
 template <int N>
+WorkspaceSpec<N> workspaceSpec(const std::optional<std::vector<std::int64_t>>& cells, std::optional<double> cellSize,
+                               std::optional<double> margin, const WorkspaceOptionNames& names) {
+  WorkspaceSpec<N> spec;
+  if (cells && cellSize) {
+    throw InvalidArgument("give " + std::string(names.cells) + " or " + std::string(names.cellSize) + ", not both");
+  }
+  if (cells) {
+    if (cells->size() != static_cast<std::size_t>(N)) {
+      std::string text;
+      for (const std::int64_t c : *cells) {
+        if (!text.empty()) text.push_back('x');
+        text.append(std::to_string(c));
+      }
+      throw InvalidArgument(std::string(names.cells) + " " + text + " has " + std::to_string(cells->size()) +
+                            " axes; the demonstrations are " + std::to_string(N) + "-D");
+    }
+    engine::Coord<N> c;
+    for (int a = 0; a < N; ++a) c[a] = (*cells)[static_cast<std::size_t>(a)];
+    spec.cells = c;
+  } else if (cellSize) {
+    spec.cellSize = engine::requireSpacing(*cellSize, names.cellSize);
+  } else {
+    spec.cells = defaultWorkspaceCells<N>();
+  }
+  if (margin) spec.margin = checkMargin(*margin, names.margin);
+  return spec;
+}
+
+template <int N>
 engine::GridGeometry<N> makeWorkspace(const std::pair<engine::WorldPoint<N>, engine::WorldPoint<N>>& bounds,
                                       const WorkspaceSpec<N>& spec) {
   const auto& [lo, hi] = bounds;
@@ -66,6 +95,12 @@ engine::GridGeometry<N> makeWorkspace(const std::pair<engine::WorldPoint<N>, eng
   return engine::GridGeometry<N>(shape, spacing, origin);
 }
 
+template WorkspaceSpec<2> workspaceSpec<2>(const std::optional<std::vector<std::int64_t>>&, std::optional<double>,
+                                           std::optional<double>, const WorkspaceOptionNames&);
+template WorkspaceSpec<3> workspaceSpec<3>(const std::optional<std::vector<std::int64_t>>&, std::optional<double>,
+                                           std::optional<double>, const WorkspaceOptionNames&);
+template WorkspaceSpec<4> workspaceSpec<4>(const std::optional<std::vector<std::int64_t>>&, std::optional<double>,
+                                           std::optional<double>, const WorkspaceOptionNames&);
 template engine::GridGeometry<2> makeWorkspace<2>(const std::pair<engine::WorldPoint<2>, engine::WorldPoint<2>>&,
                                                   const WorkspaceSpec<2>&);
 template engine::GridGeometry<3> makeWorkspace<3>(const std::pair<engine::WorldPoint<3>, engine::WorldPoint<3>>&,

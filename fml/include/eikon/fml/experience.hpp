@@ -37,6 +37,10 @@ class Experience {
   const std::vector<Demonstration<N>>& demonstrations() const { return demonstrations_; }
   std::size_t size() const { return demonstrations_.size(); }
 
+  /// Whether every demonstration has time stamps, at least two: what a
+  /// learned speed (SpeedProfile::fromExperience) needs.
+  bool timed() const;
+
   /// Centroid of the demonstrations' final points (the paper's goal).
   engine::WorldPoint<N> goal() const;
 

@@ -55,6 +55,28 @@ enum class Variant {
   Authors,
 };
 
+/// The variant's name ("paper", "authors"): on the command line, in Python, in model files.
+constexpr std::string_view toString(Variant v) { return v == Variant::Authors ? "authors" : "paper"; }
+
+/// @brief The variant named @p name ("paper" or "authors").
+/// @throw eikon::InvalidArgument "WHAT must be 'paper' or 'authors', got 'NAME'".
+Variant parseVariant(std::string_view name, std::string_view what = "variant");
+
+/// The most starts one batch of reproductions takes (a command, a Python
+/// call): each runs a descent and, on a model without the full T, a wave of
+/// its own; far above any data set's demonstrations.
+inline constexpr std::size_t maxStartsPerBatch = 100000;
+
+/// @brief The one bound on a batch of reproductions: at most maxStartsPerBatch starts.
+/// @throw eikon::InvalidArgument "WHAT was given N starts; at most M per call".
+inline std::size_t checkStartCount(std::size_t starts, std::string_view what = "reproduce") {
+  if (starts > maxStartsPerBatch) {
+    throw InvalidArgument(std::string(what) + " was given " + std::to_string(starts) + " starts; at most " +
+                          std::to_string(maxStartsPerBatch) + " per call");
+  }
+  return starts;
+}
+
 struct LearnOptions {
   double aoi = 25.0;  ///< area of influence, cells (the paper's aoi)
   double sat = 0.1;   ///< velocity away from the demonstrations (the paper's sat), in (0, 1)

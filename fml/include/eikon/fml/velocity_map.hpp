@@ -31,6 +31,13 @@ enum class FirstWave {
   Exact,   ///< the exact Euclidean distance transform (what the FMM approximates; faster)
 };
 
+/// The first wave's name ("solver", "exact"): on the command line, in Python, in model files.
+constexpr std::string_view toString(FirstWave w) { return w == FirstWave::Exact ? "exact" : "solver"; }
+
+/// @brief The first wave named @p name ("solver" or "exact").
+/// @throw eikon::InvalidArgument "WHAT must be 'solver' or 'exact', got 'NAME'".
+FirstWave parseFirstWave(std::string_view name, std::string_view what = "first wave");
+
 /// Parameters of the demonstration velocity map.
 struct VelocityOptions {
   double aoi = 25.0;   ///< area of influence: dilation radius in cells (of the smallest spacing)

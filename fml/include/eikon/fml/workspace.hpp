@@ -6,9 +6,11 @@
 
 #include "eikon/engine/grid_geometry.hpp"
 
+#include <cstdint>
 #include <optional>
 #include <string_view>
 #include <utility>
+#include <vector>
 
 namespace eikon::fml {
 
@@ -26,6 +28,34 @@ struct WorkspaceSpec {
   std::optional<double> margin;
 };
 
+/// Cells per axis when neither cells nor a cell size is asked for: 250 per
+/// axis in 2-D, 96 in 3-D, 32 in 4-D.
+template <int N>
+constexpr engine::Coord<N> defaultWorkspaceCells() {
+  engine::Coord<N> c{};
+  c.fill(N == 2 ? 250 : (N == 3 ? 96 : 32));
+  return c;
+}
+
+/// How the options of a workspace are called where they are given, for
+/// messages: "--grid" on the command line, "grid" in Python.
+struct WorkspaceOptionNames {
+  std::string_view cells = "grid";
+  std::string_view cellSize = "cell size";
+  std::string_view margin = "margin";
+};
+
+/// @brief The one reading of a workspace request, shared by the command line
+/// and the Python package: cells per axis, or a cell size, or neither
+/// (defaultWorkspaceCells), and a margin (unset: the 10 % default).
+/// @param cells as given, before its axis count is known to be N.
+/// @throw eikon::InvalidArgument naming the option if both cells and cellSize
+///        are given, cells has other than N axes, cellSize is not a spacing
+///        (engine::requireSpacing) or the margin fails checkMargin.
+template <int N>
+WorkspaceSpec<N> workspaceSpec(const std::optional<std::vector<std::int64_t>>& cells, std::optional<double> cellSize,
+                               std::optional<double> margin, const WorkspaceOptionNames& names = {});
+
 /// @brief The one check of a workspace margin (world units): in [0, engine::maxCoordinate].
 /// @throw eikon::InvalidArgument naming @p what and the exact value.
 double checkMargin(double margin, std::string_view what = "workspace margin");
@@ -38,6 +68,12 @@ template <int N>
 engine::GridGeometry<N> makeWorkspace(const std::pair<engine::WorldPoint<N>, engine::WorldPoint<N>>& bounds,
                                       const WorkspaceSpec<N>& spec);
 
+extern template WorkspaceSpec<2> workspaceSpec<2>(const std::optional<std::vector<std::int64_t>>&, std::optional<double>,
+                                                  std::optional<double>, const WorkspaceOptionNames&);
+extern template WorkspaceSpec<3> workspaceSpec<3>(const std::optional<std::vector<std::int64_t>>&, std::optional<double>,
+                                                  std::optional<double>, const WorkspaceOptionNames&);
+extern template WorkspaceSpec<4> workspaceSpec<4>(const std::optional<std::vector<std::int64_t>>&, std::optional<double>,
+                                                  std::optional<double>, const WorkspaceOptionNames&);
 extern template engine::GridGeometry<2> makeWorkspace<2>(
     const std::pair<engine::WorldPoint<2>, engine::WorldPoint<2>>&, const WorkspaceSpec<2>&);
 extern template engine::GridGeometry<3> makeWorkspace<3>(
