@@ -3,7 +3,7 @@
 # `PYTHONPATH=build/python /usr/bin/python3 -c "import eikon"` works after a
 # build; `cmake --install` puts the package in EIKON_PYTHON_INSTALL_DIR.
 pybind11_add_module(eikon_python MODULE
-  src/module.cpp src/py_common.cpp src/solve_bindings.cpp src/fml_bindings.cpp)
+  src/module.cpp src/py_common.cpp src/solve_bindings.cpp src/fml_bindings.cpp src/fml_common.cpp src/fml_model_binding.cpp)
 set(EIKON_PYTHON_PACKAGE_DIR ${PROJECT_BINARY_DIR}/python/eikon)
 set_target_properties(eikon_python PROPERTIES
   OUTPUT_NAME _eikon
