@@ -129,10 +129,10 @@ py::tuple evaluateShapes(py::handle files, py::handle grid, py::handle aoi, py::
 constexpr const char* moduleDoc = R"doc(Fast Marching Learning (Gomez et al. 2017): motions learned from demonstrations.
 
     >>> import eikon
-    >>> model = eikon.fml.learn("Angle.mat", grid=(250, 185), aoi=25, sat=0.1)
+    >>> model = eikon.fml.learn("lasa/Angle.mat", grid=(250, 185), aoi=25, sat=0.1)
     >>> r = model.reproduce(model.goal + [-20.0, 5.0])
     >>> r.reached, r.points.shape
-    (True, (412, 2))
+    (True, (164, 2))
 
 A model is the velocity map F learned from the demonstrations (1 on them,
 falling to sat at aoi cells away), with obstacles merged in, and the arrival
@@ -142,7 +142,9 @@ Models are the directories ``eikon learn`` writes and ``eikon reproduce``
 reads (``Model.save``, ``eikon.fml.load``). Learns, reproductions, loads and
 saves release the GIL; Ctrl-C stops a learn.)doc";
 
-constexpr const char* learnDoc = R"doc(Learn a motion from demonstrations, as ``eikon learn`` does.
+constexpr const char* learnDoc = R"doc(learn(demos, *, times=None, names=None, grid=None, cell_size=None, margin=None, aoi=25.0, sat=0.1, solver="fmm", params=None, first_wave="solver", variant="paper", obstacles=None, obstacle_distance=None, threads=None, tiled=False, full_arrival=True) -> Model
+
+Learn a motion from demonstrations, as ``eikon learn`` does.
 
 Parameters
 ----------
@@ -422,6 +424,9 @@ timed : bool
 
 void bindFml(py::module_& m) {
   m.doc() = moduleDoc;
+  // Every docstring opens with its Python signature; pybind11's (with C++ types) would repeat it.
+  py::options options;
+  options.disable_function_signatures();
 
   py::class_<PyBox>(m, "Box", "An axis-aligned box obstacle: Box(lo, hi), corners in world coordinates (any order).\n"
                               "Cells whose centres lie in the closed box are obstacles.")
@@ -435,7 +440,7 @@ void bindFml(py::module_& m) {
              for (double x : b.hi) engine::requireCoordinate(x, "Box hi coordinate");
              return b;
            }),
-           py::arg("lo"), py::arg("hi"))
+           py::arg("lo"), py::arg("hi"), "Box(lo, hi): lo and hi are the corners, 2 to 4 finite coordinates each.")
       .def_property_readonly("lo", [](const PyBox& b) { return vectorArray(b.lo); })
       .def_property_readonly("hi", [](const PyBox& b) { return vectorArray(b.hi); })
       .def("__repr__", [](const PyBox& b) {
@@ -454,7 +459,8 @@ void bindFml(py::module_& m) {
              engine::requireInRange(b.radius, std::numeric_limits<double>::min(), engine::maxCoordinate, "Ball radius");
              return b;
            }),
-           py::arg("centre"), py::arg("radius"))
+           py::arg("centre"), py::arg("radius"),
+           "Ball(centre, radius): centre has 2 to 4 finite coordinates, radius is positive and finite.")
       .def_property_readonly("centre", [](const PyBall& b) { return vectorArray(b.centre); })
       .def_readonly("radius", &PyBall::radius)
       .def("__repr__", [](const PyBall& b) {
@@ -466,7 +472,9 @@ void bindFml(py::module_& m) {
       .def(py::init([](py::handle points, py::handle times, py::handle names) {
              return PyDemonstrations{toDemoSet(points, times, names)};
            }),
-           py::arg("points"), py::arg("times") = py::none(), py::arg("names") = py::none())
+           py::arg("points"), py::arg("times") = py::none(), py::arg("names") = py::none(),
+           "Demonstrations(points, times=None, names=None): points as learn's demos (a path, an (n, d)\n"
+           "array, a (k, n, d) array or a list of (n_i, d) arrays), checked as learn checks them.")
       .def_property_readonly("points", [](const PyDemonstrations& d) { return arraysOf(d.set); })
       .def_property_readonly("times",
                              [](const PyDemonstrations& d) {
@@ -534,28 +542,37 @@ void bindFml(py::module_& m) {
       .def("__repr__", &PyReproduction::repr);
 
   py::class_<PyModel>(m, "Model", modelDoc)
-      .def_property_readonly("dims", &PyModel::dims)
-      .def_property_readonly("tiled", &PyModel::tiled)
-      .def_property_readonly("timed", &PyModel::timed)
-      .def_property_readonly("geometry", &PyModel::geometry)
-      .def_property_readonly("shape", [](const PyModel& s) { return py::tuple(py::cast(s.geometry().shape())); })
-      .def_property_readonly("spacing", [](const PyModel& s) { return py::tuple(py::cast(s.geometry().spacing())); })
-      .def_property_readonly("origin", [](const PyModel& s) { return py::tuple(py::cast(s.geometry().origin())); })
-      .def_property_readonly("axes", [](const PyModel& s) { return s.geometry().axes(); })
+      .def_property_readonly("dims", &PyModel::dims, "The dimension, 2 to 4.")
+      .def_property_readonly("tiled", &PyModel::tiled, "Whether the fields are stored in tiles.")
+      .def_property_readonly("timed", &PyModel::timed, "Whether the model has a learned speed (reproduce(dt=...) needs it).")
+      .def_property_readonly("geometry", &PyModel::geometry, "The grid in the world (eikon.fml.Geometry).")
+      .def_property_readonly("shape", [](const PyModel& s) { return py::tuple(py::cast(s.geometry().shape())); },
+                             "Cells per axis: the fields' shape.")
+      .def_property_readonly("spacing", [](const PyModel& s) { return py::tuple(py::cast(s.geometry().spacing())); },
+                             "Cell size per axis (world units).")
+      .def_property_readonly("origin", [](const PyModel& s) { return py::tuple(py::cast(s.geometry().origin())); },
+                             "World position of the centre of cell (0, ..., 0).")
+      .def_property_readonly("axes", [](const PyModel& s) { return s.geometry().axes(); },
+                             "The cell centres' coordinates along each axis (for contour plots).")
       .def(
           "cell_of", [](const PyModel& s, py::handle p) { return s.geometry().cellOf(p); }, py::arg("point"), cellOfDoc)
       .def(
           "world_of", [](const PyModel& s, py::handle c) { return s.geometry().worldOf(c); }, py::arg("cell"),
           worldOfDoc)
-      .def_property_readonly("goal", &PyModel::goal)
-      .def_property_readonly("names", &PyModel::names)
-      .def_property_readonly("demo_velocity", [](const PyModel& s) { return s.field(ModelField::DemoVelocity); })
-      .def_property_readonly("velocity", [](const PyModel& s) { return s.field(ModelField::Velocity); })
-      .def_property_readonly("arrival", [](const PyModel& s) { return s.field(ModelField::Arrival); })
-      .def_property_readonly("speed", [](const PyModel& s) { return s.field(ModelField::Speed); })
-      .def_property_readonly("obstacles", [](const PyModel& s) { return s.field(ModelField::Obstacles); })
-      .def_property_readonly("options", &PyModel::options)
-      .def_property_readonly("report", &PyModel::report)
+      .def_property_readonly("goal", &PyModel::goal, "The goal, a (d,) array: the demonstrations' mean end point, where every reproduction ends.")
+      .def_property_readonly("names", &PyModel::names, "The coordinate names (x1..xd when none were given).")
+      .def_property_readonly("demo_velocity", [](const PyModel& s) { return s.field(ModelField::DemoVelocity); },
+                             "F from the demonstrations alone, in [sat, 1] (a new array of the grid's shape).")
+      .def_property_readonly("velocity", [](const PyModel& s) { return s.field(ModelField::Velocity); },
+                             "F with the obstacles merged, 0 in obstacles: what T was solved on (a new array).")
+      .def_property_readonly("arrival", [](const PyModel& s) { return s.field(ModelField::Arrival); },
+                             "T, the arrival time of the wave from the goal, +inf where unreachable (a new array).")
+      .def_property_readonly("speed", [](const PyModel& s) { return s.field(ModelField::Speed); },
+                             "The learned speed per cell (NaN where no sample passed), or None if untimed (a new array).")
+      .def_property_readonly("obstacles", [](const PyModel& s) { return s.field(ModelField::Obstacles); },
+                             "The obstacle cells as a bool array, or None (a new array).")
+      .def_property_readonly("options", &PyModel::options, "The learn options: aoi, sat, solver, params, first_wave, variant, obstacle_distance, full_arrival, threads.")
+      .def_property_readonly("report", &PyModel::report, "What eikon learn --json prints for this model (timings 0 for a loaded one).")
       .def("reproduce", &PyModel::reproduce, py::arg("start"), py::kw_only(), py::arg("dt") = py::none(), reproduceDoc)
       .def("reproduce_many", &PyModel::reproduceMany, py::arg("starts"), py::kw_only(), py::arg("dt") = py::none(),
            reproduceManyDoc)
@@ -630,6 +647,7 @@ an obstacle mask of its ``shape`` before learning.)doc");
   m.def("_evaluate_shapes", &evaluateShapes, py::arg("files"), py::kw_only(), py::arg("grid"), py::arg("aoi"),
         py::arg("sat"), py::arg("solver"), py::arg("first_wave"), py::arg("reps"), py::arg("lattice"),
         py::arg("resampled"),
+        "_evaluate_shapes(files, *, grid, aoi, sat, solver, first_wave, reps, lattice, resampled)\n\n"
         "The LASA protocol (fml::evaluateShape) on each file: (shapes, overall). Use eikon.fml.lasa.evaluate.");
 }
 

@@ -1,10 +1,10 @@
 """Fast Marching Learning (Gomez et al. 2017): motions learned from demonstrations.
 
     >>> import eikon
-    >>> model = eikon.fml.learn("Angle.mat", grid=(250, 185))
+    >>> model = eikon.fml.learn("lasa/Angle.mat", grid=(250, 185), aoi=25, sat=0.1)
     >>> r = model.reproduce(model.goal + [-20.0, 5.0])
-    >>> r.reached
-    True
+    >>> r.reached, r.points.shape
+    (True, (164, 2))
 
 A model is the velocity map F learned from the demonstrations (1 on them,
 falling to ``sat`` at ``aoi`` cells away), obstacles merged in, and the

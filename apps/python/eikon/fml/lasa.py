@@ -9,9 +9,9 @@ protocol and the metrics are the fml library's (``fml::evaluateShape``); the
 figures are those ``eikon lasa`` writes to ``NAME.json`` and ``summary.json``.
 
     >>> from eikon.fml import lasa
-    >>> angle = lasa.evaluate("/data/lasa/Angle.mat")
-    >>> angle["reached"], angle["frechet_mean"]
-    (7, 1.92...)
+    >>> angle = lasa.evaluate("lasa/Angle.mat")
+    >>> angle["reached"], angle["lattice_reached"], round(angle["frechet_mean"], 3)
+    (7, 49, 8.824)
 """
 
 from __future__ import annotations
