@@ -27,11 +27,10 @@ namespace eikon::python {
 
 namespace {
 
-// An int for a library check that takes one: values beyond int's range are
-// clamped, so that the check reports them out of range instead of wrapping.
+// An int for a library check that takes one (which then checks its range).
 int toCheckedInt(py::handle v, const std::string& what) {
   const std::int64_t x = toInteger(v, what);
-  return static_cast<int>(std::clamp<std::int64_t>(x, INT_MIN, INT_MAX));
+  return static_cast<int>(engine::requireInRange(x, INT_MIN, INT_MAX, what));
 }
 
 py::list arraysOf(const fml_io::DemoSet& set) {

@@ -1,5 +1,6 @@
 #include "fml_model_binding.hpp"
 
+#include "eikon/engine/memory.hpp"
 #include "eikon/engine/with_dims.hpp"
 #include "eikon/fml/workspace.hpp"
 #include "eikon/fml_io/model_io.hpp"
@@ -78,6 +79,9 @@ class ModelImpl final : public PyModel {
   std::vector<std::string> names() const override { return names_.empty() ? defaultNames(N) : names_; }
 
   py::object field(ModelField f) const override {
+    // A tiled model's field becomes a dense array: weighed before it is made.
+    engine::checkAllocation(static_cast<double>(geometry_.cellCount()) * (f == ModelField::Obstacles ? 1.0 : 8.0),
+                            "the field as a dense " + engine::shapeString<N>(geometry_.shape()) + " array");
     if (f == ModelField::Speed) {
       if (!speed_) return py::none();
       auto out = newArray<double, N>(geometry_.shape());
