@@ -5,7 +5,8 @@
 # NO_EXTRAS: no link-time optimisation. The time of a call is spent in the libraries it links,
 # which are not LTO objects, and a serial LTO link of the bindings costs a minute of build.
 pybind11_add_module(eikon_python MODULE NO_EXTRAS
-  src/module.cpp src/py_common.cpp src/solve_bindings.cpp src/fml_bindings.cpp)
+  src/module.cpp src/py_common.cpp src/solve_bindings.cpp
+  src/fml_bindings.cpp src/fml_common.cpp src/fml_model_binding.cpp)
 set(EIKON_PYTHON_PACKAGE_DIR ${PROJECT_BINARY_DIR}/python/eikon)
 set_target_properties(eikon_python PROPERTIES
   OUTPUT_NAME _eikon
