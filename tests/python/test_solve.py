@@ -221,8 +221,8 @@ def test_a_solver_object_reused_gives_the_fields_of_fresh_solves():
 BAD = {
     "source outside": (lambda: eikon.solve(np.ones((5, 5)), (9, 9)), ValueError, r"source \(9, 9\) is outside the 5x5 grid"),
     "negative index": (lambda: eikon.solve(np.ones((5, 5)), (-1, 2)), ValueError, r"\(-1, 2\) is outside"),
-    "float index": (lambda: eikon.solve(np.ones((5, 5)), (1.5, 1)), ValueError, "must hold integers, got 1.5"),
-    "bool index": (lambda: eikon.solve(np.ones((5, 5)), (True, 1)), ValueError, "must hold integers, got True"),
+    "float index": (lambda: eikon.solve(np.ones((5, 5)), (1.5, 1)), ValueError, "must be an integer, got 1.5"),
+    "bool index": (lambda: eikon.solve(np.ones((5, 5)), (True, 1)), ValueError, "must be an integer, got True"),
     "huge index": (lambda: eikon.solve(np.ones((5, 5)), (2**70, 1)), ValueError, str(2**70)),
     "index of wrong length": (lambda: eikon.solve(np.ones((5, 5)), [(1, 2, 3)]), ValueError, "has 3 indices; the grid is 2-D"),
     "source on obstacle": (lambda: eikon.solve(np.zeros((5, 5)), (1, 1)), ValueError, "lies on an obstacle"),

@@ -110,41 +110,9 @@ std::string toPath(py::handle v, const std::string& what) {
   return p.cast<std::string>();
 }
 
-std::int64_t toInteger(py::handle v, const std::string& what) {
-  const bool boolean = py::isinstance<py::bool_>(v) || py::isinstance(v, py::module_::import("numpy").attr("bool_"));
-  if (boolean || !PyIndex_Check(v.ptr())) throw InvalidArgument(what + " must be an integer, got " + reprOf(v));
-  const py::int_ i = py::reinterpret_steal<py::int_>(PyNumber_Index(v.ptr()));
-  int overflow = 0;
-  const long long x = PyLong_AsLongLongAndOverflow(i.ptr(), &overflow);
-  if (overflow != 0) throw InvalidArgument(what + " is " + reprOf(i) + ", beyond the 64-bit range");
-  return x;
-}
-
 std::optional<double> toOptionalDouble(py::handle v, const std::string& what) {
   if (v.is_none()) return std::nullopt;
   return toDouble(v, what);
-}
-
-solvers::ParamSet toSolverParams(py::handle v) {
-  solvers::ParamSet params;
-  if (v.is_none()) return params;
-  if (!py::isinstance<py::dict>(v)) {
-    throw InvalidArgument("params must be a dict of parameter names to values, got " + reprOf(v));
-  }
-  for (const auto& [key, value] : py::reinterpret_borrow<py::dict>(v)) {
-    const std::string name = py::str(key);
-    if (py::isinstance<py::bool_>(value) || !(PyNumber_Check(value.ptr()) || py::isinstance<py::str>(value))) {
-      throw InvalidArgument("parameter " + name + " must be a number, got " + reprOf(value));
-    }
-    // repr of a float is its shortest exact form; the registry parses and range-checks it.
-    params.set(name, py::isinstance<py::str>(value) ? std::string(py::str(value)) : reprOf(value));
-  }
-  return params;
-}
-
-int toThreads(py::handle v) {
-  if (v.is_none()) return 0;
-  return solvers::checkThreads(toInteger(v, "threads"), "threads");
 }
 
 std::optional<std::vector<std::int64_t>> toGridCells(py::handle v, int dims) {
@@ -265,7 +233,7 @@ fml_io::DemoSet toDemoSet(py::handle demos, py::handle times, py::handle names) 
 
 std::vector<std::string> defaultNames(int dims) {
   std::vector<std::string> names;
-  for (int a = 0; a < dims; ++a) names.push_back("x" + std::to_string(a + 1));
+  for (int a = 0; a < dims; ++a) names.push_back(std::string("x").append(std::to_string(a + 1)));  // append: GCC 12 -Wrestrict (bug 105329)
   return names;
 }
 

@@ -81,17 +81,11 @@ std::string toPath(py::handle v, const std::string& what);
 /// Whether @p v is a str or an os.PathLike.
 bool isPath(py::handle v);
 
-/// An integer (Python's or NumPy's, not a bool). @throw eikon::InvalidArgument naming @p what.
-std::int64_t toInteger(py::handle v, const std::string& what);
 
 /// A number, or nullopt for None.
 std::optional<double> toOptionalDouble(py::handle v, const std::string& what);
 
-/// Solver parameters from a dict of names to numbers or strings (None: none).
-solvers::ParamSet toSolverParams(py::handle v);
 
-/// threads (None: 0, OpenMP's default), checked by solvers::checkThreads.
-int toThreads(py::handle v);
 
 /// Cells per axis from an int (every axis) or a sequence of ints; None: nullopt.
 /// The count of axes is checked by fml::workspaceSpec.

@@ -172,17 +172,17 @@ class ModelImpl final : public PyModel {
     const ObstacleRequest<N> request(obstacles, geometry_, "obstacles");
     const std::optional<double> d = toOptionalDouble(distance, "obstacle_distance");
     if (d) fml::checkObstacleDistance(*d, "obstacle_distance");
-    const std::optional<int> t = threads.is_none() ? std::nullopt : std::optional<int>(toThreads(threads));
+    const int t = threads.is_none() ? -1 : toThreads(threads);  // -1: keep the model's (an int: GCC 12 misreads an optional here)
     runReleased([&] {
       std::unique_lock lock(mutex_);
       std::optional<Mask> mask = request.template build<Mask>();
       // The new model is made aside and kept only if complete: a bad mask
       // (the goal in an obstacle) or Ctrl-C leaves the model as it was.
       std::optional<Model> next;
-      if (d || t || model_.options().solveOptions.observer != &CallObserver::instance()) {
+      if (d || t >= 0 || model_.options().solveOptions.observer != &CallObserver::instance()) {
         fml::LearnOptions o = model_.options();
         if (d) o.obstacleDistance = *d;
-        if (t) o.solveOptions.threads = *t;
+        if (t >= 0) o.solveOptions.threads = t;
         o.solveOptions.observer = &CallObserver::instance();
         next.emplace(model_.demoVelocity(), model_.goal(), o, std::move(mask));
       } else {

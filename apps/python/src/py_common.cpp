@@ -109,6 +109,8 @@ py::object toPython(const nlohmann::json& j) {
   }
 }
 
+std::string reprText(py::handle v) { return std::string(py::str(py::repr(v))); }
+
 double toDouble(py::handle v, const std::string& what) {
   if (py::isinstance<py::bool_>(v) || !(PyFloat_Check(v.ptr()) || PyLong_Check(v.ptr()) || PyNumber_Check(v.ptr()))) {
     throw InvalidArgument(what + " must be a number, got " + std::string(py::str(py::repr(v))));
@@ -155,6 +157,38 @@ void Float64Array::materialise() {
   // One converting copy: float32, integers, Fortran order, strided views, unaligned data, subclasses.
   array_ = py::module_::import("numpy").attr("array")(source_, py::arg("dtype") = "float64", py::arg("order") = "C",
                                                       py::arg("copy") = true, py::arg("subok") = false);
+}
+
+std::int64_t toInteger(py::handle v, const std::string& what) {
+  const bool boolean = py::isinstance<py::bool_>(v) || py::isinstance(v, py::module_::import("numpy").attr("bool_"));
+  if (boolean || !PyIndex_Check(v.ptr())) throw InvalidArgument(what + " must be an integer, got " + reprText(v));
+  const py::int_ i = py::reinterpret_steal<py::int_>(PyNumber_Index(v.ptr()));
+  int overflow = 0;
+  const long long x = PyLong_AsLongLongAndOverflow(i.ptr(), &overflow);
+  if (overflow != 0) throw InvalidArgument(what + " is " + reprText(i) + ", beyond the 64-bit range");
+  return x;
+}
+
+solvers::ParamSet toSolverParams(py::handle v) {
+  solvers::ParamSet params;
+  if (v.is_none()) return params;
+  if (!py::isinstance<py::dict>(v)) {
+    throw InvalidArgument("params must be a dict of parameter names to values, got " + reprText(v));
+  }
+  for (const auto& [key, value] : py::reinterpret_borrow<py::dict>(v)) {
+    const std::string name = py::str(key);
+    if (py::isinstance<py::bool_>(value) || !(PyNumber_Check(value.ptr()) || py::isinstance<py::str>(value))) {
+      throw InvalidArgument("parameter " + name + " must be a number, got " + reprText(value));
+    }
+    // repr of a float is its shortest exact form; the registry parses and range-checks it.
+    params.set(name, py::isinstance<py::str>(value) ? std::string(py::str(value)) : reprText(value));
+  }
+  return params;
+}
+
+int toThreads(py::handle v) {
+  if (v.is_none()) return 0;
+  return solvers::checkThreads(toInteger(v, "threads"), "threads");
 }
 
 }  // namespace eikon::python

@@ -55,6 +55,18 @@ class InterruptObserver final : public solvers::SolveObserver {
 /// A JSON value as the Python value it reads as (dict, list, str, int, float, bool, None).
 py::object toPython(const nlohmann::json& j);
 
+/// repr(v) as text, for messages.
+std::string reprText(py::handle v);
+
+/// An integer (Python's or NumPy's, not a bool). @throw eikon::InvalidArgument naming @p what.
+std::int64_t toInteger(py::handle v, const std::string& what);
+
+/// Solver parameters from a dict of names to numbers or strings (None: none).
+solvers::ParamSet toSolverParams(py::handle v);
+
+/// threads (None: 0, OpenMP's default), checked by solvers::checkThreads.
+int toThreads(py::handle v);
+
 /// @brief A real number from Python.
 /// @throw eikon::InvalidArgument naming @p what if @p v is not a number.
 double toDouble(py::handle v, const std::string& what);

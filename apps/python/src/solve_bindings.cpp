@@ -35,19 +35,6 @@ struct SolveCall {
   bool exactError = false;
 };
 
-// An integer (Python's or NumPy's: anything with __index__ but a bool).
-std::int64_t toIndex(py::handle v, const std::string& what) {
-  const bool boolean = py::isinstance<py::bool_>(v) || py::isinstance(v, py::module_::import("numpy").attr("bool_"));
-  if (boolean || !PyIndex_Check(v.ptr())) {
-    throw InvalidArgument(what + " must hold integers, got " + std::string(py::str(py::repr(v))));
-  }
-  const py::int_ i = py::reinterpret_steal<py::int_>(PyNumber_Index(v.ptr()));
-  int overflow = 0;
-  const long long x = PyLong_AsLongLongAndOverflow(i.ptr(), &overflow);
-  if (overflow != 0) throw InvalidArgument(what + ": " + std::string(py::repr(i)) + " is not a cell index (too large)");
-  return x;
-}
-
 template <int N>
 engine::Coord<N> toCell(py::handle v, const std::string& what) {
   if (!py::isinstance<py::sequence>(v) && !py::isinstance<py::array>(v)) {
@@ -60,7 +47,7 @@ engine::Coord<N> toCell(py::handle v, const std::string& what) {
                           " indices; the grid is " + std::to_string(N) + "-D");
   }
   engine::Coord<N> c;
-  for (int a = 0; a < N; ++a) c[a] = toIndex(items[static_cast<std::size_t>(a)], what);
+  for (int a = 0; a < N; ++a) c[a] = toInteger(items[static_cast<std::size_t>(a)], what);
   return c;
 }
 
@@ -128,28 +115,6 @@ std::vector<std::pair<engine::Coord<N>, double>> toSources(py::handle v, py::han
   const auto vals = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(given);
   for (std::size_t k = 0; k < out.size(); ++k) out[k].second = vals.data()[k];
   return out;
-}
-
-solvers::ParamSet toParams(py::handle v) {
-  solvers::ParamSet params;
-  if (v.is_none()) return params;
-  if (!py::isinstance<py::dict>(v)) {
-    throw InvalidArgument("params must be a dict of parameter names to values, got " + std::string(py::str(py::repr(v))));
-  }
-  for (const auto& [key, value] : py::reinterpret_borrow<py::dict>(v)) {
-    const std::string name = py::str(key);
-    if (py::isinstance<py::bool_>(value) || !(PyNumber_Check(value.ptr()) || py::isinstance<py::str>(value))) {
-      throw InvalidArgument("parameter " + name + " must be a number, got " + std::string(py::str(py::repr(value))));
-    }
-    // repr of a float is its shortest exact form; the registry parses and range-checks it.
-    params.set(name, py::isinstance<py::str>(value) ? std::string(py::str(value)) : std::string(py::repr(value)));
-  }
-  return params;
-}
-
-int toThreads(py::handle v) {
-  if (v.is_none()) return 0;
-  return solvers::checkThreads(toIndex(v, "threads"), "threads");
 }
 
 // One solver per grid type, made on first use: a planner's repeated solves reuse its scratch.
@@ -383,7 +348,7 @@ void bindSolve(py::module_& m) {
          const std::string& solver,
          long long order, py::object threads, py::object stopAt, py::object timeBudget, py::object arrivalLimit,
          py::object params, bool tiled, bool exactError) {
-        CachedSolvers cached(solver, toParams(params), order);
+        CachedSolvers cached(solver, toSolverParams(params), order);
         return solveAny(cached, speed,
                         {std::move(sources), std::move(sourceValues), std::move(spacing), std::move(origin), std::move(threads),
                          std::move(stopAt), std::move(timeBudget), std::move(arrivalLimit), tiled, exactError});
@@ -399,7 +364,7 @@ void bindSolve(py::module_& m) {
                             "time on one Solver; a second thread calling solve waits. Make one per thread to\n"
                             "solve concurrently.")
       .def(py::init([](const std::string& name, py::object params, long long order) {
-             return std::make_unique<CachedSolvers>(name, toParams(params), order);
+             return std::make_unique<CachedSolvers>(name, toSolverParams(params), order);
            }),
            py::arg("name") = "fmm", py::arg("params") = py::none(), py::kw_only(), py::arg("order") = 1,
            "Solver(name='fmm', params=None, *, order=1)\n\nA registered solver with its parameters (see eikon.solvers()).\n"
