@@ -508,6 +508,17 @@ def test_unreachable_region_is_masked():
     assert np.all(d.mask[outside]) and np.array_equal(d.mask, theirs.mask)
 
 
+@pytest.mark.parametrize("order", [1, 2])
+def test_nan_in_phi_is_an_obstacle(order):
+    phi, h = _ball(41, 2)
+    phi[5:8, 5:8] = np.nan
+    d = ek.distance(phi, dx=h, order=order)
+    assert isinstance(d, np.ma.MaskedArray) and np.count_nonzero(d.mask) == 9 and d.mask[5:8, 5:8].all()
+    as_masked = ek.distance(np.ma.MaskedArray(phi, np.isnan(phi)), dx=h, order=order)
+    np.testing.assert_array_equal(d, as_masked)
+    np.testing.assert_array_equal(d.mask, as_masked.mask)
+
+
 def test_plain_array_unless_some_cell_has_no_value():
     phi, h = _case("circle")
     assert type(ek.distance(np.ma.MaskedArray(phi), dx=h)) is np.ndarray

@@ -236,8 +236,8 @@ class _Front:
 
     Attributes
     ----------
-    pos, neg : numpy.ndarray of bool
-        phi > 0 and phi < 0, outside the obstacles.
+    neg : numpy.ndarray of bool
+        phi < 0 outside the obstacles (``pos``, phi > 0, is made when asked).
     open : numpy.ndarray of bool or None
         The cells a march may enter (not masked, not NaN); None: all.
     flat : numpy.ndarray of int64, (k,)
@@ -250,22 +250,36 @@ class _Front:
     """
 
     def __init__(self, phi, mask, spacing):
-        pos, neg, zero = phi > 0, phi < 0, phi == 0
+        # Full-grid passes are the cost here: each is counted (first order: <= 3 of phi).
+        self._phi, self._mask = phi, mask
+        self.neg = phi < 0
+        zero = phi == 0
         if mask is not None:
-            keep = ~mask
-            for part in (pos, neg, zero):
-                part &= keep
-        self.pos, self.neg = pos, neg
-        entered = np.count_nonzero(pos) + np.count_nonzero(neg) + np.count_nonzero(zero)
-        self.open = None if entered == phi.size else pos | neg | zero
+            self.neg &= ~mask
+            zero &= ~mask
+        # min propagates NaN: one read of phi, no array written.
+        nan = np.isnan(phi.min())
+        self.open = None
+        if mask is not None or nan:
+            self.open = ~mask if mask is not None else np.ones(phi.shape, dtype=bool)
+            if nan:
+                self.open &= ~np.isnan(phi)
         zeros = np.flatnonzero(zero)
         del zero
-        border, values = _interface(phi, mask, neg, spacing)
+        border, values = _interface(phi, mask, self.neg, spacing)
         if zeros.size == 0 and border.size == 0:
             raise InvalidArgument(_NO_ZERO_CONTOUR)
         self.flat = np.concatenate([zeros, border])
         self.values = np.concatenate([np.zeros(zeros.size), values])
         self.cells = np.stack(np.unravel_index(self.flat, phi.shape), axis=1)
+
+    @functools.cached_property
+    def pos(self):
+        """phi > 0 outside the obstacles (second order only needs it)."""
+        pos = self._phi > 0
+        if self._mask is not None:
+            pos &= ~self._mask
+        return pos
 
 
 def _interface(phi, mask, neg, spacing):
@@ -311,19 +325,19 @@ def _interface(phi, mask, neg, spacing):
 def _sign_change_cells(neg, mask):
     """Flat indices of the unmasked cells whose neighbour along some axis differs in phi < 0.
 
-    A superset of the interface (a zero or NaN neighbour also counts), at
-    three boolean passes per axis; _interface keeps the true crossings.
+    A superset of the interface (a zero or NaN neighbour also counts, and in
+    flat order the last cell of a row meets the first of the next);
+    _interface keeps the true crossings. One contiguous comparison per axis
+    on the flat array, then work on the few cells found only.
     """
-    out = np.zeros(neg.shape, dtype=bool)
+    flat = neg.ravel()
+    found = []
     for axis in range(neg.ndim):
-        lo = tuple(slice(None, -1) if a == axis else slice(None) for a in range(neg.ndim))
-        hi = tuple(slice(1, None) if a == axis else slice(None) for a in range(neg.ndim))
-        change = neg[lo] != neg[hi]
-        out[lo] |= change
-        out[hi] |= change
-    if mask is not None:
-        out &= ~mask
-    return np.flatnonzero(out)
+        stride = neg.strides[axis] // neg.itemsize
+        lo = np.flatnonzero(flat[:-stride] != flat[stride:])
+        found += [lo, lo + stride]
+    cells = np.unique(np.concatenate(found))
+    return cells if mask is None else cells[~mask.ravel()[cells]]
 
 
 def _speed_for(speed, region, shape):

@@ -159,7 +159,7 @@ names : list of str, optional
     For array demonstrations: the coordinate names (saved in model.json).
 grid : int or sequence of ints, optional
     Cells per axis; the demonstrations' box plus margin is fitted in it with
-    square cells. Default (neither grid nor cell_size): 250 per axis in 2-D,
+    square cells. Default (neither grid nor cell_size): 250 x 185 in 2-D,
     96 in 3-D, 32 in 4-D, as ``eikon learn``. The paper uses (250, 185) for LASA.
 cell_size : float, optional
     Or the cell size in world units (cells per axis follow from the box).

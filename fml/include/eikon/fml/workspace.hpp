@@ -28,12 +28,14 @@ struct WorkspaceSpec {
   std::optional<double> margin;
 };
 
-/// Cells per axis when neither cells nor a cell size is asked for: 250 per
-/// axis in 2-D, 96 in 3-D, 32 in 4-D.
+/// Cells per axis when neither cells nor a cell size is asked for: 250 x 185
+/// in 2-D (the paper's LASA grid, as `eikon learn --help` and `eikon.fml.learn`
+/// state), 96 per axis in 3-D, 32 in 4-D.
 template <int N>
 constexpr engine::Coord<N> defaultWorkspaceCells() {
   engine::Coord<N> c{};
   c.fill(N == 2 ? 250 : (N == 3 ? 96 : 32));
+  if constexpr (N == 2) c[1] = 185;
   return c;
 }
 
