@@ -9,6 +9,7 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <vector>
 #include <cmath>
 #include <random>
 #include <set>
@@ -48,6 +49,26 @@ TEST_CASE("Every FMM heap policy accepts cells in the same order and gives the s
       CHECK(identical);
     }
   }
+}
+
+TEST_CASE("The radix heap orders negative values below positive ones", "[solvers][fmm]") {
+  using Node = solvers::HeapNode;
+  solvers::RadixHeap<std::allocator<Node>> heap;
+  const std::vector<double> values{0.3, -1.0, -2.5, 0.0, -0.0, 7.0, -1e-300, 1e-300, -1e100};
+  std::vector<std::pair<double, engine::Index>> expected;
+  for (std::size_t k = 0; k < values.size(); ++k) {
+    heap.push(Node{values[k], static_cast<engine::Index>(k)});
+    expected.emplace_back(values[k] + 0.0, static_cast<engine::Index>(k));
+  }
+  std::sort(expected.begin(), expected.end());
+  for (const auto& [v, i] : expected) {
+    REQUIRE_FALSE(heap.empty());
+    const Node n = heap.top();
+    heap.pop();
+    CHECK(n.value + 0.0 == v);
+    CHECK(n.index == i);
+  }
+  CHECK(heap.empty());
 }
 
 TEST_CASE("The radix heap pops in (value, index) order, keys below its last minimum included", "[solvers][fmm]") {

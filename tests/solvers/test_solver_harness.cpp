@@ -229,6 +229,30 @@ TEST_CASE("Every solver keeps source values as given (Dirichlet data)", "[harnes
   }
 }
 
+TEST_CASE("Every solver orders negative source values below positive ones", "[harness]") {
+  // Source values may be negative (a signed band, a shifted level set): the
+  // arrival is min over sources of (value + distance) whatever their signs.
+  // fmm's radix heap once keyed on raw bit patterns, which order negatives in
+  // reverse: the -1 source was popped after the 0.3 one.
+  const GridGeometry<2> g({9, 9});
+  const DenseGrid<double, 2> speed(g, 1.0);
+  for (const auto& name : allSolvers()) {
+    DYNAMIC_SECTION(name) {
+      Problem<DenseGrid<double, 2>> p(speed);
+      p.addSource({2, 2}, -1.0).addSource({2, 3}, 0.3).addSource({8, 8}, -5.0);
+      const auto s = run<2>(name, p);
+      CHECK(s.arrival.at({2, 2}) == -1.0);
+      CHECK(s.arrival.at({2, 3}) == 0.3);
+      // Along an axis from a single source the upwind schemes are exact.
+      CHECK(s.arrival.at({2, 1}) == Approx(0.0).margin(1e-12));
+      CHECK(s.arrival.at({2, 0}) == Approx(1.0));
+      CHECK(s.arrival.at({0, 2}) == Approx(1.0));
+      CHECK(s.arrival.at({8, 7}) == Approx(-4.0));
+      CHECK(s.arrival.at({5, 8}) == Approx(-2.0));
+    }
+  }
+}
+
 TEST_CASE("Every solver goes around a wall through its gap", "[harness][obstacles]") {
   // A one-cell wall at column 50 over rows 0..79; the gap is rows 80..100.
   const GridGeometry<2> g({101, 101});

@@ -150,7 +150,7 @@ class FimSolver final : public EikonalSolver<GridT> {
         const double old = value(i);
         const double t = std::min(old, update(i));
         next[static_cast<std::size_t>(k)] = t;
-        converged[static_cast<std::size_t>(k)] = !(old - t > tol * t);
+        converged[static_cast<std::size_t>(k)] = !(old - t > tol * std::abs(t));  // |t|: source values may be negative
         ++done;
       }
       updates += done;
@@ -195,7 +195,7 @@ class FimSolver final : public EikonalSolver<GridT> {
         const Index j = candidates[k];
         const double t = candidateValue[k];
         const double old = value(j);
-        if (t < old && old - t > tol * t) {
+        if (t < old && old - t > tol * std::abs(t)) {
           arrival.set(j, static_cast<Value>(t));
           kept.push_back(j);
         } else {

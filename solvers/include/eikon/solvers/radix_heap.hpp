@@ -6,7 +6,7 @@
 /// problem", J. ACM 37(2), 1990. Fast marching extracts arrivals in increasing
 /// order and a cell's new arrival is never below the one just accepted, the
 /// setting radix heaps are made for. Keys are 128 bits: the bit pattern of the
-/// arrival (non-negative doubles order like their bit patterns) then the index,
+/// arrival made monotone (keyOf: negative values order too) then the index,
 /// so the pop order is the (arrival, index) order of HeapNodeCompare, the same
 /// as every other heap policy's. Bucket b > 0 holds keys whose highest bit
 /// differing from the last minimum is bit b - 1; a pop from an empty bucket 0
@@ -98,8 +98,14 @@ class RadixHeap {
   static constexpr int bucketCount = 129;
 
   static Key keyOf(const HeapNode& n) noexcept {
-    // + 0.0 turns -0.0 into +0.0, whose pattern orders below every positive value.
-    return Key{std::bit_cast<std::uint64_t>(n.value + 0.0), static_cast<std::uint64_t>(n.index)};
+    // + 0.0 turns -0.0 into +0.0. Patterns of non-negative doubles order like
+    // the values, those of negative ones in reverse: flipping every bit of a
+    // negative and the sign bit of the rest orders all of them (source values may
+    // be negative). Positive arrivals all get the top bit, which leaves the
+    // bucket of a key (its highest bit differing from the last minimum) as it was.
+    const std::uint64_t u = std::bit_cast<std::uint64_t>(n.value + 0.0);
+    const std::uint64_t ordered = (u >> 63) != 0 ? ~u : (u | (std::uint64_t{1} << 63));
+    return Key{ordered, static_cast<std::uint64_t>(n.index)};
   }
   static bool less(const Key& a, const Key& b) noexcept { return a.hi < b.hi || (a.hi == b.hi && a.lo < b.lo); }
 

@@ -47,6 +47,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <cmath>
 #include <atomic>
 #include <cstdint>
 #include <limits>
@@ -362,7 +363,7 @@ class SweepingSolver final : public EikonalSolver<GridT> {
       if (!(tNew < old)) return;
       cells.setValue(i, tNew);
       counters.reached += old == inf;
-      if (!(old - tNew > tol * tNew)) return;
+      if (!(old - tNew > tol * std::abs(tNew))) return;  // |t|: source values may be negative
       ++counters.changed;
       if constexpr (LockingT) unlockNeighbours(cells, i, c, span);
     }
