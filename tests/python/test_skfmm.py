@@ -627,11 +627,14 @@ def test_other_exact_solvers_give_the_first_order_solution(solver):
     assert _max_diff(other, reference) <= (0.0 if solver == "fmm-binary" else 1e-10)
 
 
+@pytest.mark.parametrize("narrow", [0.213, 1e-300])  # 1e-300: interface cells only, which keep their values
 @pytest.mark.parametrize("solver", ["fsm", "lsm"])
-def test_narrow_band_with_a_solver_that_cannot_stop_early(solver):
+def test_narrow_band_with_a_solver_that_cannot_stop_early(solver, narrow):
     phi, h = _case("circle")
-    reference = ek.distance(phi, dx=h, order=1, narrow=0.2)
-    assert _max_diff(ek.distance(phi, dx=h, order=1, narrow=0.2, solver=solver, threads=2), reference) <= 1e-10
+    reference = ek.distance(phi, dx=h, order=1, narrow=narrow)
+    ours = ek.distance(phi, dx=h, order=1, narrow=narrow, solver=solver, threads=2)
+    assert _max_diff(ours, reference) <= 1e-10
+    assert np.count_nonzero(~ours.mask) > 0
 
 
 def test_second_order_with_a_first_order_solver_is_refused():

@@ -415,3 +415,11 @@ def test_random_garbage_inputs_raise_python_exceptions_and_never_crash():
             eikon.solve(rng.uniform(-0.5, 2.0, size=shape), sources, **kwargs)
         except (ValueError, TypeError, MemoryError, OverflowError):
             pass  # each a clear Python exception; anything else (or a crash) fails the test
+
+
+@pytest.mark.parametrize("solver", SOLVERS)
+def test_negative_source_values_order_below_positive_ones(solver):
+    # fmm once popped a -1 source after a 0.3 one (its heap keyed on raw bit patterns).
+    T, _ = eikon.solve(np.ones((5, 5)), {(2, 2): -1.0, (2, 3): 0.3}, solver=solver)
+    assert T[2, 2] == -1.0 and T[2, 3] == 0.3
+    assert T[2, 1] == pytest.approx(0.0, abs=1e-12) and T[0, 2] == pytest.approx(1.0)

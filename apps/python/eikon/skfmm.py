@@ -361,7 +361,7 @@ def _march_once(speed, cells, values, options):
     -------
     (T, complete) : unsigned arrival (inf where none), and whether every cell has one
     """
-    T, report = _solve(speed, cells, values, options, 0.0)
+    T, report = _solve(speed, cells, values, options)
     return T, report["accepted"] == T.size
 
 
@@ -371,9 +371,8 @@ def _march_sides(front, speed, values, options, across):
     scikit-fmm's second-order stencil reads signed values two cells away, so
     a cell next to the interface extrapolates across it, (4 T1 - T2) / 3
     with T2 < 0. Each side is solved with the other side closed but for its
-    frozen cells, kept as sources of value -|v|. The side's values are
-    shifted by the largest such |v|, since eikon's fmm heap orders
-    non-negative arrivals only.
+    frozen cells, kept as sources of value -|v| (Dirichlet data of either
+    sign: every solver orders negative arrivals below positive ones).
 
     Parameters
     ----------
@@ -390,8 +389,7 @@ def _march_sides(front, speed, values, options, across):
     # phi == 0 cells (value 0) belong to both sides.
     for side, own in ((front.pos, front.values >= 0), (front.neg, front.values <= 0)):
         seen = ~own if across is None else ~own & across
-        shift = float(values.max(initial=0.0, where=seen))
-        seeds = np.where(own, shift + values, shift - values)
+        seeds = np.where(own, values, -values)
         cells, flat = front.cells, front.flat
         if across is not None:
             seen |= own
@@ -400,8 +398,7 @@ def _march_sides(front, speed, values, options, across):
         region.ravel()[flat] = True
         if front.open is not None:
             region &= front.open
-        part, _ = _solve(_speed_for(speed, region, region.shape), cells, seeds, options, shift)
-        part -= shift
+        part, _ = _solve(_speed_for(speed, region, region.shape), cells, seeds, options)
         if T is None:
             T = part
         else:
@@ -439,8 +436,8 @@ def _readable_across(front, values):
     return readable
 
 
-def _solve(speed, cells, values, options, shift):
-    """One eikon.solve with the frozen cells as Dirichlet sources, their values shifted by shift.
+def _solve(speed, cells, values, options):
+    """One eikon.solve with the frozen cells as Dirichlet sources.
 
     The narrow band is eikon's arrival limit where the solver can stop
     early; otherwise the converged values beyond it are dropped afterwards
@@ -450,9 +447,9 @@ def _solve(speed, cells, values, options, shift):
     early = limit is not None and _stops_early(options["solver"])
     T, report = solve(speed, cells, source_values=values, spacing=options["spacing"], solver=options["solver"],
                       order=options["order"], threads=options["threads"],
-                      arrival_limit=limit + shift if early else None)
+                      arrival_limit=limit if early else None)
     if limit is not None and not early:
-        beyond = T > limit + shift
+        beyond = T > limit
         beyond.ravel()[np.ravel_multi_index(cells.T, T.shape)] = False  # frozen cells keep theirs
         T[beyond] = np.inf
         report["accepted"] -= int(np.count_nonzero(beyond))
