@@ -184,8 +184,22 @@ double FmlModel<N, GridT>::obstacleDistance() const {
 
 template <int N, class GridT>
 void FmlModel<N, GridT>::setObstacles(std::optional<Mask> obstacles) {
+  // All or nothing: a goal inside the new obstacles, a bad mask or a cancelled
+  // solve leaves the model as it was (update() writes F before it can fail).
+  std::optional<Mask> previous = std::move(obstacles_);
+  Grid velocity = velocity_;
+  Grid arrival = arrival_;
+  const LearnReport report = report_;
   obstacles_ = std::move(obstacles);
-  update();
+  try {
+    update();
+  } catch (...) {
+    obstacles_ = std::move(previous);
+    velocity_ = std::move(velocity);
+    arrival_ = std::move(arrival);
+    report_ = report;
+    throw;
+  }
 }
 
 template <int N, class GridT>

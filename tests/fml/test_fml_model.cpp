@@ -232,6 +232,15 @@ TEST_CASE("fml: an added obstacle updates F and T, and reproductions go around i
   // Removing it restores the original field exactly.
   model.setObstacles(std::nullopt);
   REQUIRE(model.reproduce(experience.demonstrations()[0].points.front()).path == before.path);
+
+  // Obstacles over the goal are refused, and the model stays as it was.
+  engine::DenseGrid<std::uint8_t, 2> overGoal(g, 0);
+  overGoal.at(model.goalCell()) = 1;
+  const auto velocity = model.velocity();
+  REQUIRE_THROWS_WITH(model.setObstacles(overGoal), Catch::Matchers::Contains("lies in an obstacle"));
+  CHECK_FALSE(model.obstacles());
+  CHECK(std::equal(velocity.values().begin(), velocity.values().end(), model.velocity().values().begin()));
+  CHECK(model.reproduce(experience.demonstrations()[0].points.front()).path == before.path);
 }
 
 TEST_CASE("fml: starts that cannot reach the goal get a status, bad input an error", "[fml][model]") {

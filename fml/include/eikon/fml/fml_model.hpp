@@ -155,7 +155,8 @@ class FmlModel {
                              const LearnOptions& options, std::optional<Mask> obstacles = std::nullopt);
 
   /// @brief Replaces the obstacles (nullopt: none) and updates F and T; the
-  /// demonstrations are not needed again.
+  /// demonstrations are not needed again. All or nothing: when it throws, the
+  /// model is as it was (it holds a copy of F and T meanwhile).
   /// @throw eikon::InvalidArgument if the mask's geometry differs or the goal
   ///        falls in an obstacle.
   void setObstacles(std::optional<Mask> obstacles);
