@@ -293,7 +293,7 @@ solver : str
 order : int
     1 or, for solvers that offer it (fmm, fmm-binary), 2.
 threads : int, optional
-    Threads for the parallel solvers, 1 to 256; None: OpenMP's default.
+    Threads for the parallel solvers, 0 to 256; None or 0: OpenMP's default.
 stop_at : index tuple or list of them, optional
     Stop once every one of these cells has its final value.
 time_budget : float, optional
