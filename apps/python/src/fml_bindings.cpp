@@ -71,7 +71,7 @@ py::tuple evaluateShapes(py::handle files, py::handle grid, py::handle aoi, py::
                          const std::string& firstWave, py::handle reps, py::handle lattice, py::handle resampled) {
   std::vector<std::string> paths;
   if (isPath(files) || !py::isinstance<py::sequence>(files)) {
-    throw InvalidArgument("files must be a list of paths, got " + std::string(py::str(py::repr(files))));
+    throw InvalidArgument("files must be a list of paths, got " + reprText(files));
   }
   for (const py::handle f : files) paths.push_back(toPath(f, "shape file"));
   if (paths.empty()) throw InvalidArgument("no LASA shape file given");

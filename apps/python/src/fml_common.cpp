@@ -16,7 +16,6 @@ namespace fs = std::filesystem;
 // The observer of the current Python call on this thread (none outside one).
 thread_local solvers::SolveObserver* currentObserver = nullptr;
 
-std::string reprOf(py::handle v) { return std::string(py::str(py::repr(v))); }
 
 std::string typeName(py::handle v) { return std::string(py::str(py::type::handle_of(v).attr("__name__"))); }
 
@@ -104,9 +103,9 @@ CallObserver::Scope::~Scope() { currentObserver = previous_; }
 bool isPath(py::handle v) { return py::isinstance<py::str>(v) || py::hasattr(v, "__fspath__"); }
 
 std::string toPath(py::handle v, const std::string& what) {
-  if (!isPath(v)) throw InvalidArgument(what + " must be a path (str or os.PathLike), got " + reprOf(v));
+  if (!isPath(v)) throw InvalidArgument(what + " must be a path (str or os.PathLike), got " + reprText(v));
   const py::object p = py::module_::import("os").attr("fspath")(v);
-  if (!py::isinstance<py::str>(p)) throw InvalidArgument(what + " must be a text path, got " + reprOf(p));
+  if (!py::isinstance<py::str>(p)) throw InvalidArgument(what + " must be a text path, got " + reprText(p));
   return p.cast<std::string>();
 }
 
@@ -121,7 +120,7 @@ std::optional<std::vector<std::int64_t>> toGridCells(py::handle v, int dims) {
     return std::vector<std::int64_t>(static_cast<std::size_t>(dims), toInteger(v, "grid"));
   }
   if (!py::isinstance<py::sequence>(v) && !py::isinstance<py::array>(v)) {
-    throw InvalidArgument("grid must be cells per axis (an int or a sequence of ints), got " + reprOf(v));
+    throw InvalidArgument("grid must be cells per axis (an int or a sequence of ints), got " + reprText(v));
   }
   std::vector<std::int64_t> cells;
   for (const py::handle c : v) cells.push_back(toInteger(c, "grid"));
@@ -130,7 +129,7 @@ std::optional<std::vector<std::int64_t>> toGridCells(py::handle v, int dims) {
 
 std::vector<double> toCoordinates(py::handle v, const std::string& what) {
   if (isStringLike(v) || (!py::isinstance<py::sequence>(v) && !py::isinstance<py::array>(v))) {
-    throw InvalidArgument(what + " must be a point (a sequence of numbers), got " + reprOf(v));
+    throw InvalidArgument(what + " must be a point (a sequence of numbers), got " + reprText(v));
   }
   if (py::isinstance<py::array>(v) && py::reinterpret_borrow<py::array>(v).ndim() != 1) {
     throw InvalidArgument(what + " must be a point (a 1-D array), got an array of shape " +
@@ -144,7 +143,7 @@ std::vector<double> toCoordinates(py::handle v, const std::string& what) {
 std::vector<double> toPointRows(py::handle v, int n, const std::string& what) {
   const std::string form = "a (k, " + std::to_string(n) + ") array or a list of points";
   if (isStringLike(v) || (!py::isinstance<py::sequence>(v) && !py::isinstance<py::array>(v))) {
-    throw InvalidArgument(what + " must be " + form + ", got " + reprOf(v));
+    throw InvalidArgument(what + " must be " + form + ", got " + reprText(v));
   }
   std::vector<double> flat;
   if (py::isinstance<py::array>(v)) {
@@ -202,7 +201,7 @@ fml_io::DemoSet toDemoSet(py::handle demos, py::handle times, py::handle names) 
   }
   if (!times.is_none()) {
     if (!py::isinstance<py::sequence>(times) || isStringLike(times)) {
-      throw InvalidArgument("times must be a list with a 1-D array (or None) per demonstration, got " + reprOf(times));
+      throw InvalidArgument("times must be a list with a 1-D array (or None) per demonstration, got " + reprText(times));
     }
     if (py::len(times) != items.size()) {
       throw InvalidArgument("times has " + std::to_string(py::len(times)) + " entries; there are " +
@@ -217,10 +216,10 @@ fml_io::DemoSet toDemoSet(py::handle demos, py::handle times, py::handle names) 
   if (!names.is_none()) {
     if (!py::isinstance<py::sequence>(names) || isStringLike(names)) {
       throw InvalidArgument("names must be a list of " + std::to_string(set.dims) + " coordinate names, got " +
-                            reprOf(names));
+                            reprText(names));
     }
     for (const py::handle n : names) {
-      if (!py::isinstance<py::str>(n)) throw InvalidArgument("names must hold strings, got " + reprOf(n));
+      if (!py::isinstance<py::str>(n)) throw InvalidArgument("names must hold strings, got " + reprText(n));
       set.names.push_back(n.cast<std::string>());
     }
     if (set.names.size() != static_cast<std::size_t>(set.dims)) {
@@ -356,11 +355,11 @@ namespace {
 template <int N>
 engine::Coord<N> toCellIndex(py::handle v, const std::string& what) {
   if (isStringLike(v) || (!py::isinstance<py::sequence>(v) && !py::isinstance<py::array>(v))) {
-    throw InvalidArgument(what + " must be a cell index (a tuple of " + std::to_string(N) + " ints), got " + reprOf(v));
+    throw InvalidArgument(what + " must be a cell index (a tuple of " + std::to_string(N) + " ints), got " + reprText(v));
   }
   const py::list items = py::module_::import("builtins").attr("list")(v);
   if (items.size() != static_cast<std::size_t>(N)) {
-    throw InvalidArgument(what + " " + reprOf(v) + " has " + std::to_string(items.size()) + " indices; the grid is " +
+    throw InvalidArgument(what + " " + reprText(v) + " has " + std::to_string(items.size()) + " indices; the grid is " +
                           std::to_string(N) + "-D");
   }
   engine::Coord<N> c;

@@ -147,7 +147,7 @@ class ModelImpl final : public PyModel {
   py::list reproduceMany(py::handle starts, py::handle dt) const override {
     if (!py::isinstance<py::sequence>(starts) && !py::isinstance<py::array>(starts)) {
       throw InvalidArgument("starts must be a (k, " + std::to_string(N) + ") array or a list of points, got " +
-                            std::string(py::str(py::repr(starts))));
+                            reprText(starts));
     }
     fml::checkStartCount(py::len(starts), "reproduce_many");
     const std::vector<engine::WorldPoint<N>> points = toWorldPoints<N>(starts, "starts");

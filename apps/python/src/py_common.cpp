@@ -113,18 +113,18 @@ std::string reprText(py::handle v) { return std::string(py::str(py::repr(v))); }
 
 double toDouble(py::handle v, const std::string& what) {
   if (py::isinstance<py::bool_>(v) || !(PyFloat_Check(v.ptr()) || PyLong_Check(v.ptr()) || PyNumber_Check(v.ptr()))) {
-    throw InvalidArgument(what + " must be a number, got " + std::string(py::str(py::repr(v))));
+    throw InvalidArgument(what + " must be a number, got " + reprText(v));
   }
   try {
     return py::float_(py::reinterpret_borrow<py::object>(v)).cast<double>();
   } catch (const py::error_already_set&) {
-    throw InvalidArgument(what + " must be a number, got " + std::string(py::str(py::repr(v))));
+    throw InvalidArgument(what + " must be a number, got " + reprText(v));
   }
 }
 
 Float64Array::Float64Array(py::handle v, const std::string& what) {
   if (py::isinstance<py::module_>(v) || v.is_none()) {
-    throw InvalidArgument(what + " must be a NumPy array, got " + std::string(py::str(py::repr(v))));
+    throw InvalidArgument(what + " must be a NumPy array, got " + reprText(v));
   }
   const py::module_ np = py::module_::import("numpy");
   if (np.attr("ma").attr("isMaskedArray")(v).cast<bool>()) {

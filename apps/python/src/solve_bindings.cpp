@@ -39,11 +39,11 @@ template <int N>
 engine::Coord<N> toCell(py::handle v, const std::string& what) {
   if (!py::isinstance<py::sequence>(v) && !py::isinstance<py::array>(v)) {
     throw InvalidArgument(what + " must be an index tuple of " + std::to_string(N) + " integers, got " +
-                          std::string(py::str(py::repr(v))));
+                          reprText(v));
   }
   const py::list items = py::module_::import("builtins").attr("list")(v);
   if (items.size() != static_cast<std::size_t>(N)) {
-    throw InvalidArgument(what + " " + std::string(py::str(py::repr(v))) + " has " + std::to_string(items.size()) +
+    throw InvalidArgument(what + " " + reprText(v) + " has " + std::to_string(items.size()) +
                           " indices; the grid is " + std::to_string(N) + "-D");
   }
   engine::Coord<N> c;
@@ -79,7 +79,7 @@ std::vector<engine::Coord<N>> toCells(py::handle v, const std::string& what) {
   }
   if (!py::isinstance<py::sequence>(v) || py::isinstance<py::str>(v)) {
     throw InvalidArgument(what + " must be an index tuple, a list of them or a (k, " + std::to_string(N) +
-                          ") array, got " + std::string(py::str(py::repr(v))));
+                          ") array, got " + reprText(v));
   }
   const py::sequence seq = py::reinterpret_borrow<py::sequence>(v);
   if (seq.size() > 0 && !py::isinstance<py::sequence>(seq[0]) && !py::isinstance<py::array>(seq[0])) {
