@@ -17,6 +17,7 @@ add_executable(eikon_tests
   solvers/test_observer.cpp
   solvers/test_fmm.cpp
   solvers/test_solver_harness.cpp
+  solvers/test_periodic.cpp
   solvers/test_solver_params.cpp
   solvers/test_metric_stencil.cpp
   solvers/test_metric_decomposition_4d.cpp
@@ -61,6 +62,7 @@ if(EIKON_SANITIZE MATCHES "thread")
     solvers/test_sweeping.cpp
     solvers/test_split_ufmm.cpp
     solvers/test_solver_harness.cpp
+    solvers/test_periodic.cpp
     solvers/test_tiled_solvers.cpp
     solvers/test_metric_solvers.cpp
     engine/test_tiled_grid.cpp

@@ -221,7 +221,7 @@ BenchConfig expandConfig(BenchConfig config) {
   for (const auto& s : config.scenarios) {
     if (solversFor(config, s).empty()) {
       throw InvalidArgument("scenario '" + s + "' has a Riemannian metric, which none of the solvers given solves; "
-                            "solvers for a Riemannian metric: " + solvers::riemannianSolverNames());
+                            "solvers for a Riemannian metric: " + solvers::solverNamesWith(&solvers::SolverTraits::riemannian));
     }
   }
   for (const auto n : config.sizes) {

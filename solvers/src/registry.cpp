@@ -35,10 +35,10 @@ Registry::Entry Registry::find(std::string_view name) const {
                         (known.empty() ? "(none)" : known));
 }
 
-std::string riemannianSolverNames() {
+std::string solverNamesWith(bool SolverTraits::*trait) {
   std::string out;
   for (const SolverInfo& info : Registry::global().list()) {
-    if (info.traits.riemannian) out.append(out.empty() ? "" : ", ").append(info.name);
+    if (info.traits.*trait) out.append(out.empty() ? "" : ", ").append(info.name);
   }
   return out.empty() ? "(none)" : out;
 }

@@ -7,11 +7,16 @@
 #include "eikon/error.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <string>
 
 namespace eikon::engine {
+
+/// Per axis, whether it is periodic.
+template <int N>
+using Periodicity = std::array<bool, N>;
 
 /// @brief Cells per axis, spacing per axis and the world position of cell 0.
 ///
@@ -19,6 +24,13 @@ namespace eikon::engine {
 /// geometry owns no values: every field on the grid (speed, arrival, per-cell
 /// state) is a separate array sharing one geometry, and both dense and tiled
 /// layouts are built on it.
+///
+/// An axis may be periodic (a joint angle, a torus): its last cell's face
+/// neighbour across the border is its first, and the other way. Distances
+/// then wrap: the face stencil, every solver that declares the `periodic`
+/// trait and the wave's paths go the short way round. A periodic axis needs
+/// at least minPeriodicExtent cells, so that a cell's two neighbours on it,
+/// and the second-order cells beyond them, are other cells.
 ///
 /// @tparam N number of dimensions, 2 to 4.
 template <int N>
@@ -34,14 +46,22 @@ class GridGeometry {
   ///        coordinate within ±maxCoordinate.
   /// @throw eikon::InvalidArgument on an extent below 1, a spacing or origin
   ///        out of range, or a cell count that overflows a 64-bit index.
+  /// @param periodic per axis, whether it wraps around (default: none).
+  /// @throw eikon::InvalidArgument also on a periodic axis with fewer than
+  ///        minPeriodicExtent cells.
   explicit GridGeometry(const Coord<N>& shape, const std::array<double, N>& spacing = unitSpacing(),
-                        const WorldPoint<N>& origin = WorldPoint<N>::Zero())
-      : shape_(shape), spacing_(spacing), origin_(origin) {
+                        const WorldPoint<N>& origin = WorldPoint<N>::Zero(), const Periodicity<N>& periodic = {})
+      : shape_(shape), spacing_(spacing), origin_(origin), periodic_(periodic) {
     cellCount_ = 1;
     for (int a = 0; a < N; ++a) {
       if (shape_[a] < 1) {
         throw InvalidArgument("grid extent along axis " + std::to_string(a) + " is " +
                               std::to_string(shape_[a]) + "; every axis needs at least 1 cell");
+      }
+      if (periodic_[a] && shape_[a] < minPeriodicExtent) {
+        throw InvalidArgument("grid extent along periodic axis " + std::to_string(a) + " is " +
+                              std::to_string(shape_[a]) + "; a periodic axis needs at least " +
+                              std::to_string(minPeriodicExtent) + " cells");
       }
       if (!isSpacing(spacing_[a])) requireSpacing(spacing_[a], "grid spacing along axis " + std::to_string(a));
       if (!isCoordinate(origin_[a])) requireCoordinate(origin_[a], "grid origin along axis " + std::to_string(a));
@@ -59,8 +79,35 @@ class GridGeometry {
     return h;
   }
 
+  /// The fewest cells a periodic axis may have.
+  static constexpr std::int64_t minPeriodicExtent = 3;
+
   const Coord<N>& shape() const { return shape_; }
   std::int64_t extent(int axis) const { return shape_[axis]; }
+  /// Whether @p axis wraps around.
+  bool periodic(int axis) const { return periodic_[axis]; }
+  const Periodicity<N>& periodicity() const { return periodic_; }
+  bool anyPeriodic() const { return std::find(periodic_.begin(), periodic_.end(), true) != periodic_.end(); }
+  /// The same geometry with @p periodic axes.
+  /// @throw eikon::InvalidArgument as the constructor.
+  GridGeometry withPeriodicity(const Periodicity<N>& periodic) const {
+    return GridGeometry(shape_, spacing_, origin_, periodic);
+  }
+
+  /// Brings @p cell's coordinates on periodic axes into [0, extent) (any
+  /// offset, wrapped as often as it takes) and says whether the result lies
+  /// in the grid: false when a non-periodic coordinate is outside.
+  bool wrap(Coord<N>& cell) const {
+    for (int a = 0; a < N; ++a) {
+      if (periodic_[a]) {
+        cell[a] %= shape_[a];
+        if (cell[a] < 0) cell[a] += shape_[a];
+      } else if (cell[a] < 0 || cell[a] >= shape_[a]) {
+        return false;
+      }
+    }
+    return true;
+  }
   const std::array<double, N>& spacing() const { return spacing_; }
   const WorldPoint<N>& origin() const { return origin_; }
   std::int64_t cellCount() const { return cellCount_; }
@@ -102,14 +149,26 @@ class GridGeometry {
   }
 
   friend bool operator==(const GridGeometry& x, const GridGeometry& y) {
-    return x.shape_ == y.shape_ && x.spacing_ == y.spacing_ && x.origin_ == y.origin_;
+    return x.shape_ == y.shape_ && x.spacing_ == y.spacing_ && x.origin_ == y.origin_ && x.periodic_ == y.periodic_;
   }
 
  private:
   Coord<N> shape_;
   std::array<double, N> spacing_;
   WorldPoint<N> origin_;
+  Periodicity<N> periodic_{};
   std::int64_t cellCount_ = 0;
 };
+
+/// The shape as shapeString prints it, and the periodic axes if any: "64x64 (periodic axes 0, 1)".
+template <int N>
+std::string geometryString(const GridGeometry<N>& g) {
+  std::string out = shapeString<N>(g.shape());
+  std::string axes;
+  for (int a = 0; a < N; ++a) {
+    if (g.periodic(a)) axes += (axes.empty() ? "" : ", ") + std::to_string(a);
+  }
+  return axes.empty() ? out : out + " (periodic axes " + axes + ")";
+}
 
 }  // namespace eikon::engine

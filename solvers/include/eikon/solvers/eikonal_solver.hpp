@@ -114,7 +114,8 @@ class EikonalSolver {
   ///        obstacles, a mismatched or aliased arrival grid (validateProblem), a
   ///        thread count outside [0, maxThreads], stop conditions a solver without
   ///        `earlyStop` cannot honour, a metric given to a solver without
-  ///        `riemannian` (naming those with it), or a metric outside the
+  ///        `riemannian` (naming those with it), a grid with a periodic axis
+  ///        given to a solver without `periodic` (naming those with it), or a metric outside the
   ///        supported range (metricDefect, naming the cell).
   SolveReport solve(const Problem<GridT>& problem, GridT& arrival, const SolveOptions& options = {}) {
     SolveContext context{{}, std::chrono::steady_clock::now(), 1, options.observer};
@@ -123,7 +124,12 @@ class EikonalSolver {
     if (problem.metric() != nullptr && !traits().riemannian) {
       throw InvalidArgument("solver '" + std::string(name()) +
                             "' solves isotropic problems only; solvers for a Riemannian metric: " +
-                            riemannianSolverNames());
+                            solverNamesWith(&SolverTraits::riemannian));
+    }
+    if (problem.speed().layout().geometry().anyPeriodic() && !traits().periodic) {
+      throw InvalidArgument("solver '" + std::string(name()) +
+                            "' does not wrap around periodic axes; solvers that do: " +
+                            solverNamesWith(&SolverTraits::periodic));
     }
     if (traits().parallel) context.threads = options.threads > 0 ? options.threads : omp_get_max_threads();
     context.stats = validateProblem(problem, arrival, context.threads);

@@ -59,7 +59,7 @@ struct FimKind {
     // Scratch: a flag byte a cell and the active list, which peaks near 9 B a cell in 4-D.
     return {"fim", "fast iterative method (Jeong, Whitaker 2008), Jacobi updates of an active list",
             SolverTraits{.parallel = true, .exact = true, .order = 1, .earlyStop = false, .riemannian = true,
-                         .scratchBytesPerCell = 16},
+                         .periodic = true, .scratchBytesPerCell = 16},
             {toleranceSpec()}};
   }
 };

@@ -101,7 +101,7 @@ struct FmmKind {
     // Scratch: the padded cells (16 B), handles or lazy duplicates, the queue.
     return {HeapPolicyT::solverName, std::string("fast marching (Sethian 1996), ") + HeapPolicyT::queue,
             SolverTraits{.parallel = false, .exact = true, .order = 2, .earlyStop = true, .riemannian = true,
-                         .scratchBytesPerCell = 40},
+                         .periodic = true, .scratchBytesPerCell = 40},
             {orderSpec()}};
   }
 };

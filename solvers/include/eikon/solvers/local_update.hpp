@@ -17,6 +17,7 @@
 /// dimension at a time.
 
 #include "eikon/engine/coord.hpp"
+#include "eikon/engine/stencil.hpp"
 #include "eikon/solvers/metric_stencil.hpp"
 
 #include <algorithm>
@@ -181,18 +182,20 @@ class LayoutUpwindAccess {
   double rhs() const { return rhs_; }
   double invH2(int a) const { return invH2_[a]; }
   bool known(int a, int side, int steps) const {
-    const std::int64_t c = cell_[a] + steps * side;
-    return c >= 0 && c < layout_.shape()[a] && known_(at(a, side, steps));
+    engine::Index j = 0;
+    return at(a, side, steps, j) && known_(j);
   }
-  double value(int a, int side, int steps) const { return static_cast<double>(value_(at(a, side, steps))); }
+  double value(int a, int side, int steps) const {
+    engine::Index j = 0;
+    at(a, side, steps, j);
+    return static_cast<double>(value_(j));
+  }
 
  private:
-  engine::Index at(int a, int side, int steps) const {
-    const engine::Index j = layout_.step(index_, cell_, a, side);
-    if (steps == 1) return j;
-    engine::Coord<dims> mid = cell_;
-    mid[a] += side;
-    return layout_.step(j, mid, a, side);
+  // The neighbour's index; false outside the grid (periodic axes wrap: engine::axisNeighbour).
+  bool at(int a, int side, int steps, engine::Index& j) const {
+    engine::Coord<dims> nb;
+    return engine::axisNeighbour(layout_, index_, cell_, a, side, steps, j, nb);
   }
 
   const LayoutT& layout_;

@@ -173,6 +173,11 @@ class GenericMarch {
 /// arrival is +inf, Narrow once finite); negative codes once it never will
 /// be (frozen and source cells no longer need their speed; border and
 /// obstacle cells never had one).
+///
+/// Periodic axes: the ring is two cells wide there, and its cells say
+/// `wrapCode`; a step that lands on one goes on by one period, to the cell on
+/// the other side. The test costs one comparison on a value already loaded,
+/// and only where a step did not find a frozen or open cell.
 template <class GridT>
 class PaddedMarch {
  public:
@@ -185,8 +190,10 @@ class PaddedMarch {
     shape_ = speed.layout().shape();
     std::int64_t total = 1;
     for (int a = n - 1; a >= 0; --a) {
+      ring_[a] = speed.geometry().periodic(a) ? 2 : 1;
       stride_[a] = total;
-      total *= shape_[a] + 2;
+      period_[a] = shape_[a] * total;
+      total *= shape_[a] + 2 * ring_[a];
     }
     invH2_ = inverseSquaredSpacing(speed.layout());
     cells_.assign(static_cast<std::size_t>(total), Cell{inf, borderCode});
@@ -199,6 +206,7 @@ class PaddedMarch {
         if (fx > 0.0) cells[padded + x].rhs = 1.0 / (fx * fx);
       }
     });
+    markWrapRing();
   }
 
   Key keyOf(engine::Index index) const {
@@ -208,10 +216,10 @@ class PaddedMarch {
     for (int a = 0; a < n - 1; ++a) {
       const std::int64_t c = index / plainStride;
       index -= c * plainStride;
-      k += (c + 1) * stride_[a];
+      k += (c + ring_[a]) * stride_[a];
       plainStride /= shape_[a + 1];
     }
-    return k + index + 1;
+    return k + index + ring_[n - 1];
   }
 
   CellState state(Key k) const {
@@ -246,9 +254,9 @@ class PaddedMarch {
   void forEachOpenNeighbour(Key k, FnT&& fn) const {
     const Cell* c = cells_.data();
     for (int a = 0; a < n; ++a) {
-      const Key lo = k - stride_[a];
+      const Key lo = wrapped(k - stride_[a], a, -1);
       if (c[lo].rhs > 0.0) fn(lo);
-      const Key hi = k + stride_[a];
+      const Key hi = wrapped(k + stride_[a], a, +1);
       if (c[hi].rhs > 0.0) fn(hi);
     }
   }
@@ -256,15 +264,15 @@ class PaddedMarch {
   template <class FnT>
   void forEachNeighbour(Key k, FnT&& fn) const {
     for (int a = 0; a < n; ++a) {
-      fn(k - stride_[a]);
-      fn(k + stride_[a]);
+      fn(wrapped(k - stride_[a], a, -1));
+      fn(wrapped(k + stride_[a], a, +1));
     }
   }
   /// Whether forEachOpenNeighbour would pass @p nb.
   bool open(Neighbour nb) const { return cells_[static_cast<std::size_t>(nb)].rhs > 0.0; }
   /// The first key of the cells at coordinate @p c0 (0 ≤ c0 ≤ extent) on the
   /// first axis: keys are ordered by that coordinate first.
-  Key outerKey(std::int64_t c0) const { return (c0 + 1) * stride_[0]; }
+  Key outerKey(std::int64_t c0) const { return (c0 + ring_[0]) * stride_[0]; }
   static Key neighbourKey(Neighbour nb) { return nb; }
   /// A hint that @p k will be accepted soon: fetches the lines of its face
   /// neighbours, which its acceptance updates. In 4-D these are far apart and
@@ -281,7 +289,9 @@ class PaddedMarch {
   std::size_t keyCount() const { return cells_.size(); }
 
   /// The upwind update at @p j from its frozen neighbours (upwindGather).
-  double update(Key j, int order) const { return upwindGather(Upwind{cells_.data(), j, stride_, invH2_}, order); }
+  double update(Key j, int order) const {
+    return upwindGather(Upwind{cells_.data(), j, stride_, period_, invH2_}, order);
+  }
 
   /// Copies the working values back; with @p clearQueued, queued cells become +inf.
   template <class ForEachQueuedT>
@@ -304,6 +314,7 @@ class PaddedMarch {
   static constexpr double frozenCode = -1.0;
   static constexpr double fixedCode = -2.0;
   static constexpr double borderCode = -inf;
+  static constexpr double wrapCode = -3.0;  // a ring cell on a periodic axis: step on by one period
   /// What state() reports for border and obstacle cells: none of the solvers' states.
   static constexpr CellState borderState = static_cast<CellState>(4);
 
@@ -320,12 +331,46 @@ class PaddedMarch {
     const Cell* c;
     Key j;
     const std::array<std::int64_t, n>& stride;
+    const std::array<std::int64_t, n>& period;
     const std::array<double, n>& h2;
     double rhs() const { return c[j].rhs; }
     double invH2(int a) const { return h2[a]; }
-    bool known(int a, int side, int steps) const { return c[j + steps * side * stride[a]].rhs == frozenCode; }
-    double value(int a, int side, int steps) const { return c[j + steps * side * stride[a]].t; }
+    bool known(int a, int side, int steps) const {
+      const Key k = j + steps * side * stride[a];
+      const double code = c[k].rhs;
+      if (code == frozenCode) return true;
+      return code == wrapCode && c[k - side * period[a]].rhs == frozenCode;
+    }
+    double value(int a, int side, int steps) const {
+      const Key k = j + steps * side * stride[a];
+      return c[k].rhs == wrapCode ? c[k - side * period[a]].t : c[k].t;
+    }
   };
+
+  // The key a step from a grid cell lands on: a wrap cell leads one period on.
+  Key wrapped(Key k, int a, int side) const {
+    return cells_[static_cast<std::size_t>(k)].rhs == wrapCode ? k - side * period_[a] : k;
+  }
+
+  // The ring cells of periodic axes: those a step (or two) from a grid cell along that axis.
+  void markWrapRing() {
+    for (int a = 0; a < n; ++a) {
+      if (ring_[a] == 1) continue;
+      engine::Coord<n> c{};
+      while (true) {  // every grid cell with c[a] == 0: its ring cells at -1, -2 and extent, extent + 1
+        Key k = 0;
+        for (int b = 0; b < n; ++b) k += (c[b] + ring_[b]) * stride_[b];
+        for (const std::int64_t off : {-1, -2}) cells_[static_cast<std::size_t>(k + off * stride_[a])].rhs = wrapCode;
+        for (const std::int64_t off : {0, 1}) cells_[static_cast<std::size_t>(k + period_[a] + off * stride_[a])].rhs = wrapCode;
+        int b = n - 1;
+        while (b >= 0 && (b == a || ++c[b] == shape_[b])) {
+          if (b != a) c[b] = 0;
+          --b;
+        }
+        if (b < 0) break;
+      }
+    }
+  }
 
   // fn(first plain index, first padded index, length) for every row along the last axis.
   template <class FnT>
@@ -334,8 +379,8 @@ class PaddedMarch {
     const std::int64_t length = shape_[n - 1];
     std::int64_t plain = 0;
     while (true) {
-      std::int64_t padded = 1;
-      for (int a = 0; a < n - 1; ++a) padded += (c[a] + 1) * stride_[a];
+      std::int64_t padded = ring_[n - 1];
+      for (int a = 0; a < n - 1; ++a) padded += (c[a] + ring_[a]) * stride_[a];
       fn(plain, padded, length);
       plain += length;
       int a = n - 2;
@@ -347,6 +392,8 @@ class PaddedMarch {
   GridT* arrival_ = nullptr;
   engine::Coord<n> shape_{};
   std::array<std::int64_t, n> stride_{};
+  std::array<std::int64_t, n> period_{};  // extent × stride: a step across a periodic border
+  std::array<std::int64_t, n> ring_{};    // the ring's width: 2 on periodic axes, else 1
   std::array<double, n> invH2_{};
   std::vector<Cell, engine::LargePageAllocator<Cell>> cells_;
 };

@@ -168,8 +168,7 @@ class MetricScheme {
     return std::min(fallback, metricGather<n>(d, rhs, [&](int k, int side) {
       const Offset& e = d.offset[static_cast<std::size_t>(k)];
       engine::Coord<n> y;
-      const Offset step = side > 0 ? e : negate(e);
-      if (!shift(cell, step, y)) return std::numeric_limits<double>::infinity();
+      if (!shift(cell, e, side, y)) return std::numeric_limits<double>::infinity();
       const engine::Index j = layout_->indexOf(y);
       return known(j) ? static_cast<double>(value(j)) : std::numeric_limits<double>::infinity();
     }));
@@ -180,7 +179,7 @@ class MetricScheme {
     for (int k = 0; k < d.count; ++k) {
       const Offset& e = d.offset[static_cast<std::size_t>(k)];
       engine::Coord<n> y;
-      if (!shift(cell, e, y) || !shift(cell, negate(e), y)) return true;
+      if (!shift(cell, e, 1, y) || !shift(cell, e, -1, y)) return true;
     }
     return false;
   }
@@ -204,9 +203,8 @@ class MetricScheme {
       axes.add(fallbackRho(i), e);
     }
     return metricGather<n>(axes, rhs, [&](int k, int side) {
-      engine::Coord<n> y = cell;
-      y[k] += side;
-      if (y[k] < 0 || y[k] >= layout_->shape()[k]) return std::numeric_limits<double>::infinity();
+      engine::Coord<n> y;
+      if (!shift(cell, axes.offset[static_cast<std::size_t>(k)], side, y)) return std::numeric_limits<double>::infinity();
       const engine::Index j = layout_->indexOf(y);
       return known(j) ? static_cast<double>(value(j)) : std::numeric_limits<double>::infinity();
     });
@@ -241,12 +239,19 @@ class MetricScheme {
     }
     return false;
   }
-  bool shift(const engine::Coord<n>& x, const Offset& u, engine::Coord<n>& y) const {
+  // y = x + u; false where it leaves the grid. Periodic axes wrap.
+  bool shift(const engine::Coord<n>& x, const Offset& u, engine::Coord<n>& y) const { return shift(x, u, 1, y); }
+  // y = x + side · u (side ±1).
+  bool shift(const engine::Coord<n>& x, const Offset& u, int side, engine::Coord<n>& y) const {
+    bool wraps = false;
     for (int a = 0; a < n; ++a) {
-      y[a] = x[a] + u[a];
-      if (y[a] < 0 || y[a] >= layout_->shape()[a]) return false;
+      y[a] = x[a] + side * u[a];
+      if (y[a] < 0 || y[a] >= layout_->shape()[a]) {
+        if (!layout_->geometry().periodic(a)) return false;
+        wraps = true;
+      }
     }
-    return true;
+    return !wraps || layout_->geometry().wrap(y);
   }
 
   template <class SeenT>
@@ -286,7 +291,7 @@ class MetricScheme {
         for (const int side : {1, -1}) {
           engine::Coord<n> y;
           const Offset& e = d.offset[static_cast<std::size_t>(k)];
-          if (shift(x, side > 0 ? e : negate(e), y) && !(static_cast<double>(speed.get(layout_->indexOf(y))) > 0.0)) {
+          if (shift(x, e, side, y) && !(static_cast<double>(speed.get(layout_->indexOf(y))) > 0.0)) {
             return mark(i);
           }
         }
@@ -295,19 +300,15 @@ class MetricScheme {
     if (all) return;
     for (const engine::Index s : sources) {
       const engine::Coord<n> c = layout_->cellOf(s);
-      engine::Coord<n> lo, hi;
-      for (int a = 0; a < n; ++a) {
-        lo[a] = std::max<std::int64_t>(0, c[a] - margin_);
-        hi[a] = std::min<std::int64_t>(layout_->shape()[a] - 1, c[a] + margin_);
-      }
-      engine::Coord<n> y = lo;
-      while (true) {  // every cell of the box [lo, hi], last axis fastest
-        const engine::Index j = layout_->indexOf(y);
-        if (static_cast<double>(speed.get(j)) > 0.0) mark(j);
+      Offset d;
+      d.fill(static_cast<std::int32_t>(-margin_));
+      while (true) {  // every offset of the box [-margin, margin]^n, last axis fastest
+        engine::Coord<n> y;
+        if (shift(c, d, y) && static_cast<double>(speed.get(layout_->indexOf(y))) > 0.0) mark(layout_->indexOf(y));
         int a = n - 1;
-        while (a >= 0 && y[a] == hi[a]) y[a] = lo[a], --a;
+        for (; a >= 0 && d[a] == margin_; --a) d[a] = static_cast<std::int32_t>(-margin_);
         if (a < 0) break;
-        ++y[a];
+        ++d[a];
       }
     }
   }

@@ -133,8 +133,8 @@ class Problem {
   /// @throw eikon::InvalidArgument if its grid does not have the speed grid's layout.
   Problem& setMetric(const MetricGrid& metric) {
     if (!(metric.layout() == layout())) {
-      throw InvalidArgument("metric grid " + engine::shapeString<dims>(metric.geometry().shape()) +
-                            " does not match the speed grid " + engine::shapeString<dims>(speed_->geometry().shape()));
+      throw InvalidArgument("metric grid " + engine::geometryString<dims>(metric.geometry()) +
+                            " does not match the speed grid " + engine::geometryString<dims>(speed_->geometry()));
     }
     metric_ = &metric;
     return *this;
@@ -180,9 +180,8 @@ ProblemStats validateProblem(const Problem<GridT>& problem, const GridT& arrival
     throw InvalidArgument("the arrival grid is the speed grid: a solve would overwrite its own input");
   }
   if (!(arrival.layout() == speed.layout())) {
-    throw InvalidArgument("arrival grid " + engine::shapeString<n>(arrival.geometry().shape()) +
-                          " does not match the speed grid " +
-                          engine::shapeString<n>(speed.geometry().shape()));
+    throw InvalidArgument("arrival grid " + engine::geometryString<n>(arrival.geometry()) +
+                          " does not match the speed grid " + engine::geometryString<n>(speed.geometry()));
   }
   // One comparison on the common path; the reason is worked out only on failure.
   auto acceptable = [](double f) {

@@ -17,15 +17,16 @@ struct SolverTraits {
   int order = 1;          ///< highest order of accuracy it offers
   bool earlyStop = true;  ///< honours target cells, time budgets and arrival limits
   bool riemannian = false;  ///< also solves problems with a metric (Problem::setMetric), at first order
+  bool periodic = false;    ///< honours periodic axes of the grid's geometry (GridGeometry::periodic)
   /// Scratch the solver allocates per cell of a dense grid (padded copies,
   /// queues, state bytes), beyond the speed and arrival grids: an upper
   /// estimate from the peak the allocation tally measures, for the memory guard.
   double scratchBytesPerCell = 0.0;
 };
 
-/// @brief The registered solvers whose traits say `riemannian`, as
-/// "fmm, fim" (for messages); defined with the global registry.
-std::string riemannianSolverNames();
+/// @brief The registered solvers with @p trait set, as "fmm, fim" (for
+/// messages; "(none)" if none); defined with the global registry.
+std::string solverNamesWith(bool SolverTraits::*trait);
 
 /// @brief A registered solver: what `eikon solvers` lists.
 struct SolverInfo {

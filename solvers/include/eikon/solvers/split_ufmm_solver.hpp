@@ -11,7 +11,9 @@
 /// cut (whose updates read the other half) are updated between the halves'
 /// passes, serially and in a fixed order; a bucket is done when neither half
 /// has anything left in it. The decomposition does not depend on the thread
-/// count, so the field is bitwise the same for 1 and 2 threads.
+/// count, so the field is bitwise the same for 1 and 2 threads. A periodic
+/// first axis joins the halves at its ends too: those two layers are
+/// updated between the passes as well.
 ///
 /// Contract: as `ufmm` (a cell may be accepted before another whose value is
 /// up to the bucket width δ smaller, the same error bound: only the order
@@ -49,7 +51,7 @@ struct SplitUfmmKind {
   using Solver = SplitUfmmSolver<GridT>;
   static SolverInfo info() {
     return {"pufmm", "ufmm on two halves of the grid at once, bucket by bucket (domain decomposition), 2 threads",
-            SolverTraits{.parallel = true, .exact = false, .order = 1, .earlyStop = false, .scratchBytesPerCell = 32},
+            SolverTraits{.parallel = true, .exact = false, .order = 1, .earlyStop = false, .periodic = true, .scratchBytesPerCell = 32},
             {UntidyBuckets::widthSpec()}};
   }
 };
@@ -67,8 +69,8 @@ class SplitUfmmSolver final : public EikonalSolver<GridT> {
  protected:
   SolveReport doSolve(const Problem<GridT>& problem, GridT& arrival, const SolveContext& context) override {
     access_.begin(problem.speed(), arrival);
-    Split split(access_, problem.speed().layout().shape()[0], UntidyBuckets::of(problem, context.stats, width_),
-                context);
+    Split split(access_, problem.speed().layout().shape()[0], problem.speed().geometry().periodic(0),
+                UntidyBuckets::of(problem, context.stats, width_), context);
     access_.seedSources(problem.sources(), [&](Key k, double t) { split.halfOf(k).queue.push(k, t); });
     split.run();
     // Only a cancelled solve leaves cells queued: their values are tentative.
@@ -115,18 +117,25 @@ class SplitUfmmSolver final : public EikonalSolver<GridT> {
     // coordinate; tiled: the first coordinate): half 0 below `mid`, zone 2
     // the two layers [low, high) beside the cut.
     std::int64_t low, mid, high;
+    // A periodic first axis joins the halves a second time, at its ends: the
+    // first layer (below `edgeLow`) and the last (from `edgeHigh`) are zone 2 too.
+    std::int64_t edgeLow, edgeHigh;
     bool started = false;
     bool done = false;
     std::int64_t polledAt = 0;  // accepted cells at the last poll of the observer
 
     /// The cut: half 0 holds first-axis coordinates below extent0 / 2; below 4 layers, no cut.
-    Split(Access& access, std::int64_t extent0, const UntidyBuckets& geometry, const SolveContext& solveContext)
+    Split(Access& access, std::int64_t extent0, bool periodic0, const UntidyBuckets& geometry,
+          const SolveContext& solveContext)
         : acc(access), halves{Half(geometry), Half(geometry)}, context(solveContext) {
       const std::int64_t cut = extent0 >= 4 ? extent0 / 2 : extent0;
       constexpr auto never = std::numeric_limits<std::int64_t>::max();
       low = cut < extent0 ? bound(cut - 1) : never;
       mid = cut < extent0 ? bound(cut) : never;
       high = cut < extent0 ? bound(cut + 1) : never;
+      const bool seam = periodic0 && cut < extent0;
+      edgeLow = seam ? bound(1) : std::numeric_limits<std::int64_t>::min();
+      edgeHigh = seam ? bound(extent0 - 1) : never;
     }
 
     std::int64_t bound(std::int64_t c0) const {
@@ -145,6 +154,7 @@ class SplitUfmmSolver final : public EikonalSolver<GridT> {
     }
     int zoneOf(Key k) const {
       const auto o = outer(k);
+      if (o < edgeLow || o >= edgeHigh) return 2;
       return o < low ? 0 : o < high ? 2 : 1;
     }
     Half& halfOf(Key k) { return halves[outer(k) < mid ? 0 : 1]; }

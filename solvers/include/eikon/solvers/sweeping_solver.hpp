@@ -75,7 +75,7 @@ struct SweepingKind {
   }
   static SolverInfo info() {
     // Scratch: a state byte a cell (and a byte a block for lsm).
-    const SolverTraits traits{.parallel = true, .exact = true, .order = 1, .earlyStop = false, .scratchBytesPerCell = 2};
+    const SolverTraits traits{.parallel = true, .exact = true, .order = 1, .earlyStop = false, .periodic = true, .scratchBytesPerCell = 2};
     if (LockingT) {
       return {"lsm", "locking sweeping (Bak, McLaughlin, Renzi 2010), parallel by block-hyperplanes", traits,
               {toleranceSpec(), blockSpec()}};
@@ -163,7 +163,6 @@ class SweepingSolver final : public EikonalSolver<GridT> {
     double value(Index j) const { return static_cast<double>(t[j]); }
     void setValue(Index i, double v) const { t[i] = static_cast<Value>(v); }
     double speed(Index i) const { return static_cast<double>(f[i]); }
-    Index step(Index i, const engine::Coord<n>& /*c*/, int a, int side) const { return i + side * strides[a]; }
   };
 
   /// Tiled cells: blocks of a hyperplane may share a tile (a block side that
@@ -183,18 +182,18 @@ class SweepingSolver final : public EikonalSolver<GridT> {
     double value(Index j) const { return static_cast<double>(arrival.getShared(j)); }
     void setValue(Index i, double v) const { arrival.setShared(i, static_cast<Value>(v)); }
     double speed(Index i) const { return static_cast<double>(speedGrid.get(i)); }
-    Index step(Index i, const engine::Coord<n>& c, int a, int side) const { return layout.step(i, c, a, side); }
   };
 
   /// The UpwindAccess of one cell through a cell access: every neighbour's
-  /// current value is usable (Gauss–Seidel), first order.
+  /// current value is usable (Gauss–Seidel), first order; periodic axes wrap
+  /// (engine::axisNeighbour).
   template <class CellsT>
   struct CellUpwind {
     static constexpr int dims = n;
     const CellsT& cells;
+    const Layout& layout;
     Index i;
     const engine::Coord<n>& c;
-    const engine::Coord<n>& shape;
     const std::array<double, n>& h2;
     double rhs_;
     double rhs() const { return rhs_; }
@@ -202,9 +201,14 @@ class SweepingSolver final : public EikonalSolver<GridT> {
     // First order: only the face neighbours are asked for.
     bool known(int a, int side, int /*steps*/) const {
       const std::int64_t ca = c[a] + side;
-      return ca >= 0 && ca < shape[a];
+      return (ca >= 0 && ca < layout.shape()[a]) || layout.geometry().periodic(a);
     }
-    double value(int a, int side, int /*steps*/) const { return cells.value(cells.step(i, c, a, side)); }
+    double value(int a, int side, int /*steps*/) const {
+      Index j = 0;
+      engine::Coord<n> nb;
+      engine::axisNeighbour(layout, i, c, a, side, 1, j, nb);
+      return cells.value(j);
+    }
   };
 
   /// One solve's sweeps: the grids, the plan and (lsm) the pending blocks.
@@ -358,7 +362,7 @@ class SweepingSolver final : public EikonalSolver<GridT> {
       }
       ++counters.updates;
       const double fi = cells.speed(i);
-      const double tNew = upwindGather(CellUpwind<CellsT>{cells, i, c, layout.shape(), invH2, 1.0 / (fi * fi)}, 1);
+      const double tNew = upwindGather(CellUpwind<CellsT>{cells, layout, i, c, invH2, 1.0 / (fi * fi)}, 1);
       const double old = cells.value(i);
       if (!(tNew < old)) return;
       cells.setValue(i, tNew);
@@ -374,28 +378,26 @@ class SweepingSolver final : public EikonalSolver<GridT> {
     /// locked. A pending neighbour in this block that the sweep has passed
     /// (upstream on its axis) keeps the block pending; one in another block
     /// marks that block. Blocks sharing a hyperplane share no face, so only
-    /// idempotent stores of 1 race.
+    /// idempotent stores of 1 race. Across a periodic border the neighbour's
+    /// block is the last (first) along the axis: its hyperplane differs from
+    /// this one's unless it is this block.
     template <class CellsT>
     void unlockNeighbours(const CellsT& cells, Index i, const engine::Coord<n>& c, BlockSpan& span) {
       const double stored = cells.value(i);
-      const auto& shape = layout.shape();
       for (int a = 0; a < n; ++a) {
         const bool down = (span.direction >> a) & 1u;
-        const auto stride = static_cast<std::size_t>(blockStrides[a]);
-        if (c[a] > 0) unlock(cells, cells.step(i, c, a, -1), stored, c[a] == span.lo[a], span.index - stride, !down, span);
-        if (c[a] + 1 < shape[a]) unlock(cells, cells.step(i, c, a, +1), stored, c[a] == span.hi[a], span.index + stride, down, span);
-      }
-    }
-
-    template <class CellsT>
-    void unlock(const CellsT& cells, Index j, double tNew, bool otherBlock, std::size_t otherIndex, bool upstream,
-                BlockSpan& span) {
-      if (cells.neighbourState(j) != freeCell || !(tNew < cells.value(j))) return;
-      cells.markPending(j);
-      if (otherBlock) {
-        std::atomic_ref<std::uint8_t>(blockPending[otherIndex]).store(1, std::memory_order_relaxed);
-      } else if (upstream) {
-        span.stillPending = true;
+        for (const int side : {-1, +1}) {
+          Index j = 0;
+          engine::Coord<n> nb;
+          if (!engine::axisNeighbour(layout, i, c, a, side, 1, j, nb)) continue;
+          if (cells.neighbourState(j) != freeCell || !(stored < cells.value(j))) continue;
+          cells.markPending(j);
+          if (c[a] == (side < 0 ? span.lo[a] : span.hi[a])) {
+            std::atomic_ref<std::uint8_t>(blockPending[blockOf(nb)]).store(1, std::memory_order_relaxed);
+          } else if (side < 0 ? !down : down) {
+            span.stillPending = true;
+          }
+        }
       }
     }
   };

@@ -57,7 +57,7 @@ struct UfmmKind {
   static SolverInfo info() {
     // Scratch: the padded cells (16 B) and the bucket entries.
     return {"ufmm", "untidy-queue fast marching (Yatziv, Bartesaghi, Sapiro 2006): bucket queue, O(n)",
-            SolverTraits{.parallel = false, .exact = false, .order = 1, .earlyStop = true, .scratchBytesPerCell = 32},
+            SolverTraits{.parallel = false, .exact = false, .order = 1, .earlyStop = true, .periodic = true, .scratchBytesPerCell = 32},
             {UntidyBuckets::widthSpec()}};
   }
 };
