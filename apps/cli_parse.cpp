@@ -54,6 +54,25 @@ std::vector<std::int64_t> parseCell(std::string_view text, std::size_t dims, std
   return cell;
 }
 
+std::vector<bool> parsePeriodicAxes(std::string_view text, std::size_t dims, std::string_view what) {
+  std::vector<bool> periodic(dims, false);
+  if (text == "none") return periodic;
+  if (text == "all") return std::vector<bool>(dims, true);
+  for (const auto& part : split(text, ',')) {
+    const std::int64_t a = parseInt(part, what);
+    if (a < 0 || a >= static_cast<std::int64_t>(dims)) {
+      throw InvalidArgument(std::string(what) + " '" + std::string(text) + "' names axis " + std::to_string(a) +
+                            "; the grid's axes are 0 to " + std::to_string(dims - 1));
+    }
+    if (periodic[static_cast<std::size_t>(a)]) {
+      throw InvalidArgument(std::string(what) + " '" + std::string(text) + "' names axis " + std::to_string(a) +
+                            " twice");
+    }
+    periodic[static_cast<std::size_t>(a)] = true;
+  }
+  return periodic;
+}
+
 std::vector<double> parseSpacing(std::string_view text, std::size_t dims) {
   const auto parts = split(text, ',');
   if (parts.size() != 1 && parts.size() != dims) {

@@ -25,6 +25,10 @@ std::vector<std::int64_t> parseShape(std::string_view text);
 /// "i,j[,...]": exactly @p dims integers.
 std::vector<std::int64_t> parseCell(std::string_view text, std::size_t dims, std::string_view what);
 
+/// "all", "none" or axis numbers "0,2": per axis of @p dims, whether it is
+/// periodic (`--periodic`). An axis outside [0, dims) or given twice is an error.
+std::vector<bool> parsePeriodicAxes(std::string_view text, std::size_t dims, std::string_view what);
+
 /// "H" (every axis) or "H0,H1,...": @p dims spacings.
 std::vector<double> parseSpacing(std::string_view text, std::size_t dims);
 

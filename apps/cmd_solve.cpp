@@ -105,7 +105,12 @@ int solveIn(const SolveArgs& args, const std::vector<std::int64_t>& shapeVec) {
     const auto h = parseSpacing(args.spacing, N);
     std::copy(h.begin(), h.end(), spacing.begin());
   }
-  const engine::GridGeometry<N> geometry(toCoord<N>(shapeVec), spacing);
+  engine::Periodicity<N> periodic{};
+  if (!args.periodic.empty()) {
+    const auto axes = parsePeriodicAxes(args.periodic, N, "--periodic");
+    std::copy(axes.begin(), axes.end(), periodic.begin());
+  }
+  const engine::GridGeometry<N> geometry(toCoord<N>(shapeVec), spacing, engine::WorldPoint<N>::Zero(), periodic);
 
   // Cheap checks first, so that bad input fails before large allocations.
   solvers::ParamSet params = parseParams(args.params);
@@ -171,7 +176,9 @@ int solveIn(const SolveArgs& args, const std::vector<std::int64_t>& shapeVec) {
   if (uniformSpeed && !problem.sources().empty()) {
     if (!metricSpec) {
       err = exactError<N>(arrival, problem, *uniformSpeed);
-    } else if (metricSpec->kind == MetricKind::Constant) {
+    } else if (metricSpec->kind == MetricKind::Constant && !geometry.anyPeriodic()) {
+      // On a torus the metric distance is a minimum over lattice images
+      // (a closest-vector problem in the metric): not computed.
       err = exactMetricError<N>(arrival, problem, metricSpec->constant, *uniformSpeed);
     }
   }
@@ -198,6 +205,7 @@ int solveIn(const SolveArgs& args, const std::vector<std::int64_t>& shapeVec) {
               {"grid_bytes", speed.bytes() + arrival.bytes() + (metric ? metric->bytes() : 0)},
               {"rss_peak_bytes", engine::peakRssBytes()}});
     if (metricSpec) j["metric"] = args.metric;
+    if (geometry.anyPeriodic()) j["periodic"] = periodic;
     if constexpr (tiled) {
       j["tiled"] = true;
       j["allocated_tiles"] = arrival.allocatedTiles();
@@ -214,6 +222,7 @@ int solveIn(const SolveArgs& args, const std::vector<std::int64_t>& shapeVec) {
     std::printf("grid        %s, %lld cells, order %d, speed %s\n", engine::shapeString<N>(geometry.shape()).c_str(),
                 static_cast<long long>(geometry.cellCount()), order, args.speed.c_str());
     if (metricSpec) std::printf("metric      %s\n", args.metric.c_str());
+    if (geometry.anyPeriodic()) std::printf("periodic    %s\n", engine::geometryString<N>(geometry).c_str());
     std::printf("status      %s", std::string(solvers::toString(report.status)).c_str());
     if (report.stopReason != solvers::StopReason::None) {
       std::printf(" (%s)", std::string(solvers::toString(report.stopReason)).c_str());

@@ -15,6 +15,7 @@ struct SolveArgs {
   std::vector<std::string> sources;
   std::string speed = "uniform";
   std::string metric;  // --metric SPEC (metric_spec.hpp); empty: isotropic
+  std::string periodic;  // --periodic AXES (parsePeriodicAxes); empty: none
   int order = 0;  // 0: the solver's default
   int threads = 0;
   std::vector<std::string> stopAt;

@@ -50,6 +50,8 @@ int main(int argc, char** argv) {
   solveCmd->add_option("--source", solve.sources, "Source cell i,j[,...] with arrival 0 (repeatable)");
   solveCmd->add_option("--speed", solve.speed, eikon::apps::speedSpecHelp)->capture_default_str();
   solveCmd->add_option("--metric", solve.metric, eikon::apps::metricSpecHelp);
+  solveCmd->add_option("--periodic", solve.periodic,
+                       "axes that wrap around (a torus): 'all', or axis numbers such as '0,2' (each at least 3 cells)");
   solveCmd->add_option("--order", solve.order, "Accuracy order, 1 or 2 (default: the solver's, 1)");
   solveCmd->add_option("--threads", solve.threads, "Threads for parallel solvers (0: OpenMP default)");
   solveCmd->add_option("--stop-at", solve.stopAt, "Stop once this cell i,j[,...] is accepted (repeatable)");

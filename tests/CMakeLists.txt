@@ -164,6 +164,13 @@ eikon_cli_test("bench aniso-const rows: time, exact error, ratio and angle"
 eikon_cli_test("bench aniso-spiral runs every metric-capable solver of those named"
   ARGS bench --scenario aniso-spiral --dims 2 --sizes 64 --solvers all --threads 1 --reps 1
   STDOUT_REGEX "^{[^\n]*\"reference\":\"fmm\"[^\n]*\"scenario\":\"aniso-spiral\"[^\n]*\"solver\":\"fmm\"[^\n]*}\n{[^\n]*\"solver\":\"fmm-binary\"[^\n]*}\n{[^\n]*\"solver\":\"fim\"[^\n]*}\n$")
+# Periodic axes (--periodic): the error is against the nearest image's distance.
+eikon_cli_test("solve on a torus is within the first-order bound of the nearest image's distance"
+  ARGS solve --grid 300x240 --periodic all --source 2,235 --json
+  JSON_KEYS periodic max_err mean_err STDOUT_REGEX "\"periodic\":\\[true,true\\].*\"status\":\"converged\"" MAX_ERR_BELOW 2.2)
+eikon_cli_test("solve with one periodic axis, tiled, lsm on 2 threads"
+  ARGS solve --tiled --solver lsm --threads 2 --grid 40x30x20 --periodic 1 --source 20,0,10 --json
+  STDOUT_REGEX "\"periodic\":\\[false,true,false\\].*\"status\":\"converged\"" MAX_ERR_BELOW 2.2)
 add_test(NAME "cli: metric files for the error tests" COMMAND eikon_tests "[.metric-files]")
 set_tests_properties("cli: metric files for the error tests" PROPERTIES
   ENVIRONMENT "EIKON_METRIC_FILES=${_cli_out}/metric" FIXTURES_SETUP metric_npy)
@@ -358,6 +365,11 @@ eikon_cli_error("bench of a metric scenario without a metric-capable solver"
   bench --scenario aniso-const --sizes 32 --solvers lsm,fsm)
 eikon_cli_error("bench with a bad anisotropy ratio" "scenario 'aniso-spiral:0.5' ratio is 0.5; it must lie in .1, 10000."
   bench --scenario aniso-spiral:0.5 --sizes 32 --solvers fmm)
+eikon_cli_error("periodic axis beyond the grid" "--periodic '0,2' names axis 2; the grid's axes are 0 to 1"
+  solve --grid 10x10 --source 1,1 --periodic 0,2)
+eikon_cli_error("periodic axis given twice" "--periodic '1,1' names axis 1 twice" solve --grid 10x10 --source 1,1 --periodic 1,1)
+eikon_cli_error("periodic axis of 2 cells" "grid extent along periodic axis 0 is 2; a periodic axis needs at least 3 cells"
+  solve --grid 2x10 --source 1,1 --periodic all)
 eikon_cli_error("order the solver lacks" "offers order 1 to 2, not 3" solve --grid 10x10 --source 1,1 --order 3)
 eikon_cli_error("unknown solver parameter" "has no parameter 'buckets'" solve --grid 10x10 --source 1,1 --param buckets=3)
 eikon_cli_error("unknown flag" "--bogus" solve --grid 10x10 --bogus)

@@ -593,13 +593,71 @@ def test_speed_of_another_shape_raises_value_error_like_scikit_fmm():
         ek.travel_time(phi, np.ones((3, 3)))
 
 
+def _torus_circle(n, centre, radius, periodic):
+    """phi of a circle on [-1, 1]^2 (n cells per axis) that crosses the borders: the
+    distance to the nearest of its images along the periodic axes, so that phi itself wraps."""
+    x = np.linspace(-1.0, 1.0, n)
+    h = float(x[1] - x[0])
+    X = np.meshgrid(x, x, indexing="ij", sparse=True)
+    period = n * h
+    phi = np.inf
+    for i in (-1, 0, 1) if periodic[0] else (0,):
+        for j in (-1, 0, 1) if periodic[1] else (0,):
+            phi = np.minimum(phi, np.hypot(X[0] - centre[0] - i * period, X[1] - centre[1] - j * period) - radius)
+    return phi, h
+
+
+# Measured max |eikon - skfmm| with periodic axes (order 1, order 2): as without them.
+PERIODIC_AGREEMENT = {"distance": (1.5e-13, 3.6e-4), "travel_time": (1.8e-13, 4.1e-4)}
+
+
+@pytest.mark.parametrize("order", [1, 2])
 @pytest.mark.parametrize("periodic", [True, (True, False), [0, 1]])
-def test_periodic_boundaries_are_refused(periodic):
+@pytest.mark.parametrize("kind", sorted(PERIODIC_AGREEMENT))
+def test_periodic_axes_agree_with_scikit_fmm(kind, periodic, order):
+    flags = (periodic,) * 2 if isinstance(periodic, bool) else tuple(bool(p) for p in periodic)
+    phi, h = _torus_circle(101, (0.9, -0.85), 0.3, flags)
+    if kind == "distance":
+        ours = ek.distance(phi, dx=h, order=order, periodic=periodic)
+        theirs = skfmm.distance(phi, dx=h, order=order, periodic=periodic)
+    else:
+        F = np.broadcast_to(1.0 + 0.5 * np.sin(3.0 * np.linspace(-1.0, 1.0, 101)), phi.shape)
+        ours = ek.travel_time(phi, F, dx=h, order=order, periodic=periodic)
+        theirs = skfmm.travel_time(phi, F, dx=h, order=order, periodic=periodic)
+    assert _max_diff(ours, theirs) <= _bound(PERIODIC_AGREEMENT[kind][order - 1])
+    # The wrap matters: without it the far side is another answer.
+    assert _max_diff(ek.distance(phi, dx=h, order=order), skfmm.distance(phi, dx=h, order=order, periodic=periodic)) > 0.1
+
+
+def test_periodic_interface_forms_across_the_border_like_scikit_fmm():
+    # phi that does not wrap: its sign changes between the last and first
+    # rows, an interface only a periodic axis sees (first order: round-off).
+    phi, h = _torus_circle(101, (0.9, -0.85), 0.3, (False, False))
+    for periodic in (True, (True, False), (False, True)):
+        assert _max_diff(ek.distance(phi, dx=h, order=1, periodic=periodic),
+                         skfmm.distance(phi, dx=h, order=1, periodic=periodic)) <= 1e-11
+        mask = np.zeros(phi.shape, dtype=bool)
+        mask[40:45, :60] = True
+        masked = np.ma.MaskedArray(phi, mask)
+        assert _max_diff(ek.distance(masked, dx=h, order=1, periodic=periodic),
+                         skfmm.distance(masked, dx=h, order=1, periodic=periodic)) <= 1e-11
+
+
+@pytest.mark.parametrize("periodic", [(True,), (True, False, True), "yes"])
+def test_bad_periodic_raises_value_error_like_scikit_fmm(periodic):
     phi, _ = _ball(11, 2)
-    with pytest.raises(eikon.InvalidArgument, match="not supported"):
+    with pytest.raises(ValueError) as theirs:
+        skfmm.distance(phi, periodic=periodic)
+    with pytest.raises(eikon.InvalidArgument) as ours:
         ek.distance(phi, periodic=periodic)
-    with pytest.raises(eikon.InvalidArgument, match="not supported"):
-        ek.travel_time(phi, np.ones(phi.shape), periodic=periodic)
+    assert str(ours.value) == str(theirs.value)
+
+
+def test_periodic_axis_of_two_cells_is_refused():
+    phi = np.array([[-1.0, 1.0, 1.0, 1.0], [1.0, 1.0, 1.0, 1.0]])
+    with pytest.raises(eikon.InvalidArgument, match="periodic axis 0 is 2; a periodic axis needs at least 3 cells"):
+        ek.distance(phi, periodic=True)
+    assert ek.distance(phi, periodic=(False, True)).shape == phi.shape
 
 
 def test_periodic_false_per_axis_is_accepted():

@@ -259,7 +259,39 @@ BAD = {
     "stop outside": (lambda: eikon.solve(np.ones((5, 5)), (1, 1), stop_at=(7, 7)), ValueError, r"\(7, 7\) is outside"),
     "arrival limit NaN": (lambda: eikon.solve(np.ones((5, 5)), (1, 1), arrival_limit=float("nan")), ValueError, "NaN"),
     "params not a dict": (lambda: eikon.solve(np.ones((5, 5)), (1, 1), params=[1]), ValueError, r"\[1\]"),
+    "periodic count": (lambda: eikon.solve(np.ones((5, 5)), (1, 1), periodic=(True,)), ValueError,
+                       "periodic has 1 values; the grid is 2-D"),
+    "periodic not a flag": (lambda: eikon.solve(np.ones((5, 5)), (1, 1), periodic=(True, 2)), ValueError,
+                            "periodic must be True or False .* got 2"),
+    "periodic axis too short": (lambda: eikon.solve(np.ones((2, 5)), (1, 1), periodic=True), ValueError,
+                                "periodic axis 0 is 2; a periodic axis needs at least 3 cells"),
 }
+
+
+# --- periodic axes ---------------------------------------------------------
+
+@pytest.mark.parametrize("solver", SOLVERS)
+@pytest.mark.parametrize("order", [1, 2])
+@pytest.mark.parametrize("tiled", [False, True])
+def test_a_torus_is_the_unrolled_grid_with_the_source_images(solver, order, tiled):
+    if order == 2 and not any(i["name"] == solver and i["order"] >= 2 for i in eikon.solvers()):
+        pytest.skip(f"{solver} is first order")
+    f = random_speed((40, 30), obstacles=False)
+    src = (1, 28)
+    T, report = eikon.solve(f, [src], periodic=(True, True), solver=solver, order=order, tiled=tiled, threads=2)
+    assert report["periodic"] == [True, True]
+    sources = [(src[0] + i * 40, src[1] + j * 30) for i in range(3) for j in range(3)]
+    B, _ = eikon.solve(np.tile(f, (3, 3)), sources, order=order)
+    exact = next(i for i in eikon.solvers() if i["name"] == solver)["exact"]
+    np.testing.assert_allclose(T, B[40:80, 30:60], rtol=1e-9 if exact else 1e-2, atol=0)
+
+
+def test_periodic_on_one_axis_only_and_the_short_way_round():
+    T, _ = eikon.solve(np.ones((50, 20, 7)), (1, 10, 3), periodic=[True, False, False])
+    assert T[49, 10, 3] == pytest.approx(2.0)     # across the border
+    assert T[1, 19, 3] == pytest.approx(9.0)      # axis 1 does not wrap
+    T0, _ = eikon.solve(np.ones((50, 20, 7)), (1, 10, 3))
+    assert T0[49, 10, 3] == pytest.approx(48.0)
 
 
 @pytest.mark.parametrize("case", BAD)

@@ -16,6 +16,8 @@ What matches scikit-fmm
   fixed at scikit-fmm's sub-cell estimate ``1/d^2 = sum_a 1/d_a^2``, d_a the
   linearly interpolated distance to the nearer crossing along axis a (``dx``
   per axis). These values are bit for bit scikit-fmm's.
+- ``periodic`` (a bool, or one per axis): those axes wrap around, for the
+  interface (a sign change across the border counts) and the march alike.
 - Distances are signed (the sign of ``phi``); travel times are non-negative
   on both sides, the interface cells at ``|d| / speed``.
 - Masked ``phi`` entries and speeds below machine epsilon (zero, negative)
@@ -31,9 +33,9 @@ What matches scikit-fmm
 What differs
 ------------
 - 1-D to 4-D only (scikit-fmm: to 12-D); no ``extension_velocities``;
-  ``periodic`` other than False raises ``eikon.InvalidArgument``;
-  ``self_test`` is ignored; NaN in ``phi`` is an obstacle; a NumPy scalar
-  ``dx`` is taken (scikit-fmm refuses ``np.float64``).
+  a periodic axis needs at least 3 cells; ``self_test`` is ignored; NaN in
+  ``phi`` is an obstacle; a NumPy scalar ``dx`` is taken (scikit-fmm refuses
+  ``np.float64``).
 - The march is eikon's fast marching, an upwind update: an axis whose
   neighbour is not below the solution drops out of the quadratic, and a
   queued value only decreases. scikit-fmm solves one quadratic over every
@@ -96,7 +98,8 @@ def distance(phi, dx=1.0, self_test=False, order=2, narrow=0.0, periodic=False, 
         Narrow band half-width: cells farther than this from the interface
         get no value (masked). 0 (default): no band.
     periodic : bool or sequence of bool, optional
-        Must be False: periodic boundaries are not supported.
+        Axes that wrap around: True for all, or one flag per axis (each
+        periodic axis at least 3 cells).
     solver : str, optional
         eikon extension: the eikon solver (``eikon.solvers()``), one that
         offers ``order``; default ``"fmm"``.
@@ -114,7 +117,7 @@ def distance(phi, dx=1.0, self_test=False, order=2, narrow=0.0, periodic=False, 
     Raises
     ------
     eikon.InvalidArgument (a ValueError)
-        No zero contour; bad dx, order, narrow or dimension; periodic set.
+        No zero contour; bad dx, order, narrow, periodic or dimension.
     """
     problem = _Problem(phi, dx, order, narrow, periodic)
     return problem.solve(None, order, narrow, solver, threads, signed=True)
@@ -142,7 +145,8 @@ def travel_time(phi, speed, dx=1.0, self_test=False, order=2, narrow=0.0, period
         Cells whose travel time exceeds this get no value (masked). 0
         (default): no limit.
     periodic : bool or sequence of bool, optional
-        Must be False: periodic boundaries are not supported.
+        Axes that wrap around: True for all, or one flag per axis (each
+        periodic axis at least 3 cells).
     solver : str, optional
         eikon extension: the eikon solver, one that offers ``order``;
         default ``"fmm"``.
@@ -160,7 +164,7 @@ def travel_time(phi, speed, dx=1.0, self_test=False, order=2, narrow=0.0, period
     ------
     eikon.InvalidArgument (a ValueError)
         No zero contour; speed of another shape; bad dx, order, narrow or
-        dimension; periodic set.
+        dimension; a bad periodic.
     """
     problem = _Problem(phi, dx, order, narrow, periodic)
     return problem.solve(problem.take_speed(speed), order, narrow, solver, threads, signed=False)
@@ -184,18 +188,20 @@ class _Problem:
     """
 
     def __init__(self, phi, dx, order, narrow, periodic):
-        _check_options(order, narrow, periodic)
+        _check_options(order, narrow)
         mask = np.ma.getmask(phi)
         data = np.ascontiguousarray(np.ma.getdata(phi), dtype=np.float64)
         if not 1 <= data.ndim <= 4:
             raise InvalidArgument(f"eikon.skfmm takes a 1-D to 4-D phi, got {data.ndim}-D")
         self.shape = data.shape
         self.spacing = _spacing(dx, data.ndim)
+        self.periodic = _periodic_axes(periodic, data.ndim)
         # np.ma.nomask, or a mask of no True, is no obstacle at all.
         self.mask = np.asarray(mask, dtype=bool) if mask is not np.ma.nomask and mask.any() else None
         if data.ndim == 1:
             data = data[np.newaxis, :]
             self.spacing = (1.0,) + self.spacing
+            self.periodic = (False,) + self.periodic
             self.mask = None if self.mask is None else self.mask[np.newaxis, :]
         self.phi = data
 
@@ -216,15 +222,15 @@ class _Problem:
 
     def solve(self, speed, order, narrow, solver, threads, signed):
         """March from the interface; the scikit-fmm-shaped result (see distance)."""
-        front = _Front(self.phi, self.mask, self.spacing)
+        front = _Front(self.phi, self.mask, self.spacing, self.periodic)
         # Each side marches |T|; the sign comes back at the end.
         values = np.abs(front.values if speed is None else front.values / speed.ravel()[front.flat])
         options = {"solver": solver or "fmm", "threads": threads, "spacing": self.spacing, "order": order,
-                   "limit": narrow if narrow > 0 else None}
+                   "limit": narrow if narrow > 0 else None, "periodic": self.periodic}
         if order == 1:
             T, complete = _march_once(_speed_for(speed, front.open, self.phi.shape), front.cells, values, options)
         else:
-            across = None if speed is None else _readable_across(front, values)
+            across = None if speed is None else _readable_across(front, values, self.periodic)
             T, complete = _march_sides(front, speed, values, options, across)
         if signed:
             np.negative(T, out=T, where=front.neg)
@@ -249,7 +255,7 @@ class _Front:
         sign(phi) sqrt(1 / sum_a 1/d_a^2).
     """
 
-    def __init__(self, phi, mask, spacing):
+    def __init__(self, phi, mask, spacing, periodic):
         # Full-grid passes are the cost here: each is counted (first order: <= 3 of phi).
         self._phi, self._mask = phi, mask
         self.neg = phi < 0
@@ -266,7 +272,7 @@ class _Front:
                 self.open &= ~np.isnan(phi)
         zeros = np.flatnonzero(zero)
         del zero
-        border, values = _interface(phi, mask, self.neg, spacing)
+        border, values = _interface(phi, mask, self.neg, spacing, periodic)
         if zeros.size == 0 and border.size == 0:
             raise InvalidArgument(_NO_ZERO_CONTOUR)
         self.flat = np.concatenate([zeros, border])
@@ -282,7 +288,20 @@ class _Front:
         return pos
 
 
-def _interface(phi, mask, neg, spacing):
+def _neighbours(flat, coord, extent, stride, periodic):
+    """Per side (-1, +1): (inside, at), whether the neighbour along an axis exists and its flat index.
+
+    On a periodic axis it always does: across the border it is the cell at the
+    other end. Elsewhere ``at`` is the cell itself where there is none.
+    """
+    for step, edge in ((-1, coord == 0), (1, coord == extent - 1)):
+        if periodic:
+            yield np.ones(flat.size, dtype=bool), flat + step * stride - np.where(edge, step * extent * stride, 0)
+        else:
+            yield ~edge, np.where(edge, flat, flat + step * stride)
+
+
+def _interface(phi, mask, neg, spacing, periodic):
     """scikit-fmm's interface cells and signed sub-cell distances.
 
     A cell is on the interface when a neighbour along some axis, neither
@@ -296,7 +315,7 @@ def _interface(phi, mask, neg, spacing):
     -------
     (flat, values) : int64 (k,), float64 (k,)
     """
-    flat = _sign_change_cells(neg, mask)
+    flat = _sign_change_cells(neg, mask, periodic)
     data = phi.ravel()
     here = data[flat]
     dsum = np.zeros(flat.size)
@@ -307,8 +326,7 @@ def _interface(phi, mask, neg, spacing):
             stride = phi.strides[axis] // phi.itemsize
             coord = (flat // stride) % phi.shape[axis]
             nearest = np.full(flat.size, np.inf)
-            for step, inside in ((-1, coord > 0), (1, coord < phi.shape[axis] - 1)):
-                at = np.where(inside, flat + step * stride, flat)
+            for inside, at in _neighbours(flat, coord, phi.shape[axis], stride, periodic[axis]):
                 other = data[at]
                 cross = inside & (here * other < 0)
                 if open_ is not None:
@@ -322,13 +340,14 @@ def _interface(phi, mask, neg, spacing):
     return flat[crossed], values[crossed]
 
 
-def _sign_change_cells(neg, mask):
+def _sign_change_cells(neg, mask, periodic):
     """Flat indices of the unmasked cells whose neighbour along some axis differs in phi < 0.
 
     A superset of the interface (a zero or NaN neighbour also counts, and in
     flat order the last cell of a row meets the first of the next);
     _interface keeps the true crossings. One contiguous comparison per axis
-    on the flat array, then work on the few cells found only.
+    on the flat array, then work on the few cells found only; on a periodic
+    axis also the first layer against the last.
     """
     flat = neg.ravel()
     found = []
@@ -336,6 +355,12 @@ def _sign_change_cells(neg, mask):
         stride = neg.strides[axis] // neg.itemsize
         lo = np.flatnonzero(flat[:-stride] != flat[stride:])
         found += [lo, lo + stride]
+        if periodic[axis]:
+            first = np.take(neg, 0, axis=axis)
+            where = list(np.nonzero(first != np.take(neg, -1, axis=axis)))
+            for layer in (0, neg.shape[axis] - 1):
+                cell = where[:axis] + [np.full(where[0].size, layer)] + where[axis:]
+                found.append(np.ravel_multi_index(cell, neg.shape))
     cells = np.unique(np.concatenate(found))
     return cells if mask is None else cells[~mask.ravel()[cells]]
 
@@ -406,7 +431,7 @@ def _march_sides(front, speed, values, options, across):
     return T, False
 
 
-def _readable_across(front, values):
+def _readable_across(front, values, periodic):
     """travel_time's rule for reading a frozen cell from the other side.
 
     scikit-fmm's travel-time marcher holds non-negative times and negates a
@@ -427,8 +452,7 @@ def _readable_across(front, values):
     for axis, extent in enumerate(shape):
         stride = int(np.prod(shape[axis + 1:], dtype=np.int64))
         coord = (front.flat // stride) % extent
-        for step, inside in ((-1, coord > 0), (1, coord < extent - 1)):
-            neighbour = front.flat + step * stride
+        for inside, neighbour in _neighbours(front.flat, coord, extent, stride, periodic[axis]):
             at = np.minimum(np.searchsorted(sorted_flat, neighbour), sorted_flat.size - 1)
             j = order[at]
             through = inside & (sorted_flat[at] == neighbour) & (front.values[j] * front.values < 0)
@@ -445,7 +469,8 @@ def _solve(speed, cells, values, options):
     """
     limit = options["limit"]
     early = limit is not None and _stops_early(options["solver"])
-    T, report = solve(speed, cells, source_values=values, spacing=options["spacing"], solver=options["solver"],
+    T, report = solve(speed, cells, source_values=values, spacing=options["spacing"], periodic=options["periodic"],
+                      solver=options["solver"],
                       order=options["order"], threads=options["threads"],
                       arrival_limit=limit if early else None)
     if limit is not None and not early:
@@ -474,14 +499,21 @@ def _result(T, complete, shape):
     return np.ma.MaskedArray(T, missing)
 
 
-def _check_options(order, narrow, periodic):
-    """scikit-fmm's checks of order and narrow, with its messages; periodic is refused."""
+def _check_options(order, narrow):
+    """scikit-fmm's checks of order and narrow, with its messages."""
     if order not in (1, 2):
         raise InvalidArgument("order must be 1 or 2")
     if narrow < 0:
         raise InvalidArgument('parameter "narrow" must be greater than or equal to zero.')
-    if np.any(periodic):
-        raise InvalidArgument("periodic boundaries are not supported by eikon.skfmm (periodic must be False)")
+
+
+def _periodic_axes(periodic, ndim):
+    """scikit-fmm's periodic as ndim bools: a bool for every axis, or a sequence of one per axis."""
+    if isinstance(periodic, (bool, np.bool_)):
+        return (bool(periodic),) * ndim
+    if hasattr(periodic, "__len__") and len(periodic) == ndim:
+        return tuple(bool(v) for v in periodic)
+    raise InvalidArgument('parameter "periodic" must be of type bool or sequence of type bool of length phi.ndim.')
 
 
 def _spacing(dx, ndim):

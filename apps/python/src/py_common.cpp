@@ -122,6 +122,16 @@ double toDouble(py::handle v, const std::string& what) {
   }
 }
 
+bool toFlag(py::handle v, const std::string& what) {
+  if (py::isinstance<py::bool_>(v)) return v.cast<bool>();
+  if (py::isinstance(v, py::module_::import("numpy").attr("bool_"))) return py::bool_(py::reinterpret_borrow<py::object>(v));
+  if (PyLong_Check(v.ptr())) {
+    const long long i = py::reinterpret_borrow<py::int_>(v).cast<long long>();
+    if (i == 0 || i == 1) return i == 1;
+  }
+  throw InvalidArgument(what + " must be True or False (or a sequence of them, one per axis), got " + reprText(v));
+}
+
 Float64Array::Float64Array(py::handle v, const std::string& what) {
   if (py::isinstance<py::module_>(v) || v.is_none()) {
     throw InvalidArgument(what + " must be a NumPy array, got " + reprText(v));

@@ -94,17 +94,43 @@ std::array<double, N> perAxis(py::handle v, const std::string& what, bool scalar
   return out;
 }
 
-/// @brief The geometry of an array of @p shape with Python's spacing (number or
-/// per axis) and origin (None: zero), checked by GridGeometry's own checks.
+/// One flag of `periodic`: a bool, a NumPy bool or the integers 0 and 1.
+/// @throw eikon::InvalidArgument naming @p what for anything else.
+bool toFlag(py::handle v, const std::string& what);
+
+/// @brief scikit-fmm's `periodic`: None or a bool for every axis, or a
+/// sequence of N of them, one per axis.
+/// @throw eikon::InvalidArgument naming `periodic` for another type or length.
 template <int N>
-engine::GridGeometry<N> geometryOf(const engine::Coord<N>& shape, py::handle spacing, py::handle origin) {
+engine::Periodicity<N> periodicOf(py::handle v) {
+  engine::Periodicity<N> out{};
+  if (v.is_none()) return out;
+  if (!py::isinstance<py::sequence>(v) && !(py::isinstance<py::array>(v) && py::reinterpret_borrow<py::array>(v).ndim() > 0)) {
+    out.fill(toFlag(v, "periodic"));
+    return out;
+  }
+  const py::sequence seq = py::reinterpret_borrow<py::sequence>(py::module_::import("builtins").attr("list")(v));
+  if (seq.size() != static_cast<std::size_t>(N)) {
+    throw InvalidArgument("periodic has " + std::to_string(seq.size()) + " values; the grid is " + std::to_string(N) +
+                          "-D");
+  }
+  for (int a = 0; a < N; ++a) out[a] = toFlag(seq[static_cast<std::size_t>(a)], "periodic");
+  return out;
+}
+
+/// @brief The geometry of an array of @p shape with Python's spacing (number or
+/// per axis), origin (None: zero) and periodic axes (periodicOf), checked by
+/// GridGeometry's own checks.
+template <int N>
+engine::GridGeometry<N> geometryOf(const engine::Coord<N>& shape, py::handle spacing, py::handle origin,
+                                   py::handle periodic = py::none()) {
   const std::array<double, N> h = perAxis<N>(spacing, "spacing");
   engine::WorldPoint<N> o = engine::WorldPoint<N>::Zero();
   if (!origin.is_none()) {
     const auto v = perAxis<N>(origin, "origin");
     for (int a = 0; a < N; ++a) o[a] = v[a];
   }
-  return engine::GridGeometry<N>(shape, h, o);
+  return engine::GridGeometry<N>(shape, h, o, periodicOf<N>(periodic));
 }
 
 /// @brief A NumPy array of numbers (float, integer or bool dtypes) to be read

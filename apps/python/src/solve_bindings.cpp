@@ -27,6 +27,7 @@ struct SolveCall {
   py::object sourceValues;
   py::object spacing;
   py::object origin;
+  py::object periodic;
   py::object threads;
   py::object stopAt;
   py::object timeBudget;
@@ -173,6 +174,7 @@ py::dict reportDict(const solvers::SolveReport& report, CachedSolvers& solvers, 
             {"grid", std::vector<std::int64_t>(shape.begin(), shape.end())},
             {"spacing", g.spacing()},
             {"origin", std::vector<double>(g.origin().data(), g.origin().data() + N)},
+            {"periodic", g.periodicity()},
             {"cells", g.cellCount()},
             {"order", solvers.order()},
             {"speed", "array"},
@@ -199,7 +201,7 @@ py::dict reportDict(const solvers::SolveReport& report, CachedSolvers& solvers, 
 
 template <int N, class GridT>
 py::tuple solveOn(CachedSolvers& cached, Float64Array& speed, const SolveCall& call) {
-  const engine::GridGeometry<N> g = geometryOf<N>(shapeOf<N>(speed.source()), call.spacing, call.origin);
+  const engine::GridGeometry<N> g = geometryOf<N>(shapeOf<N>(speed.source()), call.spacing, call.origin, call.periodic);
   const auto sources = toSources<N>(call.sources, call.sourceValues);
   const auto targets = toCells<N>(call.stopAt, "stop_at");
   solvers::SolveOptions options;
@@ -266,7 +268,7 @@ py::tuple solveAny(CachedSolvers& cached, py::handle speedArg, const SolveCall& 
   });
 }
 
-constexpr const char* solveDoc = R"doc(solve(speed, sources, *, source_values=None, spacing=1.0, origin=None, solver="fmm", order=1, threads=None, stop_at=None, time_budget=None, arrival_limit=None, params=None, tiled=False, exact_error=False) -> (T, report)
+constexpr const char* solveDoc = R"doc(solve(speed, sources, *, source_values=None, spacing=1.0, origin=None, periodic=False, solver="fmm", order=1, threads=None, stop_at=None, time_budget=None, arrival_limit=None, params=None, tiled=False, exact_error=False) -> (T, report)
 
 Solve the Eikonal equation |grad T| F = 1 on a grid.
 
@@ -287,6 +289,10 @@ spacing : float or sequence of N floats
     Cell size per axis (default 1.0).
 origin : sequence of N floats, optional
     World position of cell (0, ..., 0); reported, not used by the solve.
+periodic : bool or sequence of N bools
+    Axes that wrap around (a torus; scikit-fmm's ``periodic``): True for
+    every axis, or one flag per axis. A periodic axis needs at least 3 cells.
+    Every registered solver honours it (trait ``periodic``).
 solver : str
     A registered solver (``eikon.solvers()``): fmm, fmm-binary, ufmm,
     pufmm, fsm, lsm, fim.
@@ -345,16 +351,17 @@ void bindSolve(py::module_& m) {
   m.def(
       "solve",
       [](py::handle speed, py::object sources, py::object sourceValues, py::object spacing, py::object origin,
-         const std::string& solver,
+         py::object periodic, const std::string& solver,
          long long order, py::object threads, py::object stopAt, py::object timeBudget, py::object arrivalLimit,
          py::object params, bool tiled, bool exactError) {
         CachedSolvers cached(solver, toSolverParams(params), order);
         return solveAny(cached, speed,
-                        {std::move(sources), std::move(sourceValues), std::move(spacing), std::move(origin), std::move(threads),
+                        {std::move(sources), std::move(sourceValues), std::move(spacing), std::move(origin),
+                         std::move(periodic), std::move(threads),
                          std::move(stopAt), std::move(timeBudget), std::move(arrivalLimit), tiled, exactError});
       },
       py::arg("speed"), py::arg("sources"), py::kw_only(), py::arg("source_values") = py::none(),
-      py::arg("spacing") = 1.0, py::arg("origin") = py::none(), py::arg("solver") = "fmm", py::arg("order") = 1, py::arg("threads") = py::none(),
+      py::arg("spacing") = 1.0, py::arg("origin") = py::none(), py::arg("periodic") = false, py::arg("solver") = "fmm", py::arg("order") = 1, py::arg("threads") = py::none(),
       py::arg("stop_at") = py::none(), py::arg("time_budget") = py::none(), py::arg("arrival_limit") = py::none(),
       py::arg("params") = py::none(), py::arg("tiled") = false, py::arg("exact_error") = false, solveDoc);
 
@@ -385,17 +392,17 @@ void bindSolve(py::module_& m) {
       .def(
           "solve",
           [](CachedSolvers& self, py::handle speed, py::object sources, py::object sourceValues, py::object spacing,
-             py::object origin,
+             py::object origin, py::object periodic,
              py::object threads, py::object stopAt, py::object timeBudget, py::object arrivalLimit, bool tiled,
              bool exactError) {
             return solveAny(self, speed,
                             {std::move(sources), std::move(sourceValues), std::move(spacing), std::move(origin),
-                             std::move(threads), std::move(stopAt), std::move(timeBudget), std::move(arrivalLimit), tiled, exactError});
+                             std::move(periodic), std::move(threads), std::move(stopAt), std::move(timeBudget), std::move(arrivalLimit), tiled, exactError});
           },
           py::arg("speed"), py::arg("sources"), py::kw_only(), py::arg("source_values") = py::none(),
-          py::arg("spacing") = 1.0, py::arg("origin") = py::none(), py::arg("threads") = py::none(), py::arg("stop_at") = py::none(), py::arg("time_budget") = py::none(),
+          py::arg("spacing") = 1.0, py::arg("origin") = py::none(), py::arg("periodic") = false, py::arg("threads") = py::none(), py::arg("stop_at") = py::none(), py::arg("time_budget") = py::none(),
           py::arg("arrival_limit") = py::none(), py::arg("tiled") = false, py::arg("exact_error") = false,
-          "solve(speed, sources, *, source_values=None, spacing=1.0, origin=None, threads=None, stop_at=None, time_budget=None,\n"
+          "solve(speed, sources, *, source_values=None, spacing=1.0, origin=None, periodic=False, threads=None, stop_at=None, time_budget=None,\n"
           "      arrival_limit=None, tiled=False, exact_error=False) -> (T, report)\n\n"
           "As eikon.solve, with this solver.")
       .def("__repr__", [](const CachedSolvers& s) {

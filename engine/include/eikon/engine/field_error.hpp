@@ -61,7 +61,9 @@ struct DistanceSource {
 
 /// @brief fieldError against the exact solution for uniform speed @p speed,
 /// T(x) = min_s (value_s + |x - x_s| / speed), x_s the centre of source s's cell
-/// (world units, the grid's spacing and origin). No source: T_ref = +inf.
+/// (world units, the grid's spacing and origin). On a periodic axis the
+/// difference is taken to the nearest image (the Euclidean distance is a sum
+/// over axes, so the nearest image is that of each axis). No source: T_ref = +inf.
 /// Complexity: O(cells × sources).
 template <class GridT>
 FieldError exactDistanceError(const GridT& arrival, std::span<const DistanceSource<GridT::dims>> sources,
@@ -73,7 +75,15 @@ FieldError exactDistanceError(const GridT& arrival, std::span<const DistanceSour
   return fieldError(arrival, [&](Index, const Coord<n>& c) {
     const WorldPoint<n> x = g.worldOf(c);
     double best = std::numeric_limits<double>::infinity();
-    for (std::size_t k = 0; k < at.size(); ++k) best = std::min(best, sources[k].value + (x - at[k]).norm() / speed);
+    for (std::size_t k = 0; k < at.size(); ++k) {
+      WorldPoint<n> d = x - at[k];
+      for (int a = 0; a < n; ++a) {
+        if (!g.periodic(a)) continue;
+        const double period = static_cast<double>(g.extent(a)) * g.spacing()[a];
+        d[a] -= period * std::round(d[a] / period);
+      }
+      best = std::min(best, sources[k].value + d.norm() / speed);
+    }
     return best;
   });
 }
