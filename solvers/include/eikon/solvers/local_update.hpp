@@ -192,10 +192,9 @@ class LayoutUpwindAccess {
   }
 
  private:
-  // The neighbour's index; false outside the grid (periodic axes wrap: engine::axisNeighbour).
+  // The neighbour's index; false outside the grid (periodic axes wrap: engine::axisStep).
   bool at(int a, int side, int steps, engine::Index& j) const {
-    engine::Coord<dims> nb;
-    return engine::axisNeighbour(layout_, index_, cell_, a, side, steps, j, nb);
+    return engine::axisStep(layout_, index_, cell_, a, side, steps, j);
   }
 
   const LayoutT& layout_;

@@ -174,10 +174,15 @@ class GenericMarch {
 /// be (frozen and source cells no longer need their speed; border and
 /// obstacle cells never had one).
 ///
-/// Periodic axes: the ring is two cells wide there, and its cells say
-/// `wrapCode`; a step that lands on one goes on by one period, to the cell on
-/// the other side. The test costs one comparison on a value already loaded,
-/// and only where a step did not find a frozen or open cell.
+/// Periodic axes: the ring is two cells wide there, and its cells mirror the
+/// cells one period away (the last two layers before the first, the first two
+/// after the last) once those are frozen: the upwind gather reads a frozen
+/// neighbour across the border where it reads any other, at no cost. Until
+/// then a ring cell says `wrapCode`, and the listing of open neighbours,
+/// finding it, steps on by one period (a branch taken only where the step
+/// did not find an open cell). A cell of those layers is mirrored when it is
+/// frozen; which layers a cell is in, per periodic axis, is a bit mask
+/// (`layers_`, empty without periodic axes).
 template <class GridT>
 class PaddedMarch {
  public:
@@ -231,7 +236,10 @@ class PaddedMarch {
   }
   /// Narrow is implied by a finite arrival; Frozen and Fixed are written.
   void setState(Key k, CellState s) {
-    if (s == CellState::Frozen) cells_[static_cast<std::size_t>(k)].rhs = frozenCode;
+    if (s == CellState::Frozen) {
+      cells_[static_cast<std::size_t>(k)].rhs = frozenCode;
+      if (!layers_.empty()) [[unlikely]] mirror(k);
+    }
     if (s == CellState::Fixed) cells_[static_cast<std::size_t>(k)].rhs = fixedCode;
   }
   double value(Key k) const { return cells_[static_cast<std::size_t>(k)].t; }
@@ -254,18 +262,30 @@ class PaddedMarch {
   void forEachOpenNeighbour(Key k, FnT&& fn) const {
     const Cell* c = cells_.data();
     for (int a = 0; a < n; ++a) {
-      const Key lo = wrapped(k - stride_[a], a, -1);
-      if (c[lo].rhs > 0.0) fn(lo);
-      const Key hi = wrapped(k + stride_[a], a, +1);
-      if (c[hi].rhs > 0.0) fn(hi);
+      // A wrap cell (never open) sends the step on by a period: a branch
+      // taken on periodic borders only, no load waiting on another.
+      const Key lo = k - stride_[a];
+      if (c[lo].rhs > 0.0) {
+        fn(lo);
+      } else if (c[lo].rhs == wrapCode) [[unlikely]] {
+        if (c[lo + period_[a]].rhs > 0.0) fn(lo + period_[a]);
+      }
+      const Key hi = k + stride_[a];
+      if (c[hi].rhs > 0.0) {
+        fn(hi);
+      } else if (c[hi].rhs == wrapCode) [[unlikely]] {
+        if (c[hi - period_[a]].rhs > 0.0) fn(hi - period_[a]);
+      }
     }
   }
   /// Calls fn(key) for all 2N face neighbours, border ring included (open() is false there).
   template <class FnT>
   void forEachNeighbour(Key k, FnT&& fn) const {
+    // From the layer masks, not the ring cells, which another thread may be mirroring into.
+    const std::uint16_t m = layers_.empty() ? 0 : layers_[static_cast<std::size_t>(k)];
     for (int a = 0; a < n; ++a) {
-      fn(wrapped(k - stride_[a], a, -1));
-      fn(wrapped(k + stride_[a], a, +1));
+      fn(k - stride_[a] + ((m >> (4 * a)) & firstLayer ? period_[a] : 0));
+      fn(k + stride_[a] - ((m >> (4 * a)) & lastLayer ? period_[a] : 0));
     }
   }
   /// Whether forEachOpenNeighbour would pass @p nb.
@@ -290,7 +310,7 @@ class PaddedMarch {
 
   /// The upwind update at @p j from its frozen neighbours (upwindGather).
   double update(Key j, int order) const {
-    return upwindGather(Upwind{cells_.data(), j, stride_, period_, invH2_}, order);
+    return upwindGather(Upwind{cells_.data(), j, stride_, invH2_}, order);
   }
 
   /// Copies the working values back; with @p clearQueued, queued cells become +inf.
@@ -307,7 +327,7 @@ class PaddedMarch {
     });
   }
 
-  std::size_t bytes() const { return cells_.capacity() * sizeof(Cell); }
+  std::size_t bytes() const { return cells_.capacity() * sizeof(Cell) + layers_.capacity() * sizeof(std::uint16_t); }
 
  private:
   static constexpr double inf = std::numeric_limits<double>::infinity();
@@ -331,37 +351,49 @@ class PaddedMarch {
     const Cell* c;
     Key j;
     const std::array<std::int64_t, n>& stride;
-    const std::array<std::int64_t, n>& period;
     const std::array<double, n>& h2;
     double rhs() const { return c[j].rhs; }
     double invH2(int a) const { return h2[a]; }
-    bool known(int a, int side, int steps) const {
-      const Key k = j + steps * side * stride[a];
-      const double code = c[k].rhs;
-      if (code == frozenCode) return true;
-      return code == wrapCode && c[k - side * period[a]].rhs == frozenCode;
-    }
-    double value(int a, int side, int steps) const {
-      const Key k = j + steps * side * stride[a];
-      return c[k].rhs == wrapCode ? c[k - side * period[a]].t : c[k].t;
-    }
+    bool known(int a, int side, int steps) const { return c[j + steps * side * stride[a]].rhs == frozenCode; }
+    double value(int a, int side, int steps) const { return c[j + steps * side * stride[a]].t; }
   };
 
-  // The key a step from a grid cell lands on: a wrap cell leads one period on.
-  Key wrapped(Key k, int a, int side) const {
-    return cells_[static_cast<std::size_t>(k)].rhs == wrapCode ? k - side * period_[a] : k;
+  // Per periodic axis a, bits 4a.. of a cell's layer mask: in layer 0, 1, extent - 2, extent - 1.
+  static constexpr std::uint16_t firstLayer = 1, secondLayer = 2, secondLastLayer = 4, lastLayer = 8;
+
+  // Copies frozen cell k into the ring cells that stand for it.
+  void mirror(Key k) {
+    const std::uint16_t m = layers_[static_cast<std::size_t>(k)];
+    if (m == 0) return;
+    const Cell frozen = cells_[static_cast<std::size_t>(k)];
+    for (int a = 0; a < n; ++a) {
+      const unsigned bits = (m >> (4 * a)) & 15u;
+      if (bits & (firstLayer | secondLayer)) cells_[static_cast<std::size_t>(k + period_[a])] = frozen;
+      if (bits & (secondLastLayer | lastLayer)) cells_[static_cast<std::size_t>(k - period_[a])] = frozen;
+    }
   }
 
-  // The ring cells of periodic axes: those a step (or two) from a grid cell along that axis.
+  // The ring cells of periodic axes (those a step or two from a grid cell
+  // along that axis) and the layer masks of the grid cells they stand for.
   void markWrapRing() {
+    layers_.clear();
     for (int a = 0; a < n; ++a) {
       if (ring_[a] == 1) continue;
+      if (layers_.empty()) layers_.assign(cells_.size(), 0);
+      const std::int64_t last = period_[a] - stride_[a];  // from layer 0 to layer extent - 1
       engine::Coord<n> c{};
       while (true) {  // every grid cell with c[a] == 0: its ring cells at -1, -2 and extent, extent + 1
         Key k = 0;
         for (int b = 0; b < n; ++b) k += (c[b] + ring_[b]) * stride_[b];
         for (const std::int64_t off : {-1, -2}) cells_[static_cast<std::size_t>(k + off * stride_[a])].rhs = wrapCode;
         for (const std::int64_t off : {0, 1}) cells_[static_cast<std::size_t>(k + period_[a] + off * stride_[a])].rhs = wrapCode;
+        const auto layer = [&](std::int64_t key, std::uint16_t bit) {
+          layers_[static_cast<std::size_t>(key)] |= static_cast<std::uint16_t>(bit << (4 * a));
+        };
+        layer(k, firstLayer);
+        layer(k + stride_[a], secondLayer);
+        layer(k + last - stride_[a], secondLastLayer);
+        layer(k + last, lastLayer);
         int b = n - 1;
         while (b >= 0 && (b == a || ++c[b] == shape_[b])) {
           if (b != a) c[b] = 0;
@@ -394,6 +426,7 @@ class PaddedMarch {
   std::array<std::int64_t, n> stride_{};
   std::array<std::int64_t, n> period_{};  // extent × stride: a step across a periodic border
   std::array<std::int64_t, n> ring_{};    // the ring's width: 2 on periodic axes, else 1
+  std::vector<std::uint16_t> layers_;     // per padded cell, its layer bits (see mirror); empty without periodic axes
   std::array<double, n> invH2_{};
   std::vector<Cell, engine::LargePageAllocator<Cell>> cells_;
 };

@@ -186,7 +186,7 @@ class SweepingSolver final : public EikonalSolver<GridT> {
 
   /// The UpwindAccess of one cell through a cell access: every neighbour's
   /// current value is usable (Gauss–Seidel), first order; periodic axes wrap
-  /// (engine::axisNeighbour).
+  /// (engine::axisStep).
   template <class CellsT>
   struct CellUpwind {
     static constexpr int dims = n;
@@ -198,17 +198,12 @@ class SweepingSolver final : public EikonalSolver<GridT> {
     double rhs_;
     double rhs() const { return rhs_; }
     double invH2(int a) const { return h2[a]; }
-    // First order: only the face neighbours are asked for.
-    bool known(int a, int side, int /*steps*/) const {
-      const std::int64_t ca = c[a] + side;
-      return (ca >= 0 && ca < layout.shape()[a]) || layout.geometry().periodic(a);
-    }
-    double value(int a, int side, int /*steps*/) const {
-      Index j = 0;
-      engine::Coord<n> nb;
-      engine::axisNeighbour(layout, i, c, a, side, 1, j, nb);
-      return cells.value(j);
-    }
+    // First order: only the face neighbours are asked for. upwindGather asks
+    // known(a, side) right before value(a, side): known finds the neighbour,
+    // value reads it, so a step costs one bounds test, as without periodic axes.
+    bool known(int a, int side, int /*steps*/) const { return engine::axisStep(layout, i, c, a, side, 1, next); }
+    double value(int /*a*/, int /*side*/, int /*steps*/) const { return cells.value(next); }
+    mutable Index next = 0;  // the neighbour the last known() found
   };
 
   /// One solve's sweeps: the grids, the plan and (lsm) the pending blocks.
@@ -384,20 +379,41 @@ class SweepingSolver final : public EikonalSolver<GridT> {
     template <class CellsT>
     void unlockNeighbours(const CellsT& cells, Index i, const engine::Coord<n>& c, BlockSpan& span) {
       const double stored = cells.value(i);
+      const auto& shape = layout.shape();
       for (int a = 0; a < n; ++a) {
         const bool down = (span.direction >> a) & 1u;
-        for (const int side : {-1, +1}) {
-          Index j = 0;
-          engine::Coord<n> nb;
-          if (!engine::axisNeighbour(layout, i, c, a, side, 1, j, nb)) continue;
-          if (cells.neighbourState(j) != freeCell || !(stored < cells.value(j))) continue;
-          cells.markPending(j);
-          if (c[a] == (side < 0 ? span.lo[a] : span.hi[a])) {
-            std::atomic_ref<std::uint8_t>(blockPending[blockOf(nb)]).store(1, std::memory_order_relaxed);
-          } else if (side < 0 ? !down : down) {
-            span.stillPending = true;
-          }
+        const auto stride = static_cast<std::size_t>(blockStrides[a]);
+        if (c[a] > 0) {
+          unlock(cells, layout.step(i, c, a, -1), stored, c[a] == span.lo[a], span.index - stride, !down, span);
+        } else if (layout.geometry().periodic(a)) [[unlikely]] {
+          unlockAcross(cells, i, c, a, -1, stored, span);
         }
+        if (c[a] + 1 < shape[a]) {
+          unlock(cells, layout.step(i, c, a, +1), stored, c[a] == span.hi[a], span.index + stride, down, span);
+        } else if (layout.geometry().periodic(a)) [[unlikely]] {
+          unlockAcross(cells, i, c, a, +1, stored, span);
+        }
+      }
+    }
+
+    // The neighbour across a periodic border: in the first (last) block along the axis.
+    template <class CellsT>
+    void unlockAcross(const CellsT& cells, Index i, const engine::Coord<n>& c, int a, int side, double stored,
+                      BlockSpan& span) {
+      Index j = 0;
+      engine::axisStep(layout, i, c, a, side, 1, j);
+      unlock(cells, j, stored, true, blockOf(engine::axisStepCell<n>(c, layout.shape(), a, side, 1)), false, span);
+    }
+
+    template <class CellsT>
+    void unlock(const CellsT& cells, Index j, double tNew, bool otherBlock, std::size_t otherIndex, bool upstream,
+                BlockSpan& span) {
+      if (cells.neighbourState(j) != freeCell || !(tNew < cells.value(j))) return;
+      cells.markPending(j);
+      if (otherBlock) {
+        std::atomic_ref<std::uint8_t>(blockPending[otherIndex]).store(1, std::memory_order_relaxed);
+      } else if (upstream) {
+        span.stillPending = true;
       }
     }
   };
