@@ -8,6 +8,17 @@
 
 namespace eikon::engine {
 
+/// The index of @p cell with coordinate @p c on @p axis: a step across a
+/// periodic border. Out of line and cold, so that the loops a step sits in
+/// stay as small as without periodic axes (inlined, the tiled march's
+/// gather no longer was, and ran 1.15x slower).
+template <class LayoutT>
+[[gnu::cold, gnu::noinline]] Index indexAcross(const LayoutT& layout, Coord<LayoutT::dims> cell, int axis,
+                                               std::int64_t c) {
+  cell[axis] = c;
+  return layout.indexOf(cell);
+}
+
 /// @brief The index, in @p out, of the cell @p steps (1 or 2) cells from
 /// @p cell along @p axis at @p side (-1 or +1); false where that leaves the
 /// grid across a border that is not periodic. On a periodic axis the step
@@ -29,9 +40,7 @@ template <class LayoutT>
     return true;
   }
   if (!layout.geometry().periodic(axis)) return false;
-  Coord<LayoutT::dims> wrapped = cell;
-  wrapped[axis] = c < 0 ? c + extent : c - extent;
-  out = layout.indexOf(wrapped);
+  out = indexAcross(layout, cell, axis, c < 0 ? c + extent : c - extent);
   return true;
 }
 
@@ -51,13 +60,34 @@ Coord<N> axisStepCell(const Coord<N>& cell, const Coord<N>& shape, int axis, int
 /// border of a periodic axis the cell on the other side (axisStep).
 /// @param layout a DenseLayout or any layout with the same interface.
 /// @param index, cell the centre cell, given both ways so that no division is needed.
+/// forEachFaceNeighbour's step across a periodic border, out of line (see indexAcross).
 template <class LayoutT, class FnT>
-inline void forEachFaceNeighbour(const LayoutT& layout, Index index, const Coord<LayoutT::dims>& cell, FnT&& fn) {
+[[gnu::cold, gnu::noinline]] void visitAcross(const LayoutT& layout, const Coord<LayoutT::dims>& cell, int axis,
+                                              int side, FnT& fn) {
+  Coord<LayoutT::dims> nb = cell;
+  nb[axis] = side < 0 ? layout.shape()[axis] - 1 : 0;
+  fn(layout.indexOf(nb), nb, axis, side);
+}
+
+template <class LayoutT, class FnT>
+[[gnu::always_inline]] inline void forEachFaceNeighbour(const LayoutT& layout, Index index, const Coord<LayoutT::dims>& cell, FnT&& fn) {
   constexpr int n = LayoutT::dims;
+  const auto& shape = layout.shape();
+  // Inside the grid as without periodic axes; the wrap only where a border stops the step.
   for (int a = 0; a < n; ++a) {
-    for (const int side : {-1, +1}) {
-      Index j = 0;
-      if (axisStep(layout, index, cell, a, side, 1, j)) fn(j, axisStepCell<n>(cell, layout.shape(), a, side, 1), a, side);
+    if (cell[a] > 0) {
+      Coord<n> nb = cell;
+      --nb[a];
+      fn(layout.step(index, cell, a, -1), nb, a, -1);
+    } else if (layout.geometry().periodic(a)) [[unlikely]] {
+      visitAcross(layout, cell, a, -1, fn);
+    }
+    if (cell[a] + 1 < shape[a]) {
+      Coord<n> nb = cell;
+      ++nb[a];
+      fn(layout.step(index, cell, a, +1), nb, a, +1);
+    } else if (layout.geometry().periodic(a)) [[unlikely]] {
+      visitAcross(layout, cell, a, +1, fn);
     }
   }
 }

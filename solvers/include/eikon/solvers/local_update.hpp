@@ -181,22 +181,18 @@ class LayoutUpwindAccess {
 
   double rhs() const { return rhs_; }
   double invH2(int a) const { return invH2_[a]; }
-  bool known(int a, int side, int steps) const {
-    engine::Index j = 0;
-    return at(a, side, steps, j) && known_(j);
+  // upwindGather asks known(a, side, steps) right before value(a, side,
+  // steps): known finds the neighbour (a bounds test, a wrap on a periodic
+  // border), value reads it.
+  [[gnu::always_inline]] bool known(int a, int side, int steps) const {
+    return engine::axisStep(layout_, index_, cell_, a, side, steps, next_) && known_(next_);
   }
-  double value(int a, int side, int steps) const {
-    engine::Index j = 0;
-    at(a, side, steps, j);
-    return static_cast<double>(value_(j));
+  [[gnu::always_inline]] double value(int /*a*/, int /*side*/, int /*steps*/) const {
+    return static_cast<double>(value_(next_));
   }
 
  private:
-  // The neighbour's index; false outside the grid (periodic axes wrap: engine::axisStep).
-  bool at(int a, int side, int steps, engine::Index& j) const {
-    return engine::axisStep(layout_, index_, cell_, a, side, steps, j);
-  }
-
+  mutable engine::Index next_ = 0;  // the neighbour the last known() found
   const LayoutT& layout_;
   engine::Index index_;
   const engine::Coord<dims>& cell_;

@@ -106,8 +106,18 @@ class SweepingSolver final : public EikonalSolver<GridT> {
 
  protected:
   SolveReport doSolve(const Problem<GridT>& problem, GridT& arrival, const SolveContext& context) override {
+    // Periodic axes get their own instance of the sweeps: in the plain one no
+    // test of the wrap is left (measured: a test on every neighbour read, or
+    // a cold branch per cell, cost lsm 1.15-1.4x in 3-D, CPU samples on 256³).
+    if (problem.speed().geometry().anyPeriodic()) return sweepAll<true>(problem, arrival, context);
+    return sweepAll<false>(problem, arrival, context);
+  }
+
+ private:
+  template <bool WrapT>
+  SolveReport sweepAll(const Problem<GridT>& problem, GridT& arrival, const SolveContext& context) {
     const Layout& layout = problem.speed().layout();
-    Sweep sweep{problem.speed(), arrival, layout, state_.getUninitialised(layout),
+    Sweep<WrapT> sweep{problem.speed(), arrival, layout, state_.getUninitialised(layout),
                 BlockSweepPlan<n>(layout.shape(), blockFor(layout.shape())), inverseSquaredSpacing(layout),
                 tolerance_, {}, {}};
     sweep.initialise(problem, context.threads);
@@ -122,7 +132,6 @@ class SweepingSolver final : public EikonalSolver<GridT> {
     return report;
   }
 
- private:
   static constexpr std::uint8_t freeCell = 0;
   static constexpr std::uint8_t pendingCell = 1;  // lsm: a neighbour it could use changed since its last visit
   static constexpr std::uint8_t fixedCell = 2;    // sources and obstacles: never updated
@@ -185,9 +194,10 @@ class SweepingSolver final : public EikonalSolver<GridT> {
   };
 
   /// The UpwindAccess of one cell through a cell access: every neighbour's
-  /// current value is usable (Gauss–Seidel), first order; periodic axes wrap
-  /// (engine::axisStep).
-  template <class CellsT>
+  /// current value is usable (Gauss–Seidel), first order. With @p WrapT the
+  /// steps wrap on periodic axes (engine::axisStep): used for the cells on a
+  /// periodic border only.
+  template <class CellsT, bool WrapT>
   struct CellUpwind {
     static constexpr int dims = n;
     const CellsT& cells;
@@ -198,15 +208,25 @@ class SweepingSolver final : public EikonalSolver<GridT> {
     double rhs_;
     double rhs() const { return rhs_; }
     double invH2(int a) const { return h2[a]; }
-    // First order: only the face neighbours are asked for. upwindGather asks
-    // known(a, side) right before value(a, side): known finds the neighbour,
-    // value reads it, so a step costs one bounds test, as without periodic axes.
-    bool known(int a, int side, int /*steps*/) const { return engine::axisStep(layout, i, c, a, side, 1, next); }
-    double value(int /*a*/, int /*side*/, int /*steps*/) const { return cells.value(next); }
-    mutable Index next = 0;  // the neighbour the last known() found
+    // First order: only the face neighbours are asked for.
+    bool known(int a, int side, int /*steps*/) const {
+      const std::int64_t ca = c[a] + side;
+      if constexpr (WrapT) return (ca >= 0 && ca < layout.shape()[a]) || layout.geometry().periodic(a);
+      return ca >= 0 && ca < layout.shape()[a];
+    }
+    double value(int a, int side, int /*steps*/) const {
+      if constexpr (WrapT) {
+        Index j = 0;
+        engine::axisStep(layout, i, c, a, side, 1, j);
+        return cells.value(j);
+      }
+      return cells.value(layout.step(i, c, a, side));
+    }
   };
 
-  /// One solve's sweeps: the grids, the plan and (lsm) the pending blocks.
+  /// One solve's sweeps: the grids, the plan and (lsm) the pending blocks;
+  /// with @p WrapT, on a grid with periodic axes.
+  template <bool WrapT>
   struct Sweep {
     const GridT& speed;
     GridT& arrival;
@@ -217,6 +237,13 @@ class SweepingSolver final : public EikonalSolver<GridT> {
     double tol;
     std::vector<std::uint8_t> blockPending;  // lsm: a block is visited only while it holds a pending cell
     engine::Coord<n> blockStrides;
+
+    bool onPeriodicBorder(const engine::Coord<n>& c) const {
+      for (int a = 0; a < n; ++a) {
+        if (layout.geometry().periodic(a) && (c[a] == 0 || c[a] == layout.shape()[a] - 1)) return true;
+      }
+      return false;
+    }
 
     /// Cell states: free, or fixed for obstacles and sources; for lsm the
     /// sources' free neighbours pending, and their blocks.
@@ -357,7 +384,10 @@ class SweepingSolver final : public EikonalSolver<GridT> {
       }
       ++counters.updates;
       const double fi = cells.speed(i);
-      const double tNew = upwindGather(CellUpwind<CellsT>{cells, layout, i, c, invH2, 1.0 / (fi * fi)}, 1);
+      const double rhs = 1.0 / (fi * fi);
+      const double tNew = WrapT && onPeriodicBorder(c)
+                              ? upwindGather(CellUpwind<CellsT, true>{cells, layout, i, c, invH2, rhs}, 1)
+                              : upwindGather(CellUpwind<CellsT, false>{cells, layout, i, c, invH2, rhs}, 1);
       const double old = cells.value(i);
       if (!(tNew < old)) return;
       cells.setValue(i, tNew);
@@ -385,12 +415,12 @@ class SweepingSolver final : public EikonalSolver<GridT> {
         const auto stride = static_cast<std::size_t>(blockStrides[a]);
         if (c[a] > 0) {
           unlock(cells, layout.step(i, c, a, -1), stored, c[a] == span.lo[a], span.index - stride, !down, span);
-        } else if (layout.geometry().periodic(a)) [[unlikely]] {
+        } else if (WrapT && layout.geometry().periodic(a)) {
           unlockAcross(cells, i, c, a, -1, stored, span);
         }
         if (c[a] + 1 < shape[a]) {
           unlock(cells, layout.step(i, c, a, +1), stored, c[a] == span.hi[a], span.index + stride, down, span);
-        } else if (layout.geometry().periodic(a)) [[unlikely]] {
+        } else if (WrapT && layout.geometry().periodic(a)) {
           unlockAcross(cells, i, c, a, +1, stored, span);
         }
       }
