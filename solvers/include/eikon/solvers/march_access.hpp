@@ -238,7 +238,9 @@ class PaddedMarch {
   void setState(Key k, CellState s) {
     if (s == CellState::Frozen) {
       cells_[static_cast<std::size_t>(k)].rhs = frozenCode;
-      if (!layers_.empty()) [[unlikely]] mirror(k);
+      if (!borders_.empty()) [[unlikely]] {
+        if ((borders_[static_cast<std::size_t>(k) >> 6] >> (k & 63)) & 1u) mirror(k);
+      }
     }
     if (s == CellState::Fixed) cells_[static_cast<std::size_t>(k)].rhs = fixedCode;
   }
@@ -327,7 +329,10 @@ class PaddedMarch {
     });
   }
 
-  std::size_t bytes() const { return cells_.capacity() * sizeof(Cell) + layers_.capacity() * sizeof(std::uint16_t); }
+  std::size_t bytes() const {
+    return cells_.capacity() * sizeof(Cell) + layers_.capacity() * sizeof(std::uint16_t) +
+           borders_.capacity() * sizeof(std::uint64_t);
+  }
 
  private:
   static constexpr double inf = std::numeric_limits<double>::infinity();
@@ -377,9 +382,13 @@ class PaddedMarch {
   // along that axis) and the layer masks of the grid cells they stand for.
   void markWrapRing() {
     layers_.clear();
+    borders_.clear();
     for (int a = 0; a < n; ++a) {
       if (ring_[a] == 1) continue;
-      if (layers_.empty()) layers_.assign(cells_.size(), 0);
+      if (layers_.empty()) {
+        layers_.assign(cells_.size(), 0);
+        borders_.assign((cells_.size() + 63) / 64, 0);
+      }
       const std::int64_t last = period_[a] - stride_[a];  // from layer 0 to layer extent - 1
       engine::Coord<n> c{};
       while (true) {  // every grid cell with c[a] == 0: its ring cells at -1, -2 and extent, extent + 1
@@ -389,6 +398,7 @@ class PaddedMarch {
         for (const std::int64_t off : {0, 1}) cells_[static_cast<std::size_t>(k + period_[a] + off * stride_[a])].rhs = wrapCode;
         const auto layer = [&](std::int64_t key, std::uint16_t bit) {
           layers_[static_cast<std::size_t>(key)] |= static_cast<std::uint16_t>(bit << (4 * a));
+          borders_[static_cast<std::size_t>(key) >> 6] |= std::uint64_t{1} << (key & 63);
         };
         layer(k, firstLayer);
         layer(k + stride_[a], secondLayer);
@@ -427,6 +437,7 @@ class PaddedMarch {
   std::array<std::int64_t, n> period_{};  // extent × stride: a step across a periodic border
   std::array<std::int64_t, n> ring_{};    // the ring's width: 2 on periodic axes, else 1
   std::vector<std::uint16_t> layers_;     // per padded cell, its layer bits (see mirror); empty without periodic axes
+  std::vector<std::uint64_t> borders_;    // a bit per padded cell: in a layer of layers_ (a small array to test at every freeze)
   std::array<double, n> invH2_{};
   std::vector<Cell, engine::LargePageAllocator<Cell>> cells_;
 };
