@@ -1,4 +1,4 @@
-// libFuzzer target: the command line's value syntaxes (apps/cli_parse.cpp and
+// libFuzzer target: the command line's value syntaxes (apps/cli_parse.cpp, --periodic included, and
 // parsePoint in fml_io/src/demonstrations_io.cpp). The first byte picks the parser, the rest
 // is the text.
 #include "cli_parse.hpp"
@@ -14,7 +14,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::string_view text = eikon::fuzz::asText(data + 1, size - 1);
   const std::size_t dims = 2 + data[0] % 3;
   try {
-    switch ((data[0] >> 2) % 6) {
+    switch ((data[0] >> 2) % 7) {
       case 0:
         eikon::apps::parseInt(text, "fuzz");
         break;
@@ -40,6 +40,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         }
         break;
       }
+      case 5:
+        if (eikon::apps::parsePeriodicAxes(text, dims, "fuzz").size() != dims) std::abort();
+        break;
       default:
         for (double v : eikon::fml_io::parsePoint(std::string(text), "fuzz")) {
           if (!std::isfinite(v)) std::abort();

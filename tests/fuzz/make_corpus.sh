@@ -157,8 +157,11 @@ seed numbers '\x0d3,4,5' cell_3d
 seed numbers '\x0c-1,2' cell_negative
 seed numbers '\x100.5' spacing
 seed numbers '\x111,2,0.25,4' spacing_4d
-seed numbers '\x14 1.5, -2e3' point
-seed numbers '\x14,' point_empty_fields
+seed numbers '\x140,1' periodic
+seed numbers '\x17all' periodic_all
+seed numbers '\x160,0,5' periodic_repeated
+seed numbers '\x18 1.5, -2e3' point
+seed numbers '\x18,' point_empty_fields
 
 # --- ParamSet strings (--param key=value lists) --------------------------------
 seed param_set 'order=2,buckets=4096' two
