@@ -10,8 +10,8 @@ namespace eikon::engine {
 
 /// The index of @p cell with coordinate @p c on @p axis: a step across a
 /// periodic border. Out of line and cold, so that the loops a step sits in
-/// stay as small as without periodic axes (inlined, the tiled march's
-/// gather no longer was, and ran 1.15x slower).
+/// stay as small as without periodic axes (inlined, it kept GCC from
+/// inlining the tiled march's gather; measurements in benchmarks/results/NOTES.md).
 template <class LayoutT>
 [[gnu::cold, gnu::noinline]] Index indexAcross(const LayoutT& layout, Coord<LayoutT::dims> cell, int axis,
                                                std::int64_t c) {

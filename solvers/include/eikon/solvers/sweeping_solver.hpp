@@ -107,8 +107,8 @@ class SweepingSolver final : public EikonalSolver<GridT> {
  protected:
   SolveReport doSolve(const Problem<GridT>& problem, GridT& arrival, const SolveContext& context) override {
     // Periodic axes get their own instance of the sweeps: in the plain one no
-    // test of the wrap is left (measured: a test on every neighbour read, or
-    // a cold branch per cell, cost lsm 1.15-1.4x in 3-D, CPU samples on 256³).
+    // test of the wrap is left (a test per read, or per cell, slowed the plain
+    // sweeps: benchmarks/results/NOTES.md, "periodic axes").
     if (problem.speed().geometry().anyPeriodic()) return sweepAll<true>(problem, arrival, context);
     return sweepAll<false>(problem, arrival, context);
   }
