@@ -13,6 +13,7 @@
 #include "eikon/fml_io/npy_io.hpp"
 #include "eikon/scenarios/metric_error.hpp"
 #include "eikon/scenarios/report_json.hpp"
+#include "eikon/solvers/extension.hpp"
 #include "eikon/solvers/solve.hpp"
 #include "eikon/solvers/registry.hpp"
 
@@ -98,6 +99,20 @@ GridT speedGrid(SpeedField<N>&& field) {
   }
 }
 
+// The values of --extend FILE on the solve's grid kind (read dense; a tiled solve converts them).
+template <int N, class Grid>
+Grid extensionValues(const std::string& path, const engine::GridGeometry<N>& geometry) {
+  const std::vector<std::int64_t> shape(geometry.shape().begin(), geometry.shape().end());
+  fml_io::NpyArray a = fml_io::readNpyOfShape(path, shape, "--extend file");
+  engine::DenseGrid<double, N> values(geometry);
+  std::copy(a.values.begin(), a.values.end(), values.values().begin());
+  if constexpr (engine::isDenseGrid<Grid>) {
+    return values;
+  } else {
+    return engine::toTiled(values);
+  }
+}
+
 template <int N, class Grid>
 int solveIn(const SolveArgs& args, const std::vector<std::int64_t>& shapeVec) {
   std::array<double, N> spacing = engine::GridGeometry<N>::unitSpacing();
@@ -133,6 +148,13 @@ int solveIn(const SolveArgs& args, const std::vector<std::int64_t>& shapeVec) {
   if (!args.timeBudget.empty()) timeBudget = parseDouble(args.timeBudget, "--time-budget");
   std::optional<MetricSpec<N>> metricSpec;
   if (!args.metric.empty()) metricSpec = parseMetricSpec<N>(args.metric);
+  if (args.extend.empty() != args.outExtension.empty()) {
+    throw InvalidArgument("--extend VALUES.npy and --out-extension E.npy go together");
+  }
+  const bool extend = !args.extend.empty();
+  if (extend && metricSpec) {
+    throw InvalidArgument("--extend: extension velocities are computed for isotropic problems, not with --metric");
+  }
   using MetricKind = typename MetricSpec<N>::Kind;
 
   // Outputs are staged (and refused if they name a directory, a link, a
@@ -141,6 +163,7 @@ int solveIn(const SolveArgs& args, const std::vector<std::int64_t>& shapeVec) {
   if (!args.outDir.empty()) outputs.ensureDirectory(args.outDir);
   const std::string npyPath = args.out.empty() ? std::string() : outputs.stage(args.out);
   const std::string pngPath = args.png.empty() ? std::string() : outputs.stage(args.png);
+  const std::string extensionPath = extend ? outputs.stage(args.outExtension) : std::string();
   constexpr bool tiled = !engine::isDenseGrid<Grid>;
   const double cells = static_cast<double>(geometry.cellCount());
   // The speed is generated dense (a tiled run converts it), and .npy output
@@ -152,8 +175,12 @@ int solveIn(const SolveArgs& args, const std::vector<std::int64_t>& shapeVec) {
     if (tiled && metricSpec->kind != MetricKind::Constant) extra += metricCell * cells;
     if (metricSpec->kind == MetricKind::File) extra += metricCell * cells;
   }
+  // The values file read whole, then its grid (tiled: a dense copy too),
+  // the extension's scratch, and the copy its output writes from.
+  if (extend) extra += (tiled ? 32.0 : 24.0) * cells + solvers::extensionScratchBytesPerCell * cells;
   const solvers::MetricBytes metricBytes = metricSpec ? solvers::MetricBytes::WithGrid : solvers::MetricBytes::None;
   const char* parts = metricSpec ? " (speed, metric, arrival, the solver's and the stencils' scratch and the outputs)"
+                     : extend    ? " (speed, arrival, the values to extend, the solver's and the extension's scratch and the outputs)"
                                  : " (speed, arrival, the solver's scratch and the outputs)";
   engine::checkAllocation(solvers::estimateSolveBytes(info, geometry, metricBytes) + extra,
                           "solving the " + engine::shapeString<N>(geometry.shape()) + " grid with " + info.name + parts);
@@ -164,6 +191,11 @@ int solveIn(const SolveArgs& args, const std::vector<std::int64_t>& shapeVec) {
   std::optional<typename solvers::Problem<Grid>::MetricGrid> metric;
   if (metricSpec) problem.setMetric(metric.emplace(metricGrid<N, Grid>(*metricSpec, geometry)));
   for (const auto& c : sources) problem.addSource(c);
+  std::optional<Grid> extension;
+  if (extend) {
+    extension.emplace(extensionValues<N, Grid>(args.extend, geometry));
+    solvers::checkExtensionInput(problem, *extension);
+  }
   for (const auto& c : targets) problem.stopWhenAccepted(c);
   if (timeBudget) problem.setTimeBudget(*timeBudget);
 
@@ -171,6 +203,9 @@ int solveIn(const SolveArgs& args, const std::vector<std::int64_t>& shapeVec) {
   solvers::SolveOptions options;
   options.threads = args.threads;
   const solvers::SolveReport report = solver->solve(problem, arrival, options);
+  const int order = static_cast<int>(params.getInt("order", 1, 1, 9));
+  std::optional<solvers::ExtensionReport> extended;
+  if (extend) extended = solvers::extendFromSources(problem, arrival, *extension, order);
 
   std::optional<engine::FieldError> err;
   if (uniformSpeed && !problem.sources().empty()) {
@@ -184,6 +219,7 @@ int solveIn(const SolveArgs& args, const std::vector<std::int64_t>& shapeVec) {
   }
 
   if (!args.out.empty()) fml_io::writeNpy(npyPath, shapeVec, engine::toDense(arrival).data());
+  if (extend) fml_io::writeNpy(extensionPath, shapeVec, engine::toDense(*extension).data());
   if (!args.png.empty()) {
     engine::Coord<N> through{};
     for (int a = 0; a < N; ++a) through[a] = geometry.shape()[a] / 2;
@@ -192,7 +228,6 @@ int solveIn(const SolveArgs& args, const std::vector<std::int64_t>& shapeVec) {
   }
   outputs.commit();
 
-  const int order = static_cast<int>(params.getInt("order", 1, 1, 9));
   if (args.json) {
     nlohmann::json j = scenarios::toJson(report);
     j.update({{"solver", info.name},
@@ -205,6 +240,7 @@ int solveIn(const SolveArgs& args, const std::vector<std::int64_t>& shapeVec) {
               {"grid_bytes", speed.bytes() + arrival.bytes() + (metric ? metric->bytes() : 0)},
               {"rss_peak_bytes", engine::peakRssBytes()}});
     if (metricSpec) j["metric"] = args.metric;
+    if (extended) j["extension"] = {{"cells", extended->extendedCells}, {"seconds", extended->seconds}};
     if (geometry.anyPeriodic()) j["periodic"] = periodic;
     if constexpr (tiled) {
       j["tiled"] = true;
@@ -232,7 +268,11 @@ int solveIn(const SolveArgs& args, const std::vector<std::int64_t>& shapeVec) {
     std::printf("time        %.4f s on %d thread(s), %s scratch\n", report.seconds, report.threads,
                 engine::formatBytes(static_cast<double>(report.peakBytes)).c_str());
     if (err) std::printf("error       max %.4g, mean %.4g (against the exact distance)\n", err->maxErr, err->meanErr);
+    if (extended) {
+      std::printf("extension   %lld cells in %.4f s\n", static_cast<long long>(extended->extendedCells), extended->seconds);
+    }
     if (!args.out.empty()) std::printf("wrote       %s\n", args.out.c_str());
+    if (extend) std::printf("wrote       %s\n", args.outExtension.c_str());
     if (!args.png.empty()) std::printf("wrote       %s\n", args.png.c_str());
   }
   return 0;

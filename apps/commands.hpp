@@ -22,6 +22,8 @@ struct SolveArgs {
   std::string timeBudget;  // seconds; empty: none
   std::vector<std::string> params;
   std::string out;
+  std::string extend;        // --extend VALUES.npy: values at the sources to extend; empty: none
+  std::string outExtension;  // --out-extension E.npy, with --extend
   std::string png;
   std::string outDir;  // created (and removed on failure) for the outputs: the solver demo's folder
   bool tiled = false;

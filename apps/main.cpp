@@ -58,6 +58,10 @@ int main(int argc, char** argv) {
   solveCmd->add_option("--time-budget", solve.timeBudget, "Stop after this many seconds (marching solvers)");
   solveCmd->add_option("--param", solve.params, "Solver parameter key=value (repeatable)");
   solveCmd->add_option("--out", solve.out, "Write the arrival field as .npy (float64, C order, +inf unreached)")->check(nonEmpty);
+  solveCmd->add_option("--extend", solve.extend, "Extend the values this .npy (the grid's shape, float64) holds at the "
+                                                 "sources along the characteristics (extension velocities)")->check(nonEmpty);
+  solveCmd->add_option("--out-extension", solve.outExtension,
+                       "Write the extension as .npy (float64, C order, NaN where unreached); with --extend")->check(nonEmpty);
   solveCmd->add_option("--png", solve.png, "Write a picture of the arrival field (2-D, or the slice "
                                            "through the first source on axes 0 and 1)")->check(nonEmpty);
   solveCmd->add_flag("--tiled", solve.tiled, "Store speed and arrival in tiles allocated where the front writes");

@@ -93,17 +93,8 @@ SpeedField<N> makeSpeed(const std::string& spec, const engine::GridGeometry<N>& 
     }
   }
   if (endsWith(spec, ".npy")) {
-    const fml_io::NpyArray a = fml_io::readNpy(spec);
-    const std::vector<std::int64_t> expected(geometry.shape().begin(), geometry.shape().end());
-    if (a.shape != expected) {
-      std::string got;
-      for (std::size_t k = 0; k < a.shape.size(); ++k) {
-        if (k > 0) got += 'x';
-        got += std::to_string(a.shape[k]);
-      }
-      throw InvalidArgument("speed file '" + spec + "' has shape " + (got.empty() ? "()" : got) +
-                            " but the grid is " + engine::shapeString<N>(geometry.shape()));
-    }
+    const std::vector<std::int64_t> shape(geometry.shape().begin(), geometry.shape().end());
+    const fml_io::NpyArray a = fml_io::readNpyOfShape(spec, shape, "speed file");
     SpeedField<N> s{engine::DenseGrid<double, N>(geometry), std::nullopt};
     std::copy(a.values.begin(), a.values.end(), s.grid.values().begin());
     return s;

@@ -18,6 +18,7 @@ add_executable(eikon_tests
   solvers/test_fmm.cpp
   solvers/test_solver_harness.cpp
   solvers/test_periodic.cpp
+  solvers/test_extension.cpp
   solvers/test_solver_params.cpp
   solvers/test_metric_stencil.cpp
   solvers/test_metric_decomposition_4d.cpp
@@ -63,6 +64,7 @@ if(EIKON_SANITIZE MATCHES "thread")
     solvers/test_split_ufmm.cpp
     solvers/test_solver_harness.cpp
     solvers/test_periodic.cpp
+    solvers/test_extension.cpp
     solvers/test_tiled_solvers.cpp
     solvers/test_metric_solvers.cpp
     engine/test_tiled_grid.cpp
@@ -365,6 +367,12 @@ eikon_cli_error("bench of a metric scenario without a metric-capable solver"
   bench --scenario aniso-const --sizes 32 --solvers lsm,fsm)
 eikon_cli_error("bench with a bad anisotropy ratio" "scenario 'aniso-spiral:0.5' ratio is 0.5; it must lie in .1, 10000."
   bench --scenario aniso-spiral:0.5 --sizes 32 --solvers fmm)
+eikon_cli_error("--extend without --out-extension" "--extend VALUES.npy and --out-extension E.npy go together"
+  solve --grid 10x10 --source 1,1 --extend ${_data}/none.npy)
+eikon_cli_error("--extend file missing" "none.npy"
+  solve --grid 10x10 --source 1,1 --extend ${_data}/none.npy --out-extension ${_cli_out}/ext-missing.npy)
+eikon_cli_error("--extend with a metric" "extension velocities are computed for isotropic problems"
+  solve --grid 10x10 --source 1,1 --metric const:10:30 --extend ${_data}/none.npy --out-extension ${_cli_out}/ext-metric.npy)
 eikon_cli_error("periodic axis beyond the grid" "--periodic '0,2' names axis 2; the grid's axes are 0 to 1"
   solve --grid 10x10 --source 1,1 --periodic 0,2)
 eikon_cli_error("periodic axis given twice" "--periodic '1,1' names axis 1 twice" solve --grid 10x10 --source 1,1 --periodic 1,1)

@@ -245,4 +245,19 @@ void writeNpy(const std::string& path, const std::vector<std::int64_t>& shape, c
   if (!stream) throw IoError("cannot write '" + path + "': closing it failed");
 }
 
+NpyArray readNpyOfShape(const std::string& path, const std::vector<std::int64_t>& shape, std::string_view what) {
+  NpyArray a = readNpy(path);
+  if (a.shape != shape) {
+    auto text = [](const std::vector<std::int64_t>& s) {
+      std::string out;
+      for (std::size_t k = 0; k < s.size(); ++k) out.append(k > 0 ? "x" : "").append(std::to_string(s[k]));
+      return out.empty() ? std::string("()") : out;
+    };
+    std::string message(what);
+    message.append(" '").append(path).append("' has shape ").append(text(a.shape)).append(" but the grid is ");
+    throw InvalidArgument(message.append(text(shape)));
+  }
+  return a;
+}
+
 }  // namespace eikon::fml_io

@@ -699,3 +699,158 @@ def test_second_order_with_a_first_order_solver_is_refused():
     phi, h = _case("circle")
     with pytest.raises(eikon.InvalidArgument):
         ek.distance(phi, dx=h, order=2, solver="fsm")
+
+
+# --------------------------------------------------------------------------
+# extension_velocities
+
+
+def _extension_speed(phi):
+    """A smooth speed over the grid, to be extended off the interface."""
+    idx = np.indices(np.shape(phi)).astype(float)
+    return 1.0 + 0.3 * np.sin(0.2 * idx[0]) + 0.2 * np.cos(0.15 * idx[-1])
+
+
+def _extension_reference(d, seeds, dx):
+    """The extension from the frozen cells (``seeds``, masked elsewhere), cells taken in increasing |d|.
+
+    Each cell's value is the first-order weighted mean over the axes of the
+    upwind neighbour's value (the smaller T below the cell's, the lower
+    side on a tie), weight (T - T_n) / h^2: Adalsteinsson & Sethian's
+    scheme, as scikit-fmm's finalizePoint computes it.
+    """
+    shape = d.shape
+    T = np.abs(np.ma.getdata(d)).ravel()
+    valid = ~np.ma.getmaskarray(d).ravel()
+    E = np.where(np.ma.getmaskarray(seeds).ravel(), np.nan, np.ma.getdata(seeds).ravel())
+    dx = np.broadcast_to(np.asarray(dx, dtype=float), (len(shape),))
+    strides = [int(np.prod(shape[a + 1:])) for a in range(len(shape))]
+    for i in np.lexsort((np.arange(T.size), T)):
+        if not valid[i] or not np.isnan(E[i]):
+            continue
+        cell = np.unravel_index(i, shape)
+        num = den = 0.0
+        for a, h in enumerate(dx):
+            pick = None
+            for side in (-1, 1):
+                j = i + side * strides[a]
+                if 0 <= cell[a] + side < shape[a] and valid[j] and T[j] < T[i] and (pick is None or T[j] < T[pick]):
+                    pick = j
+            if pick is not None:
+                w = (T[i] - T[pick]) / (h * h)
+                num += w * E[pick]
+                den += w
+        E[i] = num / den
+    return E.reshape(shape)
+
+
+EXTENSION_CASES = ["circle", "two-circles", "ellipse-anisotropic", "masked", "random", "sphere", "hypersphere"]
+
+
+@pytest.mark.parametrize("name", EXTENSION_CASES + ["line-1d"])
+def test_extension_values_at_the_interface_are_scikit_fmms_bits(name):
+    phi, dx = _case(name)
+    speed = _extension_speed(phi)
+    ext_mask = np.zeros(np.shape(phi), dtype=bool)
+    ext_mask[..., ::3] = True
+    for mask in (None, ext_mask):
+        ours = ek.extension_velocities(phi, speed, dx=dx, order=1, narrow=1e-300, ext_mask=mask)[1]
+        theirs = skfmm.extension_velocities(phi, speed, dx=dx, order=1, narrow=1e-300,
+                                            ext_mask=None if mask is None else mask.astype(int))[1]
+        np.testing.assert_array_equal(ours.mask, theirs.mask)
+        np.testing.assert_array_equal(ours.data, theirs.data)
+
+
+@pytest.mark.parametrize("order", [1, 2])
+@pytest.mark.parametrize("name", EXTENSION_CASES)
+def test_extension_is_the_upwind_scheme_on_its_distance(name, order):
+    phi, dx = _case(name)
+    speed = _extension_speed(phi)
+    seeds = ek.extension_velocities(phi, speed, dx=dx, order=1, narrow=1e-300)[1]
+    d, f = ek.extension_velocities(phi, speed, dx=dx, order=order)
+    valid = ~np.ma.getmaskarray(f)
+    assert np.max(np.abs(np.ma.getdata(f) - _extension_reference(d, seeds, dx))[valid]) <= 1e-12
+    assert _max_diff(d, ek.distance(phi, dx=dx, order=order)) == 0.0
+
+
+# Measured share of cells where eikon and scikit-fmm 2022.08.15 differ (by
+# more than 1e-9 at first order, 1e-3 at second, where the distances differ
+# by ~1e-4), (order 1, order 2). On the circles the reference reproduces
+# scikit-fmm too: a cell whose two neighbours' arrivals differ in the last
+# bits (lines of symmetry) may take the other one's value, where the
+# extension jumps. At ridges (two-circles, random) and in 4-D at second
+# order scikit-fmm reads a neighbour that is not the upwind one.
+EXTENSION_AGREEMENT = {"circle": (0.0037, 0.0037), "two-circles": (0.058, 0.029), "ellipse-anisotropic": (0.0059, 0.0077),
+                       "masked": (0.0050, 0.0021), "random": (0.029, 0.030), "sphere": (0.0048, 0.0061),
+                       "hypersphere": (0.0, 0.024)}
+
+
+@pytest.mark.parametrize("order", [1, 2])
+@pytest.mark.parametrize("name", sorted(EXTENSION_AGREEMENT))
+def test_extension_agrees_with_scikit_fmm(name, order):
+    phi, dx = _case(name)
+    speed = _extension_speed(phi)
+    d, f = ek.extension_velocities(phi, speed, dx=dx, order=order)
+    d2, f2 = skfmm.extension_velocities(phi, speed, dx=dx, order=order)
+    np.testing.assert_array_equal(np.ma.getmaskarray(f), np.ma.getmaskarray(f2))
+    differs = np.abs(np.ma.getdata(f) - np.ma.getdata(f2)) > (1e-9 if order == 1 else 1e-3)
+    assert np.count_nonzero(differs) <= 1.5 * EXTENSION_AGREEMENT[name][order - 1] * differs.size + 1
+    if name in ("circle", "masked", "sphere") or (name == "hypersphere" and order == 1):
+        seeds = ek.extension_velocities(phi, speed, dx=dx, order=1, narrow=1e-300)[1]
+        valid = ~np.ma.getmaskarray(f2)
+        assert np.max(np.abs(np.ma.getdata(f2) - _extension_reference(d2, seeds, dx))[valid]) <= 1e-12
+
+
+@pytest.mark.parametrize("order", [1, 2])
+def test_extension_from_a_circle_is_as_accurate_as_scikit_fmms(order):
+    # Exact: the interface speed carried along the normals, cos 3t + x(0.5, t).
+    n = 201
+    X, h = _axes(n, 2)
+    r, t = np.hypot(X[0], X[1]), np.arctan2(X[1], X[0])
+    speed = np.cos(3 * t) + X[0] + 0 * X[1]
+    exact = np.cos(3 * t) + 0.5 * np.cos(t)
+    f = ek.extension_velocities(r - 0.5, speed, dx=h, order=order)[1]
+    f2 = skfmm.extension_velocities(r - 0.5, speed, dx=h, order=order)[1]
+    ring = (np.abs(r - 0.5) > 2 * h) & (r > 0.15) & (r < 0.9)
+    ours, theirs = np.abs(f - exact)[ring], np.abs(f2 - exact)[ring]
+    assert ours.max() <= 1.01 * theirs.max() and ours.mean() <= 1.01 * theirs.mean()
+    assert ours.max() < 0.14  # measured 0.127 (inside, where the normals converge) at either order
+
+
+@pytest.mark.parametrize("periodic", [True, (True, False)])
+def test_extension_wraps_like_scikit_fmm(periodic):
+    flags = (periodic,) * 2 if isinstance(periodic, bool) else periodic
+    phi, h = _torus_circle(101, (0.9, -0.85), 0.3, flags)
+    speed = _extension_speed(phi)
+    f = ek.extension_velocities(phi, speed, dx=h, order=1, periodic=periodic)[1]
+    f2 = skfmm.extension_velocities(phi, speed, dx=h, order=1, periodic=periodic)[1]
+    diff = np.abs(f - f2)
+    # Round-off but for ridge and symmetry cells (measured 3.0 % and 2.0 % of the cells).
+    assert np.count_nonzero(diff > 1e-9) <= 0.045 * diff.size
+    assert np.median(diff) <= 1e-13
+
+
+def test_extension_narrow_band_and_masks_follow_the_distance():
+    phi, dx = _case("masked")
+    speed = _extension_speed(phi)
+    d, f = ek.extension_velocities(phi, speed, dx=dx, order=1, narrow=0.2)
+    assert isinstance(f, np.ma.MaskedArray) and isinstance(d, np.ma.MaskedArray)
+    np.testing.assert_array_equal(f.mask, d.mask)
+    np.testing.assert_array_equal(f.mask, ek.distance(phi, dx=dx, order=1, narrow=0.2).mask)
+    assert np.all(f.data[f.mask] == 0.0)
+    assert np.all(np.abs(d[~d.mask]) <= 0.2 + 1e-12)
+
+
+def test_extension_bad_input_raises_value_error():
+    phi, _ = _ball(11, 2)
+    with pytest.raises(ValueError) as theirs:
+        skfmm.extension_velocities(phi, np.ones((11, 10)))
+    with pytest.raises(eikon.InvalidArgument) as ours:
+        ek.extension_velocities(phi, np.ones((11, 10)))
+    assert str(ours.value) == str(theirs.value)
+    with pytest.raises(eikon.InvalidArgument, match=r"ext_mask has shape \(3, 3\); phi has \(11, 11\)"):
+        ek.extension_velocities(phi, np.ones((11, 11)), ext_mask=np.zeros((3, 3)))
+    bad = np.ones((11, 11))
+    bad[5, 2] = np.nan  # next to the interface of the circle of radius 0.5
+    with pytest.raises(eikon.InvalidArgument, match="the extension value at source"):
+        ek.extension_velocities(phi, bad)

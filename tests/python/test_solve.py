@@ -457,3 +457,60 @@ def test_negative_source_values_order_below_positive_ones(solver):
     T, _ = eikon.solve(np.ones((5, 5)), {(2, 2): -1.0, (2, 3): 0.3}, solver=solver)
     assert T[2, 2] == -1.0 and T[2, 3] == 0.3
     assert T[2, 1] == pytest.approx(0.0, abs=1e-12) and T[0, 2] == pytest.approx(1.0)
+
+
+# --- extension velocities -------------------------------------------------
+
+
+@pytest.mark.parametrize("solver", SOLVERS)
+def test_extension_carries_each_sources_value_and_is_nan_where_nothing_arrives(solver):
+    f = random_speed((40, 50), seed=3)
+    cells = np.argwhere(f > 0)[[0, 700, 1400]]
+    T, E, report = eikon.solve(f, cells, solver=solver, extend=[1.0, 2.0, 4.0], threads=2)
+    assert report["extension"]["cells"] == np.count_nonzero(np.isfinite(T))
+    assert np.array_equal(np.isnan(E), np.isinf(T))
+    reached = np.isfinite(T)
+    # A weighted mean of the sources' values; each source keeps its own.
+    assert np.all((E[reached] >= 1.0) & (E[reached] <= 4.0))
+    assert [E[tuple(c)] for c in cells] == [1.0, 2.0, 4.0]
+    T2, E2, _ = eikon.solve(f, cells, solver=solver, extend=[1.0, 2.0, 4.0], threads=1, tiled=True)
+    assert np.array_equal(T, T2) and np.array_equal(E, E2, equal_nan=True)
+
+
+def test_extension_order_follows_the_solve_unless_asked():
+    f = np.ones((30, 30))
+    band = [(i, j) for i in range(30) for j in range(30) if i + j < 2]
+    values = [float(j - i) for i, j in band]
+    _, E2, _ = eikon.solve(f, band, order=2, extend=values)
+    _, E1, _ = eikon.solve(f, band, order=2, extend=values, extend_order=1)
+    assert not np.array_equal(E1, E2)
+    with pytest.raises(eikon.InvalidArgument, match="extend_order is 3; it must lie in"):
+        eikon.solve(f, band, extend=values, extend_order=3)
+    with pytest.raises(eikon.InvalidArgument, match="extend has 2 values for 3 sources"):
+        eikon.solve(f, band, extend=[1.0, 2.0])
+
+
+def test_extension_a_cell_given_twice_takes_the_value_of_the_source_that_holds():
+    f = np.ones((10, 10))
+    _, E, _ = eikon.solve(f, [(5, 5), (5, 5), (0, 0)], source_values=[0.5, 0.0, 0.0], extend=[7.0, 3.0, 3.0])
+    assert E[5, 5] == 3.0 and np.max(np.abs(E - 3.0)) <= 1e-14  # means of 3.0, to round-off
+
+
+def test_cli_extension_is_what_the_library_computes(tmp_path):
+    needs_cli()
+    f = random_speed((33, 27), seed=4, obstacles=False)
+    values = np.random.default_rng(2).uniform(-1.0, 1.0, size=f.shape)
+    np.save(tmp_path / "speed.npy", f)
+    np.save(tmp_path / "values.npy", values)
+    for order in (1, 2):
+        out = tmp_path / f"ext{order}.npy"
+        run = subprocess.run([CLI, "solve", "--grid", "33x27", "--speed", str(tmp_path / "speed.npy"), "--source", "3,4",
+                              "--source", "30,20", "--order", str(order), "--extend", str(tmp_path / "values.npy"),
+                              "--out-extension", str(out), "--json"], capture_output=True, text=True, check=True)
+        assert json.loads(run.stdout)["extension"]["cells"] == f.size
+        _, E, _ = eikon.solve(f, [(3, 4), (30, 20)], order=order, extend=[values[3, 4], values[30, 20]])
+        assert np.array_equal(np.load(out), E)
+    bad = subprocess.run([CLI, "solve", "--grid", "27x33", "--source", "3,4", "--extend", str(tmp_path / "values.npy"),
+                          "--out-extension", str(tmp_path / "bad.npy")], capture_output=True, text=True)
+    assert bad.returncode == 2 and "has shape 33x27 but the grid is 27x33" in bad.stderr
+    assert not (tmp_path / "bad.npy").exists()

@@ -36,7 +36,9 @@ def solve(
     params: Optional[Mapping[str, Union[int, float, str]]] = None,
     tiled: bool = False,
     exact_error: bool = False,
-) -> Tuple[npt.NDArray[np.float64], Report]: ...
+    extend: Optional[npt.ArrayLike] = None,
+    extend_order: Optional[int] = None,
+) -> Union[Tuple[npt.NDArray[np.float64], Report], Tuple[npt.NDArray[np.float64], npt.NDArray[np.float64], Report]]: ...
 
 class Solver:
     def __init__(self, name: str = "fmm", params: Optional[Mapping[str, Union[int, float, str]]] = None, *,
@@ -64,6 +66,8 @@ class Solver:
         arrival_limit: Optional[float] = None,
         tiled: bool = False,
         exact_error: bool = False,
-    ) -> Tuple[npt.NDArray[np.float64], Report]: ...
+        extend: Optional[npt.ArrayLike] = None,
+        extend_order: Optional[int] = None,
+    ) -> Union[Tuple[npt.NDArray[np.float64], Report], Tuple[npt.NDArray[np.float64], npt.NDArray[np.float64], Report]]: ...
 
 fml: ModuleType

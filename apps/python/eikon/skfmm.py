@@ -1,4 +1,4 @@
-"""A drop-in for scikit-fmm's ``distance`` and ``travel_time``.
+"""A drop-in for scikit-fmm's ``distance``, ``travel_time`` and ``extension_velocities``.
 
     >>> import numpy as np
     >>> import eikon.skfmm as skfmm
@@ -32,8 +32,7 @@ What matches scikit-fmm
 
 What differs
 ------------
-- 1-D to 4-D only (scikit-fmm: to 12-D); no ``extension_velocities``;
-  a periodic axis needs at least 3 cells; ``self_test`` is ignored; NaN in
+- 1-D to 4-D only (scikit-fmm: to 12-D); a periodic axis needs at least 3 cells; ``self_test`` is ignored; NaN in
   ``phi`` is an obstacle; a NumPy scalar ``dx`` is taken (scikit-fmm refuses
   ``np.float64``).
 - The march is eikon's fast marching, an upwind update: an axis whose
@@ -60,6 +59,15 @@ What differs
   rules are the whole difference. Against exact circle and sphere distances
   the two are equally accurate (the interface estimate is first order, so
   the max error is O(h) at either order, smaller at second order).
+- ``extension_velocities``: the values at the interface are scikit-fmm's
+  bits (its interpolation, ``ext_mask``, its 1/d^2 weights); off it the
+  scheme is scikit-fmm's, first-order weights at either order, with the
+  upwind neighbour per axis (the smaller arrival). scikit-fmm agrees to
+  round-off but for 0.4 % to 6 % of the cells, at ridges where two fronts
+  meet and on lines of symmetry, where the extension jumps and scikit-fmm
+  at times reads the other neighbour (tests/python/test_skfmm.py). The
+  error against the exact extension is scikit-fmm's. Off the interface the
+  speed is only carried, so speeds of any sign are taken (within +-1e100).
 - eikon extensions, keyword-only: ``solver=`` (an eikon solver offering the
   order; default ``"fmm"``; ``"lsm"`` is often faster for first order on 2
   threads) and ``threads=`` (for the parallel solvers).
@@ -73,7 +81,7 @@ import numpy as np
 
 from ._eikon import InvalidArgument, solve, solvers
 
-__all__ = ["distance", "travel_time"]
+__all__ = ["distance", "travel_time", "extension_velocities"]
 
 # scikit-fmm treats speeds below this (its doubleEpsilon) as masked.
 _EPS = np.finfo(np.float64).eps
@@ -170,6 +178,66 @@ def travel_time(phi, speed, dx=1.0, self_test=False, order=2, narrow=0.0, period
     return problem.solve(problem.take_speed(speed), order, narrow, solver, threads, signed=False)
 
 
+def extension_velocities(phi, speed, dx=1.0, self_test=False, order=2, ext_mask=None, narrow=0.0, periodic=False, *,
+                         solver=None, threads=None):
+    """Return the signed distance from the zero contour of phi and the speed extended off it.
+
+    The extension f_ext solves grad f_ext . grad d = 0 (Adalsteinsson &
+    Sethian 1999): constant along the normals of the interface, from the
+    speed at the interface, as scikit-fmm's ``extension_velocities``.
+
+    Parameters
+    ----------
+    phi : array_like or numpy.ma.MaskedArray, 1-D to 4-D
+        The zero contour of this array is the interface. Masked entries are
+        obstacles.
+    speed : array_like, the shape of phi
+        The quantity to extend; only its values next to the interface are
+        read (any values, within +-1e100).
+    dx : float or sequence of phi.ndim floats, optional
+        The cell length per axis (default 1.0).
+    self_test : bool, optional
+        Accepted for scikit-fmm compatibility and ignored.
+    order : {1, 2}, optional
+        Order of the upwind stencil of the distance and of the extension
+        (default 2).
+    ext_mask : array_like of bool, the shape of phi, optional
+        Cells whose speed is not used at the interface: where an interface
+        cell is in it, the value at a crossing is its neighbour's; where
+        the neighbour is, the cell's own.
+    narrow : float, optional
+        Cells farther than this from the interface get no value (masked).
+    periodic : bool or sequence of bool, optional
+        Axes that wrap around.
+    solver, threads : optional
+        eikon extensions, as for ``distance``.
+
+    Returns
+    -------
+    (d, f_ext) : two numpy.ndarray, or numpy.ma.MaskedArray where some cell
+        has no value (masked, beyond the band, cut off), 0 under the mask
+        (the same cells in both).
+
+    Raises
+    ------
+    eikon.InvalidArgument (a ValueError)
+        No zero contour; speed or ext_mask of another shape; bad dx, order,
+        narrow, periodic or dimension.
+    """
+    problem = _Problem(phi, dx, order, narrow, periodic)
+    values = np.ascontiguousarray(np.ma.getdata(speed), dtype=np.float64)
+    if values.shape != problem.shape:
+        raise InvalidArgument("phi and speed must have the same shape")
+    mask = None
+    if ext_mask is not None:
+        mask = np.asarray(ext_mask)
+        if mask.shape != problem.shape:
+            raise InvalidArgument(f"ext_mask has shape {mask.shape}; phi has {problem.shape}")
+        mask = mask.astype(bool).reshape(problem.phi.shape)
+    return problem.solve(None, order, narrow, solver, threads, signed=True,
+                         extension=(values.reshape(problem.phi.shape), mask))
+
+
 class _Problem:
     """phi as eikon solves it: float64, C order, 2-D to 4-D, with its obstacles.
 
@@ -220,21 +288,31 @@ class _Problem:
             self.mask = slow if self.mask is None else self.mask | slow
         return speed
 
-    def solve(self, speed, order, narrow, solver, threads, signed):
-        """March from the interface; the scikit-fmm-shaped result (see distance)."""
+    def solve(self, speed, order, narrow, solver, threads, signed, extension=None):
+        """March from the interface; the scikit-fmm-shaped result (see distance).
+
+        extension: (values, ext_mask) to extend from the interface (see
+        extension_velocities); then the result is (d, f_ext).
+        """
         front = _Front(self.phi, self.mask, self.spacing, self.periodic)
+        extend = None if extension is None else _front_values(front, self.phi, self.mask, self.spacing,
+                                                              self.periodic, *extension)
         # Each side marches |T|; the sign comes back at the end.
         values = np.abs(front.values if speed is None else front.values / speed.ravel()[front.flat])
         options = {"solver": solver or "fmm", "threads": threads, "spacing": self.spacing, "order": order,
                    "limit": narrow if narrow > 0 else None, "periodic": self.periodic}
         if order == 1:
-            T, complete = _march_once(_speed_for(speed, front.open, self.phi.shape), front.cells, values, options)
+            T, E, complete = _march_once(_speed_for(speed, front.open, self.phi.shape), front.cells, values, options,
+                                         extend)
         else:
             across = None if speed is None else _readable_across(front, values, self.periodic)
-            T, complete = _march_sides(front, speed, values, options, across)
+            T, E, complete = _march_sides(front, speed, values, options, across, extend)
         if signed:
             np.negative(T, out=T, where=front.neg)
-        return _result(T, complete, self.shape)
+        if E is None:
+            return _result(T, complete, self.shape)
+        missing = np.isinf(T)
+        return _result(T, complete, self.shape), _result(E, complete, self.shape, missing)
 
 
 class _Front:
@@ -247,7 +325,7 @@ class _Front:
     open : numpy.ndarray of bool or None
         The cells a march may enter (not masked, not NaN); None: all.
     flat : numpy.ndarray of int64, (k,)
-        Flat indices of the frozen cells: phi == 0, then the interface.
+        Flat indices of the frozen cells: phi == 0 (the first ``zeros``), then the interface.
     cells : numpy.ndarray of int64, (k, N)
         The same cells as index rows, for eikon.solve.
     values : numpy.ndarray of float64, (k,)
@@ -275,6 +353,7 @@ class _Front:
         border, values = _interface(phi, mask, self.neg, spacing, periodic)
         if zeros.size == 0 and border.size == 0:
             raise InvalidArgument(_NO_ZERO_CONTOUR)
+        self.zeros = zeros.size
         self.flat = np.concatenate([zeros, border])
         self.values = np.concatenate([np.zeros(zeros.size), values])
         self.cells = np.stack(np.unravel_index(self.flat, phi.shape), axis=1)
@@ -340,6 +419,54 @@ def _interface(phi, mask, neg, spacing, periodic):
     return flat[crossed], values[crossed]
 
 
+def _front_values(front, phi, mask, spacing, periodic, speed, ext_mask):
+    """scikit-fmm's extension values at the frozen cells.
+
+    At phi == 0 the cell's own speed. At an interface cell, per axis the
+    speed at the nearer crossing (the first side on a tie), linearly
+    interpolated between the cell and its neighbour, or the neighbour's
+    where the cell is in ext_mask, or the cell's where the neighbour is;
+    the axes combine weighted by 1/d_a^2, d_a the distance to the crossing,
+    in scikit-fmm's order of operations. Where every d_a underflows (the
+    crossing at the cell) the cell's own speed.
+
+    Returns
+    -------
+    numpy.ndarray of float64, (k,), in front.flat order
+    """
+    data, values = phi.ravel(), speed.ravel()
+    flat = front.flat[front.zeros:]
+    here, own = data[flat], values[flat]
+    num = np.zeros(flat.size)
+    den = np.zeros(flat.size)
+    open_ = None if mask is None else ~mask.ravel()
+    em = None if ext_mask is None else ext_mask.ravel()
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+        for axis, h in enumerate(spacing):
+            stride = phi.strides[axis] // phi.itemsize
+            coord = (flat // stride) % phi.shape[axis]
+            nearest = np.zeros(flat.size)
+            carried = np.zeros(flat.size)
+            for inside, at in _neighbours(flat, coord, phi.shape[axis], stride, periodic[axis]):
+                other = data[at]
+                cross = inside & (here * other < 0)
+                if open_ is not None:
+                    cross &= open_[at]
+                d = h * here / (here - other)
+                take = cross & ((nearest == 0) | (nearest > d))
+                there = values[at]
+                v = own + d / h * (there - own)
+                if em is not None:
+                    v = np.where(em[flat], there, np.where(em[at], own, v))
+                nearest = np.where(take, d, nearest)
+                carried = np.where(take, v, carried)
+            used = nearest != 0
+            num += np.where(used, carried / (nearest * nearest), 0.0)
+            den += np.where(used, 1 / (nearest * nearest), 0.0)
+        border = np.where(den != 0, num / den, own)
+    return np.concatenate([values[front.flat[:front.zeros]], border])
+
+
 def _sign_change_cells(neg, mask, periodic):
     """Flat indices of the unmasked cells whose neighbour along some axis differs in phi < 0.
 
@@ -376,7 +503,7 @@ def _speed_for(speed, region, shape):
     return speed if region is None else np.where(region, speed, 0.0)
 
 
-def _march_once(speed, cells, values, options):
+def _march_once(speed, cells, values, options, extend=None):
     """First order: one solve of |T| from every frozen cell.
 
     A cell off the interface has no neighbour of the other sign, so the two
@@ -384,13 +511,14 @@ def _march_once(speed, cells, values, options):
 
     Returns
     -------
-    (T, complete) : unsigned arrival (inf where none), and whether every cell has one
+    (T, E, complete) : unsigned arrival (inf where none), the extension of
+        ``extend`` (None without), and whether every cell has a value
     """
-    T, report = _solve(speed, cells, values, options)
-    return T, report["accepted"] == T.size
+    T, E, report = _solve(speed, cells, values, options, extend)
+    return T, E, report["accepted"] == T.size
 
 
-def _march_sides(front, speed, values, options, across):
+def _march_sides(front, speed, values, options, across, extend=None):
     """Second order: one solve per side, each seeing the other side's frozen cells negative.
 
     scikit-fmm's second-order stencil reads signed values two cells away, so
@@ -405,30 +533,37 @@ def _march_sides(front, speed, values, options, across):
         |value| of each frozen cell (front.flat order).
     across : numpy.ndarray of bool, (k,), or None
         The frozen cells the other side may read; None: all.
+    extend : numpy.ndarray, (k,), or None
+        A value per frozen cell to extend, each side from the cells it reads.
 
     Returns
     -------
-    (T, complete) : unsigned arrival (inf where none), and False (not counted here)
+    (T, E, complete) : unsigned arrival (inf where none), the extension
+        (None without ``extend``), and False (not counted here)
     """
     T = None
+    E = None
     # phi == 0 cells (value 0) belong to both sides.
     for side, own in ((front.pos, front.values >= 0), (front.neg, front.values <= 0)):
         seen = ~own if across is None else ~own & across
         seeds = np.where(own, values, -values)
-        cells, flat = front.cells, front.flat
+        cells, flat, carried = front.cells, front.flat, extend
         if across is not None:
             seen |= own
             seeds, cells, flat = seeds[seen], cells[seen], flat[seen]
+            carried = None if extend is None else extend[seen]
         region = side.copy()
         region.ravel()[flat] = True
         if front.open is not None:
             region &= front.open
-        part, _ = _solve(_speed_for(speed, region, region.shape), cells, seeds, options)
+        part, part_e, _ = _solve(_speed_for(speed, region, region.shape), cells, seeds, options, carried)
         if T is None:
-            T = part
+            T, E = part, part_e
         else:
             np.copyto(T, part, where=side)
-    return T, False
+            if E is not None:
+                np.copyto(E, part_e, where=side)
+    return T, E, False
 
 
 def _readable_across(front, values, periodic):
@@ -460,25 +595,33 @@ def _readable_across(front, values, periodic):
     return readable
 
 
-def _solve(speed, cells, values, options):
+def _solve(speed, cells, values, options, extend=None):
     """One eikon.solve with the frozen cells as Dirichlet sources.
 
     The narrow band is eikon's arrival limit where the solver can stop
     early; otherwise the converged values beyond it are dropped afterwards
-    (the same cells: both keep exactly the arrivals within the band).
+    (the same cells: both keep exactly the arrivals within the band, and
+    the extension there depends on cells of smaller arrival only).
+
+    Returns
+    -------
+    (T, E, report) : E the extension of ``extend`` (a value per cell of
+        ``cells``), None without it
     """
     limit = options["limit"]
     early = limit is not None and _stops_early(options["solver"])
-    T, report = solve(speed, cells, source_values=values, spacing=options["spacing"], periodic=options["periodic"],
-                      solver=options["solver"],
-                      order=options["order"], threads=options["threads"],
-                      arrival_limit=limit if early else None)
+    result = solve(speed, cells, source_values=values, spacing=options["spacing"], periodic=options["periodic"],
+                   solver=options["solver"], order=options["order"], threads=options["threads"],
+                   arrival_limit=limit if early else None, extend=extend, extend_order=1)
+    T, E, report = result if extend is not None else (result[0], None, result[1])
     if limit is not None and not early:
         beyond = T > limit
         beyond.ravel()[np.ravel_multi_index(cells.T, T.shape)] = False  # frozen cells keep theirs
         T[beyond] = np.inf
+        if E is not None:
+            E[beyond] = np.nan
         report["accepted"] -= int(np.count_nonzero(beyond))
-    return T, report
+    return T, E, report
 
 
 @functools.cache
@@ -487,12 +630,16 @@ def _stops_early(name):
     return any(info["name"] == name and info["early_stop"] for info in solvers())
 
 
-def _result(T, complete, shape):
-    """scikit-fmm's return: a plain array when every cell has a value, else masked with 0 under the mask."""
+def _result(T, complete, shape, missing=None):
+    """scikit-fmm's return: a plain array when every cell has a value, else masked with 0 under the mask.
+
+    missing: the cells without a value, where T is not an arrival (an
+    extension); default where T is infinite.
+    """
     T = T.reshape(shape)
     if complete:
         return T
-    missing = np.isinf(T)
+    missing = np.isinf(T) if missing is None else missing.reshape(shape)
     if not missing.any():
         return T
     T[missing] = 0.0

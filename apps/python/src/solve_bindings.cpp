@@ -10,6 +10,7 @@
 #include "eikon/engine/with_dims.hpp"
 #include "eikon/scenarios/report_json.hpp"
 #include "eikon/solvers/registry.hpp"
+#include "eikon/solvers/extension.hpp"
 #include "eikon/solvers/solve.hpp"
 
 #include <memory>
@@ -34,6 +35,8 @@ struct SolveCall {
   py::object arrivalLimit;
   bool tiled = false;
   bool exactError = false;
+  py::object extend;  // None, or one value per source to extend
+  py::object extendOrder;  // None: the solve's order
 };
 
 template <int N>
@@ -90,6 +93,22 @@ std::vector<engine::Coord<N>> toCells(py::handle v, const std::string& what) {
   return out;
 }
 
+// A 1-D array of @p count numbers (one per source), as doubles.
+std::vector<double> toValues(py::handle values, std::size_t count, const char* name, const char* per) {
+  const py::array given = py::module_::import("numpy").attr("asarray")(values);
+  const char kind = given.dtype().kind();
+  if ((kind != 'f' && kind != 'i' && kind != 'u') || given.ndim() != 1) {
+    throw InvalidArgument(std::string(name) + " must be a 1-D array of numbers, got " + std::to_string(given.ndim()) +
+                          "-D of dtype " + std::string(py::str(given.dtype())));
+  }
+  if (static_cast<std::size_t>(given.shape(0)) != count) {
+    throw InvalidArgument(std::string(name) + " has " + std::to_string(given.shape(0)) + " values for " +
+                          std::to_string(count) + " " + per);
+  }
+  const auto vals = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(given);
+  return std::vector<double>(vals.data(), vals.data() + count);
+}
+
 template <int N>
 std::vector<std::pair<engine::Coord<N>, double>> toSources(py::handle v, py::handle values) {
   std::vector<std::pair<engine::Coord<N>, double>> out;
@@ -103,18 +122,8 @@ std::vector<std::pair<engine::Coord<N>, double>> toSources(py::handle v, py::han
   }
   for (const auto& c : toCells<N>(v, "source")) out.emplace_back(c, 0.0);
   if (values.is_none()) return out;
-  const py::array given = py::module_::import("numpy").attr("asarray")(values);
-  const char kind = given.dtype().kind();
-  if ((kind != 'f' && kind != 'i' && kind != 'u') || given.ndim() != 1) {
-    throw InvalidArgument("source_values must be a 1-D array of numbers, got " + std::to_string(given.ndim()) +
-                          "-D of dtype " + std::string(py::str(given.dtype())));
-  }
-  if (static_cast<std::size_t>(given.shape(0)) != out.size()) {
-    throw InvalidArgument("source_values has " + std::to_string(given.shape(0)) + " values for " +
-                          std::to_string(out.size()) + " sources");
-  }
-  const auto vals = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(given);
-  for (std::size_t k = 0; k < out.size(); ++k) out[k].second = vals.data()[k];
+  const std::vector<double> vals = toValues(values, out.size(), "source_values", "sources");
+  for (std::size_t k = 0; k < out.size(); ++k) out[k].second = vals[k];
   return out;
 }
 
@@ -215,7 +224,16 @@ py::tuple solveOn(CachedSolvers& cached, Float64Array& speed, const SolveCall& c
   // needed), a tiled run's conversions, arrival and the solver's scratch.
   constexpr bool tiled = !engine::isDenseGrid<GridT>;
   const double cells = static_cast<double>(g.cellCount());
-  const double extra = (speed.needsCopy() ? 8.0 : 0.0) * cells + (tiled ? 16.0 : 0.0) * cells;
+  const bool extend = !call.extend.is_none();
+  std::vector<double> extensionValues;
+  if (extend) extensionValues = toValues(call.extend, sources.size(), "extend", "sources");
+  const int extendOrder = call.extendOrder.is_none()
+                              ? cached.order()
+                              : static_cast<int>(engine::requireInRange(toInteger(call.extendOrder, "extend_order"), 1, 2,
+                                                                        "extend_order"));
+  // The extension: its grid (tiled: and the array it becomes) and scratch.
+  const double extra = (speed.needsCopy() ? 8.0 : 0.0) * cells + (tiled ? 16.0 : 0.0) * cells +
+                       (extend ? (tiled ? 16.0 : 8.0) + solvers::extensionScratchBytesPerCell : 0.0) * cells;
   engine::checkAllocation(solvers::estimateSolveBytes(cached.info(), g) - 8.0 * cells + extra,
                           "a " + cached.info().name + " solve on the " + engine::shapeString<N>(g.shape()) +
                               " grid (arrival, the solver's scratch and a copy of the speed)");
@@ -240,12 +258,23 @@ py::tuple solveOn(CachedSolvers& cached, Float64Array& speed, const SolveCall& c
   if (limit) problem.setArrivalLimit(*limit);
 
   py::array_t<double> out;
+  py::array_t<double> extensionOut;
   std::optional<GridT> arrival;
+  std::optional<GridT> extension;
   if constexpr (tiled) {
     arrival.emplace(g, std::numeric_limits<double>::infinity());
+    if (extend) extension.emplace(g, 0.0);
   } else {
     out = newArray<double, N>(g.shape());
     arrival.emplace(GridT::borrow(layout, out.mutable_data()));  // solved straight into the result
+    if (extend) {
+      extensionOut = newArray<double, N>(g.shape());
+      extension.emplace(GridT::borrow(layout, extensionOut.mutable_data()));
+    }
+  }
+  if (extend) {
+    solvers::seedExtension(problem, std::span<const double>(extensionValues), *extension);
+    solvers::checkExtensionInput(problem, *extension);
   }
   InterruptObserver interrupt;
   options.observer = &interrupt;
@@ -256,8 +285,20 @@ py::tuple solveOn(CachedSolvers& cached, Float64Array& speed, const SolveCall& c
     report = solver.solve(problem, *arrival, options);
   }
   interrupt.raiseIfInterrupted();
+  std::optional<solvers::ExtensionReport> extended;
+  if (extend) {
+    py::gil_scoped_release release;
+    extended = solvers::extendFromSources(problem, *arrival, *extension, extendOrder);
+  }
   if constexpr (tiled) out = toNumpy(*arrival);
-  return py::make_tuple(out, reportDict<N>(report, cached, g, speed, speedGrid, *arrival, problem, call.exactError));
+  py::dict dict = reportDict<N>(report, cached, g, speed, speedGrid, *arrival, problem, call.exactError);
+  if (!extend) return py::make_tuple(out, dict);
+  if constexpr (tiled) extensionOut = toNumpy(*extension);
+  py::dict ext;
+  ext["cells"] = extended->extendedCells;
+  ext["seconds"] = extended->seconds;
+  dict["extension"] = ext;
+  return py::make_tuple(out, extensionOut, dict);
 }
 
 py::tuple solveAny(CachedSolvers& cached, py::handle speedArg, const SolveCall& call) {
@@ -268,9 +309,10 @@ py::tuple solveAny(CachedSolvers& cached, py::handle speedArg, const SolveCall& 
   });
 }
 
-constexpr const char* solveDoc = R"doc(solve(speed, sources, *, source_values=None, spacing=1.0, origin=None, periodic=False, solver="fmm", order=1, threads=None, stop_at=None, time_budget=None, arrival_limit=None, params=None, tiled=False, exact_error=False) -> (T, report)
+constexpr const char* solveDoc = R"doc(solve(speed, sources, *, source_values=None, spacing=1.0, origin=None, periodic=False, solver="fmm", order=1, threads=None, stop_at=None, time_budget=None, arrival_limit=None, params=None, tiled=False, exact_error=False, extend=None, extend_order=None) -> (T, report) or (T, E, report)
 
-Solve the Eikonal equation |grad T| F = 1 on a grid.
+Solve the Eikonal equation |grad T| F = 1 on a grid; with ``extend``, also
+extend values from the sources along its characteristics.
 
 Parameters
 ----------
@@ -313,10 +355,21 @@ tiled : bool
 exact_error : bool
     With a uniform speed, add max_err and mean_err against the exact
     distance from the sources (a pass over every cell per source).
+extend : 1-D array of k numbers, optional
+    A value per source (within +-1e100) to extend: the extension E solves
+    grad E . grad T = 0 with the upwind terms of T's own update
+    (Adalsteinsson & Sethian 1999), at the solve's order. A cell given
+    twice takes the value of the source whose arrival holds there. Not with
+    a metric.
+extend_order : int, optional
+    The order of the extension's upwind terms, 1 or 2; default the solve's
+    (2 reads the second neighbour where T's update did: (4 E1 - E2) / 3).
 
 Returns
 -------
-(T, report)
+(T, report), or (T, E, report) with ``extend``
+    E: float64, the speed's shape, NaN where T is +inf; report["extension"]
+    holds cells and seconds.
     T: a new float64 array of the speed's shape, +inf where no wave arrived
     (obstacles, unreachable cells, cells beyond a stop). report: a dict with
     the fields of ``eikon solve --json`` (status, stop_reason, accepted,
@@ -353,17 +406,19 @@ void bindSolve(py::module_& m) {
       [](py::handle speed, py::object sources, py::object sourceValues, py::object spacing, py::object origin,
          py::object periodic, const std::string& solver,
          long long order, py::object threads, py::object stopAt, py::object timeBudget, py::object arrivalLimit,
-         py::object params, bool tiled, bool exactError) {
+         py::object params, bool tiled, bool exactError, py::object extend, py::object extendOrder) {
         CachedSolvers cached(solver, toSolverParams(params), order);
         return solveAny(cached, speed,
                         {std::move(sources), std::move(sourceValues), std::move(spacing), std::move(origin),
                          std::move(periodic), std::move(threads),
-                         std::move(stopAt), std::move(timeBudget), std::move(arrivalLimit), tiled, exactError});
+                         std::move(stopAt), std::move(timeBudget), std::move(arrivalLimit), tiled, exactError,
+                         std::move(extend), std::move(extendOrder)});
       },
       py::arg("speed"), py::arg("sources"), py::kw_only(), py::arg("source_values") = py::none(),
       py::arg("spacing") = 1.0, py::arg("origin") = py::none(), py::arg("periodic") = false, py::arg("solver") = "fmm", py::arg("order") = 1, py::arg("threads") = py::none(),
       py::arg("stop_at") = py::none(), py::arg("time_budget") = py::none(), py::arg("arrival_limit") = py::none(),
-      py::arg("params") = py::none(), py::arg("tiled") = false, py::arg("exact_error") = false, solveDoc);
+      py::arg("params") = py::none(), py::arg("tiled") = false, py::arg("exact_error") = false,
+      py::arg("extend") = py::none(), py::arg("extend_order") = py::none(), solveDoc);
 
   py::class_<CachedSolvers>(m, "Solver",
                             "A configured solver, reused over repeated solves (as a planner would): its scratch\n"
@@ -394,16 +449,18 @@ void bindSolve(py::module_& m) {
           [](CachedSolvers& self, py::handle speed, py::object sources, py::object sourceValues, py::object spacing,
              py::object origin, py::object periodic,
              py::object threads, py::object stopAt, py::object timeBudget, py::object arrivalLimit, bool tiled,
-             bool exactError) {
+             bool exactError, py::object extend, py::object extendOrder) {
             return solveAny(self, speed,
                             {std::move(sources), std::move(sourceValues), std::move(spacing), std::move(origin),
-                             std::move(periodic), std::move(threads), std::move(stopAt), std::move(timeBudget), std::move(arrivalLimit), tiled, exactError});
+                             std::move(periodic), std::move(threads), std::move(stopAt), std::move(timeBudget),
+                             std::move(arrivalLimit), tiled, exactError, std::move(extend), std::move(extendOrder)});
           },
           py::arg("speed"), py::arg("sources"), py::kw_only(), py::arg("source_values") = py::none(),
           py::arg("spacing") = 1.0, py::arg("origin") = py::none(), py::arg("periodic") = false, py::arg("threads") = py::none(), py::arg("stop_at") = py::none(), py::arg("time_budget") = py::none(),
           py::arg("arrival_limit") = py::none(), py::arg("tiled") = false, py::arg("exact_error") = false,
+          py::arg("extend") = py::none(), py::arg("extend_order") = py::none(),
           "solve(speed, sources, *, source_values=None, spacing=1.0, origin=None, periodic=False, threads=None, stop_at=None, time_budget=None,\n"
-          "      arrival_limit=None, tiled=False, exact_error=False) -> (T, report)\n\n"
+          "      arrival_limit=None, tiled=False, exact_error=False, extend=None, extend_order=None) -> (T, report) or, with extend, (T, E, report)\n\n"
           "As eikon.solve, with this solver.")
       .def("__repr__", [](const CachedSolvers& s) {
         std::string r = "eikon.Solver('" + s.info().name + "'";

@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace eikon::fml_io {
@@ -23,6 +24,13 @@ struct NpyArray {
 /// file's size (a header claiming more data than follows is an error).
 /// @throw eikon::IoError naming the file and what is wrong with it.
 NpyArray readNpy(const std::string& path);
+
+/// @brief readNpy, then a check that the array has @p shape: how a field
+/// given for a grid (a speed, the values to extend) is read.
+/// @param what the file's role, first in the message ("speed file").
+/// @throw eikon::IoError as readNpy; eikon::InvalidArgument
+///        "WHAT 'PATH' has shape 3x4 but the grid is 4x3".
+NpyArray readNpyOfShape(const std::string& path, const std::vector<std::int64_t>& shape, std::string_view what);
 
 /// @brief Writes float64 values in C order to exactly @p path (created or
 /// truncated; for all-or-nothing output pass a staged path).

@@ -4,6 +4,7 @@
 
 #include "eikon/engine/memory.hpp"
 #include "eikon/engine/sym_matrix.hpp"
+#include "eikon/solvers/extension.hpp"
 #include "eikon/solvers/metric_stencil.hpp"
 #include "eikon/solvers/registry.hpp"
 
@@ -102,6 +103,43 @@ Solution<GridT> solve(const Problem<GridT>& problem, std::string_view solverName
   GridT arrival(problem.layout(), std::numeric_limits<typename GridT::value_type>::infinity());
   const SolveReport report = solver->solve(problem, arrival, options);
   return Solution<GridT>{std::move(arrival), report};
+}
+
+/// The arrival field, the extension and the reports of solveExtended.
+template <engine::FieldGrid GridT>
+struct ExtendedSolution {
+  GridT arrival;
+  GridT extension;
+  SolveReport report;
+  ExtensionReport extensionReport;
+};
+
+/// @brief Solves @p problem with the registered solver @p solverName, then
+/// extends @p values from the sources along the characteristics of the
+/// arrival (extendFromSources, at the solve's order: the `order` parameter,
+/// 1 if none).
+/// @param values the values at the source cells (the others are ignored);
+///        becomes the extension.
+/// @throw eikon::InvalidArgument as solve() and extendFromSources;
+///        eikon::ResourceError as solve(), the extension's scratch counted.
+template <engine::FieldGrid GridT>
+ExtendedSolution<GridT> solveExtended(const Problem<GridT>& problem, GridT values, std::string_view solverName = "fmm",
+                                      const ParamSet& params = {}, const SolveOptions& options = {}) {
+  auto solver = Registry::global().create<GridT>(solverName, params);
+  const int order = params.has("order") ? static_cast<int>(params.getInt("order", 1, 1, 2)) : 1;
+  checkExtensionInput(problem, values);
+  if constexpr (requires { problem.speed().data(); }) {
+    const auto& g = problem.speed().geometry();
+    const double cells = static_cast<double>(g.cellCount());
+    engine::checkAllocation(estimateSolveBytes(solver->info(), g) + (extensionScratchBytesPerCell - 8.0) * cells,
+                            "an extended " + std::string(solverName) + " solve on the " +
+                                engine::shapeString<GridT::dims>(g.shape()) +
+                                " grid (arrival, the solver's and the extension's scratch)");
+  }
+  GridT arrival(problem.layout(), std::numeric_limits<typename GridT::value_type>::infinity());
+  const SolveReport report = solver->solve(problem, arrival, options);
+  const ExtensionReport extended = extendFromSources(problem, arrival, values, order);
+  return ExtendedSolution<GridT>{std::move(arrival), std::move(values), report, extended};
 }
 
 }  // namespace eikon::solvers
