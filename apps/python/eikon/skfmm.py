@@ -225,9 +225,7 @@ def extension_velocities(phi, speed, dx=1.0, self_test=False, order=2, ext_mask=
         narrow, periodic or dimension.
     """
     problem = _Problem(phi, dx, order, narrow, periodic)
-    values = np.ascontiguousarray(np.ma.getdata(speed), dtype=np.float64)
-    if values.shape != problem.shape:
-        raise InvalidArgument("phi and speed must have the same shape")
+    values = problem.take_values(speed)
     mask = None
     if ext_mask is not None:
         mask = np.asarray(ext_mask)
@@ -235,7 +233,7 @@ def extension_velocities(phi, speed, dx=1.0, self_test=False, order=2, ext_mask=
             raise InvalidArgument(f"ext_mask has shape {mask.shape}; phi has {problem.shape}")
         mask = mask.astype(bool).reshape(problem.phi.shape)
     return problem.solve(None, order, narrow, solver, threads, signed=True,
-                         extension=(values.reshape(problem.phi.shape), mask))
+                         extension=(values, mask))
 
 
 class _Problem:
@@ -273,16 +271,20 @@ class _Problem:
             self.mask = None if self.mask is None else self.mask[np.newaxis, :]
         self.phi = data
 
+    def take_values(self, values):
+        """A per-cell array given as ``speed``: float64 in C order, in phi's shape (scikit-fmm's shape check)."""
+        values = np.ascontiguousarray(np.ma.getdata(values), dtype=np.float64)
+        if values.shape != self.shape:
+            raise InvalidArgument("phi and speed must have the same shape")
+        return values.reshape(self.phi.shape)
+
     def take_speed(self, speed):
         """The speed, float64 in C order, in phi's shape; its cells below epsilon join the obstacles.
 
         The caller's array itself when it is float64 and C-contiguous, so
         that eikon reads it without a copy.
         """
-        speed = np.ascontiguousarray(np.ma.getdata(speed), dtype=np.float64)
-        if speed.shape != self.shape:
-            raise InvalidArgument("phi and speed must have the same shape")
-        speed = speed.reshape(self.phi.shape)
+        speed = self.take_values(speed)
         slow = speed < _EPS
         if slow.any():
             self.mask = slow if self.mask is None else self.mask | slow
