@@ -16,6 +16,7 @@
 #include "eikon/error.hpp"
 #include "eikon/fml/fml_model.hpp"
 #include "eikon/fml/split_mix.hpp"
+#include "eikon/fml/workspace.hpp"
 #include "fml_cli.hpp"
 
 #include <nlohmann/json.hpp>
@@ -35,18 +36,47 @@ namespace {
 constexpr std::int64_t maxArmStarts = 10000;
 constexpr std::int64_t maxArmDemos = 100;
 
-// A reproducible sequence of collision-free start configurations.
-std::vector<PlanarArm::Joints> randomStarts(const PlanarArm& arm, int count, double margin) {
+// A reproducible sequence of collision-free start configurations. With
+// joints that wrap, the first joint anywhere in [-pi, pi).
+std::vector<PlanarArm::Joints> randomStarts(const PlanarArm& arm, int count, double margin, bool wrapping) {
   std::vector<PlanarArm::Joints> out;
   fml::SplitMix64 rnd(12345);
   const auto lo = PlanarArm::lower(), hi = PlanarArm::upper();
   while (static_cast<int>(out.size()) < count) {
     PlanarArm::Joints q;
     // Inside the box by a cell or two, where the interpolation is defined.
-    for (int a = 0; a < 4; ++a) q[a] = lo[a] + (0.05 + 0.9 * rnd.unit()) * (hi[a] - lo[a]);
+    for (int a = 0; a < 4; ++a) {
+      const double u = rnd.unit();
+      q[a] = lo[a] + (0.05 + 0.9 * u) * (hi[a] - lo[a]);
+      if (a == 0 && wrapping) q[a] = -std::numbers::pi + 2 * std::numbers::pi * u;
+    }
     if (!arm.collides(q, margin)) out.push_back(q);
   }
   return out;
+}
+
+// The joint grid: revolute joints wrapping around [-pi, pi), cells tiling it
+// (makeWorkspace), or the joint limits' box with cell centres on its faces.
+engine::GridGeometry<4> jointGrid(int cells, bool limits) {
+  const auto lo = PlanarArm::lower(), hi = PlanarArm::upper();
+  if (!limits) {
+    fml::WorkspaceSpec<4> spec;
+    spec.cells = engine::Coord<4>{cells, cells, cells, cells};
+    spec.periodic.fill(fml::PeriodRange{-std::numbers::pi, std::numbers::pi});
+    return fml::makeWorkspace<4>({lo, hi}, spec);
+  }
+  std::array<double, 4> spacing;
+  for (int a = 0; a < 4; ++a) spacing[a] = (hi[a] - lo[a]) / static_cast<double>(cells - 1);
+  engine::Coord<4> shape;
+  shape.fill(cells);
+  return engine::GridGeometry<4>(shape, spacing, lo);
+}
+
+// Joint-space length of a path, each step the short way round where the grid wraps.
+double jointLength(const engine::GridGeometry<4>& g, const std::vector<PlanarArm::Joints>& path) {
+  double length = 0.0;
+  for (std::size_t k = 1; k < path.size(); ++k) length += g.worldDelta(path[k - 1], path[k]).norm();
+  return length;
 }
 
 void drawArm(Figure& fig, const PlanarArm& arm, const PlanarArm::Joints& q, Rgb colour) {
@@ -74,14 +104,11 @@ int armIn(const ArmArgs& args) {
   ProgressLine progress(ProgressLine::wanted(args.json));  // outlives the model, which refers to it
   progress.stage("arm: scene and obstacles");
   const engine::Stopwatch total;
-  const ArmScene scene = makeArmScene(args.demos, 3);
+  const bool wrapping = !args.jointLimits;
+  const ArmScene scene = makeArmScene(args.demos, 3, wrapping ? std::numbers::pi : 0.0);
   const PlanarArm& arm = scene.arm;
-  const auto lo = PlanarArm::lower(), hi = PlanarArm::upper();
-  std::array<double, 4> spacing;
-  for (int a = 0; a < 4; ++a) spacing[a] = (hi[a] - lo[a]) / static_cast<double>(args.grid - 1);
-  engine::Coord<4> shape;
-  shape.fill(args.grid);
-  const engine::GridGeometry<4> g(shape, spacing, lo);
+  const engine::GridGeometry<4> g = jointGrid(args.grid, args.jointLimits);
+  const std::array<double, 4>& spacing = g.spacing();
 
   // Joint-space obstacles: configurations whose links come near a disc. The
   // margin makes the grid's obstacle set cover the true one between cell centres.
@@ -123,7 +150,7 @@ int armIn(const ArmArgs& args) {
   // obstacles can split joint space) are counted and replaced.
   std::vector<PlanarArm::Joints> starts;
   int cutOff = 0;
-  for (const auto& q : randomStarts(arm, 50 * args.starts, margin)) {
+  for (const auto& q : randomStarts(arm, 50 * args.starts, margin, wrapping)) {
     if (static_cast<int>(starts.size()) == args.starts) break;
     const engine::Coord<4> c = g.nearestCellOf(q);
     if (!args.perQuery && !std::isfinite(model.arrival().get(model.arrival().layout().indexOf(c)))) {
@@ -145,16 +172,31 @@ int armIn(const ArmArgs& args) {
     }
   }
   const double reproduceSeconds = reproduceWatch.seconds();
+  // Check a path densely: every 1/4 of a step along each segment (paths are
+  // unwrapped, so a segment is the motion itself, across ±pi too).
+  auto collisionFreePath = [&](const fml::Reproduction<4>& r) {
+    for (std::size_t k = 1; k < r.path.size(); ++k) {
+      const int sub = 4;
+      for (int s = 0; s <= sub; ++s) {
+        if (arm.collides(r.path[k - 1] + (r.path[k] - r.path[k - 1]) * (s / double(sub)))) return false;
+      }
+    }
+    return true;
+  };
   int reached = 0, collisionFree = 0;
   for (const auto& r : paths) {
     reached += r.reached() ? 1 : 0;
-    bool free = true;
-    // Check the path densely: every 1/4 of a cell along each segment.
-    for (std::size_t k = 1; k < r.path.size() && free; ++k) {
-      const int sub = 4;
-      for (int s = 0; s <= sub && free; ++s) free = !arm.collides(r.path[k - 1] + (r.path[k] - r.path[k - 1]) * (s / double(sub)));
-    }
-    collisionFree += free ? 1 : 0;
+    collisionFree += collisionFreePath(r) ? 1 : 0;
+  }
+  // From each demonstration's start: reached, collision-free, and as long in
+  // joint space as the demonstration, within a factor (with joints that wrap
+  // the demonstrations cross ±pi: the long way round is over 2pi longer).
+  int demoReached = 0;
+  double lengthRatio = 0.0;
+  for (const auto& demo : scene.demonstrations.demonstrations()) {
+    const fml::Reproduction<4> r = model.reproduce(demo.points.front());
+    demoReached += r.reached() && collisionFreePath(r) ? 1 : 0;
+    lengthRatio = std::max(lengthRatio, jointLength(g, r.path) / jointLength(g, demo.points));
   }
   const double totalSeconds = total.seconds();
 
@@ -211,6 +253,9 @@ int armIn(const ArmArgs& args) {
                         {"query_touched_fraction", touched},
                         {"reached", reached},
                         {"collision_free", collisionFree},
+                        {"periodic", wrapping},
+                        {"demo_starts_reached", demoReached},
+                        {"demo_length_ratio_max", lengthRatio},
                         {"reproduce_seconds", reproduceSeconds},
                         {"total_seconds", totalSeconds},
                         {"rss_peak_bytes", engine::peakRssBytes()}};
@@ -228,6 +273,9 @@ int armIn(const ArmArgs& args) {
     }
     std::printf("  reproduce   %d of %d new starts reached the goal, %d collision-free, in %.2f s\n", reached, args.starts,
                 collisionFree, reproduceSeconds);
+    std::printf("              from the %d demonstrations' starts: %d reached without collision, at most %.2fx "
+                "their joint-space length%s\n", args.demos, demoReached, lengthRatio,
+                wrapping ? " (joints wrap; the demonstrations cross +-pi)" : "");
     if (args.perQuery) std::printf("              each query's own wave touched %.1f %% of the grid on average\n", 100 * touched);
     if (cutOff > 0) std::printf("              (%d random starts in free regions cut off from the goal were replaced)\n", cutOff);
     for (std::size_t k = 0; k < paths.size(); ++k) {
@@ -236,7 +284,7 @@ int armIn(const ArmArgs& args) {
     std::printf("  total       %.2f s, peak memory %s\n", totalSeconds, engine::formatBytes(static_cast<double>(engine::peakRssBytes())).c_str());
     if (!args.out.empty()) std::printf("wrote %s/arm.png\n", args.out.c_str());
   }
-  return reached == args.starts && collisionFree == args.starts ? 0 : 1;
+  return reached == args.starts && collisionFree == args.starts && demoReached == args.demos ? 0 : 1;
 }
 
 }  // namespace

@@ -31,6 +31,14 @@ std::optional<std::vector<std::int64_t>> gridCells(const std::string& grid) {
   return parseShape(grid);
 }
 
+// --period LO,HI: one turn of the periodic axes.
+std::optional<fml::PeriodRange> parsePeriod(const std::string& period) {
+  if (period.empty()) return std::nullopt;
+  const auto parts = split(period, ',');
+  if (parts.size() != 2) throw InvalidArgument("--period '" + period + "' must be LO,HI");
+  return fml::PeriodRange{parseDouble(parts[0], "--period start"), parseDouble(parts[1], "--period end")};
+}
+
 template <int N, class GridT = engine::DenseGrid<double, N>>
 int learnImpl(const LearnArgs& args, const fml_io::DemoSet& set) {
   constexpr bool tiled = !engine::isDenseGrid<GridT>;
@@ -47,9 +55,12 @@ int learnImpl(const LearnArgs& args, const fml_io::DemoSet& set) {
     throw InvalidArgument("--obstacle-distance needs obstacles (--obstacles, --box or --ball)");
   }
   const fml::Experience<N> experience = fml_io::toExperience<N>(set);
+  const std::vector<bool> periodic =
+      args.periodic.empty() ? std::vector<bool>{} : parsePeriodicAxes(args.periodic, N, "--periodic");
   const auto g = fml::makeWorkspace<N>(
-      experience.bounds(),
-      fml::workspaceSpec<N>(gridCells(args.grid), args.cellSize, args.margin, {"--grid", "--cell-size", "--margin"}));
+      experience.bounds(), fml::workspaceSpec<N>(gridCells(args.grid), args.cellSize, args.margin,
+                                                 {"--grid", "--cell-size", "--margin", "--periodic", "--period"},
+                                                 periodic, parsePeriod(args.period)));
   fml::LearnOptions o;
   o.aoi = args.aoi;
   o.sat = args.sat;

@@ -54,6 +54,8 @@ struct LearnArgs {
   std::string grid;       // "250x185"
   std::optional<double> cellSize;  // or this
   std::optional<double> margin;    // unset: 10 % of the largest extent
+  std::string periodic;  // --periodic AXES: joint angles that wrap; empty: none
+  std::string period;    // --period LO,HI: one turn of those axes; empty: -pi,pi
   double aoi = 25.0;
   double sat = 0.1;
   std::string firstWave = "solver";
@@ -111,6 +113,7 @@ struct ArmArgs {
   std::string solver = "auto";  // pufmm for a full field, ufmm for per-query waves
   int threads = 2;
   bool perQuery = false;
+  bool jointLimits = false;  // joints within limits instead of wrapping around
   std::string storage = "auto";  // auto | dense | tiled
   std::string out;
   bool json = false;

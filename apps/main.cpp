@@ -103,6 +103,10 @@ int main(int argc, char** argv) {
   learnCmd->add_option("--grid", learn.grid, "Cells per axis, e.g. 250x185 (default 250x185 in 2-D, 96^3, 32^4)");
   learnCmd->add_option("--cell-size", learn.cellSize, "Or the cell size in world units");
   learnCmd->add_option("--margin", learn.margin, "Margin around the demonstrations, world units (default 10 %)");
+  learnCmd->add_option("--periodic", learn.periodic,
+                       "Axes that wrap around (joint angles): 'all' or axis numbers such as '0,1'");
+  learnCmd->add_option("--period", learn.period,
+                       "One turn of the periodic axes, LO,HI in world units (default -pi,pi); write --period=LO,HI");
   learnCmd->add_option("--aoi", learn.aoi, "Area of influence: dilation radius in cells")->capture_default_str();
   learnCmd->add_option("--sat", learn.sat, "Velocity away from the demonstrations, in (0, 1)")->capture_default_str();
   learnCmd->add_option("--first-wave", learn.firstWave, "F_p by 'solver' (the paper's FMM) or 'exact' distance transform")
@@ -175,6 +179,9 @@ int main(int argc, char** argv) {
                      "beyond, where memory decides)")
       ->check(CLI::IsMember({"auto", "dense", "tiled"}))
       ->capture_default_str();
+  armCmd->add_flag("--joint-limits", arm.jointLimits,
+                   "Joints within limits (the first in [-pi, pi], the others in [-2.6, 2.6]) instead of revolute "
+                   "joints that wrap around, whose scene is turned by pi so that the demonstrations cross +-pi");
   armCmd->add_flag("--per-query", arm.perQuery, "No full T: each reproduction runs its own early-stopped wave");
   armCmd->add_option("--out", arm.out, "Directory for arm.png")->check(nonEmpty);
   armCmd->add_flag("--json", arm.json, "Print one JSON object");

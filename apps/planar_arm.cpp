@@ -101,7 +101,13 @@ std::vector<PlanarArm::Joints> PlanarArm::reach(const Joints& q0, const Point& v
   return path;
 }
 
-ArmScene makeArmScene(int count, std::uint64_t seed) {
+double wrapAngle(double angle) {
+  double a = std::fmod(angle + std::numbers::pi, 2 * std::numbers::pi);
+  if (a < 0) a += 2 * std::numbers::pi;
+  return a - std::numbers::pi;
+}
+
+ArmScene makeArmScene(int count, std::uint64_t seed, double rotation) {
   if (count < 1) throw InvalidArgument("the arm example needs at least one demonstration");
   // Two discs beside the demonstrated motion: new starts elsewhere must go around them.
   PlanarArm arm({0.35, 0.3, 0.2, 0.15}, {{0.78, 0.52, 0.1}, {-0.5, -0.42, 0.12}});
@@ -131,7 +137,19 @@ ArmScene makeArmScene(int count, std::uint64_t seed) {
     }
     if (free) demos.push_back(std::move(demo));
   }
-  return ArmScene{std::move(arm), goal, fml::Experience<4>(std::move(demos))};
+  if (rotation == 0.0) return ArmScene{std::move(arm), goal, fml::Experience<4>(std::move(demos))};
+  // Turning the world about the base turns the first joint and nothing else.
+  const double c = std::cos(rotation), sn = std::sin(rotation);
+  std::vector<Disc> discs = arm.obstacles();
+  for (Disc& d : discs) d = {c * d.x - sn * d.y, sn * d.x + c * d.y, d.r};
+  auto turn = [&](PlanarArm::Joints q) {
+    q[0] = wrapAngle(q[0] + rotation);
+    return q;
+  };
+  for (auto& demo : demos) {
+    for (auto& q : demo.points) q = turn(q);
+  }
+  return ArmScene{PlanarArm(arm.lengths(), std::move(discs)), turn(goal), fml::Experience<4>(std::move(demos))};
 }
 
 }  // namespace eikon::apps

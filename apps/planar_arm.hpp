@@ -51,11 +51,18 @@ class PlanarArm {
 
 /// The example scene: the arm, two discs, a goal configuration and
 /// @p count demonstrations with smooth noise (deterministic for a seed).
+/// With @p rotation the whole scene turns about the base by that angle: the
+/// discs with it, and every configuration's first joint by it, wrapped into
+/// [-pi, pi) as a joint's encoder reports it (so that, turned by pi, the
+/// demonstrations pass through the seam at ±pi, a jump in their samples).
 struct ArmScene {
   PlanarArm arm;
   PlanarArm::Joints goal;
   fml::Experience<4> demonstrations;
 };
-ArmScene makeArmScene(int count = 5, std::uint64_t seed = 3);
+ArmScene makeArmScene(int count = 5, std::uint64_t seed = 3, double rotation = 0.0);
+
+/// An angle brought into [-pi, pi).
+double wrapAngle(double angle);
 
 }  // namespace eikon::apps

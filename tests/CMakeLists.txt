@@ -25,6 +25,7 @@ add_executable(eikon_tests
   solvers/test_metric_solvers.cpp
   fml/test_experience.cpp
   fml/test_fml_model.cpp
+  fml/test_fml_periodic.cpp
   fml/test_metrics.cpp
   fml/test_fm2_speed.cpp
   fml/test_lasa.cpp
@@ -254,6 +255,12 @@ eikon_cli_test("arm: the default (dense up to 64^4, pufmm) reaches the goal with
 eikon_cli_test("arm: the same with per-query early-stopped waves (ufmm by default)"
   ARGS arm --grid 20 --starts 6 --per-query --json
   STDOUT_REGEX "\"collision_free\":6,.*\"reached\":6,.*\"solver\":\"ufmm\"")
+eikon_cli_test("arm: revolute joints wrap; the demonstrations cross +-pi and their starts reach the goal the short way"
+  ARGS arm --grid 24 --starts 12 --json
+  STDOUT_REGEX "\"collision_free\":12,\"demo_length_ratio_max\":(0\\.[0-9]+|1\\.[0-4][0-9]*),\"demo_starts_reached\":5,.*\"periodic\":true,.*\"reached\":12,")
+eikon_cli_test("arm: --joint-limits keeps the joints within limits"
+  ARGS arm --grid 20 --starts 6 --joint-limits --json
+  STDOUT_REGEX "\"collision_free\":6,.*\"demo_starts_reached\":5,.*\"periodic\":false,.*\"reached\":6,")
 eikon_cli_test("arm: tiled storage with pufmm"
   ARGS arm --grid 20 --starts 6 --storage tiled --solver pufmm --json
   STDOUT_REGEX "\"collision_free\":6,.*\"reached\":6,.*\"solver\":\"pufmm\".*\"tiled\":true")

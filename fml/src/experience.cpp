@@ -56,6 +56,15 @@ engine::WorldPoint<N> Experience<N>::goal() const {
 }
 
 template <int N>
+engine::WorldPoint<N> Experience<N>::goal(const engine::GridGeometry<N>& on) const {
+  if (!on.anyPeriodic()) return goal();
+  const engine::WorldPoint<N> first = demonstrations_.front().points.back();
+  engine::WorldPoint<N> sum = engine::WorldPoint<N>::Zero();
+  for (const Demonstration<N>& demo : demonstrations_) sum += on.worldDelta(first, demo.points.back());
+  return on.wrapWorld(first + sum / static_cast<double>(demonstrations_.size()));
+}
+
+template <int N>
 std::pair<engine::WorldPoint<N>, engine::WorldPoint<N>> Experience<N>::bounds() const {
   engine::WorldPoint<N> lo = demonstrations_.front().points.front();
   engine::WorldPoint<N> hi = lo;

@@ -167,7 +167,7 @@ FmlModel<N, GridT> FmlModel<N, GridT>::learn(const Experience<N>& experience, co
   report.tubeCells = vr.tubeCells;
   report.firstWave = vr.firstWave;
 
-  FmlModel model(std::move(demoVelocity), experience.goal(), options, report);
+  FmlModel model(std::move(demoVelocity), experience.goal(geometry), options, report);
   if (obstacles) model.obstacles_ = *obstacles;
   model.update();
   model.report_.seconds = watch.seconds();

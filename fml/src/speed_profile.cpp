@@ -28,7 +28,7 @@ SpeedProfile<N> SpeedProfile<N>::fromExperience(const Experience<N>& experience,
       const engine::Coord<N> c = geometry.nearestCellOf(demo.points[k]);
       if (!geometry.contains(c)) continue;
       const engine::Index i = layout.indexOf(c);
-      sum[i] += (demo.points[k + 1] - demo.points[k]).norm() / dt;
+      sum[i] += geometry.worldDelta(demo.points[k], demo.points[k + 1]).norm() / dt;  // the short way round
       count[i] += 1.0;
       any = true;
     }
@@ -62,7 +62,7 @@ template <int N>
 double SpeedProfile<N>::speedAt(const engine::WorldPoint<N>& p) const {
   double best = std::numeric_limits<double>::infinity(), speed = floor_;
   for (const auto& [centre, v] : sampled_) {
-    const double d = (centre - p).squaredNorm();
+    const double d = cellSpeeds_.geometry().worldDelta(centre, p).squaredNorm();
     if (d < best) {
       best = d;
       speed = v;

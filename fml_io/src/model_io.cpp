@@ -158,6 +158,7 @@ nlohmann::json describeModel(const fml::FmlModel<N, GridT>& model, const std::ve
   }
   j["spacing"] = std::vector<double>(g.spacing().begin(), g.spacing().end());
   j["origin"] = std::vector<double>(g.origin().data(), g.origin().data() + N);
+  if (g.anyPeriodic()) j["periodic"] = g.periodicity();
   j["goal"] = std::vector<double>(model.goal().data(), model.goal().data() + N);
   if (!names.empty()) j["coordinates"] = names;
   j["aoi"] = o.aoi;
@@ -257,14 +258,21 @@ engine::GridGeometry<N> readGeometry(const ModelJson& j) {
   const auto shapeV = j.integers("grid", N, 1, std::numeric_limits<std::int32_t>::max());
   const auto spacingV = j.numbers("spacing", N);
   const auto originV = j.numbers("origin", N);
+  const auto periodicV = j.booleans("periodic", N);
   engine::Coord<N> shape;
   std::array<double, N> spacing;
+  engine::Periodicity<N> periodic{};
   for (int a = 0; a < N; ++a) {
     shape[a] = shapeV[static_cast<std::size_t>(a)];
     spacing[a] = engine::requireSpacing(spacingV[static_cast<std::size_t>(a)], j.field("spacing"));
     engine::requireCoordinate(originV[static_cast<std::size_t>(a)], j.field("origin"));
+    periodic[a] = periodicV[static_cast<std::size_t>(a)];
+    if (periodic[a] && shape[a] < engine::GridGeometry<N>::minPeriodicExtent) {
+      j.fail("periodic", "makes axis " + std::to_string(a) + " periodic, but it has " + std::to_string(shape[a]) +
+                             " cells; a periodic axis needs at least 3");
+    }
   }
-  return engine::GridGeometry<N>(shape, spacing, worldPoint<N>(originV));
+  return engine::GridGeometry<N>(shape, spacing, worldPoint<N>(originV), periodic);
 }
 
 template <int N>

@@ -57,6 +57,18 @@ class ModelJson {
     if (!v.is_boolean()) fail(key, "must be true or false, not " + v.dump());
     return v.get<bool>();
   }
+  /// An array of @p n booleans; @p n false ones if the key is missing.
+  std::vector<bool> booleans(const std::string& key, std::size_t n) const {
+    if (!has(key)) return std::vector<bool>(n, false);
+    const auto& v = at(key);
+    if (!v.is_array() || v.size() != n) fail(key, "must be an array of " + std::to_string(n) + " booleans, not " + v.dump());
+    std::vector<bool> out;
+    for (const auto& x : v) {
+      if (!x.is_boolean()) fail(key, "must hold true or false, not " + x.dump());
+      out.push_back(x.get<bool>());
+    }
+    return out;
+  }
   std::int64_t integer(const std::string& key, std::int64_t lo, std::int64_t hi) const {
     return integerValue(at(key), key, lo, hi);
   }

@@ -515,3 +515,70 @@ def test_everything_is_documented():
     assert "Parameters" in fml.learn.__doc__ and "Raises" in fml.learn.__doc__
     stub = pathlib.Path(fml.__file__).with_name("__init__.pyi")
     assert stub.is_file(), "type stubs are installed beside the package"
+
+
+# --- periodic axes (joint angles) -----------------------------------------
+
+
+def _seam_demos_csv(path):
+    """Three demonstrations whose angle (axis 0) goes from 2.7 through +-pi to -2.7, wrapped as encoders report it."""
+    rows = ["demo,t,angle,y"]
+    for d, offset in enumerate((-0.06, 0.0, 0.06)):
+        for k in range(41):
+            s = k / 40
+            a = 2.7 + s * (2 * np.pi - 5.4) + offset * np.sin(np.pi * s)
+            a = a - 2 * np.pi if a >= np.pi else a
+            rows.append(f"{d},{0.05 * k:.2f},{a!r},{s + offset * np.sin(np.pi * s)!r}")
+    path.write_text("\n".join(rows) + "\n")
+
+
+def test_cli_learns_on_a_periodic_axis_and_reproduces_the_short_way(cli, tmp_path):
+    demos = tmp_path / "seam.csv"
+    _seam_demos_csv(demos)
+    model_dir = tmp_path / "m"
+    out = json.loads(run_cli(cli, "learn", "--demos", demos, "--cell-size", 2 * np.pi / 96, "--aoi", 4,
+                             "--periodic", "0", "--out", model_dir, "--json"))
+    assert out["status"] == "converged"
+    stored = json.loads((model_dir / "model.json").read_text())
+    assert stored["periodic"] == [True, False]
+    starts = tmp_path / "starts.csv"
+    starts.write_text("angle,y\n2.7,0\n-3.0,0.8\n3.1,0.1\n")
+    done = json.loads(run_cli(cli, "reproduce", "--model", model_dir, "--starts", starts, "--out",
+                              tmp_path / "paths.csv", "--json"))
+    assert done["reached"] == 3
+    model = fml.load(model_dir)
+    for (_, points), start in zip(read_paths_csv(tmp_path / "paths.csv"), [(2.7, 0.0), (-3.0, 0.8), (3.1, 0.1)]):
+        # Unwrapped and continuous: no jump of a turn, and under half a turn along the angle.
+        assert np.max(np.linalg.norm(np.diff(points, axis=0), axis=1)) < 0.2
+        assert abs(points[-1, 0] - start[0]) < np.pi
+        assert np.array_equal(points, model.reproduce(start).points)  # the loader keeps the periodic axis
+
+
+def test_cli_periodic_options_are_checked(cli, tmp_path):
+    demos = tmp_path / "seam.csv"
+    _seam_demos_csv(demos)
+    for args, message in ((["--periodic", "2"], "--periodic '2' names axis 2"),
+                          (["--period=1,1"], "--period needs --periodic axes"),
+                          (["--periodic", "0", "--period=1,1"], "--period [1, 1) is empty"),
+                          (["--periodic", "0", "--period=1"], "--period '1' must be LO,HI")):
+        done = subprocess.run([cli, "learn", "--demos", str(demos), "--out", str(tmp_path / "bad"), *args],
+                              capture_output=True, text=True, timeout=60)
+        assert done.returncode == 2 and message in done.stderr, done.stderr
+        assert not (tmp_path / "bad").exists()
+
+
+def test_python_learns_on_a_periodic_axis_as_the_cli_does(cli, tmp_path):
+    demos = tmp_path / "seam.csv"
+    _seam_demos_csv(demos)
+    h = 2 * np.pi / 96
+    run_cli(cli, "learn", "--demos", demos, "--cell-size", h, "--aoi", 4, "--periodic", "0", "--out", tmp_path / "m")
+    model = fml.learn(str(demos), cell_size=h, aoi=4, periodic=(True, False))
+    assert model.geometry.periodic == (True, False)
+    assert fml.workspace(str(demos), cell_size=h, periodic=[1, 0]) == model.geometry
+    assert np.array_equal(model.arrival, fml.load(tmp_path / "m").arrival)
+    r = model.reproduce((3.1, 0.1))
+    assert r.reached and abs(r.points[-1, 0] - 3.1) < np.pi
+    with pytest.raises(eikon.InvalidArgument, match="period needs periodic axes"):
+        fml.learn(str(demos), cell_size=h, period=(0, 1))
+    with pytest.raises(eikon.InvalidArgument, match=r"period must be \(lo, hi\)"):
+        fml.learn(str(demos), cell_size=h, periodic=True, period=(0, 1, 2))

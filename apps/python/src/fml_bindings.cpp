@@ -141,7 +141,7 @@ Models are the directories ``eikon learn`` writes and ``eikon reproduce``
 reads (``Model.save``, ``eikon.fml.load``). Learns, reproductions, loads and
 saves release the GIL; Ctrl-C stops a learn.)doc";
 
-constexpr const char* learnDoc = R"doc(learn(demos, *, times=None, names=None, grid=None, cell_size=None, margin=None, aoi=25.0, sat=0.1, solver="fmm", params=None, first_wave="solver", variant="paper", obstacles=None, obstacle_distance=None, threads=None, tiled=False, full_arrival=True) -> Model
+constexpr const char* learnDoc = R"doc(learn(demos, *, times=None, names=None, grid=None, cell_size=None, margin=None, aoi=25.0, sat=0.1, solver="fmm", params=None, first_wave="solver", variant="paper", obstacles=None, obstacle_distance=None, threads=None, tiled=False, full_arrival=True, periodic=False, period=None) -> Model
 
 Learn a motion from demonstrations, as ``eikon learn`` does.
 
@@ -166,6 +166,13 @@ cell_size : float, optional
 margin : float, optional
     Margin around the demonstrations, world units; default 10 % of the box's
     largest extent.
+periodic : bool or sequence of bools
+    Axes that wrap around (joint angles): True for all, or a flag per axis.
+    Their cells tile one turn exactly; demonstrations crossing the seam are
+    joined the short way, the tube and both waves wrap, the goal is the mean
+    near the seam, and reproductions are returned unwrapped (continuous).
+period : (lo, hi), optional
+    The turn of the periodic axes in world units; default (-pi, pi).
 aoi : float
     Area of influence: the tube's radius in cells, 0 to 10000 (default 25).
 sat : float
@@ -508,6 +515,8 @@ void bindFml(py::module_& m) {
       .def_property_readonly("shape", [](const PyGeometry& g) { return py::tuple(py::cast(g.shape())); })
       .def_property_readonly("spacing", [](const PyGeometry& g) { return py::tuple(py::cast(g.spacing())); })
       .def_property_readonly("origin", [](const PyGeometry& g) { return py::tuple(py::cast(g.origin())); })
+      .def_property_readonly("periodic", [](const PyGeometry& g) { return py::tuple(py::cast(g.periodic())); },
+                             "Per axis, whether it wraps around (learn's periodic=).")
       .def_property_readonly("axes", &PyGeometry::axes)
       .def_property_readonly("bounds",
                              [](const PyGeometry& g) {
@@ -586,10 +595,10 @@ void bindFml(py::module_& m) {
       [](py::handle demos, py::handle times, py::handle names, py::object grid, py::object cellSize, py::object margin,
          py::handle aoi, py::handle sat, const std::string& solver, py::handle params, const std::string& firstWave,
          const std::string& variant, py::object obstacles, py::handle obstacleDistance, py::handle threads, bool tiled,
-         bool fullArrival) {
+         bool fullArrival, py::object periodic, py::object period) {
         LearnCall call{std::move(grid), std::move(cellSize), std::move(margin), std::move(obstacles),
                        learnOptions(aoi, sat, solver, params, firstWave, variant, obstacleDistance, threads, fullArrival),
-                       tiled};
+                       tiled, std::move(periodic), std::move(period)};
         return learnModel(toDemoSet(demos, times, names), call);
       },
       py::arg("demos"), py::kw_only(), py::arg("times") = py::none(), py::arg("names") = py::none(),
@@ -597,7 +606,7 @@ void bindFml(py::module_& m) {
       py::arg("aoi") = 25.0, py::arg("sat") = 0.1, py::arg("solver") = "fmm", py::arg("params") = py::none(),
       py::arg("first_wave") = "solver", py::arg("variant") = "paper", py::arg("obstacles") = py::none(),
       py::arg("obstacle_distance") = py::none(), py::arg("threads") = py::none(), py::arg("tiled") = false,
-      py::arg("full_arrival") = true, learnDoc);
+      py::arg("full_arrival") = true, py::arg("periodic") = false, py::arg("period") = py::none(), learnDoc);
 
   m.def(
       "load", [](py::handle path) { return loadModel(toPath(path, "path")); }, py::arg("path"),
@@ -633,12 +642,13 @@ eikon.InvalidArgument
 
   m.def(
       "workspace",
-      [](py::handle demos, py::object grid, py::object cellSize, py::object margin) {
-        return workspaceOf(toDemoSet(demos, py::none(), py::none()), grid, cellSize, margin);
+      [](py::handle demos, py::object grid, py::object cellSize, py::object margin, py::object periodic,
+         py::object period) {
+        return workspaceOf(toDemoSet(demos, py::none(), py::none()), {grid, cellSize, margin, periodic, period});
       },
       py::arg("demos"), py::kw_only(), py::arg("grid") = py::none(), py::arg("cell_size") = py::none(),
-      py::arg("margin") = py::none(),
-      R"doc(workspace(demos, *, grid=None, cell_size=None, margin=None) -> Geometry
+      py::arg("margin") = py::none(), py::arg("periodic") = false, py::arg("period") = py::none(),
+      R"doc(workspace(demos, *, grid=None, cell_size=None, margin=None, periodic=False, period=None) -> Geometry
 
 The grid ``learn`` lays over these demonstrations with these options: build
 an obstacle mask of its ``shape`` before learning.)doc");

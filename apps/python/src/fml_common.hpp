@@ -222,12 +222,15 @@ class PyGeometry {
       : dims_(N),
         shape_(g.shape().begin(), g.shape().end()),
         spacing_(g.spacing().begin(), g.spacing().end()),
-        origin_(g.origin().data(), g.origin().data() + N) {}
+        origin_(g.origin().data(), g.origin().data() + N),
+        periodic_(g.periodicity().begin(), g.periodicity().end()) {}
 
   int dims() const { return dims_; }
   const std::vector<std::int64_t>& shape() const { return shape_; }
   const std::vector<double>& spacing() const { return spacing_; }
   const std::vector<double>& origin() const { return origin_; }
+  /// Per axis, whether it wraps around.
+  const std::vector<bool>& periodic() const { return periodic_; }
   /// The nearest cell: a tuple for one point, a (k, d) int64 array for a (k, d) array.
   py::object cellOf(py::handle points) const;
   /// Cell centres: a (d,) array for one cell, a (k, d) array for a (k, d) array of cells.
@@ -237,7 +240,7 @@ class PyGeometry {
   py::tuple axes() const;
   std::string repr() const;
   bool operator==(const PyGeometry& o) const {
-    return shape_ == o.shape_ && spacing_ == o.spacing_ && origin_ == o.origin_;
+    return shape_ == o.shape_ && spacing_ == o.spacing_ && origin_ == o.origin_ && periodic_ == o.periodic_;
   }
 
   template <int N>
@@ -245,18 +248,21 @@ class PyGeometry {
     engine::Coord<N> shape;
     std::array<double, N> h;
     engine::WorldPoint<N> o;
+    engine::Periodicity<N> periodic{};
     for (int a = 0; a < N; ++a) {
       shape[a] = shape_[static_cast<std::size_t>(a)];
       h[a] = spacing_[static_cast<std::size_t>(a)];
       o[a] = origin_[static_cast<std::size_t>(a)];
+      periodic[a] = periodic_[static_cast<std::size_t>(a)];
     }
-    return engine::GridGeometry<N>(shape, h, o);
+    return engine::GridGeometry<N>(shape, h, o, periodic);
   }
 
  private:
   int dims_;
   std::vector<std::int64_t> shape_;
   std::vector<double> spacing_, origin_;
+  std::vector<bool> periodic_;
 };
 
 /// @brief Readies @p dir for a model: missing (made), empty, or an eikon model

@@ -247,14 +247,32 @@ class ModelImpl final : public PyModel {
   mutable std::shared_mutex mutex_;
 };
 
+// The workspace grid of a request, with the library's one reading of it (fml::workspaceSpec).
+template <int N>
+engine::GridGeometry<N> workspaceGrid(const fml::Experience<N>& experience, const WorkspaceRequest& r) {
+  std::vector<bool> periodic;
+  if (!(py::isinstance<py::bool_>(r.periodic) && !r.periodic.cast<bool>())) {
+    const engine::Periodicity<N> flags = periodicOf<N>(r.periodic);
+    periodic.assign(flags.begin(), flags.end());
+  }
+  std::optional<fml::PeriodRange> period;
+  if (!r.period.is_none()) {
+    const py::object items = py::module_::import("builtins").attr("list")(r.period);
+    if (py::len(items) != 2) throw InvalidArgument("period must be (lo, hi), got " + reprText(r.period));
+    period = fml::PeriodRange{toDouble(items[py::int_(0)], "period start"), toDouble(items[py::int_(1)], "period end")};
+  }
+  return fml::makeWorkspace<N>(
+      experience.bounds(),
+      fml::workspaceSpec<N>(toGridCells(r.grid, N), toOptionalDouble(r.cellSize, "cell_size"),
+                            toOptionalDouble(r.margin, "margin"), {"grid", "cell_size", "margin", "periodic", "period"},
+                            periodic, period));
+}
+
 template <int N, class GridT>
 std::unique_ptr<PyModel> learnAs(const fml_io::DemoSet& set, const LearnCall& call) {
   using Model = fml::FmlModel<N, GridT>;
   const fml::Experience<N> experience = fml_io::toExperience<N>(set);
-  const auto g = fml::makeWorkspace<N>(
-      experience.bounds(),
-      fml::workspaceSpec<N>(toGridCells(call.grid, N), toOptionalDouble(call.cellSize, "cell_size"),
-                            toOptionalDouble(call.margin, "margin"), {"grid", "cell_size", "margin"}));
+  const auto g = workspaceGrid<N>(experience, {call.grid, call.cellSize, call.margin, call.periodic, call.period});
   const ObstacleRequest<N> obstacles(call.obstacles, g, "obstacles");
   fml::LearnOptions o = call.options;
   o.solveOptions.observer = &CallObserver::instance();
@@ -284,12 +302,9 @@ std::unique_ptr<PyModel> learnModel(const fml_io::DemoSet& set, const LearnCall&
   });
 }
 
-PyGeometry workspaceOf(const fml_io::DemoSet& set, py::handle grid, py::handle cellSize, py::handle margin) {
+PyGeometry workspaceOf(const fml_io::DemoSet& set, const WorkspaceRequest& request) {
   return engine::withDims(set.dims, "demos", [&]<int N>() {
-    const fml::Experience<N> experience = fml_io::toExperience<N>(set);
-    return PyGeometry(fml::makeWorkspace<N>(
-        experience.bounds(), fml::workspaceSpec<N>(toGridCells(grid, N), toOptionalDouble(cellSize, "cell_size"),
-                                                   toOptionalDouble(margin, "margin"), {"grid", "cell_size", "margin"})));
+    return PyGeometry(workspaceGrid<N>(fml_io::toExperience<N>(set), request));
   });
 }
 

@@ -58,6 +58,12 @@ struct LearnCall {
   py::object grid, cellSize, margin, obstacles;
   fml::LearnOptions options;  ///< checked by the caller with the library's checks
   bool tiled = false;
+  py::object periodic, period;  ///< a bool or a flag per axis; None or (lo, hi)
+};
+
+/// How the workspace is asked for, as Python gives it (learn's and workspace()'s keywords).
+struct WorkspaceRequest {
+  py::handle grid, cellSize, margin, periodic, period;
 };
 
 /// @brief Learns as `eikon learn` does: workspace, obstacles, learn, and the
@@ -65,7 +71,7 @@ struct LearnCall {
 std::unique_ptr<PyModel> learnModel(const fml_io::DemoSet& set, const LearnCall& call);
 
 /// The grid learnModel would use.
-PyGeometry workspaceOf(const fml_io::DemoSet& set, py::handle grid, py::handle cellSize, py::handle margin);
+PyGeometry workspaceOf(const fml_io::DemoSet& set, const WorkspaceRequest& request);
 
 /// @brief Reads a model directory (`eikon learn`'s or Model.save's), dense or tiled.
 std::unique_ptr<PyModel> loadModel(const std::string& dir);

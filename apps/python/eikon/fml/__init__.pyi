@@ -63,6 +63,8 @@ class Geometry:
     @property
     def origin(self) -> Tuple[float, ...]: ...
     @property
+    def periodic(self) -> Tuple[bool, ...]: ...
+    @property
     def axes(self) -> Tuple[_Float, ...]: ...
     @property
     def bounds(self) -> Tuple[_Float, _Float]: ...
@@ -146,7 +148,8 @@ def learn(demos: _Demos, *, times: Optional[Sequence[Optional[npt.ArrayLike]]] =
           margin: Optional[float] = None, aoi: float = 25.0, sat: float = 0.1, solver: str = "fmm",
           params: Optional[Dict[str, Union[float, int, str]]] = None, first_wave: str = "solver",
           variant: str = "paper", obstacles: _Obstacles = None, obstacle_distance: Optional[float] = None,
-          threads: Optional[int] = None, tiled: bool = False, full_arrival: bool = True) -> Model:
+          threads: Optional[int] = None, tiled: bool = False, full_arrival: bool = True,
+          periodic: Union[bool, Sequence[bool]] = False, period: Optional[Sequence[float]] = None) -> Model:
     """Learn a motion from demonstrations, as ``eikon learn`` does."""
     ...
 
@@ -159,7 +162,8 @@ def read_demonstrations(path: _Path) -> Demonstrations:
     ...
 
 def workspace(demos: _Demos, *, grid: Optional[_Grid] = None, cell_size: Optional[float] = None,
-              margin: Optional[float] = None) -> Geometry:
+              margin: Optional[float] = None, periodic: Union[bool, Sequence[bool]] = False,
+              period: Optional[Sequence[float]] = None) -> Geometry:
     """The grid ``learn`` lays over these demonstrations."""
     ...
 

@@ -71,6 +71,11 @@ inline void parabolaEnvelope(const double* in, double* out, Index n, double w2, 
 /// empty). Values must be non-negative or +inf. Runs its lines on OpenMP's
 /// default number of threads (OMP_NUM_THREADS); lines are independent, so the
 /// result is the same for any count.
+///
+/// Along a periodic axis of f's geometry distances wrap: a line is
+/// transformed as three copies end to end and the middle one kept, which is
+/// exact (the nearest image of any cell lies within half a period, so inside
+/// the three copies) and costs three times that axis' pass.
 template <int N>
 void squaredDistanceTransform(DenseGrid<double, N>& f) {
   const auto& layout = f.layout();
@@ -92,14 +97,17 @@ void squaredDistanceTransform(DenseGrid<double, N>& f) {
     // depend on how many there are. Small grids stay serial (thread start-up).
 #pragma omp parallel if (total > (Index{1} << 16))
     {
-      std::vector<double> in(static_cast<std::size_t>(longest)), out(in.size()), z(in.size() + 1);
+      const Index copies = f.geometry().periodic(a) ? 3 : 1;
+      const Index length = copies * n;
+      std::vector<double> in(static_cast<std::size_t>(copies * longest)), out(in.size()), z(in.size() + 1);
       std::vector<Index> v(in.size());
+      const Index first = copies == 3 ? n : 0;  // the middle copy of a periodic line
 #pragma omp for schedule(static)
       for (Index l = 0; l < lines; ++l) {
         double* line = data + (l / stride) * block + l % stride;
-        for (Index q = 0; q < n; ++q) in[static_cast<std::size_t>(q)] = line[q * stride];
-        detail::parabolaEnvelope(in.data(), out.data(), n, w2, v.data(), z.data());
-        for (Index q = 0; q < n; ++q) line[q * stride] = out[static_cast<std::size_t>(q)];
+        for (Index q = 0; q < length; ++q) in[static_cast<std::size_t>(q)] = line[(q % n) * stride];
+        detail::parabolaEnvelope(in.data(), out.data(), length, w2, v.data(), z.data());
+        for (Index q = 0; q < n; ++q) line[q * stride] = out[static_cast<std::size_t>(first + q)];
       }
     }
   }
@@ -122,7 +130,8 @@ DenseGrid<double, N> distanceToMask(const DenseGrid<MaskT, N>& mask) {
 /// @brief Exact distances inside a box of any grid's cells: calls fn(index,
 /// distance) for every cell c of @p layout with lo ≤ c ≤ hi whose distance
 /// (world units) to the nearest cell of the box where marked(index) holds is
-/// at most @p radius. The transform runs on a dense copy of the box only, so a
+/// at most @p radius; along a periodic axis the box spans whole, distances
+/// wrap. The transform runs on a dense copy of the box only, so a
 /// tiled grid pays for the box, not for the whole grid.
 template <class LayoutT, class MarkedT, class FnT>
 void forEachDistanceInBox(const LayoutT& layout, const Coord<LayoutT::dims>& lo, const Coord<LayoutT::dims>& hi,
@@ -133,7 +142,11 @@ void forEachDistanceInBox(const LayoutT& layout, const Coord<LayoutT::dims>& lo,
     if (hi[a] < lo[a]) return;
     extent[a] = hi[a] - lo[a] + 1;
   }
-  DenseGrid<double, n> d(GridGeometry<n>(extent, layout.geometry().spacing()), std::numeric_limits<double>::infinity());
+  // A periodic axis the box covers whole wraps in the box too.
+  Periodicity<n> periodic{};
+  for (int a = 0; a < n; ++a) periodic[a] = layout.geometry().periodic(a) && extent[a] == layout.shape()[a];
+  DenseGrid<double, n> d(GridGeometry<n>(extent, layout.geometry().spacing(), WorldPoint<n>::Zero(), periodic),
+                         std::numeric_limits<double>::infinity());
   const DenseLayout<n>& box = d.layout();
   const Index count = box.indexSpace();
   // Walk the box cell by cell: c is the grid cell of box index k.
@@ -159,9 +172,10 @@ void forEachDistanceInBox(const LayoutT& layout, const Coord<LayoutT::dims>& lo,
 
 /// @brief Calls fn(index, distance) for every cell of @p layout within
 /// @p radius (world units) of a cell where marked(index) holds, with the exact
-/// Euclidean distance; nothing if no cell is marked. Costs a pass over the
-/// grid's cells plus a distance transform of the marked cells' bounding box
-/// grown by the radius.
+/// Euclidean distance, the short way round periodic axes; nothing if no
+/// cell is marked. Costs a pass over the grid's cells plus a distance
+/// transform of the marked cells' bounding box grown by the radius (whole
+/// along periodic axes).
 template <class LayoutT, class MarkedT, class FnT>
 void forEachCellNear(const LayoutT& layout, MarkedT&& marked, double radius, FnT&& fn) {
   constexpr int n = LayoutT::dims;
@@ -182,6 +196,10 @@ void forEachCellNear(const LayoutT& layout, MarkedT&& marked, double radius, FnT
     const Index grow = cells < 1e15 ? static_cast<Index>(cells) : layout.shape()[a];
     lo[a] = std::max<Index>(0, lo[a] - grow);
     hi[a] = std::min<Index>(layout.shape()[a] - 1, hi[a] + grow);
+    if (layout.geometry().periodic(a)) {
+      lo[a] = 0;
+      hi[a] = layout.shape()[a] - 1;
+    }
   }
   forEachDistanceInBox(layout, lo, hi, marked, radius, fn);
 }

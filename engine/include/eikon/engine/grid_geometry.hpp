@@ -134,9 +134,10 @@ class GridGeometry {
   }
 
   /// The cell whose centre is nearest to @p point; it may lie outside the
-  /// grid. Far-away (or non-finite) points give a cell far outside it: the
-  /// coordinates are clamped to ±2^62 before rounding, since llround of a
-  /// value beyond the 64-bit range is undefined.
+  /// grid, but not along a periodic axis, where it wraps (wrap()). Far-away
+  /// (or non-finite) points give a cell far outside it: the coordinates are
+  /// clamped to ±2^62 before rounding, since llround of a value beyond the
+  /// 64-bit range is undefined.
   Coord<N> nearestCellOf(const WorldPoint<N>& point) const {
     constexpr double far = 4611686018427387904.0;  // 2^62
     const WorldPoint<N> c = continuousCellOf(point);
@@ -145,7 +146,38 @@ class GridGeometry {
       const double x = std::isnan(c[a]) ? far : std::clamp(c[a], -far, far);
       cell[a] = static_cast<std::int64_t>(std::llround(x));
     }
+    if (anyPeriodic()) wrap(cell);
     return cell;
+  }
+
+  /// The world length of one turn around periodic axis @p axis: its cells
+  /// cover [origin - h/2, origin + (extent - 1/2) h), h the spacing.
+  double period(int axis) const { return static_cast<double>(shape_[axis]) * spacing_[axis]; }
+  /// Where the turn around periodic axis @p axis starts: origin - h/2.
+  double periodStart(int axis) const { return origin_[axis] - 0.5 * spacing_[axis]; }
+
+  /// @p point with its coordinates on periodic axes brought into
+  /// [periodStart, periodStart + period): the same place on the torus.
+  WorldPoint<N> wrapWorld(WorldPoint<N> point) const {
+    for (int a = 0; a < N; ++a) {
+      if (!periodic_[a] || !std::isfinite(point[a])) continue;
+      const double lo = periodStart(a);
+      const double p = period(a);
+      double x = std::fmod(point[a] - lo, p);
+      if (x < 0) x += p;
+      point[a] = lo + (x < p ? x : 0.0);
+    }
+    return point;
+  }
+
+  /// b - a, the short way round on periodic axes (each such component
+  /// within ±period/2): the step from @p a to the nearest image of @p b.
+  WorldPoint<N> worldDelta(const WorldPoint<N>& a, const WorldPoint<N>& b) const {
+    WorldPoint<N> d = b - a;
+    for (int k = 0; k < N; ++k) {
+      if (periodic_[k] && std::isfinite(d[k])) d[k] = std::remainder(d[k], period(k));
+    }
+    return d;
   }
 
   friend bool operator==(const GridGeometry& x, const GridGeometry& y) {

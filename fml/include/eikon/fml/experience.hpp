@@ -8,6 +8,7 @@
 /// motion is the centroid of the demonstrations' final points.
 
 #include "eikon/engine/coord.hpp"
+#include "eikon/engine/grid_geometry.hpp"
 
 #include <utility>
 #include <vector>
@@ -43,6 +44,11 @@ class Experience {
 
   /// Centroid of the demonstrations' final points (the paper's goal).
   engine::WorldPoint<N> goal() const;
+  /// The goal on the workspace @p on: along a periodic axis the mean of the
+  /// final points' offsets from the first one, each the short way round,
+  /// brought into the axis' range (the centroid of points near the seam,
+  /// not the arithmetic mean across it); elsewhere the centroid.
+  engine::WorldPoint<N> goal(const engine::GridGeometry<N>& on) const;
 
   /// Component-wise minimum and maximum over every point.
   std::pair<engine::WorldPoint<N>, engine::WorldPoint<N>> bounds() const;

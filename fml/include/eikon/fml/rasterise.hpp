@@ -25,14 +25,21 @@ namespace eikon::fml {
 
 /// @brief Calls fn(cell) for every grid cell the segment a–b crosses, from a's
 /// cell to b's, each once, face-connected. Cells are the regions nearest to
-/// each cell centre; cells outside the grid are skipped.
+/// each cell centre; cells outside the grid are skipped. Along a periodic
+/// axis the segment goes the short way round (to the nearest image of b)
+/// and the cells it crosses wrap.
 template <int N, class FnT>
 void forEachCellOnSegment(const engine::GridGeometry<N>& g, const engine::WorldPoint<N>& a,
                           const engine::WorldPoint<N>& b, FnT&& fn) {
   constexpr double inf = std::numeric_limits<double>::infinity();
   // Shift by half a cell so that cell c covers [c, c+1) on every axis.
   const engine::WorldPoint<N> u = g.continuousCellOf(a).array() + 0.5;
-  const engine::WorldPoint<N> v = g.continuousCellOf(b).array() + 0.5;
+  const engine::WorldPoint<N> near = g.anyPeriodic() ? engine::WorldPoint<N>(a + g.worldDelta(a, b)) : b;
+  const engine::WorldPoint<N> v = g.continuousCellOf(near).array() + 0.5;
+  // wrap() is contains() on axes that do not wrap.
+  auto visit = [&](engine::Coord<N> c) {
+    if (g.wrap(c)) fn(c);
+  };
   engine::Coord<N> cell, last, step;
   std::array<double, N> tMax, tDelta;
   std::int64_t remaining = 0;
@@ -51,7 +58,7 @@ void forEachCellOnSegment(const engine::GridGeometry<N>& g, const engine::WorldP
       tDelta[k] = 1.0 / std::abs(d);
     }
   }
-  if (g.contains(cell)) fn(cell);
+  visit(cell);
   // Each step crosses one face; the count of faces between the end cells bounds
   // the walk, which keeps rounding at a corner from overshooting b's cell.
   for (; remaining > 0; --remaining) {
@@ -66,7 +73,7 @@ void forEachCellOnSegment(const engine::GridGeometry<N>& g, const engine::WorldP
     if (axis < 0) break;
     cell[axis] += step[axis];
     tMax[axis] += tDelta[axis];
-    if (g.contains(cell)) fn(cell);
+    visit(cell);
   }
 }
 
@@ -108,7 +115,9 @@ struct Ball {
 };
 
 /// @brief Sets to 1 every cell of @p mask (any grid kind) whose centre lies in
-/// one of the closed @p boxes or @p balls. O(cells × shapes).
+/// one of the closed @p boxes or @p balls. O(cells × shapes). Along a
+/// periodic axis shapes wrap: a ball measures the short way round, a box
+/// holds a centre one of whose images (± one period) it holds.
 /// @throw eikon::InvalidArgument (before any cell is set) if a coordinate is
 ///        beyond engine::maxCoordinate or a radius is not positive and finite.
 template <int N, class MaskT>
@@ -129,10 +138,17 @@ void rasteriseObstaclesInto(MaskT& mask, const std::vector<Box<N>>& boxes, const
     bool inside = false;
     for (const Box<N>& b : boxes) {
       bool in = true;
-      for (int k = 0; k < N; ++k) in = in && p[k] >= std::min(b.corner0[k], b.corner1[k]) && p[k] <= std::max(b.corner0[k], b.corner1[k]);
+      for (int k = 0; k < N; ++k) {
+        const double lo = std::min(b.corner0[k], b.corner1[k]);
+        const double hi = std::max(b.corner0[k], b.corner1[k]);
+        const double turn = g.periodic(k) ? g.period(k) : 0.0;
+        bool any = false;
+        for (const double image : {p[k], p[k] - turn, p[k] + turn}) any = any || (image >= lo && image <= hi);
+        in = in && any;
+      }
       inside = inside || in;
     }
-    for (const Ball<N>& b : balls) inside = inside || (p - b.centre).norm() <= b.radius;
+    for (const Ball<N>& b : balls) inside = inside || g.worldDelta(b.centre, p).norm() <= b.radius;
     if (inside) mask.set(i, 1);
   });
 }

@@ -18,6 +18,14 @@
 /// the fallback moves and decreases by a fixed fraction of the step otherwise,
 /// so the descent cannot loop or stall; a step bound only guards against an
 /// arrival field that is not an upwind solution.
+///
+/// On a workspace with periodic axes the descent goes round them (the
+/// interpolant, the neighbours and the straight-line checks wrap) and the
+/// path is returned unwrapped: continuous, starting at the start as given,
+/// each point the nearest image of the one before, so that it may leave an
+/// axis' range by less than a period and crosses the seam without a jump;
+/// GridGeometry::wrapWorld brings any of its points into range. Its length
+/// and final distance are measured the same way.
 
 #include "eikon/engine/dense_grid.hpp"
 #include "eikon/engine/grid_concept.hpp"
@@ -59,7 +67,7 @@ struct DescentOptions {
 template <int N>
 struct Reproduction {
   ReproductionStatus status = ReproductionStatus::Unreachable;
-  std::vector<engine::WorldPoint<N>> path;  ///< start first; ends exactly at the goal if reached
+  std::vector<engine::WorldPoint<N>> path;  ///< start first; ends exactly at the goal (an image of it, unwrapped) if reached
   std::int64_t steps = 0;                   ///< descent steps taken
   std::int64_t fallbacks = 0;               ///< steps that moved to a neighbour cell instead of along −∇T
   double length = 0.0;                      ///< polyline length of path

@@ -40,8 +40,16 @@ class Descent {
     engine::Coord<N> base;
     std::array<double, N> frac;
     for (int a = 0; a < N; ++a) {
-      const double n1 = static_cast<double>(g_.extent(a) - 1);
-      const double ua = std::clamp(u[a], 0.0, n1);
+      const double n = static_cast<double>(g_.extent(a));
+      if (g_.periodic(a)) {
+        // Around the torus: the corners are base and base + 1, wrapped.
+        double ua = std::fmod(u[a], n);
+        if (ua < 0) ua += n;
+        base[a] = std::min<std::int64_t>(static_cast<std::int64_t>(std::floor(ua)), g_.extent(a) - 1);
+        frac[a] = std::clamp(ua - static_cast<double>(base[a]), 0.0, 1.0);
+        continue;
+      }
+      const double ua = std::clamp(u[a], 0.0, n - 1.0);
       base[a] = std::min<std::int64_t>(static_cast<std::int64_t>(std::floor(ua)), g_.extent(a) - 2);
       frac[a] = ua - static_cast<double>(base[a]);
     }
@@ -57,6 +65,7 @@ class Descent {
       for (int a = 0; a < N; ++a) {
         const bool up = (corner >> a) & 1;
         c[a] += up ? 1 : 0;
+        if (c[a] == g_.extent(a)) c[a] = 0;  // only on a periodic axis
         const double wa = up ? frac[a] : 1.0 - frac[a];
         w *= wa;
         for (int b = 0; b < N; ++b) dw[b] *= (b == a) ? (up ? 1.0 : -1.0) : wa;
@@ -107,7 +116,7 @@ class Descent {
         nb[a] += d;
         centre = centre && d == 0;
       }
-      if ((centre && !withCentre) || !g_.contains(nb)) continue;
+      if ((centre && !withCentre) || !g_.wrap(nb)) continue;
       const double tn = t_.get(layout_.indexOf(nb));
       if (!(tn < bestValue) || !free(nb)) continue;
       if (!clear(g_.worldOf(c), g_.worldOf(nb))) continue;
@@ -118,9 +127,11 @@ class Descent {
     return found;
   }
 
-  // Keeps p within the box of cell centres, where the interpolant is defined.
+  // Keeps p within the box of cell centres, where the interpolant is
+  // defined (everywhere along a periodic axis).
   void clampToCentres(engine::WorldPoint<N>& p) const {
     for (int a = 0; a < N; ++a) {
+      if (g_.periodic(a)) continue;
       const double hi = g_.origin()[a] + static_cast<double>(g_.extent(a) - 1) * g_.spacing()[a];
       p[a] = std::clamp(p[a], g_.origin()[a], hi);
     }
@@ -199,18 +210,21 @@ Reproduction<GridT::dims> descend(const GridT& arrival, const GridT& speed, cons
 
   const double step = options.stepFraction * hMin;
   engine::WorldPoint<N> p = start;
+  // The image of world point q nearest p: on a periodic workspace the path
+  // stays continuous (unwrapped), each point the nearest image of the next.
+  auto near = [&](const engine::WorldPoint<N>& q) -> engine::WorldPoint<N> { return p + g.worldDelta(p, q); };
   auto finish = [&](bool reached) {
     r.status = reached ? ReproductionStatus::Reached : ReproductionStatus::StepLimit;
     if (reached) {
-      r.finalDistance = (p - goal).norm();
-      if (r.finalDistance > 0) r.path.push_back(goal);
+      r.finalDistance = g.worldDelta(p, goal).norm();
+      if (r.finalDistance > 0) r.path.push_back(near(goal));
     }
     for (std::size_t k = 1; k < r.path.size(); ++k) r.length += (r.path[k] - r.path[k - 1]).norm();
     return r;
   };
 
   for (; r.steps < maxSteps; ++r.steps) {
-    if ((p - goal).norm() <= tolerance || g.nearestCellOf(p) == goalCell) return finish(true);
+    if (g.worldDelta(p, goal).norm() <= tolerance || g.nearestCellOf(p) == goalCell) return finish(true);
     bool moved = false;
     if (s.gradOk) {
       const double gn = s.grad.norm();
@@ -235,19 +249,20 @@ Reproduction<GridT::dims> descend(const GridT& arrival, const GridT& speed, cons
       // Otherwise the lowest reached corner, whose T is at most the
       // interpolated value, has a lower neighbour (T is an upwind solution).
       engine::Coord<N> nb{};
-      const engine::Coord<N> near = g.nearestCellOf(p);
-      if (d.lowerNeighbour(near, potential, true, nb) && d.clear(p, g.worldOf(nb))) {
-        p = g.worldOf(nb);
+      const engine::Coord<N> nearest = g.nearestCellOf(p);
+      if (d.lowerNeighbour(nearest, potential, true, nb) && d.clear(p, g.worldOf(nb))) {
+        p = near(g.worldOf(nb));
       } else {
         const engine::Coord<N> c = s.lowest;
         if (c == goalCell) {
-          p = g.worldOf(c);
+          p = near(g.worldOf(c));
           r.path.push_back(p);
           return finish(true);
         }
         if (!d.lowerNeighbour(c, arrival.get(layout.indexOf(c)), false, nb)) return finish(false);
-        r.path.push_back(g.worldOf(c));
-        p = g.worldOf(nb);
+        p = near(g.worldOf(c));
+        r.path.push_back(p);
+        p = near(g.worldOf(nb));
       }
       s = d.sample(p);
       potential = arrival.get(layout.indexOf(nb));

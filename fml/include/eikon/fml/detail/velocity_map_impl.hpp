@@ -72,13 +72,20 @@ GridT demonstrationVelocity(const typename GridT::template Rebind<std::uint8_t>&
   const engine::Stopwatch waveWatch;
   solvers::SolveReport waveReport;
   std::vector<double> fp(tubeCells.size(), std::numeric_limits<double>::infinity());
-  if (options.firstWave == FirstWave::Exact) {
-    // The nearest outside cell of a tube cell lies in the tube's bounding box
-    // grown by one cell (clamping any outside cell into that box only brings it closer).
-    for (int a = 0; a < N; ++a) {
-      lo[a] = std::max<engine::Index>(0, lo[a] - 1);
-      hi[a] = std::min<engine::Index>(g.shape()[a] - 1, hi[a] + 1);
+  // The nearest outside cell of a tube cell lies in the tube's bounding box
+  // grown by one cell (clamping any outside cell into that box only brings
+  // it closer); along a periodic axis the box is the whole axis, which wraps.
+  engine::Periodicity<N> boxPeriodic{};
+  for (int a = 0; a < N; ++a) {
+    lo[a] = std::max<engine::Index>(0, lo[a] - 1);
+    hi[a] = std::min<engine::Index>(g.shape()[a] - 1, hi[a] + 1);
+    if (g.periodic(a)) {
+      lo[a] = 0;
+      hi[a] = g.shape()[a] - 1;
+      boxPeriodic[a] = true;
     }
+  }
+  if (options.firstWave == FirstWave::Exact) {
     GridT distance(layout, std::numeric_limits<double>::infinity());
     engine::forEachDistanceInBox(layout, lo, hi, [&](engine::Index i) { return tube.get(i) == 0; },
                                  std::numeric_limits<double>::infinity(), [&](engine::Index i, double d) {
@@ -91,12 +98,11 @@ GridT demonstrationVelocity(const typename GridT::template Rebind<std::uint8_t>&
     // covers the tube alone. It runs on the tube's bounding box grown by one
     // cell (which holds those sources), not on the whole grid: the same cells
     // and updates, so the same values, without the whole-grid passes.
-    engine::Coord<N> boxLo, extent;
-    for (int a = 0; a < N; ++a) {
-      boxLo[a] = std::max<engine::Index>(0, lo[a] - 1);
-      extent[a] = std::min<engine::Index>(g.shape()[a] - 1, hi[a] + 1) - boxLo[a] + 1;
-    }
-    const engine::GridGeometry<N> boxGeometry(extent, g.spacing());
+    // (Grown as above; whole and wrapping along periodic axes.)
+    const engine::Coord<N> boxLo = lo;
+    engine::Coord<N> extent;
+    for (int a = 0; a < N; ++a) extent[a] = hi[a] - lo[a] + 1;
+    const engine::GridGeometry<N> boxGeometry(extent, g.spacing(), engine::WorldPoint<N>::Zero(), boxPeriodic);
     GridT speed(boxGeometry, 0.0);
     const auto& box = speed.layout();
     auto boxCell = [&](engine::Coord<N> c) {

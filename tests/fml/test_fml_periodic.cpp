@@ -1,0 +1,172 @@
+// FML on periodic axes (joint angles): the workspace tiles one turn, a
+// demonstration crossing the seam is rasterised the short way round, the
+// dilation and both waves wrap, the goal is the mean near the seam, and
+// reproductions from either side of the seam reach the goal the short way,
+// their paths unwrapped. The engine's pieces first: world wrapping and the
+// periodic distance transform against brute force.
+
+#include "eikon/engine/distance_transform.hpp"
+#include "eikon/fml/fml_model.hpp"
+#include "eikon/fml/rasterise.hpp"
+#include "eikon/fml/workspace.hpp"
+#include "eikon/fml_io/model_io.hpp"
+
+#include "../test_support.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <numbers>
+#include <random>
+#include <set>
+
+using namespace eikon;
+using Catch::Matchers::Contains;
+constexpr double pi = std::numbers::pi;
+
+namespace {
+
+engine::WorldPoint<2> at(double x, double y) { return engine::WorldPoint<2>(x, y); }
+
+// Angle on axis 0 from 2.7 through the seam at ±pi to -2.7 (wrapped samples,
+// as an encoder reports them), while axis 1 goes from 0 to 1.
+fml::Experience<2> seamDemos() {
+  std::vector<fml::Demonstration<2>> demos;
+  for (const double offset : {-0.06, 0.0, 0.06}) {
+    fml::Demonstration<2> d;
+    for (int k = 0; k <= 40; ++k) {
+      const double s = k / 40.0;
+      double angle = 2.7 + s * (2 * pi - 5.4) + offset * std::sin(pi * s);
+      if (angle >= pi) angle -= 2 * pi;
+      d.points.push_back(at(angle, s + offset * std::sin(pi * s)));
+    }
+    demos.push_back(std::move(d));
+  }
+  return fml::Experience<2>(std::move(demos));
+}
+
+fml::WorkspaceSpec<2> periodicSpec(std::int64_t angleCells) {
+  fml::WorkspaceSpec<2> spec;
+  spec.cellSize = 2 * pi / static_cast<double>(angleCells);
+  spec.periodic[0] = fml::PeriodRange{-pi, pi};
+  return spec;
+}
+
+}  // namespace
+
+TEST_CASE("geometry: world points wrap into one turn, deltas go the short way, nearest cells wrap", "[engine][periodic]") {
+  const engine::GridGeometry<2> g({8, 5}, {0.25, 1.0}, at(0.125, 0.0), {true, false});
+  CHECK(g.period(0) == 2.0);
+  CHECK(g.periodStart(0) == 0.0);
+  CHECK(g.wrapWorld(at(2.5, 7.0))[0] == Approx(0.5));
+  CHECK(g.wrapWorld(at(-0.25, 7.0))[0] == Approx(1.75));
+  CHECK(g.wrapWorld(at(-0.25, 7.0))[1] == 7.0);  // not periodic: left
+  CHECK(g.worldDelta(at(1.9, 0.0), at(0.1, 3.0))[0] == Approx(0.2));
+  CHECK(g.worldDelta(at(1.9, 0.0), at(0.1, 3.0))[1] == 3.0);
+  CHECK(g.nearestCellOf(at(2.1, 1.0)) == engine::Coord<2>{0, 1});  // nearer the next turn's cell 0
+  CHECK(g.nearestCellOf(at(-0.1, 9.0)) == engine::Coord<2>{7, 9});  // the other axis may leave the grid
+}
+
+TEST_CASE("distance transform: along a periodic axis the distance is the nearest image's", "[engine][periodic]") {
+  const engine::GridGeometry<3> g({9, 7, 6}, {0.5, 1.0, 0.8}, engine::WorldPoint<3>::Zero(), {true, false, true});
+  engine::DenseGrid<double, 3> f(g, test::inf);
+  std::mt19937 rng(2);
+  std::vector<engine::Coord<3>> marked;
+  for (int k = 0; k < 4; ++k) {
+    const engine::Coord<3> c{static_cast<std::int64_t>(rng() % 9), static_cast<std::int64_t>(rng() % 7),
+                             static_cast<std::int64_t>(rng() % 6)};
+    f.at(c) = 0.0;
+    marked.push_back(c);
+  }
+  engine::squaredDistanceTransform(f);
+  test::forEachCell<3>(g, [&](engine::Index i, const engine::Coord<3>& c) {
+    double best = test::inf;
+    for (const auto& m : marked) best = std::min(best, g.worldDelta(g.worldOf(m), g.worldOf(c)).squaredNorm());
+    REQUIRE(f[i] == Approx(best).margin(1e-12));
+  });
+}
+
+TEST_CASE("periodic workspace: cells tile one turn, the margin only elsewhere; bad requests are errors",
+          "[fml][periodic]") {
+  const fml::Experience<2> demos = seamDemos();
+  const auto g = fml::makeWorkspace<2>(demos.bounds(), periodicSpec(64));
+  CHECK(g.periodic(0));
+  CHECK_FALSE(g.periodic(1));
+  CHECK(g.extent(0) == 64);
+  CHECK(g.spacing()[0] == Approx(2 * pi / 64));
+  CHECK(g.spacing()[1] == g.spacing()[0]);
+  CHECK(g.periodStart(0) == Approx(-pi));
+  CHECK(g.period(0) == Approx(2 * pi));
+  // Axis 1 spans [0, 1] plus the 10 % margin of its own extent.
+  CHECK(g.worldOf({0, 0})[1] <= -0.1 + 1e-12);
+  CHECK(g.worldOf({0, g.extent(1) - 1})[1] >= 1.1 - 1e-12);
+
+  fml::WorkspaceSpec<2> two;
+  two.cells = engine::Coord<2>{32, 10};
+  two.periodic = {fml::PeriodRange{-pi, pi}, fml::PeriodRange{0.0, 1.0}};
+  REQUIRE_THROWS_WITH(fml::makeWorkspace<2>(demos.bounds(), two), Contains("cells are square"));
+  fml::WorkspaceSpec<2> empty = periodicSpec(64);
+  empty.periodic[0] = fml::PeriodRange{1.0, 1.0};
+  REQUIRE_THROWS_WITH(fml::makeWorkspace<2>(demos.bounds(), empty), Contains("period of axis 0 [1, 1) is empty"));
+  fml::WorkspaceSpec<2> narrow;
+  narrow.cells = engine::Coord<2>{64, 3};
+  narrow.periodic[0] = fml::PeriodRange{-pi, pi};
+  REQUIRE_THROWS_WITH(fml::makeWorkspace<2>(demos.bounds(), narrow), Contains("workspace axis 1 needs cells of"));
+}
+
+TEST_CASE("rasterise: a segment across the seam goes the short way round", "[fml][periodic]") {
+  const fml::Experience<2> demos = seamDemos();
+  const auto g = fml::makeWorkspace<2>(demos.bounds(), periodicSpec(64));
+  std::set<std::int64_t> columns;
+  fml::forEachCellOnSegment<2>(g, at(3.0, 0.5), at(-3.0, 0.5), [&](const engine::Coord<2>& c) { columns.insert(c[0]); });
+  // From cell 62 over the seam to cell 1: 4 cells, not the 60 of the long way.
+  CHECK(columns == std::set<std::int64_t>{62, 63, 0, 1});
+}
+
+TEST_CASE("fml on a periodic axis: demonstrations across the seam, reproductions from both sides the short way",
+          "[fml][periodic]") {
+  const fml::Experience<2> demos = seamDemos();
+  const auto g = fml::makeWorkspace<2>(demos.bounds(), periodicSpec(96));
+  fml::LearnOptions o;
+  o.aoi = 4;
+  const auto model = fml::FmlModel<2>::learn(demos, g, o);
+  // The goal is near the seam, at -2.7, not the arithmetic mean of angles.
+  CHECK(model.goal()[0] == Approx(-2.7).margin(1e-9));
+  // The tube crosses the seam: F is high on both sides of it at the demonstrations' height.
+  CHECK(model.demoVelocity().at(g.nearestCellOf(at(3.1, 0.4))) > 0.5);
+  CHECK(model.demoVelocity().at(g.nearestCellOf(at(-3.1, 0.6))) > 0.5);
+  // T rises from the goal through the seam back to the start, which is closer the short way.
+  const double tStart = model.arrival().at(g.nearestCellOf(at(2.7, 0.0)));
+  CHECK(tStart < model.arrival().at(g.nearestCellOf(at(0.0, 0.0))));
+
+  for (const auto& start : {at(2.7, 0.0), at(2.5, 0.3), at(-3.0, 0.8), at(3.1, 0.1)}) {
+    const auto r = model.reproduce(start);
+    INFO("start " << start.transpose());
+    REQUIRE(r.reached());
+    // Unwrapped: continuous steps of less than a cell or two, no jump of a turn.
+    for (std::size_t k = 1; k < r.path.size(); ++k) REQUIRE((r.path[k] - r.path[k - 1]).norm() < 3 * g.spacing()[0]);
+    // It ends at an image of the goal, and the short way: well under half a turn along axis 0.
+    const auto end = r.path.back();
+    CHECK(g.worldDelta(end, model.goal()).norm() < 1e-9);
+    CHECK(std::abs(end[0] - start[0]) < pi);
+    CHECK(r.length < 3.0);  // the short way is about 0.6 + 1 here; the long way over 5.6
+  }
+}
+
+TEST_CASE("fml on a periodic axis: tiled equals dense, and a saved model loads with its periodic axes",
+          "[fml][periodic]") {
+  const fml::Experience<2> demos = seamDemos();
+  const auto g = fml::makeWorkspace<2>(demos.bounds(), periodicSpec(64));
+  fml::LearnOptions o;
+  o.aoi = 4;
+  const auto dense = fml::FmlModel<2>::learn(demos, g, o);
+  const auto tiled = fml::FmlModel<2, engine::TiledGrid<double, 2>>::learn(demos, g, o);
+  test::forEachCell<2>(g, [&](engine::Index i, const engine::Coord<2>& c) {
+    REQUIRE(tiled.arrival().get(tiled.arrival().layout().indexOf(c)) == dense.arrival()[i]);
+  });
+  const auto dir = test::scratchDir("fml_periodic_model");
+  fml_io::saveModel(dense, dir.string(), {"angle", "y"});
+  const auto loaded = fml_io::loadModel<2>(dir.string());
+  CHECK(loaded.model.arrival().geometry() == g);
+  CHECK(loaded.model.reproduce(at(2.7, 0.0)).reached());
+}
