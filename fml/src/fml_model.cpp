@@ -272,8 +272,11 @@ Reproduction<N> FmlModel<N, GridT>::query(const engine::WorldPoint<N>& start, co
     // around the start must be final too, so stop at its corners as well.
     for (int code = 0; code < (1 << N); ++code) {
       engine::Coord<N> c = startCell;
-      for (int a = 0; a < N; ++a) c[a] += ((code >> a) & 1) ? 1 : -1;
-      for (int a = 0; a < N; ++a) c[a] = std::clamp<std::int64_t>(c[a], 0, g.extent(a) - 1);
+      for (int a = 0; a < N; ++a) {
+        c[a] += ((code >> a) & 1) ? 1 : -1;
+        // Around a periodic axis (the interpolation reads across it); clamped on the others.
+        c[a] = g.periodic(a) ? (c[a] + g.extent(a)) % g.extent(a) : std::clamp<std::int64_t>(c[a], 0, g.extent(a) - 1);
+      }
       if (velocity_.get(velocity_.layout().indexOf(c)) > 0) problem.stopWhenAccepted(c);
     }
     problem.stopWhenAccepted(startCell);

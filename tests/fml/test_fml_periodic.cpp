@@ -65,6 +65,8 @@ TEST_CASE("geometry: world points wrap into one turn, deltas go the short way, n
   CHECK(g.worldDelta(at(1.9, 0.0), at(0.1, 3.0))[1] == 3.0);
   CHECK(g.nearestCellOf(at(2.1, 1.0)) == engine::Coord<2>{0, 1});  // nearer the next turn's cell 0
   CHECK(g.nearestCellOf(at(-0.1, 9.0)) == engine::Coord<2>{7, 9});  // the other axis may leave the grid
+  CHECK(g.nearestCellOf(at(2e6 + 0.6, 1.0)) == engine::Coord<2>{2, 1});  // a million turns away: its own cell
+  CHECK_FALSE(g.contains(g.nearestCellOf(at(std::nan(""), 1.0))));       // NaN stays outside
 }
 
 TEST_CASE("distance transform: along a periodic axis the distance is the nearest image's", "[engine][periodic]") {

@@ -854,3 +854,11 @@ def test_extension_bad_input_raises_value_error():
     bad[5, 2] = np.nan  # next to the interface of the circle of radius 0.5
     with pytest.raises(eikon.InvalidArgument, match="the extension value at source"):
         ek.extension_velocities(phi, bad)
+
+
+def test_extension_with_a_crossing_at_the_cell_takes_its_value():
+    # |phi| so small that d^2 underflows: the crossing is at the cell.
+    phi = np.array([[1.0, 1.0, 1.0], [1e-170, -1.0, -1.0], [1.0, 1.0, 1.0]])
+    speed = np.array([[1.0, 2.0, 3.0], [4.0, 5.0, 6.0], [7.0, 8.0, 9.0]])
+    d, f = ek.extension_velocities(phi, speed, order=1)
+    assert np.all(np.isfinite(f)) and f[1, 0] == 4.0  # interpolated at the cell itself

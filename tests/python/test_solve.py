@@ -514,3 +514,8 @@ def test_cli_extension_is_what_the_library_computes(tmp_path):
                           "--out-extension", str(tmp_path / "bad.npy")], capture_output=True, text=True)
     assert bad.returncode == 2 and "has shape 33x27 but the grid is 27x33" in bad.stderr
     assert not (tmp_path / "bad.npy").exists()
+
+
+def test_extend_order_without_extend_is_an_error():
+    with pytest.raises(eikon.InvalidArgument, match="extend_order needs extend"):
+        eikon.solve(np.ones((5, 5)), (1, 1), extend_order=1)

@@ -429,8 +429,9 @@ def _front_values(front, phi, mask, spacing, periodic, speed, ext_mask):
     interpolated between the cell and its neighbour, or the neighbour's
     where the cell is in ext_mask, or the cell's where the neighbour is;
     the axes combine weighted by 1/d_a^2, d_a the distance to the crossing,
-    in scikit-fmm's order of operations. Where every d_a underflows (the
-    crossing at the cell) the cell's own speed.
+    in scikit-fmm's order of operations. Where d_a^2 underflows the crossing
+    is at the cell: the mean of those axes' values alone (scikit-fmm divides
+    infinities there); where every d_a does, the cell's own speed.
 
     Returns
     -------
@@ -441,6 +442,8 @@ def _front_values(front, phi, mask, spacing, periodic, speed, ext_mask):
     here, own = data[flat], values[flat]
     num = np.zeros(flat.size)
     den = np.zeros(flat.size)
+    on_num = np.zeros(flat.size)
+    on_count = np.zeros(flat.size)
     open_ = None if mask is None else ~mask.ravel()
     em = None if ext_mask is None else ext_mask.ravel()
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
@@ -465,7 +468,12 @@ def _front_values(front, phi, mask, spacing, periodic, speed, ext_mask):
             used = nearest != 0
             num += np.where(used, carried / (nearest * nearest), 0.0)
             den += np.where(used, 1 / (nearest * nearest), 0.0)
+            # A crossing so near the cell that d^2 underflows outweighs every other: its value alone.
+            at_cell = used & (nearest * nearest == 0)
+            on_num += np.where(at_cell, carried, 0.0)
+            on_count += at_cell
         border = np.where(den != 0, num / den, own)
+        border = np.where(on_count > 0, on_num / np.maximum(on_count, 1), border)
     return np.concatenate([values[front.flat[:front.zeros]], border])
 
 
@@ -614,7 +622,8 @@ def _solve(speed, cells, values, options, extend=None):
     early = limit is not None and _stops_early(options["solver"])
     result = solve(speed, cells, source_values=values, spacing=options["spacing"], periodic=options["periodic"],
                    solver=options["solver"], order=options["order"], threads=options["threads"],
-                   arrival_limit=limit if early else None, extend=extend, extend_order=1)
+                   arrival_limit=limit if early else None, extend=extend,
+                   extend_order=None if extend is None else 1)
     T, E, report = result if extend is not None else (result[0], None, result[1])
     if limit is not None and not early:
         beyond = T > limit

@@ -227,6 +227,7 @@ py::tuple solveOn(CachedSolvers& cached, Float64Array& speed, const SolveCall& c
   const bool extend = !call.extend.is_none();
   std::vector<double> extensionValues;
   if (extend) extensionValues = toValues(call.extend, sources.size(), "extend", "sources");
+  if (!extend && !call.extendOrder.is_none()) throw InvalidArgument("extend_order needs extend");
   const int extendOrder = call.extendOrder.is_none()
                               ? cached.order()
                               : static_cast<int>(engine::requireInRange(toInteger(call.extendOrder, "extend_order"), 1, 2,

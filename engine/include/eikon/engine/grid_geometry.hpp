@@ -134,19 +134,26 @@ class GridGeometry {
   }
 
   /// The cell whose centre is nearest to @p point; it may lie outside the
-  /// grid, but not along a periodic axis, where it wraps (wrap()). Far-away
-  /// (or non-finite) points give a cell far outside it: the coordinates are
-  /// clamped to ±2^62 before rounding, since llround of a value beyond the
-  /// 64-bit range is undefined.
+  /// grid, but not along a periodic axis, where the coordinate wraps (any
+  /// number of turns). Far-away (or non-finite) points give a cell far
+  /// outside it (a NaN or infinite coordinate too, on a periodic axis): the
+  /// coordinates are clamped to ±2^62 before rounding, since llround of a
+  /// value beyond the 64-bit range is undefined.
   Coord<N> nearestCellOf(const WorldPoint<N>& point) const {
     constexpr double far = 4611686018427387904.0;  // 2^62
     const WorldPoint<N> c = continuousCellOf(point);
     Coord<N> cell;
     for (int a = 0; a < N; ++a) {
-      const double x = std::isnan(c[a]) ? far : std::clamp(c[a], -far, far);
+      double x = std::isnan(c[a]) ? far : std::clamp(c[a], -far, far);
+      if (periodic_[a] && std::isfinite(c[a])) {
+        // Wrapped before rounding, so that a point many turns away finds its own cell.
+        const double n = static_cast<double>(shape_[a]);
+        x = std::fmod(c[a], n);
+        if (x < 0) x += n;
+      }
       cell[a] = static_cast<std::int64_t>(std::llround(x));
+      if (periodic_[a] && cell[a] == shape_[a]) cell[a] = 0;
     }
-    if (anyPeriodic()) wrap(cell);
     return cell;
   }
 

@@ -56,8 +56,9 @@ namespace eikon::solvers {
 inline constexpr double maxExtensionValue = 1e100;
 
 /// Scratch bytes a cell the extension needs at most beyond its own grid: one
-/// byte of walk per cell on the longest dependency chain, a vector that grows by doubling.
-inline constexpr double extensionScratchBytesPerCell = 2.0;
+/// byte of walk per cell on the longest dependency chain, in a vector that
+/// grows by doubling (the old and the new buffer at once: three).
+inline constexpr double extensionScratchBytesPerCell = 3.0;
 
 /// What one extension did.
 struct ExtensionReport {
@@ -199,7 +200,15 @@ class CharacteristicExtension {
       den += term.weight;
     }
     if (den > 0.0) {
-      extension_.set(i, static_cast<Value>(num / den));
+      const auto e = static_cast<Value>(num / den);
+      // NaN marks a cell not yet settled: storing one would make the walk
+      // come back to it for ever. Only a value type narrower than the
+      // supported range (a float grid near its limit) can overflow so.
+      if (std::isnan(static_cast<double>(e))) {
+        throw InvalidArgument("the extension at cell " + engine::toString<n>(c) +
+                              " overflows the grid's value type; give smaller values at the sources");
+      }
+      extension_.set(i, e);
       return -1;
     }
     Index j = 0;
@@ -328,6 +337,8 @@ void checkExtensionInput(const Problem<GridT>& problem, const GridT& extension) 
 ///        every cell of finite arrival, the sources keeping theirs, NaN at
 ///        the others (obstacles, unreached, beyond a stop).
 /// @param order the order the solve used, 1 or 2.
+/// When it throws after the checks (an arrival that is not a solution),
+/// @p extension's values are unspecified: the seeds are not kept.
 /// @throw eikon::InvalidArgument as checkExtensionInput; for an order other
 ///        than 1 or 2, an arrival grid that does not match the speed grid or
 ///        is the extension grid, or an arrival that is not a solution (a cell

@@ -212,7 +212,14 @@ Reproduction<GridT::dims> descend(const GridT& arrival, const GridT& speed, cons
   engine::WorldPoint<N> p = start;
   // The image of world point q nearest p: on a periodic workspace the path
   // stays continuous (unwrapped), each point the nearest image of the next.
-  auto near = [&](const engine::WorldPoint<N>& q) -> engine::WorldPoint<N> { return p + g.worldDelta(p, q); };
+  // Only periodic coordinates move: p + (q - p) is not q in floating point,
+  // and elsewhere a path ends exactly at the goal.
+  auto near = [&](engine::WorldPoint<N> q) -> engine::WorldPoint<N> {
+    for (int a = 0; a < N; ++a) {
+      if (g.periodic(a)) q[a] = p[a] + std::remainder(q[a] - p[a], g.period(a));
+    }
+    return q;
+  };
   auto finish = [&](bool reached) {
     r.status = reached ? ReproductionStatus::Reached : ReproductionStatus::StepLimit;
     if (reached) {
