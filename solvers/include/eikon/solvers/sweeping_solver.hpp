@@ -335,15 +335,42 @@ class SweepingSolver final : public EikonalSolver<GridT> {
           span.hi[a] = std::min(span.lo[a] + plan.side(), layout.shape()[a]) - 1;
         }
       }
-      if constexpr (isDenseGrid<GridT>) {
-        const DenseCells cells{speed.data(), arrival.data(), state.data(), layout.strides()};
-        walkStrips(b, direction, [&](Index i, const engine::Coord<n>& c) { visit(cells, i, c, span, counters); });
+      // Only the blocks on a periodic border visit their cells with the wrap
+      // test; the others run the plain kernel (a test per cell cost the
+      // interior 1.25-1.56x per update: NOTES, "periodic axes").
+      if constexpr (WrapT) {
+        if (touchesPeriodicBorder(b)) {
+          visitCells<true>(b, direction, span, counters);
+        } else {
+          visitCells<false>(b, direction, span, counters);
+        }
       } else {
-        const TiledCells<GridT> cells{speed, arrival, state, layout};
-        plan.forEachCell(layout, b, direction, [&](Index i, const engine::Coord<n>& c) { visit(cells, i, c, span, counters); });
+        visitCells<false>(b, direction, span, counters);
       }
       if constexpr (LockingT) {
         if (span.stillPending) blockPending[span.index] = 1;
+      }
+    }
+
+    /// Whether block @p b has a cell on the first or last layer of a periodic axis.
+    bool touchesPeriodicBorder(const engine::Coord<n>& b) const {
+      for (int a = 0; a < n; ++a) {
+        if (layout.geometry().periodic(a) && (b[a] == 0 || b[a] == plan.blocks()[a] - 1)) return true;
+      }
+      return false;
+    }
+
+    /// Block @p b's cells in the sweep's order, each through visit(); with
+    /// @p BorderT the cells on a periodic border read across it.
+    template <bool BorderT>
+    void visitCells(const engine::Coord<n>& b, unsigned direction, BlockSpan& span, Counters& counters) {
+      if constexpr (isDenseGrid<GridT>) {
+        const DenseCells cells{speed.data(), arrival.data(), state.data(), layout.strides()};
+        walkStrips(b, direction, [&](Index i, const engine::Coord<n>& c) { visit<BorderT>(cells, i, c, span, counters); });
+      } else {
+        const TiledCells<GridT> cells{speed, arrival, state, layout};
+        plan.forEachCell(layout, b, direction,
+                         [&](Index i, const engine::Coord<n>& c) { visit<BorderT>(cells, i, c, span, counters); });
       }
     }
 
@@ -374,7 +401,7 @@ class SweepingSolver final : public EikonalSolver<GridT> {
 
     /// The per-cell kernel: the upwind update of cell @p i (coordinates @p c);
     /// for lsm, the unlocking of the neighbours that can use a changed value.
-    template <class CellsT>
+    template <bool BorderT, class CellsT>
     void visit(const CellsT& cells, Index i, const engine::Coord<n>& c, BlockSpan& span, Counters& counters) {
       if constexpr (LockingT) {
         if (cells.state(i) != pendingCell) return;
@@ -385,7 +412,7 @@ class SweepingSolver final : public EikonalSolver<GridT> {
       ++counters.updates;
       const double fi = cells.speed(i);
       const double rhs = 1.0 / (fi * fi);
-      const double tNew = WrapT && onPeriodicBorder(c)
+      const double tNew = BorderT && onPeriodicBorder(c)
                               ? upwindGather(CellUpwind<CellsT, true>{cells, layout, i, c, invH2, rhs}, 1)
                               : upwindGather(CellUpwind<CellsT, false>{cells, layout, i, c, invH2, rhs}, 1);
       const double old = cells.value(i);
@@ -394,7 +421,7 @@ class SweepingSolver final : public EikonalSolver<GridT> {
       counters.reached += old == inf;
       if (!(old - tNew > tol * std::abs(tNew))) return;  // |t|: source values may be negative
       ++counters.changed;
-      if constexpr (LockingT) unlockNeighbours(cells, i, c, span);
+      if constexpr (LockingT) unlockNeighbours<BorderT>(cells, i, c, span);
     }
 
     /// Bak et al.'s unlocking, restricted to the neighbours that can use the
@@ -406,7 +433,7 @@ class SweepingSolver final : public EikonalSolver<GridT> {
     /// idempotent stores of 1 race. Across a periodic border the neighbour's
     /// block is the last (first) along the axis: its hyperplane differs from
     /// this one's unless it is this block.
-    template <class CellsT>
+    template <bool BorderT, class CellsT>
     void unlockNeighbours(const CellsT& cells, Index i, const engine::Coord<n>& c, BlockSpan& span) {
       const double stored = cells.value(i);
       const auto& shape = layout.shape();
@@ -415,12 +442,12 @@ class SweepingSolver final : public EikonalSolver<GridT> {
         const auto stride = static_cast<std::size_t>(blockStrides[a]);
         if (c[a] > 0) {
           unlock(cells, layout.step(i, c, a, -1), stored, c[a] == span.lo[a], span.index - stride, !down, span);
-        } else if (WrapT && layout.geometry().periodic(a)) {
+        } else if (BorderT && layout.geometry().periodic(a)) {
           unlockAcross(cells, i, c, a, -1, stored, span);
         }
         if (c[a] + 1 < shape[a]) {
           unlock(cells, layout.step(i, c, a, +1), stored, c[a] == span.hi[a], span.index + stride, down, span);
-        } else if (WrapT && layout.geometry().periodic(a)) {
+        } else if (BorderT && layout.geometry().periodic(a)) {
           unlockAcross(cells, i, c, a, +1, stored, span);
         }
       }
@@ -435,8 +462,10 @@ class SweepingSolver final : public EikonalSolver<GridT> {
       unlock(cells, j, stored, true, blockOf(engine::axisStepCell<n>(c, layout.shape(), a, side, 1)), false, span);
     }
 
+    // Inlined by force: with two kernels per periodic solve GCC stopped
+    // inlining it, which cost lsm 4-D on a torus 1.14x.
     template <class CellsT>
-    void unlock(const CellsT& cells, Index j, double tNew, bool otherBlock, std::size_t otherIndex, bool upstream,
+    [[gnu::always_inline]] void unlock(const CellsT& cells, Index j, double tNew, bool otherBlock, std::size_t otherIndex, bool upstream,
                 BlockSpan& span) {
       if (cells.neighbourState(j) != freeCell || !(tNew < cells.value(j))) return;
       cells.markPending(j);
