@@ -1,8 +1,14 @@
 # Configures, builds and runs a consumer project: SOURCE, BINARY, and optional
 # PREFIX (for find_package) or EIKON_SOURCE_DIR (for add_subdirectory); with
-# SCENARIOS, also the consumer of eikon::scenarios.
+# SCENARIOS, also the consumer of eikon::scenarios; with UNOPTIMISED, at -O0.
 file(REMOVE_RECURSE "${BINARY}")
-set(args -S "${SOURCE}" -B "${BINARY}" -DCMAKE_BUILD_TYPE=Release)
+if(UNOPTIMISED)
+  # The add_subdirectory consumer compiles eikon's libraries anew: what it checks
+  # is the wiring, not the code's speed, and -O0 takes 0.6 of Release's time.
+  set(args -S "${SOURCE}" -B "${BINARY}" -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG=-O0)
+else()
+  set(args -S "${SOURCE}" -B "${BINARY}" -DCMAKE_BUILD_TYPE=Release)
+endif()
 if(PREFIX)
   list(APPEND args "-DCMAKE_PREFIX_PATH=${PREFIX}")
 endif()

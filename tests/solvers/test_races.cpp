@@ -10,10 +10,10 @@
 // early-stopping ones run with a target in the registry test, several at once.
 
 #include "eikon/engine/tiled_grid.hpp"
-#include "eikon/solvers/fmm_solver.hpp"
 #include "eikon/solvers/solve.hpp"
 
 #include "../test_support.hpp"
+#include "../user_solver.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -33,8 +33,6 @@ using solvers::Problem;
 
 namespace {
 
-template <class GridT>
-using BinaryFmm = solvers::FmmSolver<GridT, solvers::BinaryHeapPolicy>;
 
 // Random speeds in [1, 10], a wall across the first axis's middle (where
 // pufmm cuts) with a gap, and a box of obstacles enclosing an unreachable
@@ -221,7 +219,7 @@ TEST_CASE("The registry creates and runs solvers from several threads at once, e
       }
     });
   }
-  mine.add<BinaryFmm>({"mine", "fmm again", {}, {}});
+  mine.add<test::UserSolver>({"mine", "fmm again", {}, {}});
   for (auto& t : threads) t.join();
   const int perWorker = rounds * static_cast<int>(names.size());
   for (int w = 0; w < workers; ++w) {

@@ -1,6 +1,6 @@
-#include "eikon/solvers/fmm_solver.hpp"
-#include "eikon/solvers/ufmm_solver.hpp"
 #include "eikon/solvers/registry.hpp"
+
+#include "../user_solver.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -10,14 +10,9 @@
 using namespace eikon;
 using Catch::Matchers::Contains;
 
-namespace {
-
-// A user's own solver: here the binary-heap FMM under another name, registered
-// into a private registry as a planner would.
+using test::UserKind;
 template <class GridT>
-using MySolver = solvers::FmmSolver<GridT, solvers::BinaryHeapPolicy>;
-
-}  // namespace
+using MySolver = test::UserSolver<GridT>;
 
 TEST_CASE("The global registry lists the built-in solvers with their traits", "[solvers][registry]") {
   const auto& registry = solvers::Registry::global();
@@ -84,12 +79,23 @@ TEST_CASE("The registry serves concurrent creation and listing", "[solvers][regi
 
 TEST_CASE("A kind registers under the info it states, with its typed parameters", "[solvers][registry]") {
   solvers::Registry registry;
-  registry.add<solvers::UfmmKind>();
-  const auto info = registry.info("ufmm");
-  CHECK(info.summary == solvers::Registry::global().info("ufmm").summary);
+  registry.add<UserKind>();
+  const auto info = registry.info("mine-kind");
+  CHECK(info.summary == UserKind::info().summary);
+  CHECK(info.traits.exact);
+  CHECK_FALSE(info.traits.parallel);
   REQUIRE(info.params.size() == 1);
-  CHECK(info.params[0].name == "width");
+  CHECK(info.params[0].name == "scale");
   CHECK(info.params[0].type == solvers::ParamType::Real);
-  CHECK_THROWS_WITH(registry.create<engine::TiledGrid2d>("ufmm", solvers::ParamSet::parse("width=1000")),
-                    Contains("width=1000 is outside [0.001, 100]"));
+  CHECK_THROWS_WITH(registry.create<engine::TiledGrid2d>("mine-kind", solvers::ParamSet::parse("scale=1000")),
+                    Contains("scale=1000 is outside [0.5, 2]"));
+  CHECK_THROWS_WITH(registry.create<engine::DenseGrid3d>("mine-kind", solvers::ParamSet::parse("width=1")),
+                    Contains("solver 'mine-kind' has no parameter 'width'; it takes: scale"));
+  auto solver = registry.create<engine::TiledGrid2d>("mine-kind", solvers::ParamSet::parse("scale=2"));
+  const engine::TiledGrid2d speed(engine::GridGeometry<2>({5, 4}), 1.0);
+  solvers::Problem<engine::TiledGrid2d> p(speed);
+  p.addSource({0, 0});
+  engine::TiledGrid2d arrival(speed.layout());
+  CHECK(solver->solve(p, arrival).status == solvers::SolveStatus::Converged);
+  CHECK(arrival.get(arrival.layout().indexOf({4, 0})) == Approx(4.0));
 }
