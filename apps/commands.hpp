@@ -95,6 +95,8 @@ struct PlanArgs {
 struct LasaArgs {
   std::string data;
   std::string grid = "250x185";
+  std::string grids;  // comma-separated: the grid-resolution study; empty: --grid alone
+  bool fixedTube = false;  // with grids: aoi in cells of the first grid, scaled with the others
   double aoi = 25.0;
   double sat = 0.1;
   std::string firstWave = "solver";

@@ -153,7 +153,14 @@ int main(int argc, char** argv) {
   eikon::apps::LasaArgs lasa;
   CLI::App* lasaCmd = app.add_subcommand("lasa", "FML on every shape of the LASA handwriting data set, with metrics");
   lasaCmd->add_option("--data", lasa.data, "Folder of LASA .mat files")->check(nonEmpty)->required();
-  lasaCmd->add_option("--grid", lasa.grid, "Cells per axis")->capture_default_str();
+  CLI::Option* lasaGrid = lasaCmd->add_option("--grid", lasa.grid, "Cells per axis")->capture_default_str();
+  lasaCmd->add_option("--grids", lasa.grids,
+                      "Grid-resolution study: these grids, comma-separated (125x93,250x185,500x370); one folder of "
+                      "--out per grid and resolution.csv/json beside them")
+      ->excludes(lasaGrid);
+  lasaCmd->add_flag("--fixed-tube", lasa.fixedTube,
+                    "With --grids: --aoi counts cells of the first grid and scales with the others, so the tube is "
+                    "as wide in mm at every grid (without it, --aoi cells at each grid)");
   lasaCmd->add_option("--aoi", lasa.aoi, "Area of influence, cells")->capture_default_str();
   lasaCmd->add_option("--sat", lasa.sat, "Velocity away from the demonstrations")->capture_default_str();
   lasaCmd->add_option("--first-wave", lasa.firstWave, "'solver' or 'exact'")->capture_default_str();
