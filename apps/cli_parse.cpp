@@ -28,15 +28,15 @@ std::int64_t parseInt(std::string_view text, std::string_view what) {
   return v;
 }
 
-std::vector<std::int64_t> parseShape(std::string_view text) {
+std::vector<std::int64_t> parseShape(std::string_view text, std::string_view what) {
   const auto parts = split(text, 'x');
   if (parts.size() < 2 || parts.size() > 4) {
-    throw InvalidArgument("--grid '" + std::string(text) + "' must give 2 to 4 extents, e.g. 1001x1001");
+    throw InvalidArgument(std::string(what) + " '" + std::string(text) + "' must give 2 to 4 extents, e.g. 1001x1001");
   }
   std::vector<std::int64_t> shape;
   for (const auto& p : parts) {
-    const std::int64_t e = parseInt(p, "--grid");
-    if (e < 1) throw InvalidArgument("--grid '" + std::string(text) + "' has an extent below 1");
+    const std::int64_t e = parseInt(p, what);
+    if (e < 1) throw InvalidArgument(std::string(what) + " '" + std::string(text) + "' has an extent below 1");
     shape.push_back(e);
   }
   return shape;

@@ -20,7 +20,7 @@ std::int64_t parseInt(std::string_view text, std::string_view what);
 using fml_io::parseDouble;
 
 /// "1001x1001[x...]": 2 to 4 positive extents.
-std::vector<std::int64_t> parseShape(std::string_view text);
+std::vector<std::int64_t> parseShape(std::string_view text, std::string_view what = "--grid");
 
 /// "i,j[,...]": exactly @p dims integers.
 std::vector<std::int64_t> parseCell(std::string_view text, std::size_t dims, std::string_view what);

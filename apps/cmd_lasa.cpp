@@ -11,6 +11,7 @@
 #include "eikon/error.hpp"
 #include "eikon/fml/shape_evaluation.hpp"
 #include "eikon/fml/velocity_map.hpp"
+#include "eikon/fml/workspace.hpp"
 #include "eikon/fml_io/demonstrations_io.hpp"
 #include "eikon/fml_io/report_json.hpp"
 
@@ -21,6 +22,7 @@
 #include <filesystem>
 #include <sstream>
 #include <iostream>
+#include <optional>
 #include <set>
 
 namespace eikon::apps {
@@ -80,48 +82,56 @@ std::string demoRowsCsv(const fml::ShapeEvaluation& e) {
   return rows.str();
 }
 
-// What one grid's evaluation pooled, and its console line.
-struct GridResult {
+// One grid of a run: where its files go (staged before any work, so that a
+// target that cannot be written fails first) and what it pooled.
+struct GridRun {
   std::string grid;
   fml::WorkspaceSpec<2> spec;
+  std::string dir, summaryPath;
   fml::EvaluationSummary all;
   nlohmann::json overall;
-  std::vector<std::string> shapeRows;  // name,cells,frechet_mean,... for resolution.csv
+  std::vector<std::string> shapeRows;  // cell_mm,aoi_cells,aoi_mm,shape,... for resolution.csv
 };
 
-// Every shape on one grid: its figures and tables under @p dir, staged.
-GridResult evaluateGrid(const std::vector<fs::path>& files, const std::string& grid, const fml::LearnOptions& o,
-                        const fml::ShapeEvaluationOptions& protocol, bool json, ProgressLine& progress,
-                        StagedOutputs& outputs, const std::string& dir) {
-  const auto shape = parseShape(grid);
-  if (shape.size() != 2) throw InvalidArgument("--grid must be 2-D for LASA, got " + grid);
-  GridResult result;
-  result.grid = grid;
-  result.spec.cells = engine::Coord<2>{shape[0], shape[1]};
-  outputs.ensureDirectory(dir);
-  const std::string summaryPath = outputs.stage(dir + "/summary.csv");
+// The cells' smallest side on @p spec for @p experience: the unit of aoi.
+double tubeUnit(const fml::Experience<2>& experience, const fml::WorkspaceSpec<2>& spec) {
+  const auto h = fml::makeWorkspace<2>(experience.bounds(), spec).spacing();
+  return std::min(h[0], h[1]);
+}
+
+// Every shape on one grid: its figures and tables under run.dir, staged. With
+// @p tubeFrom (--fixed-tube) each shape's aoi is scaled so that its tube is
+// as wide in the data's units as aoi cells are on that grid.
+void evaluateGrid(const std::vector<fs::path>& files, GridRun& run, const fml::LearnOptions& o,
+                  const std::optional<fml::WorkspaceSpec<2>>& tubeFrom, const fml::ShapeEvaluationOptions& protocol,
+                  bool json, ProgressLine& progress, StagedOutputs& outputs) {
   nlohmann::json shapesJson = nlohmann::json::array();
   std::ostringstream summary;
   summary << "shape,demos,reached,lattice_reached,lattice,frechet_mean,dtw_sum_mean,dtw_per_point_mean,sea_mean,"
              "final_distance_max,learn_seconds,reproduce_seconds\n";
   fml::EvaluationTotals totals;
   if (!json) {
-    std::printf("%-18s %7s %8s %9s %10s %9s %9s %10s %11s\n", ("grid " + grid).c_str(), "reached", "lattice",
+    std::printf("%-18s %7s %8s %9s %10s %9s %9s %10s %11s\n", ("grid " + run.grid).c_str(), "reached", "lattice",
                 "frechet", "dtw/point", "dtw_sum", "sea", "learn_ms", "repro_ms");
   }
   std::size_t index = 0;
   for (const fs::path& file : files) {
     const std::string name = file.stem().string();
-    progress.stage("lasa: " + grid + ": shape " + std::to_string(++index) + "/" + std::to_string(files.size()) +
+    progress.stage("lasa: " + run.grid + ": shape " + std::to_string(++index) + "/" + std::to_string(files.size()) +
                    ": " + name);
     const fml::Experience<2> experience = fml_io::readDemonstrations<2>(file.string());
-    const fml::ShapeEvaluation e = fml::evaluateShape(experience, result.spec, o, protocol);
+    fml::LearnOptions shapeOptions = o;
+    const double unit = tubeUnit(experience, run.spec);
+    if (tubeFrom) {
+      shapeOptions.aoi = fml::checkAoi(o.aoi * tubeUnit(experience, *tubeFrom) / unit, "--aoi scaled by --fixed-tube");
+    }
+    const fml::ShapeEvaluation e = fml::evaluateShape(experience, run.spec, shapeOptions, protocol);
     std::vector<std::vector<engine::WorldPoint<2>>> paths;
     for (const fml::DemoScore& s : e.demos) paths.push_back(s.path);
-    fmlFigure(e.model, &experience, paths).save(outputs.stage(dir + "/" + name + ".png"));
+    fmlFigure(e.model, &experience, paths).save(outputs.stage(run.dir + "/" + name + ".png"));
     nlohmann::json j = nlohmann::json::parse(fml_io::shapeEvaluationJson(name, e));
-    writeFileChecked(outputs.stage(dir + "/" + name + ".csv"), demoRowsCsv(e));
-    writeFileChecked(outputs.stage(dir + "/" + name + ".json"), j.dump(2) + "\n");
+    writeFileChecked(outputs.stage(run.dir + "/" + name + ".csv"), demoRowsCsv(e));
+    writeFileChecked(outputs.stage(run.dir + "/" + name + ".json"), j.dump(2) + "\n");
     j.erase("demonstrations");
     shapesJson.push_back(j);
     std::ostringstream row;
@@ -129,10 +139,9 @@ GridResult evaluateGrid(const std::vector<fs::path>& files, const std::string& g
         << e.frechetMean << "," << e.dtwSumMean << "," << e.dtwPerPointMean << "," << e.seaMean << ","
         << e.finalDistanceMax << "," << e.learnSeconds << "," << e.reproduceSeconds;
     summary << name << row.str() << "\n";
-    const auto& h = e.model.geometry().spacing();
     std::ostringstream sized;  // the cell's and the tube's size in the data's units (mm for LASA)
-    sized << std::max(h[0], h[1]) << "," << o.aoi * std::max(h[0], h[1]) << "," << name << row.str();
-    result.shapeRows.push_back(sized.str());
+    sized << unit << "," << shapeOptions.aoi << "," << shapeOptions.aoi * unit << "," << name << row.str();
+    run.shapeRows.push_back(sized.str());
     totals.add(e);
     if (!json) {
       std::printf("%-18s %3zu/%-3zu %3zu/%-4zu %9.3f %10.3f %9.1f %9.1f %10.2f %11.3f\n", name.c_str(), e.reached,
@@ -140,57 +149,70 @@ GridResult evaluateGrid(const std::vector<fs::path>& files, const std::string& g
                   e.seaMean, e.learnSeconds * 1e3, e.reproduceSeconds * 1e3);
     }
   }
-  result.all = totals.summary();
-  result.overall = nlohmann::json::parse(fml_io::evaluationSummaryJson(result.all, result.spec, o, protocol));
-  writeFileChecked(outputs.stage(dir + "/summary.json"),
-                   nlohmann::json{{"overall", result.overall}, {"shapes", shapesJson}}.dump(2) + "\n");
-  writeFileChecked(summaryPath, summary.str());
+  run.all = totals.summary();
+  run.overall = nlohmann::json::parse(fml_io::evaluationSummaryJson(run.all, run.spec, o, protocol));
+  if (tubeFrom) run.overall["fixed_tube"] = true;  // aoi counts cells of the first grid
+  writeFileChecked(outputs.stage(run.dir + "/summary.json"),
+                   nlohmann::json{{"overall", run.overall}, {"shapes", shapesJson}}.dump(2) + "\n");
+  writeFileChecked(run.summaryPath, summary.str());
   if (!json) {
-    const fml::EvaluationSummary& all = result.all;
+    const fml::EvaluationSummary& all = run.all;
     std::printf("\nall: %zu/%zu reproductions and %zu/%zu lattice starts reached the goal; mean Frechet %.3f mm, "
                 "DTW %.3f mm/point; learn %.2f ms, reproduce %.3f ms (medians)\n",
                 all.reached, all.demos, all.latticeReached, all.latticeStarts, all.frechetMean, all.dtwPerPointMean,
                 all.learnSecondsMedian * 1e3, all.reproduceSecondsMedian * 1e3);
   }
-  return result;
 }
 
-// --grids: the grids, each 2-D, none twice.
-std::vector<std::string> gridList(const LasaArgs& args) {
-  if (args.grids.empty()) return {args.grid};
-  std::vector<std::string> grids;
+// One grid of --grid or --grids: 2-D, at least 2 cells an axis.
+fml::WorkspaceSpec<2> lasaGrid(const std::string& grid, std::string_view what) {
+  const auto shape = parseShape(grid, what);
+  if (shape.size() != 2) throw InvalidArgument(std::string(what) + " must be 2-D for LASA, got '" + grid + "'");
+  if (shape[0] < 2 || shape[1] < 2) {
+    throw InvalidArgument(std::string(what) + " '" + grid + "' has an axis below 2 cells");
+  }
+  fml::WorkspaceSpec<2> spec;
+  spec.cells = engine::Coord<2>{shape[0], shape[1]};
+  return spec;
+}
+
+// The runs: --grid alone, or each grid of --grids (none twice, at most maxLasaGrids).
+std::vector<GridRun> gridRuns(const LasaArgs& args) {
+  std::vector<GridRun> runs;
+  if (args.grids.empty()) {
+    runs.push_back(GridRun{args.grid, lasaGrid(args.grid, "--grid"), args.out, {}, {}, {}, {}});
+    return runs;
+  }
   for (const auto& g : split(args.grids, ',')) {
     if (g.empty()) throw InvalidArgument("--grids '" + args.grids + "' has an empty grid");
-    if (parseShape(g).size() != 2) throw InvalidArgument("--grids must list 2-D grids for LASA, got '" + g + "'");
-    if (std::find(grids.begin(), grids.end(), g) != grids.end()) {
-      throw InvalidArgument("--grids names '" + g + "' twice");
+    GridRun run{g, lasaGrid(g, "--grids"), args.out + "/" + g, {}, {}, {}, {}};
+    for (const GridRun& r : runs) {
+      if (*r.spec.cells != *run.spec.cells) continue;
+      throw InvalidArgument(r.grid == g ? "--grids names '" + g + "' twice"
+                                        : "--grids names '" + r.grid + "' and '" + g + "', the same grid");
     }
-    grids.push_back(g);
+    runs.push_back(std::move(run));
+    if (runs.size() > maxLasaGrids) {
+      throw InvalidArgument("--grids lists more than " + std::to_string(maxLasaGrids) + " grids");
+    }
   }
-  if (grids.size() > maxLasaGrids) {
-    throw InvalidArgument("--grids lists " + std::to_string(grids.size()) + " grids; at most " +
-                          std::to_string(maxLasaGrids) + " are allowed");
-  }
-  return grids;
+  return runs;
 }
 
 // The resolution study's tables: a row per grid and shape, and one per grid over all shapes.
-void writeResolution(const std::vector<GridResult>& results, StagedOutputs& outputs, const std::string& out) {
+std::string resolutionCsv(const std::vector<GridRun>& runs) {
   std::ostringstream csv;
-  csv << "grid,cells,cell_mm,aoi_mm,shape,demos,reached,lattice_reached,lattice,frechet_mean,dtw_sum_mean,"
+  csv << "grid,cells,cell_mm,aoi_cells,aoi_mm,shape,demos,reached,lattice_reached,lattice,frechet_mean,dtw_sum_mean,"
          "dtw_per_point_mean,sea_mean,final_distance_max,learn_seconds,reproduce_seconds\n";
-  nlohmann::json grids = nlohmann::json::array();
-  for (const GridResult& r : results) {
+  for (const GridRun& r : runs) {
     const std::string prefix = r.grid + "," + std::to_string((*r.spec.cells)[0] * (*r.spec.cells)[1]) + ",";
     for (const std::string& row : r.shapeRows) csv << prefix << row << "\n";
     const fml::EvaluationSummary& a = r.all;
-    csv << prefix << ",,all," << a.demos << "," << a.reached << "," << a.latticeReached << "," << a.latticeStarts
+    csv << prefix << ",,,all," << a.demos << "," << a.reached << "," << a.latticeReached << "," << a.latticeStarts
         << "," << a.frechetMean << "," << a.dtwSumMean << "," << a.dtwPerPointMean << "," << a.seaMean << ",,"
         << a.learnSecondsMedian << "," << a.reproduceSecondsMedian << "\n";
-    grids.push_back(nlohmann::json{{"grid", r.grid}, {"overall", r.overall}});
   }
-  writeFileChecked(outputs.stage(out + "/resolution.csv"), csv.str());
-  writeFileChecked(outputs.stage(out + "/resolution.json"), nlohmann::json{{"grids", grids}}.dump(2) + "\n");
+  return csv.str();
 }
 
 }  // namespace
@@ -198,40 +220,39 @@ void writeResolution(const std::vector<GridResult>& results, StagedOutputs& outp
 int runLasa(const LasaArgs& args) {
   const std::vector<fs::path> files = shapeFiles(args);
   if (args.out.empty()) throw InvalidArgument("--out DIR is required");
-  const std::vector<std::string> grids = gridList(args);
   if (args.fixedTube && args.grids.empty()) throw InvalidArgument("--fixed-tube needs --grids");
+  std::vector<GridRun> runs = gridRuns(args);
   fml::ShapeEvaluationOptions protocol;
   protocol.reps = fml::checkRepetitions(args.reps, "--reps");
   ProgressLine progress(ProgressLine::wanted(args.json));
   fml::LearnOptions o = learnOptions(args);
   o.solveOptions.observer = progress.observer();
+  std::optional<fml::WorkspaceSpec<2>> tubeFrom;
+  if (args.fixedTube) tubeFrom = runs.front().spec;
 
   StagedOutputs outputs;
   outputs.ensureDirectory(args.out);
-  std::vector<GridResult> results;
+  for (GridRun& run : runs) {
+    outputs.ensureDirectory(run.dir);
+    run.summaryPath = outputs.stage(run.dir + "/summary.csv");
+  }
+  const bool study = !args.grids.empty();
+  const std::string csvPath = study ? outputs.stage(args.out + "/resolution.csv") : "";
+  const std::string jsonPath = study ? outputs.stage(args.out + "/resolution.json") : "";
   bool allReached = true;
-  const double firstCells = static_cast<double>(parseShape(grids.front())[0]);
-  for (const std::string& grid : grids) {
-    if (!args.json && grids.size() > 1 && !results.empty()) std::printf("\n");
-    // --fixed-tube: the aoi counts cells of the first grid, so the tube is as wide in mm at every grid.
-    if (args.fixedTube) o.aoi = args.aoi * static_cast<double>(parseShape(grid)[0]) / firstCells;
-    // One grid writes into --out itself; a study writes one folder per grid.
-    const std::string dir = args.grids.empty() ? args.out : args.out + "/" + grid;
-    results.push_back(evaluateGrid(files, grid, o, protocol, args.json, progress, outputs, dir));
-    const fml::EvaluationSummary& all = results.back().all;
-    allReached = allReached && all.reached == all.demos && all.latticeReached == all.latticeStarts;
+  nlohmann::json grids = nlohmann::json::array();
+  for (GridRun& run : runs) {
+    if (!args.json && &run != &runs.front()) std::printf("\n");
+    evaluateGrid(files, run, o, tubeFrom, protocol, args.json, progress, outputs);
+    allReached = allReached && run.all.reached == run.all.demos && run.all.latticeReached == run.all.latticeStarts;
+    grids.push_back(run.overall);
   }
-  if (!args.grids.empty()) writeResolution(results, outputs, args.out);
+  if (study) {
+    writeFileChecked(csvPath, resolutionCsv(runs));
+    writeFileChecked(jsonPath, nlohmann::json{{"grids", grids}}.dump(2) + "\n");
+  }
   outputs.commit();
-  if (args.json) {
-    if (args.grids.empty()) {
-      std::cout << results.front().overall.dump() << "\n";
-    } else {
-      nlohmann::json study = nlohmann::json::array();
-      for (const GridResult& r : results) study.push_back(r.overall);
-      std::cout << nlohmann::json{{"grids", study}}.dump() << "\n";
-    }
-  }
+  if (args.json) std::cout << (study ? nlohmann::json{{"grids", grids}} : grids.front()).dump() << "\n";
   return allReached ? 0 : 1;
 }
 

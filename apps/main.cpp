@@ -30,6 +30,10 @@ const CLI::Validator nonEmpty(
     [](std::string& value) { return value.empty() ? std::string("an empty name is not a file") : std::string(); },
     "PATH", "non-empty");
 
+const CLI::Validator nonEmptyList(
+    [](std::string& value) { return value.empty() ? std::string("must not be empty") : std::string(); }, "LIST",
+    "non-empty");
+
 int main(int argc, char** argv) {
   using eikon::apps::SolveArgs;
   // From the start, an interrupt removes staged outputs and exits 128 + signal.
@@ -157,6 +161,7 @@ int main(int argc, char** argv) {
   lasaCmd->add_option("--grids", lasa.grids,
                       "Grid-resolution study: these grids, comma-separated (125x93,250x185,500x370); one folder of "
                       "--out per grid and resolution.csv/json beside them")
+      ->check(nonEmptyList)
       ->excludes(lasaGrid);
   lasaCmd->add_flag("--fixed-tube", lasa.fixedTube,
                     "With --grids: --aoi counts cells of the first grid and scales with the others, so the tube is "

@@ -87,7 +87,7 @@ def figure(studies, out):
 def table(studies, out):
     lines = []
     for label, study in studies:
-        lines += [f"## {label}", "", "| grid | cells | Fréchet mm | DTW mm/point | swept area | learn ms | reproduce ms |",
+        lines += [f"## {label}", "", "| grid | cells | Fréchet mm | DTW mm/point | SEA mm² | learn ms | reproduce ms |",
                   "| --- | --- | --- | --- | --- | --- | --- |"]
         for r in study["all"]:
             lines.append(f"| {r['grid']} | {r['cells']} | {r['frechet']:.2f} | {r['dtw']:.2f} | {r['sea']:.1f} | "
@@ -107,8 +107,8 @@ def main():
     parser.add_argument("csv", nargs="+", help="resolution.csv files of `eikon lasa --grids`")
     parser.add_argument("--out", required=True, help="folder for resolution.png and resolution.md")
     args = parser.parse_args()
+    studies = [(label_of(p), load(p)) for p in args.csv]  # every input read before anything is written
     os.makedirs(args.out, exist_ok=True)
-    studies = [(label_of(p), load(p)) for p in args.csv]
     figure(studies, args.out)
     table(studies, args.out)
     return 0

@@ -29,9 +29,10 @@ class UserSolver final : public solvers::EikonalSolver<GridT> {
   }
 
  protected:
+  // The caller's threads and observer go on to the inner solve: progress and cancellation still work.
   solvers::SolveReport doSolve(const solvers::Problem<GridT>& problem, GridT& arrival,
-                               const solvers::SolveContext& /*context*/) override {
-    return inner_->solve(problem, arrival);
+                               const solvers::SolveContext& context) override {
+    return inner_->solve(problem, arrival, solvers::SolveOptions{context.threads, context.observer});
   }
 
  private:
@@ -44,7 +45,9 @@ struct UserKind {
   template <class GridT>
   using Solver = UserSolver<GridT>;
   static solvers::SolverInfo info() {
-    return {"mine-kind", "a user's solver kind", solvers::SolverTraits{.exact = true, .earlyStop = true},
+    // Traits other than the defaults, so that a registry dropping them would show.
+    return {"mine-kind", "a user's solver kind",
+            solvers::SolverTraits{.parallel = true, .exact = false, .order = 2, .earlyStop = false},
             {UserSolver<engine::DenseGrid2d>::scaleSpec()}};
   }
 };

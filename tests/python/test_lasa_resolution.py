@@ -79,37 +79,61 @@ def test_the_resolution_table_has_a_row_per_grid_and_shape_and_every_start_reach
         alone = json.loads((out / g / "summary.json").read_text())["overall"]
         assert overall == alone
     saved = json.loads((out / "resolution.json").read_text())
-    assert [g["overall"] for g in saved["grids"]] == report["grids"]
+    assert saved == report
 
 
 def test_fixed_tube_holds_the_tube_width_in_mm_and_plain_aoi_counts_cells(cli, study, tmp_path):
-    out, _ = study
+    out, plain_report = study
     fixed = tmp_path / "fixed"
     done = lasa(cli, "--grids", ",".join(GRIDS), "--aoi", 10, "--fixed-tube", "--out", fixed, "--json")
     assert done.returncode == 0, done.stderr
     report = json.loads(done.stdout)
-    assert [g["aoi"] for g in report["grids"]] == [10.0, 15.0]  # cells of 100x74, scaled by 150/100
-    for table, same in ((rows(fixed / "resolution.csv"), True), (rows(out / "resolution.csv"), False)):
+    assert [(g["aoi"], g.get("fixed_tube")) for g in report["grids"]] == [(10.0, True), (10.0, True)]
+    assert all("fixed_tube" not in g for g in plain_report["grids"])
+    for table, fixed_tube in ((rows(fixed / "resolution.csv"), True), (rows(out / "resolution.csv"), False)):
         for shape in SHAPES.split(","):
-            coarse, fine = (float(r["aoi_mm"]) for r in table if r["shape"] == shape)
-            cells = [float(r["cell_mm"]) for r in table if r["shape"] == shape]
-            assert cells[1] < cells[0]
+            coarse, fine = (r for r in table if r["shape"] == shape)
             # The workspace's bounds are the same at both grids, so the cell
             # shrinks by about 100/150 (within the bounds' rounding to cells).
-            assert cells[1] / cells[0] == pytest.approx(100 / 150, rel=0.03)
-            if same:
-                assert fine == pytest.approx(coarse, rel=0.03)
+            ratio = float(fine["cell_mm"]) / float(coarse["cell_mm"])
+            assert ratio == pytest.approx(100 / 150, rel=0.03)
+            assert float(fine["aoi_mm"]) == pytest.approx(float(fine["aoi_cells"]) * float(fine["cell_mm"]), rel=1e-5)
+            assert float(coarse["aoi_cells"]) == 10.0
+            if fixed_tube:  # the same width in mm: more cells on the finer grid
+                assert float(fine["aoi_mm"]) == pytest.approx(float(coarse["aoi_mm"]), rel=1e-5)
+                assert float(fine["aoi_cells"]) == pytest.approx(10 / ratio, rel=1e-5)
             else:
-                assert fine == pytest.approx(coarse * 100 / 150, rel=0.03)
+                assert float(fine["aoi_cells"]) == 10.0
+                assert float(fine["aoi_mm"]) == pytest.approx(float(coarse["aoi_mm"]) * ratio, rel=1e-5)
+    # The first grid is the same run either way; the finer one learns with the wider tube.
+    assert without_timings(rows(fixed / GRIDS[0] / "summary.csv")) == without_timings(rows(out / GRIDS[0] / "summary.csv"))
+    assert without_timings(rows(fixed / GRIDS[1] / "summary.csv")) != without_timings(rows(out / GRIDS[1] / "summary.csv"))
+
+
+def test_a_study_that_fails_midway_leaves_nothing_behind(cli, tmp_path):
+    # aoi 40 on 100x74 covers CShape's whole workspace, which is refused when
+    # CShape is learned: after Angle's files were staged.
+    out = tmp_path / "out"
+    done = lasa(cli, "--grids", "100x74,150x111", "--aoi", 40, "--out", out)
+    assert done.returncode == 2, done.stdout + done.stderr
+    assert "\nAngle " in done.stdout and "CShape" not in done.stdout
+    assert "covers the whole workspace" in done.stderr
+    assert done.stderr.startswith("eikon: error: ") and done.stderr.count("\n") == 1
+    assert not out.exists()
 
 
 @pytest.mark.parametrize("args, message", [
     (("--grids", "100x74,100x74"), "--grids names '100x74' twice"),
     (("--grids", "100x74,,150x111"), "--grids '100x74,,150x111' has an empty grid"),
-    (("--grids", "10x10x10"), "--grids must list 2-D grids for LASA, got '10x10x10'"),
+    (("--grids", "10x10x10"), "--grids must be 2-D for LASA, got '10x10x10'"),
+    (("--grids", "100x74,abc"), "--grids 'abc' must give 2 to 4 extents, e.g. 1001x1001"),
+    (("--grids", "100x74,0x5"), "--grids '0x5' has an extent below 1"),
+    (("--grids", "100x74,1x5"), "--grids '1x5' has an axis below 2 cells"),
+    (("--grids", "100x74,0100x74"), "--grids names '100x74' and '0100x74', the same grid"),
+    (("--grids", ""), "--grids: must not be empty"),
     (("--grid", "100x74", "--grids", "150x111"), "--grid excludes --grids"),
     (("--fixed-tube",), "--fixed-tube needs --grids"),
-    (("--grids", ",".join(f"{60 + k}x45" for k in range(17))), "--grids lists 17 grids; at most 16 are allowed"),
+    (("--grids", ",".join(f"{60 + k}x45" for k in range(17))), "--grids lists more than 16 grids"),
     (("--grids", "100x74", "--aoi", "-1"), "--aoi is -1; it must lie in [0, 10000]"),
 ])
 def test_bad_study_options_are_one_line_errors_and_write_nothing(cli, tmp_path, args, message):

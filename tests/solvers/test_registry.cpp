@@ -82,8 +82,10 @@ TEST_CASE("A kind registers under the info it states, with its typed parameters"
   registry.add<UserKind>();
   const auto info = registry.info("mine-kind");
   CHECK(info.summary == UserKind::info().summary);
-  CHECK(info.traits.exact);
-  CHECK_FALSE(info.traits.parallel);
+  CHECK(info.traits.parallel);
+  CHECK_FALSE(info.traits.exact);
+  CHECK(info.traits.order == 2);
+  CHECK_FALSE(info.traits.earlyStop);
   REQUIRE(info.params.size() == 1);
   CHECK(info.params[0].name == "scale");
   CHECK(info.params[0].type == solvers::ParamType::Real);
