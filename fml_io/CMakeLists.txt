@@ -11,6 +11,7 @@ pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio)
 
 eikon_add_library(fml_io
   SOURCES src/checked_files.cpp src/npy_io.cpp src/demonstrations_io.cpp src/model_io.cpp src/report_json.cpp
+          src/seds_reference.cpp
   PUBLIC_LINK eikon::fml)
 target_link_libraries(eikon_fml_io PRIVATE
   $<BUILD_INTERFACE:nlohmann_json::nlohmann_json> $<BUILD_INTERFACE:xtensor> PkgConfig::MATIO)

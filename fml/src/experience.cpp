@@ -8,6 +8,27 @@
 
 namespace eikon::fml {
 
+namespace {
+
+// Recorded velocities: none, or one per point, each component within the coordinate range.
+template <int N>
+void checkVelocities(const Demonstration<N>& demo, const std::string& name) {
+  if (demo.velocities.empty()) return;
+  if (demo.velocities.size() != demo.points.size()) {
+    throw InvalidArgument(name + " has " + std::to_string(demo.points.size()) + " points but " +
+                          std::to_string(demo.velocities.size()) + " velocities");
+  }
+  for (std::size_t k = 0; k < demo.velocities.size(); ++k) {
+    for (int a = 0; a < N; ++a) {
+      if (engine::isCoordinate(demo.velocities[k][a])) continue;  // the message is built only for a bad value
+      engine::requireCoordinate(demo.velocities[k][a],
+                                name + ", velocity " + std::to_string(k) + ", component " + std::to_string(a));
+    }
+  }
+}
+
+}  // namespace
+
 template <int N>
 Experience<N>::Experience(std::vector<Demonstration<N>> demonstrations)
     : demonstrations_(std::move(demonstrations)) {
@@ -24,6 +45,7 @@ Experience<N>::Experience(std::vector<Demonstration<N>> demonstrations)
         }
       }
     }
+    checkVelocities(demo, name);
     if (demo.times.empty()) continue;
     if (demo.times.size() != demo.points.size()) {
       throw InvalidArgument(name + " has " + std::to_string(demo.points.size()) + " points but " +
@@ -44,6 +66,14 @@ template <int N>
 bool Experience<N>::timed() const {
   for (const Demonstration<N>& demo : demonstrations_) {
     if (demo.times.size() < 2) return false;
+  }
+  return true;
+}
+
+template <int N>
+bool Experience<N>::hasVelocities() const {
+  for (const Demonstration<N>& demo : demonstrations_) {
+    if (demo.velocities.empty()) return false;
   }
   return true;
 }

@@ -1,6 +1,8 @@
 #include "eikon/fml_io/demonstrations_io.hpp"
 #include "eikon/fml_io/checked_files.hpp"
 
+#include "csv_rows.hpp"
+
 #include "eikon/error.hpp"
 
 #include <matio.h>
@@ -19,51 +21,11 @@ namespace eikon::fml_io {
 
 namespace {
 
-std::vector<std::string> splitCsv(const std::string& line) {
-  std::vector<std::string> fields;
-  std::string field;
-  std::istringstream in(line);
-  while (std::getline(in, field, ',')) {
-    while (!field.empty() && (field.back() == '\r' || field.back() == ' ')) field.pop_back();
-    while (!field.empty() && field.front() == ' ') field.erase(0, 1);
-    fields.push_back(field);
-  }
-  if (!line.empty() && line.back() == ',') fields.emplace_back();
-  return fields;
-}
+using detail::forEachCsvRow;
+using detail::openText;
+using detail::parseNumber;
+using detail::splitCsv;
 
-double parseNumber(const std::string& text, const std::string& where) {
-  if (text.empty()) throw InvalidArgument(where + ": empty field where a number was expected");
-  // The command line's number syntax, so that a CSV field and an option read
-  // the same text the same way.
-  const double v = parseDouble(text, where);
-  if (!std::isfinite(v)) throw InvalidArgument(where + ": '" + text + "' is not finite");
-  return v;
-}
-
-// Calls fn(fields, where) for every non-empty row after the header, each
-// checked to have as many fields as the header.
-template <class FnT>
-void forEachCsvRow(std::istream& in, std::size_t& lineNo, const std::string& path, std::size_t columns, FnT&& fn) {
-  std::string line;
-  while (std::getline(in, line)) {
-    ++lineNo;
-    const std::vector<std::string> fields = splitCsv(line);
-    if (fields.empty()) continue;
-    const std::string where = path + ":" + std::to_string(lineNo);
-    if (fields.size() != columns) {
-      throw InvalidArgument(where + ": " + std::to_string(fields.size()) + " fields, the header has " +
-                            std::to_string(columns));
-    }
-    fn(fields, where);
-  }
-}
-
-std::ifstream openText(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw IoError("cannot open " + path);
-  return in;
-}
 
 // libmatio reports through a logger; the library must not print, so its
 // messages are dropped and the caller's checks produce the error.
@@ -85,6 +47,16 @@ matvar_t* structField(matvar_t* s, const char* name) {
     if (names[f] != nullptr && std::strcmp(names[f], name) == 0) return static_cast<matvar_t**>(s->data)[f];
   }
   return nullptr;
+}
+
+// Rows [first, first + count) of a column-major rows × samples matrix, one vector per sample.
+std::vector<std::vector<double>> columns(const double* m, std::size_t rows, std::size_t first, std::size_t count,
+                                         std::size_t samples) {
+  std::vector<std::vector<double>> out(samples, std::vector<double>(count));
+  for (std::size_t s = 0; s < samples; ++s) {
+    for (std::size_t a = 0; a < count; ++a) out[s][a] = m[first + a + s * rows];
+  }
+  return out;
 }
 
 struct MatCloser {
@@ -194,10 +166,16 @@ DemoSet readDemonstrationsMat(const std::string& path) {
     if (static_cast<std::size_t>(set.dims) != dims) throw InvalidArgument(which + ".pos differs in dimension from demos{1}");
     const auto* p = static_cast<const double*>(pos->data);
     DemoSet::Demo d;
-    for (std::size_t s = 0; s < samples; ++s) {
-      std::vector<double> point(dims);
-      for (std::size_t a = 0; a < dims; ++a) point[a] = p[a + s * rows];  // column-major
-      d.points.push_back(std::move(point));
+    d.points = columns(p, rows, 0, dims, samples);
+    if (stacked) d.velocities = columns(p, rows, dims, dims, samples);
+    if (matvar_t* vel = bare ? nullptr : structField(demo, "vel")) {
+      if (vel->class_type != MAT_C_DOUBLE || vel->rank != 2 || vel->isComplex || vel->dims[0] != dims ||
+          vel->dims[1] != samples || vel->data == nullptr ||
+          vel->nbytes < dims * samples * sizeof(double)) {
+        throw InvalidArgument(which + ".vel must be a real double " + std::to_string(dims) + " x " +
+                              std::to_string(samples) + " matrix, like .pos");
+      }
+      d.velocities = columns(static_cast<const double*>(vel->data), dims, 0, dims, samples);
     }
     if (bare) {
       if (fileDt > 0) {
@@ -239,6 +217,11 @@ fml::Experience<N> toExperience(const DemoSet& set) {
       out.points.push_back(w);
     }
     out.times = d.times;
+    for (const auto& v : d.velocities) {
+      engine::WorldPoint<N> w;
+      for (int a = 0; a < N; ++a) w[a] = v[static_cast<std::size_t>(a)];
+      out.velocities.push_back(w);
+    }
     demos.push_back(std::move(out));
   }
   return fml::Experience<N>(std::move(demos));

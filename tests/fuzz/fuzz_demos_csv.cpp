@@ -1,9 +1,13 @@
-// libFuzzer target: the CSV readers of fml_io/src/demonstrations_io.cpp (demonstrations and
-// start points) on one file, then the step `eikon learn` takes next.
+// libFuzzer target: the CSV readers of fml_io (demonstrations, start points, the stored
+// SEDS table of `eikon lasa --protocol ds-opt`) on one file, then the step `eikon learn`
+// takes next.
 #include "fuzz_support.hpp"
 
 #include "eikon/error.hpp"
 #include "eikon/fml_io/demonstrations_io.hpp"
+#include "eikon/fml_io/seds_reference.hpp"
+
+#include <cmath>
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string path = eikon::fuzz::writeScratch("input.csv", data, size);
@@ -20,6 +24,15 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const auto rows = eikon::fml_io::readPointsCsv(path, &names);
     for (const auto& r : rows) {
       if (r.size() != names.size()) std::abort();
+    }
+  } catch (const eikon::Error&) {
+  }
+  try {
+    for (const auto& r : eikon::fml_io::readSedsReference(path)) {
+      for (double v : {r.rmseTrain, r.rmseTest, r.edotTrain, r.edotTest, r.dtwdTrain, r.dtwdTest}) {
+        if (!(v >= 0 && std::isfinite(v))) std::abort();
+      }
+      if (r.shape.empty()) std::abort();
     }
   } catch (const eikon::Error&) {
   }

@@ -53,6 +53,8 @@ printf '\r\n\ndemo, t, x, y, z\r\n0, 0, 1, 2, 3\r\n0, 1, 0, 0, 0\r\n' > "$corpus
 printf 'demo,t,x,y\n0,1,0,0\n0,0.5,1,1\n' > "$corpus/demos_csv/seed-backwards.csv"
 printf 'demo,t,x,y\n0,0,1e308,-1e-308\n0,1,0x1p3,inf\n' > "$corpus/demos_csv/seed-extremes.csv"
 printf 'x,y\n1,2\n-3.5,4e1\n,\n' > "$corpus/demos_csv/seed-points.csv"
+# The stored SEDS table's layout (readSedsReference), with made-up figures.
+printf 'shape,K_mean,rmse_train_mean,rmse_test_mean,edot_train_mean,edot_test_mean,dtwd_train_mean,dtwd_test_mean,repetitions\nCircle,4,2.5,3.25,0.05,0.125,1500,2250.5,10\nLoop,6.5,1e1,0,0,1,3e3,4000,10\n' > "$corpus/demos_csv/seed-seds_table.csv"
 
 # --- .mat: the three layouts readDemonstrationsMat accepts, written with libmatio ------
 cc -O1 -o "$tmp/make_mat_seeds" tests/fuzz/make_mat_seeds.c $(pkg-config --cflags --libs matio)

@@ -23,12 +23,13 @@ static int write(const char* path, int layout, enum matio_compression z) {
   matvar_t* cell = Mat_VarCreate(layout == 2 ? "data" : "demos", MAT_C_CELL, MAT_T_CELL, 2, cellDims, NULL, 0);
   for (int d = 0; d < 2; ++d) {
     matvar_t* demo;
-    if (layout == 0) { /* LASA 2.0: struct with pos (2 x T) and t (1 x T) */
+    if (layout == 0) { /* LASA 2.0: struct with pos (2 x T), t (1 x T) and vel (2 x T) */
       size_t structDims[2] = {1, 1};
-      const char* fields[2] = {"pos", "t"};
-      demo = Mat_VarCreateStruct(NULL, 2, structDims, fields, 2);
+      const char* fields[3] = {"pos", "t", "vel"};
+      demo = Mat_VarCreateStruct(NULL, 2, structDims, fields, 3);
       Mat_VarSetStructFieldByName(demo, "pos", 0, matrix(NULL, 2, 4, 3.0 + d));
       Mat_VarSetStructFieldByName(demo, "t", 0, matrix(NULL, 1, 4, 0.0));
+      Mat_VarSetStructFieldByName(demo, "vel", 0, matrix(NULL, 2, 4, -5.0));
     } else if (layout == 1) { /* SEDS: a bare 2 x T matrix, timed by dt */
       demo = matrix(NULL, 2, 3, 2.0 + d);
     } else { /* ds-opt: [positions; velocities], 6 x T */

@@ -15,11 +15,15 @@
 
 namespace eikon::fml {
 
-/// One demonstration: points in world coordinates with optional time stamps.
+/// One demonstration: points in world coordinates with optional time stamps
+/// and optional recorded velocities (LASA's `vel`: world units per second).
 template <int N>
 struct Demonstration {
   std::vector<engine::WorldPoint<N>> points;
   std::vector<double> times;  ///< empty, or one non-decreasing time stamp per point
+  /// Empty, or one per point, as recorded; nothing is learned from them, the
+  /// ds-opt protocol scores a learned motion's velocity against them.
+  std::vector<engine::WorldPoint<N>> velocities;
 };
 
 /// @brief A validated set of demonstrations.
@@ -31,8 +35,9 @@ class Experience {
  public:
   /// @throw eikon::InvalidArgument naming the demonstration (0-based) and point
   ///        if there are no demonstrations, a demonstration has no point, a
-  ///        coordinate or time is not finite, the times do not match the points
-  ///        in number, or the times decrease.
+  ///        coordinate or time is not finite, the times (or velocities) do not
+  ///        match the points in number, the times decrease, or a velocity
+  ///        component lies outside ±engine::maxCoordinate (NaN included).
   explicit Experience(std::vector<Demonstration<N>> demonstrations);
 
   const std::vector<Demonstration<N>>& demonstrations() const { return demonstrations_; }
@@ -41,6 +46,8 @@ class Experience {
   /// Whether every demonstration has time stamps, at least two: what a
   /// learned speed (SpeedProfile::fromExperience) needs.
   bool timed() const;
+  /// Whether every demonstration has recorded velocities.
+  bool hasVelocities() const;
 
   /// Centroid of the demonstrations' final points (the paper's goal).
   engine::WorldPoint<N> goal() const;

@@ -24,6 +24,7 @@ struct DemoSet {
   struct Demo {
     std::vector<std::vector<double>> points;  ///< dims values each
     std::vector<double> times;                ///< one per point, or empty (untimed)
+    std::vector<std::vector<double>> velocities = {};  ///< dims values per point, or empty (none recorded)
   };
   std::vector<Demo> demos;
 };
@@ -36,9 +37,10 @@ struct DemoSet {
 DemoSet readDemonstrationsCsv(const std::string& path);
 
 /// @brief A LASA-format .mat file: a cell array `demos` of structs with fields
-/// `pos` (dims × T) and `t` (1 × T); or (the older SEDS library) of bare
-/// dims × T position matrices timed by the file's scalar `dt`; or (the ds-opt
-/// 3-D sets) a cell array `data` of [positions; velocities] matrices.
+/// `pos` (dims × T), `t` (1 × T) and optionally `vel` (dims × T, read as the
+/// recorded velocities); or (the older SEDS library) of bare dims × T position
+/// matrices timed by the file's scalar `dt`; or (the ds-opt 3-D sets) a cell
+/// array `data` of [positions; velocities] matrices.
 /// @throw eikon::IoError / eikon::InvalidArgument naming the file, the cell and
 ///        what is missing or malformed.
 DemoSet readDemonstrationsMat(const std::string& path);
