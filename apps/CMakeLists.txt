@@ -7,7 +7,7 @@ find_package(PNG REQUIRED)
 # file formats are eikon::fml_io's.
 add_library(eikon_cli STATIC
   cmd_solvers.cpp cmd_solve.cpp cmd_bench.cpp cli_parse.cpp speed_spec.cpp metric_spec.cpp png_image.cpp staged_outputs.cpp
-  figure.cpp progress_line.cpp fml_cli.cpp cmd_learn.cpp cmd_reproduce.cpp cmd_plan.cpp cmd_fml_demo.cpp cmd_lasa.cpp planar_arm.cpp cmd_arm.cpp)
+  figure.cpp progress_line.cpp fml_cli.cpp cmd_learn.cpp cmd_reproduce.cpp cmd_plan.cpp cmd_fml_demo.cpp cmd_lasa.cpp cmd_lasa_ds_opt.cpp planar_arm.cpp cmd_arm.cpp)
 target_include_directories(eikon_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(eikon_cli
   PUBLIC eikon::solvers eikon::fml eikon::fml_io eikon::scenarios

@@ -6,6 +6,7 @@
 #include "cli_parse.hpp"
 #include "commands.hpp"
 #include "fml_cli.hpp"
+#include "lasa_common.hpp"
 #include "staged_outputs.hpp"
 
 #include "eikon/error.hpp"
@@ -55,16 +56,6 @@ std::vector<fs::path> shapeFiles(const LasaArgs& args) {
   std::sort(files.begin(), files.end());
   if (files.empty()) throw IoError("no LASA .mat file found in " + args.data);
   return files;
-}
-
-fml::LearnOptions learnOptions(const LasaArgs& args) {
-  fml::LearnOptions o;
-  o.aoi = fml::checkAoi(args.aoi, "--aoi");
-  fml::checkSaturation(args.sat, "--sat");
-  o.sat = args.sat;
-  o.solver = args.solver;
-  o.firstWave = fml::parseFirstWave(args.firstWave, "--first-wave");
-  return o;
 }
 
 // A resolution study's grids at most (each is a whole evaluation of every shape).
@@ -164,18 +155,6 @@ void evaluateGrid(const std::vector<fs::path>& files, GridRun& run, const fml::L
   }
 }
 
-// One grid of --grid or --grids: 2-D, at least 2 cells an axis.
-fml::WorkspaceSpec<2> lasaGrid(const std::string& grid, std::string_view what) {
-  const auto shape = parseShape(grid, what);
-  if (shape.size() != 2) throw InvalidArgument(std::string(what) + " must be 2-D for LASA, got '" + grid + "'");
-  if (shape[0] < 2 || shape[1] < 2) {
-    throw InvalidArgument(std::string(what) + " '" + grid + "' has an axis below 2 cells");
-  }
-  fml::WorkspaceSpec<2> spec;
-  spec.cells = engine::Coord<2>{shape[0], shape[1]};
-  return spec;
-}
-
 // The runs: --grid alone, or each grid of --grids (none twice, at most maxLasaGrids).
 std::vector<GridRun> gridRuns(const LasaArgs& args) {
   std::vector<GridRun> runs;
@@ -217,7 +196,33 @@ std::string resolutionCsv(const std::vector<GridRun>& runs) {
 
 }  // namespace
 
+fml::LearnOptions lasaLearnOptions(const LasaArgs& args) {
+  fml::LearnOptions o;
+  o.aoi = fml::checkAoi(args.aoi, "--aoi");
+  fml::checkSaturation(args.sat, "--sat");
+  o.sat = args.sat;
+  o.solver = args.solver;
+  o.firstWave = fml::parseFirstWave(args.firstWave, "--first-wave");
+  return o;
+}
+
+fml::WorkspaceSpec<2> lasaGrid(const std::string& grid, std::string_view what) {
+  const auto shape = parseShape(grid, what);
+  if (shape.size() != 2) throw InvalidArgument(std::string(what) + " must be 2-D for LASA, got '" + grid + "'");
+  if (shape[0] < 2 || shape[1] < 2) {
+    throw InvalidArgument(std::string(what) + " '" + grid + "' has an axis below 2 cells");
+  }
+  fml::WorkspaceSpec<2> spec;
+  spec.cells = engine::Coord<2>{shape[0], shape[1]};
+  return spec;
+}
+
 int runLasa(const LasaArgs& args) {
+  if (args.protocol == "ds-opt") return runLasaDsOpt(args);
+  if (args.protocol != "fml") {
+    throw InvalidArgument("--protocol must be 'fml' or 'ds-opt', got '" + args.protocol + "'");
+  }
+  if (!args.reference.empty()) throw InvalidArgument("--reference needs --protocol ds-opt");
   const std::vector<fs::path> files = shapeFiles(args);
   if (args.out.empty()) throw InvalidArgument("--out DIR is required");
   if (args.fixedTube && args.grids.empty()) throw InvalidArgument("--fixed-tube needs --grids");
@@ -225,7 +230,7 @@ int runLasa(const LasaArgs& args) {
   fml::ShapeEvaluationOptions protocol;
   protocol.reps = fml::checkRepetitions(args.reps, "--reps");
   ProgressLine progress(ProgressLine::wanted(args.json));
-  fml::LearnOptions o = learnOptions(args);
+  fml::LearnOptions o = lasaLearnOptions(args);
   o.solveOptions.observer = progress.observer();
   std::optional<fml::WorkspaceSpec<2>> tubeFrom;
   if (args.fixedTube) tubeFrom = runs.front().spec;

@@ -103,6 +103,8 @@ struct LasaArgs {
   std::string solver = "fmm";
   std::string shapes;  // comma-separated subset; empty: every .mat file
   int reps = 1;        // learn/reproduce repetitions for the timings (median)
+  std::string protocol = "fml";  // "fml": every demonstration and a lattice; "ds-opt": vs stored SEDS results
+  std::string reference;         // ds-opt: the SEDS table; empty: DATA/reference/seds_ds-opt_stats.csv
   std::string out;
   bool json = false;
 };
@@ -126,6 +128,8 @@ int runLearn(const LearnArgs& args);
 int runReproduce(const ReproduceArgs& args);
 int runPlan(const PlanArgs& args);
 int runLasa(const LasaArgs& args);
+/// `eikon lasa --protocol ds-opt`: FML at the paper's and the given settings beside the stored SEDS results.
+int runLasaDsOpt(const LasaArgs& args);
 int runFmlDemo(const std::string& outDir);
 
 int runSolvers(bool json);

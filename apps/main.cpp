@@ -172,6 +172,15 @@ int main(int argc, char** argv) {
   lasaCmd->add_option("--solver", lasa.solver, "Solver for both waves")->capture_default_str();
   lasaCmd->add_option("--shapes", lasa.shapes, "Only these shapes, comma-separated (file names without .mat)");
   lasaCmd->add_option("--reps", lasa.reps, "Repetitions for the timings (medians)")->capture_default_str();
+  lasaCmd->add_option("--protocol", lasa.protocol,
+                      "'fml': learn from every demonstration, reproduce from each start and a lattice; 'ds-opt': "
+                      "demonstrations 1-4 learn, 5-7 are held out, every 2nd sample, scored as the ds-opt toolbox "
+                      "scores SEDS (velocity RMSE, e-dot, DTWD) beside its stored SEDS results; FML at the paper's "
+                      "settings and at --aoi/--sat")
+      ->capture_default_str();
+  lasaCmd->add_option("--reference", lasa.reference,
+                      "With --protocol ds-opt: the SEDS results table (default DATA/reference/seds_ds-opt_stats.csv)")
+      ->check(nonEmpty);
   lasaCmd->add_option("--out", lasa.out, "Directory for the tables (CSV, JSON) and figures")->check(nonEmpty)->required();
   lasaCmd->add_flag("--json", lasa.json, "Print the overall summary as one JSON object");
 

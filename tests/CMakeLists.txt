@@ -29,6 +29,7 @@ add_executable(eikon_tests
   fml/test_metrics.cpp
   fml/test_fm2_speed.cpp
   fml/test_lasa.cpp
+  fml/test_ds_opt.cpp
   fml_io/test_demonstrations_io.cpp
   fml_io/test_npy_io.cpp
   fml_io/test_model_io.cpp

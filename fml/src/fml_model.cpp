@@ -256,6 +256,17 @@ Reproduction<N> FmlModel<N, GridT>::reproduce(const engine::WorldPoint<N>& start
 }
 
 template <int N, class GridT>
+engine::WorldPoint<N> FmlModel<N, GridT>::descentDirection(const engine::WorldPoint<N>& p) const {
+  DescentOptions one;
+  one.maxSteps = 1;
+  const Reproduction<N> r = reproduce(p, one);
+  if (r.path.size() < 2) return engine::WorldPoint<N>::Zero();
+  const engine::WorldPoint<N> step = r.path[1] - r.path[0];  // an unwrapped path: the short way round
+  const double length = step.norm();
+  return length > 0 ? engine::WorldPoint<N>(step / length) : engine::WorldPoint<N>::Zero();
+}
+
+template <int N, class GridT>
 Reproduction<N> FmlModel<N, GridT>::query(const engine::WorldPoint<N>& start, const DescentOptions& options,
                                           QueryReport* report) const {
   DescentOptions o = options;

@@ -166,6 +166,15 @@ class FmlModel {
   /// the model was learned without the full T (LearnOptions::fullArrival).
   Reproduction<N> reproduce(const engine::WorldPoint<N>& start, const DescentOptions& options = {}) const;
 
+  /// @brief The unit direction a reproduction from @p p sets off in: along
+  /// −∇T where the descent takes a gradient step, else towards the cell its
+  /// fallback moves to (reproduce.hpp), so it is the motion the model makes
+  /// from there. Zero where no reproduction starts (unreachable, obstacle,
+  /// outside) or @p p is the goal. With the learned speed it is the model's
+  /// velocity field (the ds-opt protocol's f(x)). One descent step; a model
+  /// without the full T (LearnOptions::fullArrival) runs a query wave per call.
+  engine::WorldPoint<N> descentDirection(const engine::WorldPoint<N>& p) const;
+
   /// @brief A reproduction on a second wave of its own, stopped once the
   /// start's cell is accepted (every cell with a smaller T is final then).
   Reproduction<N> query(const engine::WorldPoint<N>& start, const DescentOptions& options = {},
