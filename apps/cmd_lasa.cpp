@@ -11,6 +11,7 @@
 
 #include "eikon/error.hpp"
 #include "eikon/fml/shape_evaluation.hpp"
+#include "eikon/engine/metric_fields.hpp"
 #include "eikon/fml/velocity_map.hpp"
 #include "eikon/fml/workspace.hpp"
 #include "eikon/fml_io/demonstrations_io.hpp"
@@ -203,6 +204,8 @@ fml::LearnOptions lasaLearnOptions(const LasaArgs& args) {
   o.sat = args.sat;
   o.solver = args.solver;
   o.firstWave = fml::parseFirstWave(args.firstWave, "--first-wave");
+  o.metric = fml::parseMetricKind(args.metric, "--metric");
+  o.anisotropy = engine::checkAnisotropyRatio(args.anisotropy, "--anisotropy");
   return o;
 }
 

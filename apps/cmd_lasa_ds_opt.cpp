@@ -22,6 +22,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -45,7 +46,34 @@ struct Method {
   fml::LearnOptions options;  // FML only
   bool fml = true;
   std::vector<ShapeScores> shapes;
+  std::optional<Figure> figure;  // the current shape's (FML only)
 };
+
+// An earlier FML method that learns exactly as @p m does (the given settings are the paper's), or null.
+const Method* sameSettingsBefore(const std::vector<Method>& methods, const Method& m) {
+  for (const Method& other : methods) {
+    if (&other == &m) return nullptr;
+    const fml::LearnOptions& a = other.options;
+    const fml::LearnOptions& b = m.options;
+    if (other.fml && a.aoi == b.aoi && a.sat == b.sat && a.metric == b.metric &&
+        (a.metric == fml::MetricKind::Isotropic || a.anisotropy == b.anisotropy) && a.firstWave == b.firstWave &&
+        a.solver == b.solver && a.variant == b.variant) {
+      return &other;
+    }
+  }
+  return nullptr;
+}
+
+// evaluateDsOpt, its errors naming the shape's file (a file of too few or unusable demonstrations).
+fml::DsOptEvaluation evaluateShape(const std::string& file, const fml::Experience<2>& experience,
+                                   const fml::WorkspaceSpec<2>& spec, const fml::LearnOptions& o,
+                                   const fml::DsOptProtocol& protocol) {
+  try {
+    return fml::evaluateDsOpt(experience, spec, o, protocol);
+  } catch (const InvalidArgument& e) {
+    throw InvalidArgument(file + ": " + e.what());
+  }
+}
 
 // The shapes of the reference, in its order; --shapes picks some of them.
 std::vector<fml_io::SedsShapeStats> chosenShapes(const LasaArgs& args, std::vector<fml_io::SedsShapeStats> all,
@@ -124,8 +152,8 @@ std::string csvRow(const std::string& method, const ShapeScores& s, bool fml) {
   std::ostringstream row;
   row << method << "," << s.shape << "," << s.rmseTrain << "," << s.rmseTest << "," << s.edotTrain << ","
       << s.edotTest << "," << s.dtwdTrain << "," << s.dtwdTest << ",";
-  if (fml) row << s.reached << "," << s.reproductions << "," << s.learnSeconds;
-  else row << ",,";
+  if (fml) row << s.reached << "," << s.reproductions << "," << s.truncated << "," << s.learnSeconds;
+  else row << ",,,";
   return row.str() + "\n";
 }
 
@@ -170,10 +198,11 @@ std::string markdownTable(const std::vector<Method>& methods, const std::string&
 
 // FML at the paper's settings (isotropic, aoi 25, sat 0.1) and at the given ones, then SEDS.
 std::vector<Method> methodsOf(const LasaArgs& args) {
-  Method paper{"fml-paper", lasaLearnOptions(args), true, {}};
+  Method paper{"fml-paper", lasaLearnOptions(args), true, {}, {}};
   paper.options.aoi = 25.0;
   paper.options.sat = 0.1;
-  return {paper, Method{"fml", lasaLearnOptions(args), true, {}}, Method{"seds", {}, false, {}}};
+  paper.options.metric = fml::MetricKind::Isotropic;
+  return {paper, Method{"fml", lasaLearnOptions(args), true, {}, {}}, Method{"seds", {}, false, {}, {}}};
 }
 
 }  // namespace
@@ -214,20 +243,24 @@ int runLasaDsOpt(const LasaArgs& args) {
   for (const fml_io::SedsShapeStats& r : reference) {
     progress.stage("lasa ds-opt: shape " + std::to_string(++index) + "/" + std::to_string(reference.size()) + ": " +
                    r.shape);
-    const fml::Experience<2> experience =
-        fml_io::readDemonstrations<2>((fs::path(args.data) / (r.shape + ".mat")).string());
+    const std::string file = (fs::path(args.data) / (r.shape + ".mat")).string();
+    const fml::Experience<2> experience = fml_io::readDemonstrations<2>(file);
     for (Method& m : methods) {
       if (!m.fml) {
         m.shapes.push_back(scoresOf(r));
+      } else if (const Method* same = sameSettingsBefore(methods, m); same) {
+        m.shapes.push_back(same->shapes.back());  // the same learn, the same bits: not run twice
+        m.figure = same->figure;
       } else {
         fml::LearnOptions o = m.options;
         o.solveOptions.observer = progress.observer();
-        const fml::DsOptEvaluation e = fml::evaluateDsOpt(experience, spec, o, protocol);
+        const fml::DsOptEvaluation e = evaluateShape(file, experience, spec, o, protocol);
         m.shapes.push_back(scoresOf(r.shape, e));
         std::vector<std::vector<engine::WorldPoint<2>>> paths = e.train.reproductions;
         paths.insert(paths.end(), e.test.reproductions.begin(), e.test.reproductions.end());
-        fmlFigure(e.model, &e.trainDemos, paths).save(outputs.stage(args.out + "/" + m.name + "/" + r.shape + ".png"));
+        m.figure = fmlFigure(e.model, &e.trainDemos, paths);
       }
+      if (m.fml) m.figure->save(outputs.stage(args.out + "/" + m.name + "/" + r.shape + ".png"));
       if (args.json) continue;
       const ShapeScores& s = m.shapes.back();
       std::printf("%-18s %-10s %9.2f %9.2f %8.4f %8.4f %9.0f %9.0f %3zu/%-3zu\n", r.shape.c_str(), m.name.c_str(),
@@ -237,7 +270,7 @@ int runLasaDsOpt(const LasaArgs& args) {
   }
   std::ostringstream csv;
   csv << "method,shape,rmse_train,rmse_test,edot_train,edot_test,dtwd_train,dtwd_test,reached,reproductions,"
-         "learn_seconds\n";
+         "truncated,learn_seconds\n";
   nlohmann::json report{{"protocol", "ds-opt"}, {"grid", args.grid}, {"reference", referencePath},
                         {"methods", nlohmann::json::array()}};
   bool allReached = true;
@@ -253,6 +286,8 @@ int runLasaDsOpt(const LasaArgs& args) {
     if (m.fml) {
       j["aoi"] = m.options.aoi;
       j["sat"] = m.options.sat;
+      j["metric"] = std::string(fml::toString(m.options.metric));
+      if (m.options.metric == fml::MetricKind::Anisotropic) j["anisotropy"] = m.options.anisotropy;
       allReached = allReached && a.reached == a.reproductions;
     }
     report["methods"].push_back(j);

@@ -10,6 +10,7 @@
 #include "eikon/engine/memory.hpp"
 #include "eikon/engine/ranges.hpp"
 #include "eikon/engine/with_dims.hpp"
+#include "eikon/engine/metric_fields.hpp"
 #include "eikon/error.hpp"
 #include "eikon/fml/workspace.hpp"
 #include "eikon/fml_io/demonstrations_io.hpp"
@@ -66,6 +67,8 @@ int learnImpl(const LearnArgs& args, const fml_io::DemoSet& set) {
   o.sat = args.sat;
   o.firstWave = fml::parseFirstWave(args.firstWave, "--first-wave");
   o.variant = fml::parseVariant(args.variant, "--variant");
+  o.metric = fml::parseMetricKind(args.metric, "--metric");
+  o.anisotropy = engine::checkAnisotropyRatio(args.anisotropy, "--anisotropy");
   o.solver = args.solver;
   o.solverParams = parseParams(args.params);
   o.solveOptions.threads = solvers::checkThreads(args.threads, "--threads");

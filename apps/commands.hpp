@@ -60,6 +60,8 @@ struct LearnArgs {
   double sat = 0.1;
   std::string firstWave = "solver";
   std::string variant = "paper";
+  std::string metric = "isotropic";  // or "anisotropic": direction-aware FML
+  double anisotropy = 10.0;          // R of an anisotropic metric
   ObstacleOptions obstacles;
   std::string solver = "fmm";
   std::vector<std::string> params;
@@ -103,6 +105,8 @@ struct LasaArgs {
   std::string solver = "fmm";
   std::string shapes;  // comma-separated subset; empty: every .mat file
   int reps = 1;        // learn/reproduce repetitions for the timings (median)
+  std::string metric = "isotropic";  // or "anisotropic": direction-aware FML
+  double anisotropy = 10.0;          // R of an anisotropic metric
   std::string protocol = "fml";  // "fml": every demonstration and a lattice; "ds-opt": vs stored SEDS results
   std::string reference;         // ds-opt: the SEDS table; empty: DATA/reference/seds_ds-opt_stats.csv
   std::string out;

@@ -113,6 +113,12 @@ int main(int argc, char** argv) {
                        "One turn of the periodic axes, LO,HI in world units (default -pi,pi); write --period=LO,HI");
   learnCmd->add_option("--aoi", learn.aoi, "Area of influence: dilation radius in cells")->capture_default_str();
   learnCmd->add_option("--sat", learn.sat, "Velocity away from the demonstrations, in (0, 1)")->capture_default_str();
+  learnCmd->add_option("--metric", learn.metric,
+                       "'isotropic' (the paper) or 'anisotropic': the second wave travels along the demonstrated "
+                       "direction at F and across it at F / --anisotropy (needs a riemannian solver)")
+      ->capture_default_str();
+  learnCmd->add_option("--anisotropy", learn.anisotropy, "With --metric anisotropic: R, in [1, 1e4]")
+      ->capture_default_str();
   learnCmd->add_option("--first-wave", learn.firstWave, "F_p by 'solver' (the paper's FMM) or 'exact' distance transform")
       ->capture_default_str();
   learnCmd->add_option("--variant", learn.variant, "Obstacles merged as in the 'paper' (min) or the 'authors' "
@@ -170,6 +176,12 @@ int main(int argc, char** argv) {
   lasaCmd->add_option("--sat", lasa.sat, "Velocity away from the demonstrations")->capture_default_str();
   lasaCmd->add_option("--first-wave", lasa.firstWave, "'solver' or 'exact'")->capture_default_str();
   lasaCmd->add_option("--solver", lasa.solver, "Solver for both waves")->capture_default_str();
+  lasaCmd->add_option("--metric", lasa.metric,
+                      "'isotropic' (the paper) or 'anisotropic': the second wave travels along the demonstrated "
+                      "direction at F and across it at F / --anisotropy")
+      ->capture_default_str();
+  lasaCmd->add_option("--anisotropy", lasa.anisotropy, "With --metric anisotropic: R, in [1, 1e4]")
+      ->capture_default_str();
   lasaCmd->add_option("--shapes", lasa.shapes, "Only these shapes, comma-separated (file names without .mat)");
   lasaCmd->add_option("--reps", lasa.reps, "Repetitions for the timings (medians)")->capture_default_str();
   lasaCmd->add_option("--protocol", lasa.protocol,

@@ -39,8 +39,11 @@ def load(path):
     for n, row in enumerate(rows, 2):
         try:
             methods.setdefault(row["method"], {})[row["shape"]] = {f: float(row[f]) for f, _ in FIGURES}
-        except ValueError as e:
+        except (TypeError, ValueError) as e:
             sys.exit(f"lasa_ds_opt.py: {path}:{n}: {e}")
+    shapes = [set(rows) for rows in methods.values()]
+    if any(s != shapes[0] for s in shapes):
+        sys.exit(f"lasa_ds_opt.py: {path}: the methods do not cover the same shapes")
     return methods
 
 
@@ -60,8 +63,16 @@ def figure(methods, out):
     axes[-1].set_xticklabels(shapes, rotation=60, ha="right", fontsize=8)
     axes[0].set_title("LASA, ds-opt protocol: demonstrations 1-4 learn, 5-7 held out")
     fig.tight_layout()
-    fig.savefig(os.path.join(out, "ds-opt.png"), dpi=110)
-    plt.close(fig)
+    # Written beside the target and renamed: a failed run leaves no half-written figure.
+    target = os.path.join(out, "ds-opt.png")
+    staged = os.path.join(out, ".ds-opt.png.partial")
+    try:
+        fig.savefig(staged, dpi=110, format="png")
+        os.replace(staged, target)
+    finally:
+        plt.close(fig)
+        if os.path.exists(staged):
+            os.remove(staged)
 
 
 def main():

@@ -30,6 +30,7 @@ add_executable(eikon_tests
   fml/test_fm2_speed.cpp
   fml/test_lasa.cpp
   fml/test_ds_opt.cpp
+  fml/test_fml_anisotropic.cpp
   fml_io/test_demonstrations_io.cpp
   fml_io/test_npy_io.cpp
   fml_io/test_model_io.cpp
@@ -427,6 +428,16 @@ foreach(_set lasa seds kuka)
       set_tests_properties("${_name}" PROPERTIES SKIP_REGULAR_EXPRESSION "real data not found" LABELS data TIMEOUT 900)
     endforeach()
   endforeach()
+endforeach()
+# Direction-aware models: the metric is written and read back (LASA dense and tiled; KUKA 3-D
+# takes 14 s a file on its 96³ grid, so 3-D is left to the synthetic unit tests).
+foreach(_case "lasa;dense" "lasa;tiled")
+  list(GET _case 0 _set)
+  list(GET _case 1 _storage)
+  set(_name "round trip: ${_set} ${_storage} anisotropic: learn, write, read back, every demonstration start reaches the goal")
+  add_test(NAME "${_name}" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/round_trip.sh $<TARGET_FILE:eikon>
+    ${_cli_out} ${EIKON_DATA_DIR} ${_set} ${_storage} paper anisotropic)
+  set_tests_properties("${_name}" PROPERTIES SKIP_REGULAR_EXPRESSION "real data not found" LABELS data TIMEOUT 900)
 endforeach()
 
 # --- The Python package (pytest, one ctest per test file) ------------------

@@ -67,13 +67,12 @@ void scoreReproductions(const FmlModel<2>& model, const SpeedProfile<2>& speed, 
   double sum = 0;
   for (const Demonstration<2>& d : set.demonstrations()) {
     const Reproduction<2> r = model.reproduce(d.points[static_cast<std::size_t>(protocol.startSample)]);
-    out.reached += r.reached() ? 1 : 0;
     Path<2> timed;
-    for (const auto& [t, x] : speed.timeParametrise(r.path, protocol.dt)) timed.push_back(x);
-    if (timed.size() > static_cast<std::size_t>(protocol.maxSamples)) {
-      timed.resize(static_cast<std::size_t>(protocol.maxSamples));
-      out.truncated += 1;
-    }
+    for (const auto& [t, x] : speed.timeParametrise(r.path, protocol.dt, protocol.maxSamples)) timed.push_back(x);
+    // Cut at maxSamples before its end: the simulation's step bound ran out first.
+    const bool cut = !(timed.back() == r.path.back());
+    out.truncated += cut ? 1 : 0;
+    out.reached += r.reached() && !cut ? 1 : 0;
     out.dtwd.push_back(dtwDistance<2>(d.points, timed).sum);
     sum += out.dtwd.back();
     out.reproductions.push_back(std::move(timed));
@@ -89,7 +88,7 @@ void checkDsOptProtocol(const DsOptProtocol& p) {
   engine::requireInRange(p.testDemos, 0, 1000, "ds-opt test demonstrations");
   engine::requireInRange(p.startSample, 0, 1000000, "ds-opt start sample");
   engine::requireInRange(p.dt, 1e-6, 1.0, "ds-opt time step");
-  engine::requireInRange(p.maxSamples, 2, 1000000, "ds-opt samples per reproduction");
+  engine::requireInRange(p.maxSamples, std::int64_t{2}, SpeedProfile<2>::maxSamples, "ds-opt samples per reproduction");
   checkRepetitions(p.reps, "ds-opt repetitions");
 }
 
@@ -117,8 +116,10 @@ DsOptEvaluation evaluateDsOpt(const Experience<2>& experience, const WorkspaceSp
   const engine::GridGeometry<2> grid = makeWorkspace<2>(bounds, spec);
   std::vector<double> learnTimes;
   std::optional<FmlModel<2>> model;
+  LearnOptions full = options;
+  full.fullArrival = true;  // f(x) takes a descent step at every sample: on T, not a wave each
   for (int r = 0; r < protocol.reps; ++r) {
-    model.emplace(FmlModel<2>::learn(train, grid, options));
+    model.emplace(FmlModel<2>::learn(train, grid, full));
     learnTimes.push_back(model->report().seconds);
   }
   DsOptEvaluation e(std::move(*model), std::move(train), std::move(test));

@@ -1,6 +1,7 @@
 #include "eikon/fml/fml_model.hpp"
 
 #include "eikon/engine/memory.hpp"
+#include "eikon/engine/metric_fields.hpp"
 #include "eikon/engine/stopwatch.hpp"
 #include "eikon/error.hpp"
 #include "eikon/fml/fm2.hpp"
@@ -86,17 +87,41 @@ FmlModel<N, GridT>::FmlModel(Grid demoVelocity, const engine::WorldPoint<N>& goa
 
 template <int N, class GridT>
 FmlModel<N, GridT>::FmlModel(Grid demoVelocity, const engine::WorldPoint<N>& goal, const LearnOptions& options,
-                      std::optional<Mask> obstacles)
+                      std::optional<Mask> obstacles, std::optional<MetricGrid> metric)
     : FmlModel(std::move(demoVelocity), goal, options, LearnReport{}) {
   checkSaturation(options_.sat);
   requireFieldInRange(demoVelocity_, options_.sat, 1.0, "the demonstration velocity F_demo");
   report_.cells = demoVelocity_.geometry().cellCount();
+  metric_ = std::move(metric);
+  requireMetricMatchesOptions();
   setObstacles(std::move(obstacles));
 }
 
 template <int N, class GridT>
+void FmlModel<N, GridT>::requireMetricMatchesOptions() const {
+  if (options_.metric == MetricKind::Anisotropic) engine::checkAnisotropyRatio(options_.anisotropy, "anisotropy");
+  if (options_.metric == MetricKind::Anisotropic && !metric_) {
+    throw InvalidArgument("an anisotropic model needs its metric (learn it from the demonstrations)");
+  }
+  if (options_.metric == MetricKind::Isotropic && metric_) throw InvalidArgument("an isotropic model has no metric");
+  if (metric_ && !(metric_->geometry() == demoVelocity_.geometry())) {
+    throw InvalidArgument("the metric's grid differs from the model's");
+  }
+}
+
+template <int N, class GridT>
+DescentOptions FmlModel<N, GridT>::descentOptions(const DescentOptions& given) const {
+  DescentOptions o = given;
+  if (!(o.maxSpeed > 0)) o.maxSpeed = 1.0;  // FML velocities never exceed 1
+  // alongDirection(u, R) has eigenvalues 1 and R²; cells off the tube are M = I.
+  if (metric_ && !(o.metricCondition > 0)) o.metricCondition = options_.anisotropy * options_.anisotropy;
+  return o;
+}
+
+template <int N, class GridT>
 FmlModel<N, GridT> FmlModel<N, GridT>::fromFields(Grid demoVelocity, Grid velocity, Grid arrival, const engine::WorldPoint<N>& goal,
-                                    const LearnOptions& options, std::optional<Mask> obstacles) {
+                                    const LearnOptions& options, std::optional<Mask> obstacles,
+                                    std::optional<MetricGrid> metric) {
   checkSaturation(options.sat);
   const auto& g = demoVelocity.geometry();
   if (!(velocity.geometry() == g) || !(arrival.geometry() == g) || (obstacles && !(obstacles->geometry() == g))) {
@@ -115,6 +140,8 @@ FmlModel<N, GridT> FmlModel<N, GridT>::fromFields(Grid demoVelocity, Grid veloci
   model.velocity_ = std::move(velocity);
   model.arrival_ = std::move(arrival);
   model.obstacles_ = std::move(obstacles);
+  model.metric_ = std::move(metric);
+  model.requireMetricMatchesOptions();
   return model;
 }
 
@@ -129,6 +156,11 @@ double FmlModel<N, GridT>::estimateLearnBytes(const engine::GridGeometry<N>& geo
     // Masks (2 bytes), F_demo, F, T (24), and a wave: its speed, arrival, scratch.
     double bytes = 26.0 * cells + solvers::estimateSolveBytes(info, geometry);
     if (withObstacles) bytes += 9.0 * cells;  // the mask and the FM² map
+    if (options.metric == MetricKind::Anisotropic) {
+      // The metric, and while it is built the tangent sums, their count, the wave's speed and the means.
+      bytes += cells * (8.0 * engine::SymMatrix<N>::entries + 8.0 * (2 * N + 2)) +
+               static_cast<double>(solvers::extensionScratchBytesPerCell) * cells;
+    }
     return bytes;
   }
 }
@@ -168,6 +200,17 @@ FmlModel<N, GridT> FmlModel<N, GridT>::learn(const Experience<N>& experience, co
   report.firstWave = vr.firstWave;
 
   FmlModel model(std::move(demoVelocity), experience.goal(geometry), options, report);
+  if (options.metric == MetricKind::Anisotropic) {
+    const engine::Stopwatch directions;
+    DirectionOptions d;
+    d.anisotropy = options.anisotropy;
+    d.solver = options.solver;
+    d.solverParams = options.solverParams;
+    d.solveOptions = options.solveOptions;
+    model.metric_ = demonstrationMetric<GridT>(experience, model.demoVelocity_, options.sat, d);
+    model.report_.directionSeconds = directions.seconds();
+  }
+  model.requireMetricMatchesOptions();
   if (obstacles) model.obstacles_ = *obstacles;
   model.update();
   model.report_.seconds = watch.seconds();
@@ -241,6 +284,7 @@ void FmlModel<N, GridT>::update() {
   }
   solvers::Problem<Grid> problem(velocity_);
   problem.addSource(goalCell, 0.0);
+  if (metric_) problem.setMetric(*metric_);
   auto solution = solvers::solve(problem, options_.solver, options_.solverParams, options_.solveOptions);
   arrival_ = std::move(solution.arrival);
   report_.secondWave = solution.report;
@@ -250,9 +294,7 @@ void FmlModel<N, GridT>::update() {
 template <int N, class GridT>
 Reproduction<N> FmlModel<N, GridT>::reproduce(const engine::WorldPoint<N>& start, const DescentOptions& options) const {
   if (!options_.fullArrival) return query(start, options);
-  DescentOptions o = options;
-  if (!(o.maxSpeed > 0)) o.maxSpeed = 1.0;  // FML velocities never exceed 1
-  return descend(arrival_, velocity_, goal_, start, o);
+  return descend(arrival_, velocity_, goal_, start, descentOptions(options), metric_ ? &*metric_ : nullptr);
 }
 
 template <int N, class GridT>
@@ -269,13 +311,13 @@ engine::WorldPoint<N> FmlModel<N, GridT>::descentDirection(const engine::WorldPo
 template <int N, class GridT>
 Reproduction<N> FmlModel<N, GridT>::query(const engine::WorldPoint<N>& start, const DescentOptions& options,
                                           QueryReport* report) const {
-  DescentOptions o = options;
-  if (!(o.maxSpeed > 0)) o.maxSpeed = 1.0;
+  const DescentOptions o = descentOptions(options);
   const auto& g = geometry();
   if (!start.allFinite()) throw InvalidArgument("start has a non-finite coordinate");
   const engine::Coord<N> startCell = g.nearestCellOf(start);
   solvers::Problem<Grid> problem(velocity_);
   problem.addSource(goalCell(), 0.0);
+  if (metric_) problem.setMetric(*metric_);
   const bool usable = g.contains(startCell) && velocity_.get(velocity_.layout().indexOf(startCell)) > 0;
   if (usable) {
     // The descent from the start moves to lower T only, so it needs the cells
@@ -302,7 +344,7 @@ Reproduction<N> FmlModel<N, GridT>::query(const engine::WorldPoint<N>& start, co
           static_cast<double>(solution.arrival.allocatedTiles()) / static_cast<double>(solution.arrival.tileCount());
     }
   }
-  return descend(solution.arrival, velocity_, goal_, start, o);
+  return descend(solution.arrival, velocity_, goal_, start, o, metric_ ? &*metric_ : nullptr);
 }
 
 template class FmlModel<2>;

@@ -73,9 +73,10 @@ double SpeedProfile<N>::speedAt(const engine::WorldPoint<N>& p) const {
 
 template <int N>
 std::vector<std::pair<double, engine::WorldPoint<N>>> SpeedProfile<N>::timeParametrise(
-    const std::vector<engine::WorldPoint<N>>& path, double dt) const {
+    const std::vector<engine::WorldPoint<N>>& path, double dt, std::int64_t firstSamples) const {
   if (!(std::isfinite(dt) && dt > 0)) throw InvalidArgument("dt must be finite and positive, got " + engine::exactString(dt));
   if (path.empty()) throw InvalidArgument("cannot time-parametrise an empty path");
+  engine::requireInRange(firstSamples, 0, maxSamples, "samples to keep of a time-parametrised path");
   // Arrival time at each path point: trapezoidal ∫ ds / v.
   std::vector<double> t(path.size(), 0.0);
   double vPrev = speedAt(path[0]);
@@ -87,22 +88,25 @@ std::vector<std::pair<double, engine::WorldPoint<N>>> SpeedProfile<N>::timeParam
   // Counted before anything is allocated; time = i dt, so that a dt below
   // the duration's rounding step cannot stall the loop.
   const double samples = std::ceil(t.back() / dt);
-  if (!(samples <= static_cast<double>(maxSamples))) {
+  // With firstSamples only a prefix: t = i dt for i < firstSamples, the path's end if it comes first.
+  const bool prefix = firstSamples > 0;
+  if (!prefix && !(samples <= static_cast<double>(maxSamples))) {
     throw InvalidArgument("dt " + engine::exactString(dt) + " gives " + engine::exactString(samples) +
                           " samples along a path of duration " + engine::exactString(t.back()) + "; at most " +
                           std::to_string(maxSamples) + ": use a larger dt");
   }
+  const std::int64_t limit = prefix ? firstSamples : maxSamples + 1;
   std::vector<std::pair<double, engine::WorldPoint<N>>> out;
-  out.reserve(static_cast<std::size_t>(samples) + 1);
+  out.reserve(static_cast<std::size_t>(prefix ? static_cast<double>(firstSamples) : samples + 1));
   std::size_t k = 0;
-  for (std::int64_t i = 0; static_cast<double>(i) * dt < t.back(); ++i) {
+  for (std::int64_t i = 0; i < limit && static_cast<double>(i) * dt < t.back(); ++i) {
     const double time = static_cast<double>(i) * dt;
     while (k + 1 < path.size() && t[k + 1] < time) ++k;
     const double span = t[k + 1] - t[k];
     const double w = span > 0 ? (time - t[k]) / span : 0.0;
     out.emplace_back(time, path[k] + w * (path[k + 1] - path[k]));
   }
-  out.emplace_back(t.back(), path.back());
+  if (static_cast<std::int64_t>(out.size()) < limit) out.emplace_back(t.back(), path.back());
   return out;
 }
 

@@ -50,8 +50,9 @@ void forEachCsvRow(std::istream& in, std::size_t& lineNo, const std::string& pat
   std::string line;
   while (std::getline(in, line)) {
     ++lineNo;
+    // A line of nothing but spaces and a CR (a blank line of a CRLF file) is no row.
+    if (line.find_first_not_of(" \r") == std::string::npos) continue;
     const std::vector<std::string> fields = splitCsv(line);
-    if (fields.empty()) continue;
     const std::string where = path + ":" + std::to_string(lineNo);
     if (fields.size() != columns) {
       throw InvalidArgument(where + ": " + std::to_string(fields.size()) + " fields, the header has " +

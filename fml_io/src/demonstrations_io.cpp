@@ -172,8 +172,11 @@ DemoSet readDemonstrationsMat(const std::string& path) {
       if (vel->class_type != MAT_C_DOUBLE || vel->rank != 2 || vel->isComplex || vel->dims[0] != dims ||
           vel->dims[1] != samples || vel->data == nullptr ||
           vel->nbytes < dims * samples * sizeof(double)) {
+        std::string got = vel->class_type == MAT_C_DOUBLE && !vel->isComplex ? "a real double" : "another kind of";
+        got += " array of rank " + std::to_string(vel->rank);
+        if (vel->rank == 2) got += ", " + std::to_string(vel->dims[0]) + " x " + std::to_string(vel->dims[1]);
         throw InvalidArgument(which + ".vel must be a real double " + std::to_string(dims) + " x " +
-                              std::to_string(samples) + " matrix, like .pos");
+                              std::to_string(samples) + " matrix, like .pos; it is " + got);
       }
       d.velocities = columns(static_cast<const double*>(vel->data), dims, 0, dims, samples);
     }

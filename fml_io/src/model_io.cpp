@@ -6,6 +6,8 @@
 #include "eikon/error.hpp"
 #include "eikon/fml_io/checked_files.hpp"
 #include "eikon/fml_io/npy_io.hpp"
+#include "eikon/engine/metric_fields.hpp"
+#include "eikon/solvers/metric_stencil.hpp"
 #include "eikon/solvers/registry.hpp"
 
 #include <nlohmann/json.hpp>
@@ -120,6 +122,29 @@ GridT readField(const std::string& dir, const std::string& name, const engine::G
   }
 }
 
+// The metric's entries as fields: metric_IJ for i <= j, in SymMatrix's order (m00, m01, ...).
+template <int N>
+std::vector<std::string> metricFieldNames() {
+  std::vector<std::string> names;
+  for (int i = 0; i < N; ++i) {
+    for (int j = i; j < N; ++j) names.push_back("metric_" + std::to_string(i) + std::to_string(j));
+  }
+  return names;
+}
+
+template <class GridT, class MetricT>
+void writeMetric(const OutputPathFn& path, const std::string& dir, const MetricT& metric, nlohmann::json& uniforms) {
+  constexpr int N = GridT::dims;
+  const auto names = metricFieldNames<N>();
+  const engine::SymMatrix<N> identity = engine::SymMatrix<N>::scaledIdentity(1.0);
+  for (int k = 0; k < engine::SymMatrix<N>::entries; ++k) {
+    // Off the tube the metric is I: its entry is the component's uniform value (a tiled grid stores no tile there).
+    GridT entry(metric.layout(), identity.v[static_cast<std::size_t>(k)]);
+    metric.layout().forEachIndex([&](engine::Index i) { entry.set(i, metric.get(i).v[static_cast<std::size_t>(k)]); });
+    writeField(path, dir, names[static_cast<std::size_t>(k)], entry, uniforms);
+  }
+}
+
 nlohmann::json readJson(const std::string& file) {
   requireInputFile(file, maxJsonInputBytes, "model");
   std::ifstream in(file);
@@ -168,6 +193,8 @@ nlohmann::json describeModel(const fml::FmlModel<N, GridT>& model, const std::ve
   j["first_wave"] = o.firstWave == fml::FirstWave::Exact ? "exact" : "solver";
   j["obstacle_distance"] = model.obstacleDistance();
   j["variant"] = o.variant == fml::Variant::Authors ? "authors" : "paper";
+  j["metric"] = std::string(fml::toString(o.metric));
+  if (o.metric == fml::MetricKind::Anisotropic) j["anisotropy"] = o.anisotropy;
   j["learn_seconds"] = model.report().seconds;
   j["speed"] = speed;
   j["obstacles"] = model.obstacles().has_value();
@@ -206,6 +233,7 @@ void saveModel(const fml::FmlModel<N, GridT>& model, const std::string& dir, con
     });
     writeField(path, dir, "obstacles", occ, uniforms);
   }
+  if (model.metric()) writeMetric<GridT>(path, dir, *model.metric(), uniforms);
   writeFileChecked(path(dir + "/model.json"), describeModel(model, names, speed != nullptr, uniforms).dump(2) + "\n");
 }
 
@@ -234,9 +262,11 @@ bool modelTiled(const std::string& dir) {
 
 bool isModelEntry(const std::string& name) {
   if (name == "model.json" || name == "figure.png") return true;
-  for (const char* field : {"F", "F_demo", "T", "obstacles", "speed"}) {
+  std::vector<std::string> fields = {"F", "F_demo", "T", "obstacles", "speed"};
+  for (const std::string& m : metricFieldNames<4>()) fields.push_back(m);  // every N's names are among 4-D's
+  for (const std::string& field : fields) {
     for (const char* suffix : {".npy", ".tiles.npy", ".tile_index.npy"}) {
-      if (name == std::string(field) + suffix) return true;
+      if (name == field + suffix) return true;
     }
   }
   return false;
@@ -301,6 +331,10 @@ fml::LearnOptions readOptions(const ModelJson& j) {
   o.obstacleDistance = j.has("obstacle_distance") ? j.number("obstacle_distance") : 0.0;
   if (o.obstacleDistance != 0.0) fml::checkObstacleDistance(o.obstacleDistance, j.field("obstacle_distance"));
   o.variant = j.choice("variant", "paper", {"paper", "authors"}) == "authors" ? fml::Variant::Authors : fml::Variant::Paper;
+  o.metric = fml::parseMetricKind(j.choice("metric", "isotropic", {"isotropic", "anisotropic"}));
+  if (o.metric == fml::MetricKind::Anisotropic) {
+    o.anisotropy = engine::checkAnisotropyRatio(j.number("anisotropy"), j.field("anisotropy"));
+  }
   return o;
 }
 
@@ -319,6 +353,29 @@ std::vector<std::string> readNames(const ModelJson& j, int n) {
     names.push_back(name.get<std::string>());
   }
   return names;
+}
+
+// The metric's entry fields, each a matrix the solvers accept (metricDefect), else an error naming file and cell.
+template <class GridT>
+typename GridT::template Rebind<engine::SymMatrix<GridT::dims>> readMetric(const std::string& dir,
+                                                                          const engine::GridGeometry<GridT::dims>& g,
+                                                                          const nlohmann::json& uniforms) {
+  constexpr int N = GridT::dims;
+  const auto names = metricFieldNames<N>();
+  std::vector<GridT> entries;
+  for (const std::string& name : names) entries.push_back(readField<GridT>(dir, name, g, uniforms));
+  typename GridT::template Rebind<engine::SymMatrix<N>> metric(entries.front().layout(),
+                                                               engine::SymMatrix<N>::scaledIdentity(1.0));
+  metric.layout().forEachIndex([&](engine::Index i) {
+    engine::SymMatrix<N> m;
+    for (std::size_t k = 0; k < entries.size(); ++k) m.v[k] = entries[k].get(i);
+    if (const std::string defect = solvers::metricDefect<N>(m); !defect.empty()) {
+      throw IoError(dir + ": the metric (fields metric_IJ) at cell " + engine::toString<N>(metric.layout().cellOf(i)) +
+                    ": " + defect);
+    }
+    metric.set(i, m);
+  });
+  return metric;
 }
 
 }  // namespace
@@ -362,9 +419,12 @@ StoredModel<GridT> loadModel(const std::string& dir) {
   GridT demo = field("F_demo", o.sat, 1.0);
   GridT velocity = field("F", 0.0, 1.0);
   GridT arrival = field("T", 0.0, std::numeric_limits<double>::infinity());
+  std::optional<typename Model::MetricGrid> metric;
+  if (o.metric == fml::MetricKind::Anisotropic) metric = readMetric<GridT>(dir, g, uniforms);
   auto model = [&] {
     try {
-      return Model::fromFields(std::move(demo), std::move(velocity), std::move(arrival), goal, o, std::move(obstacles));
+      return Model::fromFields(std::move(demo), std::move(velocity), std::move(arrival), goal, o, std::move(obstacles),
+                               std::move(metric));
     } catch (const InvalidArgument& e) {
       throw IoError(dir + ": " + e.what());
     }

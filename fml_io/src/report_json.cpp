@@ -21,6 +21,8 @@ std::string learnReportJson(const fml::FmlModel<N, GridT>& model) {
                       {"rasterise_seconds", r.rasteriseSeconds},
                       {"dilate_seconds", r.dilateSeconds},
                       {"first_wave_seconds", r.firstWaveSeconds},
+                      {"direction_seconds", r.directionSeconds},
+                      {"metric", std::string(fml::toString(model.options().metric))},
                       {"second_wave_seconds", r.secondWaveSeconds},
                       {"goal", std::vector<double>(model.goal().data(), model.goal().data() + N)},
                       {"solver", model.options().solver},
@@ -64,7 +66,7 @@ std::string evaluationSummaryJson(const fml::EvaluationSummary& all, const fml::
                                   const fml::LearnOptions& o, const fml::ShapeEvaluationOptions& protocol) {
   const nlohmann::json grid = spec.cells ? nlohmann::json(std::vector<std::int64_t>(spec.cells->begin(), spec.cells->end()))
                                          : nlohmann::json();
-  const nlohmann::json j = {{"shapes", all.shapes},
+  nlohmann::json j = {{"shapes", all.shapes},
                             {"demos", all.demos},
                             {"reached", all.reached},
                             {"lattice", all.latticeStarts},
@@ -82,7 +84,9 @@ std::string evaluationSummaryJson(const fml::EvaluationSummary& all, const fml::
                             {"sat", o.sat},
                             {"solver", o.solver},
                             {"first_wave", std::string(fml::toString(o.firstWave))},
+                            {"metric", std::string(fml::toString(o.metric))},
                             {"resampled_points", protocol.resampled}};
+  if (o.metric == fml::MetricKind::Anisotropic) j["anisotropy"] = o.anisotropy;
   return j.dump();
 }
 

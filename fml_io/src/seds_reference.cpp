@@ -3,6 +3,7 @@
 
 #include "csv_rows.hpp"
 
+#include <algorithm>
 #include <array>
 #include <set>
 
@@ -53,6 +54,14 @@ std::vector<SedsShapeStats> readSedsReference(const std::string& path) {
     SedsShapeStats s;
     s.shape = f[at[0]];
     if (s.shape.empty()) throw InvalidArgument(where + ": empty shape name");
+    // A shape names the file SHAPE.mat beside the table and the figure SHAPE.png: a plain file name.
+    const bool plain = s.shape.front() != '.' && std::none_of(s.shape.begin(), s.shape.end(), [](char c) {
+      return c == '/' || c == '\\' || static_cast<unsigned char>(c) < 0x20 || c == 0x7f;
+    });
+    if (!plain) {
+      throw InvalidArgument(where + ": shape '" + s.shape +
+                            "' is not a plain file name (no '/', '\\', control characters or leading '.')");
+    }
     if (!seen.insert(s.shape).second) throw InvalidArgument(where + ": shape '" + s.shape + "' appears twice");
     double* values[] = {&s.rmseTrain, &s.rmseTest, &s.edotTrain, &s.edotTest, &s.dtwdTrain, &s.dtwdTest};
     for (std::size_t c = 1; c < columnNames.size(); ++c) {

@@ -6,6 +6,7 @@
 
 #include "eikon/error.hpp"
 #include "eikon/fml/ds_opt_protocol.hpp"
+#include "eikon/fml/speed_profile.hpp"
 #include "eikon/fml_io/demonstrations_io.hpp"
 #include "eikon/fml_io/seds_reference.hpp"
 
@@ -91,6 +92,9 @@ TEST_CASE("ds-opt: a malformed SEDS table names the file, line and field", "[fml
   fails("short.csv", header + "A,5,1,2\n", ":2: 4 fields, the header has 8");
   fails("no_name.csv", header + ",5,1,2,3,4,5,6\n", ":2: empty shape name");
   fails("repeated.csv", header + "A,5,1,2,3,4,5,6\nA,5,1,2,3,4,5,6\n", ":3: shape 'A' appears twice");
+  fails("path.csv", header + "../A,5,1,2,3,4,5,6\n", ":2: shape '../A' is not a plain file name");
+  fails("dir.csv", header + "d/A,5,1,2,3,4,5,6\n", ":2: shape 'd/A' is not a plain file name");
+  fails("hidden.csv", header + ".A,5,1,2,3,4,5,6\n", ":2: shape '.A' is not a plain file name");
   CHECK_THROWS_AS(fml_io::readSedsReference("/nonexistent/ref.csv"), IoError);
 }
 
@@ -143,6 +147,35 @@ TEST_CASE("ds-opt: the protocol on straight motions: velocities, reproductions, 
     CHECK(r.train.dtwd[d] == fml::dtwDistance<2>(demo.points, p).sum);
   }
   CHECK(r.train.dtwdMean > 0);
+}
+
+TEST_CASE("ds-opt: a reproduction longer than maxSamples is cut there and does not count as reached",
+          "[fml][ds-opt]") {
+  fml::LearnOptions o;
+  o.aoi = 5;
+  o.sat = 0.05;
+  fml::DsOptProtocol p;
+  p.maxSamples = 10;  // 0.1 s of the 8 s the motions take
+  const fml::DsOptEvaluation r = fml::evaluateDsOpt(straightMotions(), cells(120, 40), o, p);
+  CHECK(r.train.truncated == 4);
+  CHECK(r.test.truncated == 3);
+  CHECK(r.train.reached + r.test.reached == 0);
+  for (const auto& path : r.train.reproductions) CHECK(path.size() == 10);
+}
+
+TEST_CASE("ds-opt: a time-parametrised prefix is the start of the whole", "[fml][ds-opt]") {
+  const fml::Experience<2> e = straightMotions();
+  const auto g = fml::makeWorkspace<2>(e.bounds(), cells(120, 40));
+  const auto speed = fml::SpeedProfile<2>::fromExperience(e, g);
+  const std::vector<P2> path{P2(10, 0), P2(4, 0), P2(0, 0)};
+  const auto whole = speed.timeParametrise(path, 0.01);
+  for (std::int64_t n : {1, 5, 700}) {
+    const auto prefix = speed.timeParametrise(path, 0.01, n);
+    REQUIRE(prefix.size() == static_cast<std::size_t>(n));
+    for (std::size_t k = 0; k < prefix.size(); ++k) CHECK(prefix[k] == whole[k]);
+  }
+  CHECK(speed.timeParametrise(path, 0.01, 100000) == whole);  // longer than the path: all of it
+  CHECK_THROWS_WITH(speed.timeParametrise(path, 0.01, -1), Contains("samples to keep of a time-parametrised path is -1"));
 }
 
 TEST_CASE("ds-opt: the protocol refuses what it cannot score", "[fml][ds-opt][errors]") {

@@ -4,7 +4,7 @@
 // The input is a model directory packed into one file: model.json's text,
 // then any number of fields, each introduced by a line "\n@file NAME\n" and
 // running to the next such line. Only the names a model holds are written
-// (F, F_demo, T, obstacles, speed as NAME.npy, NAME.tiles.npy or
+// (F, F_demo, T, obstacles, speed, metric_IJ as NAME.npy, NAME.tiles.npy or
 // NAME.tile_index.npy), so the input never names a path outside the scratch
 // directory. tests/fuzz/make_corpus.sh packs the models `eikon learn` writes.
 #include "fuzz_support.hpp"
@@ -16,21 +16,14 @@
 
 #include <algorithm>
 #include <fstream>
-#include <set>
 
 namespace {
 
 constexpr std::string_view marker = "\n@file ";
 
+// The fields a model holds (the loader's own list), never model.json or the figure.
 bool allowedName(const std::string& name) {
-  static const std::set<std::string> names = [] {
-    std::set<std::string> s;
-    for (const char* field : {"F", "F_demo", "T", "obstacles", "speed"}) {
-      for (const char* suffix : {".npy", ".tiles.npy", ".tile_index.npy"}) s.insert(std::string(field) + suffix);
-    }
-    return s;
-  }();
-  return names.count(name) != 0;
+  return eikon::fml_io::isModelEntry(name) && name != "model.json" && name != "figure.png";
 }
 
 void unpack(std::string_view input) {

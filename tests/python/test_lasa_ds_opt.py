@@ -119,6 +119,9 @@ def test_a_narrow_tube_follows_the_held_out_demonstrations_closer_than_the_paper
 
 @pytest.mark.parametrize("args, message", [
     (("--grids", "100x74,150x111"), "--protocol ds-opt takes one --grid, not --grids"),
+    (("--fixed-tube",), "--fixed-tube needs --grids, which --protocol ds-opt does not take"),
+    (("--metric", "round"), "--metric must be 'isotropic' or 'anisotropic', got 'round'"),
+    (("--anisotropy", 0.5), "--anisotropy is 0.5; it must lie in [1, 10000]"),
     (("--aoi", -1), "--aoi is -1"),
     (("--grid", "1x5"), "--grid '1x5' has an axis below 2 cells"),
 ])
@@ -154,6 +157,16 @@ def test_an_unknown_protocol_is_an_error(cli, tmp_path):
     assert not (tmp_path / "out").exists()
 
 
+def test_a_reference_shape_that_is_not_a_file_name_is_refused(cli, tmp_path):
+    ref = tmp_path / "ref.csv"
+    ref.write_text("shape,rmse_train_mean,rmse_test_mean,edot_train_mean,edot_test_mean,dtwd_train_mean,"
+                   "dtwd_test_mean\n../Line,1,2,0.1,0.2,100,3.5\n")
+    done = subprocess.run([cli, "lasa", "--data", str(LASA), "--protocol", "ds-opt", "--reference", str(ref),
+                           "--out", str(tmp_path / "out")], capture_output=True, text=True, timeout=60)
+    assert done.returncode == 2 and "shape '../Line' is not a plain file name" in done.stderr, done.stderr
+    assert not (tmp_path / "out").exists()
+
+
 def test_reference_is_refused_without_the_protocol(cli, tmp_path):
     done = subprocess.run([cli, "lasa", "--data", str(LASA), "--reference", str(REFERENCE), "--out",
                            str(tmp_path / "out")], capture_output=True, text=True, timeout=60)
@@ -167,6 +180,11 @@ def test_the_figure_script_plots_the_comparison(run, tmp_path):
                            "--out", str(tmp_path)], capture_output=True, text=True, timeout=120)
     assert done.returncode == 0, done.stderr
     assert (tmp_path / "ds-opt.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    uneven = tmp_path / "uneven.csv"
+    uneven.write_text("method,shape,rmse_test,edot_test,dtwd_test\nfml,Line,1,0.1,5\nseds,Sine,2,0.2,6\n")
+    done = subprocess.run([sys.executable, str(REPO / "benchmarks" / "lasa_ds_opt.py"), str(uneven), "--out",
+                           str(tmp_path / "u")], capture_output=True, text=True, timeout=120)
+    assert done.returncode != 0 and "the methods do not cover the same shapes" in done.stderr, done.stderr
     bad = tmp_path / "bad.csv"
     bad.write_text("method,shape\nfml,Line\n")
     done = subprocess.run([sys.executable, str(REPO / "benchmarks" / "lasa_ds_opt.py"), str(bad), "--out",

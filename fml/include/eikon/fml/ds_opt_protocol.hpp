@@ -25,6 +25,9 @@
 /// out ones included, so that every test start lies on it); nothing else of
 /// the held-out demonstrations reaches the learn.
 ///
+/// The model is learned with the full T (LearnOptions::fullArrival is set):
+/// f takes a descent step at every sample.
+///
 /// Cost: `reps` learns; one descent step per sample for f; per demonstration a
 /// reproduction, its time parametrisation (O(path × sampled cells)) and a DTW
 /// of O(samples × reproduction samples).
@@ -47,7 +50,7 @@ struct DsOptProtocol {
   int trainDemos = 4;              ///< the first trainDemos demonstrations learn; >= 1
   int testDemos = 3;               ///< the next testDemos are held out; >= 0
   int startSample = 19;            ///< a reproduction's start, 0-based, after subsampling (ds-opt's 20th)
-  double dt = 0.01;                ///< the reproductions' time step, s; (0, 1]
+  double dt = 0.01;                ///< the reproductions' time step, s; [1e-6, 1]
   std::int64_t maxSamples = 3000;  ///< samples of a reproduction at most (ds-opt's i_max); [2, 1e6]
   int reps = 1;                    ///< learns, for the learn time's median; [1, 1000]
 };
@@ -64,8 +67,8 @@ struct DsOptScores {
   std::vector<double> dtwd;          ///< per demonstration
   std::vector<Path<2>> reproductions;  ///< per demonstration, every dt (the samples DTW compares)
   std::size_t samples = 0;           ///< points f was evaluated at
-  std::size_t reached = 0;           ///< reproductions that reached the goal
-  std::size_t truncated = 0;         ///< reproductions cut at maxSamples before the goal
+  std::size_t reached = 0;           ///< reproductions that reached the goal within maxSamples
+  std::size_t truncated = 0;         ///< reproductions cut at maxSamples before their end
 };
 
 /// What evaluateDsOpt returns.

@@ -15,6 +15,7 @@
 
 #include "eikon/engine/dense_grid.hpp"
 #include "eikon/engine/tiled_grid.hpp"
+#include "eikon/fml/direction_field.hpp"
 #include "eikon/fml/experience.hpp"
 #include "eikon/fml/reproduce.hpp"
 #include "eikon/fml/velocity_map.hpp"
@@ -88,6 +89,11 @@ struct LearnOptions {
   /// (the FM² saturation distance); 0: aoi cells.
   double obstacleDistance = 0.0;
   Variant variant = Variant::Paper;
+  /// How the second wave measures a step (direction_field.hpp): isotropic as
+  /// the paper, or along the demonstrated direction at F and across it at
+  /// F / anisotropy. Anisotropic needs a solver whose traits say riemannian.
+  MetricKind metric = MetricKind::Isotropic;
+  double anisotropy = 10.0;  ///< R of MetricKind::Anisotropic, in [1, engine::maxAnisotropyRatio]
   /// Solve T over the whole grid at learn time (figures, many queries). If
   /// false, every reproduction runs its own second wave, stopped once the
   /// start's cell is accepted: a query touches a fraction of the grid.
@@ -105,9 +111,10 @@ struct LearnReport {
   double rasteriseSeconds = 0.0;
   double dilateSeconds = 0.0;
   double firstWaveSeconds = 0.0;
+  double directionSeconds = 0.0;  ///< the direction field and metric (MetricKind::Anisotropic)
   double obstacleSeconds = 0.0;
   double secondWaveSeconds = 0.0;
-  double seconds = 0.0;  ///< the whole learn: rasterise, dilate, both waves (and obstacles)
+  double seconds = 0.0;  ///< the whole learn: rasterise, dilate, both waves (and obstacles, directions)
   std::int64_t cells = 0;
   std::int64_t tubeCells = 0;
   solvers::SolveReport firstWave;
@@ -123,6 +130,7 @@ class FmlModel {
  public:
   using Grid = GridT;
   using Mask = typename GridT::template Rebind<std::uint8_t>;
+  using MetricGrid = typename GridT::template Rebind<engine::SymMatrix<N>>;
 
   /// @brief Learns from @p experience on @p geometry (see makeWorkspace).
   /// @throw eikon::InvalidArgument on bad options (aoi, sat, solver name or
@@ -143,16 +151,20 @@ class FmlModel {
 
   /// @brief Rebuilds a model from a stored demonstration velocity map
   /// (F before obstacles): merges @p obstacles, if any, and solves T.
-  /// @throw eikon::InvalidArgument as learn, or if a speed is outside [sat, 1].
+  /// @param metric the metric of an anisotropic model (LearnOptions::metric),
+  ///        as learned; none for an isotropic one.
+  /// @throw eikon::InvalidArgument as learn, if a speed is outside [sat, 1], or
+  ///        a metric is given to an isotropic model or missing from an anisotropic one.
   FmlModel(Grid demoVelocity, const engine::WorldPoint<N>& goal, const LearnOptions& options,
-           std::optional<Mask> obstacles = std::nullopt);
+           std::optional<Mask> obstacles = std::nullopt, std::optional<MetricGrid> metric = std::nullopt);
 
   /// @brief A model from stored fields, as written after a learn: no solve.
   /// @throw eikon::InvalidArgument if the geometries differ, F_demo is outside
   ///        [sat, 1], F outside [0, 1], T negative or NaN, or T is not 0 at the
   ///        goal's cell.
   static FmlModel fromFields(Grid demoVelocity, Grid velocity, Grid arrival, const engine::WorldPoint<N>& goal,
-                             const LearnOptions& options, std::optional<Mask> obstacles = std::nullopt);
+                             const LearnOptions& options, std::optional<Mask> obstacles = std::nullopt,
+                             std::optional<MetricGrid> metric = std::nullopt);
 
   /// @brief Replaces the obstacles (nullopt: none) and updates F and T; the
   /// demonstrations are not needed again. All or nothing: when it throws, the
@@ -190,17 +202,22 @@ class FmlModel {
   const Grid& velocity() const { return velocity_; }
   const Grid& arrival() const { return arrival_; }
   const std::optional<Mask>& obstacles() const { return obstacles_; }
+  /// The second wave's metric (MetricKind::Anisotropic), or none.
+  const std::optional<MetricGrid>& metric() const { return metric_; }
   const LearnReport& report() const { return report_; }
   double obstacleDistance() const;
 
  private:
   FmlModel(Grid demoVelocity, const engine::WorldPoint<N>& goal, const LearnOptions& options, LearnReport report);
-  void update();  // velocity_ and arrival_ from demoVelocity_ and obstacles_
+  void update();  // velocity_ and arrival_ from demoVelocity_, obstacles_ and metric_
+  void requireMetricMatchesOptions() const;
+  DescentOptions descentOptions(const DescentOptions& given) const;
 
   Grid demoVelocity_;
   Grid velocity_;
   Grid arrival_;
   std::optional<Mask> obstacles_;
+  std::optional<MetricGrid> metric_;
   engine::WorldPoint<N> goal_;
   LearnOptions options_;
   LearnReport report_;

@@ -29,6 +29,7 @@
 
 #include "eikon/engine/dense_grid.hpp"
 #include "eikon/engine/grid_concept.hpp"
+#include "eikon/engine/sym_matrix.hpp"
 
 #include <cstdint>
 #include <limits>
@@ -61,6 +62,9 @@ struct DescentOptions {
   double goalTolerance = 0.0;   ///< world distance at which the goal counts as reached; 0: one cell
   std::int64_t maxSteps = 0;    ///< 0: derived from T(start), the largest speed and the grid size
   double maxSpeed = 0.0;        ///< largest F, if known (0: found by a pass over the speeds)
+  /// With a metric: its largest condition number λmax/λmin over the cells,
+  /// if known (0: found by a pass over the metric); bounds the steps.
+  double metricCondition = 0.0;
 };
 
 /// A reproduced path in world coordinates.
@@ -76,16 +80,26 @@ struct Reproduction {
   bool reached() const { return status == ReproductionStatus::Reached; }
 };
 
+/// The metric grid of a descent on @p GridT: one SymMatrix a cell (solvers::Problem::MetricGrid).
+template <engine::FieldGrid GridT>
+using DescentMetric = typename GridT::template Rebind<engine::SymMatrix<GridT::dims>>;
+
 /// @brief Descends @p arrival from @p start to @p goal (the arrival field's source).
 /// @param arrival T from a solve whose only source is the cell nearest @p goal
 ///        (or an early-stopped part of it that contains the start's cell).
 /// @param speed the speed that solve used; cells with F = 0 are obstacles.
+/// @param metric the metric that solve used, if any: gradient steps then go
+///        along −M⁻¹∇T (M of the cell nearest the point), the geodesic
+///        direction of the Riemannian problem and a descent direction of T
+///        (M is positive definite), with Armijo's condition on T's decrease
+///        along it; the fallback is the same.
 /// @throw eikon::InvalidArgument if the grids' geometries differ, an axis has
 ///        fewer than 2 cells, @p start or @p goal is not finite, or an option
 ///        is out of range. An unusable start is a status, not an error.
 template <engine::FieldGrid GridT>
 Reproduction<GridT::dims> descend(const GridT& arrival, const GridT& speed, const engine::WorldPoint<GridT::dims>& goal,
-                                  const engine::WorldPoint<GridT::dims>& start, const DescentOptions& options = {});
+                                  const engine::WorldPoint<GridT::dims>& start, const DescentOptions& options = {},
+                                  const DescentMetric<GridT>* metric = nullptr);
 
 }  // namespace eikon::fml
 

@@ -38,10 +38,14 @@ class SpeedProfile {
   static constexpr std::int64_t maxSamples = 1000000;
 
   /// @brief (t, x) samples every @p dt along @p path, the last at the path's end.
+  /// @param firstSamples 0: every sample; n > 0: only the first n of them (a
+  ///        path cut short, as a simulation with a step bound is), however long
+  ///        the whole would be.
   /// @throw eikon::InvalidArgument unless dt is finite and > 0, the path is not
-  ///        empty and it gives at most maxSamples samples (counted before allocating).
+  ///        empty, firstSamples lies in [0, maxSamples] and, with firstSamples
+  ///        0, the path gives at most maxSamples samples (counted before allocating).
   std::vector<std::pair<double, engine::WorldPoint<N>>> timeParametrise(const std::vector<engine::WorldPoint<N>>& path,
-                                                                        double dt) const;
+                                                                        double dt, std::int64_t firstSamples = 0) const;
 
   /// Mean speed per cell, NaN where no sample passed.
   const engine::DenseGrid<double, N>& cellSpeeds() const { return cellSpeeds_; }

@@ -31,7 +31,8 @@ inline constexpr std::size_t maxReferenceShapes = 10000;
 /// and one row per shape. O(file size).
 /// @throw eikon::IoError if the file cannot be read; eikon::InvalidArgument
 ///        naming the file and line for a missing or repeated column, a row of
-///        the wrong field count, an empty or repeated shape name, a value that
+///        the wrong field count, an empty or repeated shape name, a shape name
+///        that is not a plain file name (it names SHAPE.mat), a value that
 ///        is not a finite number >= 0 (printed as given), no row, or more than
 ///        maxReferenceShapes rows.
 std::vector<SedsShapeStats> readSedsReference(const std::string& path);

@@ -4,6 +4,10 @@
 #include "eikon/error.hpp"
 #include "eikon/fml/rasterise.hpp"
 
+#include "eikon/solvers/metric_stencil.hpp"
+
+#include <Eigen/Dense>
+
 #include <algorithm>
 #include <cmath>
 #include <string>
@@ -21,8 +25,9 @@ template <class GridT>
 class Descent {
  public:
   static constexpr int N = GridT::dims;
-  Descent(const GridT& arrival, const GridT& speed)
-      : t_(arrival), f_(speed), g_(arrival.geometry()), layout_(arrival.layout()) {}
+  using MetricGrid = typename GridT::template Rebind<engine::SymMatrix<N>>;
+  Descent(const GridT& arrival, const GridT& speed, const MetricGrid* metric = nullptr)
+      : t_(arrival), f_(speed), metric_(metric), g_(arrival.geometry()), layout_(arrival.layout()) {}
 
   struct Sample {
     double value = inf;
@@ -101,11 +106,35 @@ class Descent {
 
   // The reached, free cell of c's 3^N stencil with the smallest T below
   // `below`, reachable from c in a straight line; false if there is none.
+  // With a metric the cells c ± e_k of c's own scheme stencil (Mirebeau's
+  // decomposition, metric_stencil.hpp) are candidates too: the Riemannian
+  // scheme's value at c exceeds one of theirs or a face neighbour's (it is
+  // causal), so an upwind solution has a lower cell among them.
   bool lowerNeighbour(const engine::Coord<N>& c, double below, bool withCentre, engine::Coord<N>& best) const {
     double bestValue = below;
     int count = 1;
     for (int a = 0; a < N; ++a) count *= 3;
     bool found = false;
+    auto consider = [&](engine::Coord<N> nb) {
+      if (!g_.wrap(nb)) return;
+      const double tn = t_.get(layout_.indexOf(nb));
+      if (!(tn < bestValue) || !free(nb)) return;
+      if (!clear(g_.worldOf(c), g_.worldOf(nb))) return;
+      bestValue = tn;
+      best = nb;
+      found = true;
+    };
+    if (metric_) {
+      const auto stencil = solvers::decomposeDual<N>(
+          solvers::indexDual<N>(metric_->get(layout_.indexOf(c)), g_.spacing()));
+      for (int k = 0; k < stencil.count; ++k) {
+        for (int sign : {-1, 1}) {
+          engine::Coord<N> nb = c;
+          for (int a = 0; a < N; ++a) nb[a] += sign * stencil.offset[static_cast<std::size_t>(k)][static_cast<std::size_t>(a)];
+          consider(nb);
+        }
+      }
+    }
     for (int code = 0; code < count; ++code) {
       engine::Coord<N> nb = c;
       int rest = code;
@@ -116,13 +145,8 @@ class Descent {
         nb[a] += d;
         centre = centre && d == 0;
       }
-      if ((centre && !withCentre) || !g_.wrap(nb)) continue;
-      const double tn = t_.get(layout_.indexOf(nb));
-      if (!(tn < bestValue) || !free(nb)) continue;
-      if (!clear(g_.worldOf(c), g_.worldOf(nb))) continue;
-      bestValue = tn;
-      best = nb;
-      found = true;
+      if (centre && !withCentre) continue;
+      consider(nb);
     }
     return found;
   }
@@ -139,20 +163,60 @@ class Descent {
 
   const GridT& t_;
   const GridT& f_;
+  const MetricGrid* metric_;
   const engine::GridGeometry<N>& g_;
   const typename GridT::LayoutType& layout_;
 };
+
+// −∇T, or −M⁻¹∇T with M the metric of the cell nearest p, as a unit vector (0 if ∇T is 0).
+template <int N, class MetricT>
+engine::WorldPoint<N> descentDirection(const engine::WorldPoint<N>& grad, const MetricT* metric,
+                                       const engine::GridGeometry<N>& g, const engine::WorldPoint<N>& p) {
+  engine::WorldPoint<N> d = -grad;
+  if (metric) {
+    engine::Coord<N> c = g.nearestCellOf(p);
+    for (int a = 0; a < N; ++a) c[a] = std::clamp<std::int64_t>(c[a], 0, g.extent(a) - 1);
+    const engine::SymMatrix<N> m = metric->get(metric->layout().indexOf(c));
+    Eigen::Matrix<double, N, N> mm;
+    for (int i = 0; i < N; ++i) {
+      for (int j = 0; j < N; ++j) mm(i, j) = m(i, j);
+    }
+    d = mm.ldlt().solve(-grad);
+  }
+  const double n = d.norm();
+  return n > 0 && std::isfinite(n) ? engine::WorldPoint<N>(d / n) : engine::WorldPoint<N>::Zero();
+}
+
+// The largest condition number λmax/λmin of the metric's cells (1 without one).
+template <class MetricT>
+double largestCondition(const MetricT* metric) {
+  if (!metric) return 1.0;
+  constexpr int N = MetricT::dims;
+  double worst = 1.0;
+  metric->layout().forEachIndex([&](engine::Index i) {
+    const engine::SymMatrix<N> m = metric->get(i);
+    Eigen::Matrix<double, N, N> mm;
+    for (int a = 0; a < N; ++a) {
+      for (int b = 0; b < N; ++b) mm(a, b) = m(a, b);
+    }
+    const auto ev = Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, N, N>>(mm, Eigen::EigenvaluesOnly).eigenvalues();
+    if (ev[0] > 0) worst = std::max(worst, ev[N - 1] / ev[0]);
+  });
+  return std::min(worst, 1e12);
+}
 
 }  // namespace detail
 
 template <engine::FieldGrid GridT>
 Reproduction<GridT::dims> descend(const GridT& arrival, const GridT& speed, const engine::WorldPoint<GridT::dims>& goal,
-                                  const engine::WorldPoint<GridT::dims>& start, const DescentOptions& options) {
+                                  const engine::WorldPoint<GridT::dims>& start, const DescentOptions& options,
+                                  const DescentMetric<GridT>* metric) {
   constexpr int N = GridT::dims;
   using detail::armijo;
   using detail::inf;
   const engine::GridGeometry<N>& g = arrival.geometry();
   if (!(g == speed.geometry())) throw InvalidArgument("arrival and speed grids have different geometries");
+  if (metric && !(g == metric->geometry())) throw InvalidArgument("arrival and metric grids have different geometries");
   for (int a = 0; a < N; ++a) {
     if (g.extent(a) < 2) throw InvalidArgument("descent needs at least 2 cells on every axis");
   }
@@ -165,8 +229,11 @@ Reproduction<GridT::dims> descend(const GridT& arrival, const GridT& speed, cons
     throw InvalidArgument("goal tolerance must be finite and non-negative");
   }
   if (options.maxSteps < 0) throw InvalidArgument("maximum step count must not be negative");
+  if (!(options.metricCondition >= 0 && std::isfinite(options.metricCondition))) {
+    throw InvalidArgument("a metric's condition number must be finite and non-negative");
+  }
 
-  detail::Descent<GridT> d(arrival, speed);
+  detail::Descent<GridT> d(arrival, speed, metric);
   const auto& layout = arrival.layout();
   double hMin = g.spacing()[0], hMax = g.spacing()[0];
   for (int a = 1; a < N; ++a) {
@@ -204,7 +271,10 @@ Reproduction<GridT::dims> descend(const GridT& arrival, const GridT& speed, cons
     for (int a = 0; a < N; ++a) perimeter += g.extent(a);
     // Gradient steps lower T by at least armijo·step·|∇T| ≥ armijo·step/F_max.
     // Accepted steps are at least an eighth of the largest; the bound is generous.
-    const double gradientSteps = potential * fMax / (armijo * options.stepFraction * hMin / 8.0);
+    // With a metric the rate along −M⁻¹∇T is at least |∇T| / κ(M) (κ: M's condition number).
+    const double gradientSteps =
+        potential * fMax * (options.metricCondition > 0 ? options.metricCondition : detail::largestCondition(metric)) /
+        (armijo * options.stepFraction * hMin / 8.0);
     maxSteps = static_cast<std::int64_t>(std::min(1e12, std::ceil(gradientSteps))) + 10 * perimeter + 100;
   }
 
@@ -234,15 +304,17 @@ Reproduction<GridT::dims> descend(const GridT& arrival, const GridT& speed, cons
     if (g.worldDelta(p, goal).norm() <= tolerance || g.nearestCellOf(p) == goalCell) return finish(true);
     bool moved = false;
     if (s.gradOk) {
-      const double gn = s.grad.norm();
-      if (gn > 0 && std::isfinite(gn)) {
+      // The unit direction u and T's rate of decrease along it, −∇T·u > 0.
+      const engine::WorldPoint<N> u = detail::descentDirection<N>(s.grad, metric, g, p);
+      const double rate = -s.grad.dot(u);
+      if (rate > 0 && std::isfinite(rate)) {
         for (double len = step; len >= step * 0.25 && !moved; len *= 0.5) {
-          engine::WorldPoint<N> q = p - (len / gn) * s.grad;
+          engine::WorldPoint<N> q = p + len * u;
           d.clampToCentres(q);
           const double moveLen = (q - p).norm();
           if (moveLen < 0.5 * len) break;  // pushed against the border: let the fallback decide
           const typename detail::Descent<GridT>::Sample sq = d.sample(q);
-          if (sq.valueOk && sq.value <= potential - armijo * moveLen * gn) {
+          if (sq.valueOk && sq.value <= potential - armijo * moveLen * rate) {
             p = q;
             s = sq;
             potential = sq.value;

@@ -1,0 +1,127 @@
+#include "eikon/fml/direction_field.hpp"
+
+#include "eikon/engine/metric_fields.hpp"
+#include "eikon/engine/tiled_grid.hpp"
+#include "eikon/error.hpp"
+#include "eikon/fml/rasterise.hpp"
+#include "eikon/solvers/extension.hpp"
+#include "eikon/solvers/solve.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <vector>
+
+namespace eikon::fml {
+
+namespace {
+
+// Sum of unit tangents (one grid per axis) and their count, per cell the segments cross.
+template <class GridT>
+struct TangentSums {
+  static constexpr int N = GridT::dims;
+  explicit TangentSums(const typename GridT::LayoutType& layout) : count(layout, 0.0) {
+    for (int a = 0; a < N; ++a) sum[static_cast<std::size_t>(a)] = std::make_unique<GridT>(layout, 0.0);
+  }
+  std::array<std::unique_ptr<GridT>, N> sum;
+  GridT count;
+};
+
+template <class GridT>
+TangentSums<GridT> tangentSums(const Experience<GridT::dims>& experience, const GridT& like) {
+  constexpr int N = GridT::dims;
+  const auto& g = like.geometry();
+  const auto& layout = like.layout();
+  TangentSums<GridT> t(layout);
+  for (const Demonstration<N>& demo : experience.demonstrations()) {
+    for (std::size_t k = 1; k < demo.points.size(); ++k) {
+      const engine::WorldPoint<N> d = g.worldDelta(demo.points[k - 1], demo.points[k]);
+      const double length = d.norm();
+      if (!(length > 0)) continue;
+      const engine::WorldPoint<N> u = d / length;
+      forEachCellOnSegment<N>(g, demo.points[k - 1], demo.points[k], [&](const engine::Coord<N>& c) {
+        const engine::Index i = layout.indexOf(c);
+        for (int a = 0; a < N; ++a) {
+          GridT& s = *t.sum[static_cast<std::size_t>(a)];
+          s.set(i, s.get(i) + u[a]);
+        }
+        t.count.set(i, t.count.get(i) + 1.0);
+      });
+    }
+  }
+  return t;
+}
+
+// The anisotropy a mean resultant length earns: R at agreementFull and above, 1 at agreementNone and below.
+double ratioFor(double agreement, double ratio) {
+  const double w = std::clamp((agreement - agreementNone) / (agreementFull - agreementNone), 0.0, 1.0);
+  return 1.0 + (ratio - 1.0) * w;
+}
+
+}  // namespace
+
+MetricKind parseMetricKind(std::string_view name, std::string_view what) {
+  if (name == "isotropic") return MetricKind::Isotropic;
+  if (name == "anisotropic") return MetricKind::Anisotropic;
+  throw InvalidArgument(std::string(what) + " must be 'isotropic' or 'anisotropic', got '" + std::string(name) + "'");
+}
+
+template <class GridT>
+typename GridT::template Rebind<engine::SymMatrix<GridT::dims>> demonstrationMetric(
+    const Experience<GridT::dims>& experience, const GridT& demoVelocity, double sat, const DirectionOptions& options) {
+  constexpr int N = GridT::dims;
+  using MetricGrid = typename GridT::template Rebind<engine::SymMatrix<N>>;
+  engine::checkAnisotropyRatio(options.anisotropy, "anisotropy");
+  const auto& layout = demoVelocity.layout();
+  MetricGrid metric(layout, engine::SymMatrix<N>::scaledIdentity(1.0));
+  TangentSums<GridT> t = tangentSums(experience, demoVelocity);
+
+  // A wave from the demonstration cells through the tube, and each axis' mean tangent carried along it.
+  GridT speed(layout, 0.0);
+  std::vector<engine::Index> sources;
+  layout.forEachIndex([&](engine::Index i) {
+    if (t.count.get(i) > 0) {
+      sources.push_back(i);
+      speed.set(i, 1.0);
+    } else if (demoVelocity.get(i) > sat) {
+      speed.set(i, 1.0);
+    }
+  });
+  if (sources.empty()) return metric;
+  solvers::Problem<GridT> problem(speed);
+  for (engine::Index i : sources) problem.addSource(layout.cellOf(i), 0.0);
+  const auto wave = solvers::solve(problem, options.solver, options.solverParams, options.solveOptions);
+  std::array<std::unique_ptr<GridT>, N> mean;
+  for (int a = 0; a < N; ++a) {
+    auto& m = mean[static_cast<std::size_t>(a)];
+    m = std::make_unique<GridT>(layout, 0.0);
+    for (engine::Index i : sources) m->set(i, t.sum[static_cast<std::size_t>(a)]->get(i) / t.count.get(i));
+    solvers::extendFromSources(problem, wave.arrival, *m, 1);
+  }
+  layout.forEachIndex([&](engine::Index i) {
+    if (!(speed.get(i) > 0)) return;
+    std::array<double, N> w;
+    double length2 = 0;
+    for (int a = 0; a < N; ++a) {
+      w[static_cast<std::size_t>(a)] = mean[static_cast<std::size_t>(a)]->get(i);
+      length2 += w[static_cast<std::size_t>(a)] * w[static_cast<std::size_t>(a)];
+    }
+    const double ratio = ratioFor(std::sqrt(length2), options.anisotropy);
+    if (!(ratio > 1.0)) return;  // isotropic, NaN (unreached) included
+    metric.set(i, engine::alongDirection<N>(w, ratio));
+  });
+  return metric;
+}
+
+#define EIKON_DIRECTION_FIELD(GRID)                                                                           \
+  template GRID::Rebind<engine::SymMatrix<GRID::dims>> demonstrationMetric<GRID>(                             \
+      const Experience<GRID::dims>&, const GRID&, double, const DirectionOptions&);
+EIKON_DIRECTION_FIELD(engine::DenseGrid2d)
+EIKON_DIRECTION_FIELD(engine::DenseGrid3d)
+EIKON_DIRECTION_FIELD(engine::DenseGrid4d)
+EIKON_DIRECTION_FIELD(engine::TiledGrid2d)
+EIKON_DIRECTION_FIELD(engine::TiledGrid3d)
+EIKON_DIRECTION_FIELD(engine::TiledGrid4d)
+#undef EIKON_DIRECTION_FIELD
+
+}  // namespace eikon::fml
