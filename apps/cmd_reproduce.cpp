@@ -41,7 +41,7 @@ int reproduceImpl(const ReproduceArgs& args) {
     fml::LearnOptions o = model.options();
     if (args.obstacles.distance) o.obstacleDistance = *args.obstacles.distance;
     o.solveOptions.threads = threads;
-    model = Model(model.demoVelocity(), model.goal(), o, std::move(mask));
+    model = Model(model.demoVelocity(), model.goal(), o, std::move(mask), model.metric());
   }
   std::vector<engine::WorldPoint<N>> starts;
   for (const auto& f : args.from) starts.push_back(toPoint<N>(fml_io::parsePoint(f, "--from"), "--from " + f));

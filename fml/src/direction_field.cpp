@@ -5,7 +5,11 @@
 #include "eikon/error.hpp"
 #include "eikon/fml/rasterise.hpp"
 #include "eikon/solvers/extension.hpp"
+#include "eikon/solvers/metric_stencil.hpp"
+#include "eikon/solvers/registry.hpp"
 #include "eikon/solvers/solve.hpp"
+
+#include <Eigen/Dense>
 
 #include <algorithm>
 #include <array>
@@ -90,7 +94,10 @@ typename GridT::template Rebind<engine::SymMatrix<GridT::dims>> demonstrationMet
   if (sources.empty()) return metric;
   solvers::Problem<GridT> problem(speed);
   for (engine::Index i : sources) problem.addSource(layout.cellOf(i), 0.0);
-  const auto wave = solvers::solve(problem, options.solver, options.solverParams, options.solveOptions);
+  // First order, so that the extension below follows the same terms.
+  solvers::ParamSet firstOrder;
+  solvers::requestOrder(solvers::Registry::global().info(options.solver), firstOrder, 1);
+  const auto wave = solvers::solve(problem, options.solver, firstOrder, options.solveOptions);
   std::array<std::unique_ptr<GridT>, N> mean;
   for (int a = 0; a < N; ++a) {
     auto& m = mean[static_cast<std::size_t>(a)];
@@ -113,9 +120,60 @@ typename GridT::template Rebind<engine::SymMatrix<GridT::dims>> demonstrationMet
   return metric;
 }
 
+template <class GridT>
+typename GridT::template Rebind<engine::SymMatrix<GridT::dims>> metricAvoidingObstacles(
+    const typename GridT::template Rebind<engine::SymMatrix<GridT::dims>>& metric,
+    const typename GridT::template Rebind<std::uint8_t>& obstacles) {
+  constexpr int N = GridT::dims;
+  if (!(metric.layout() == obstacles.layout())) throw InvalidArgument("the obstacle grid does not match the metric's");
+  const auto& g = metric.geometry();
+  const auto& layout = metric.layout();
+  const engine::SymMatrix<N> identity = engine::SymMatrix<N>::scaledIdentity(1.0);
+  auto out = metric;
+  layout.forEachIndex([&](engine::Index i) {
+    const engine::SymMatrix<N> m = metric.get(i);
+    if (m == identity) return;
+    const engine::Coord<N> c = layout.cellOf(i);
+    const auto stencil = solvers::decomposeDual<N>(solvers::indexDual<N>(m, g.spacing()));
+    bool crosses = false;
+    for (int k = 0; k < stencil.count && !crosses; ++k) {
+      for (int sign : {-1, 1}) {
+        engine::Coord<N> nb = c;
+        for (int a = 0; a < N; ++a) nb[a] += sign * stencil.offset[static_cast<std::size_t>(k)][static_cast<std::size_t>(a)];
+        if (!g.wrap(nb)) continue;  // off the grid: the scheme does not read it
+        forEachCellOnSegment<N>(g, g.worldOf(c), g.worldOf(nb), [&](const engine::Coord<N>& on) {
+          crosses = crosses || obstacles.get(layout.indexOf(on)) != 0;
+        });
+      }
+    }
+    if (crosses) out.set(i, identity);
+  });
+  return out;
+}
+
+template <int N>
+std::string learnedMetricDefect(const engine::SymMatrix<N>& m, double anisotropy) {
+  Eigen::Matrix<double, N, N> a;
+  for (int i = 0; i < N; ++i) {
+    for (int j = 0; j < N; ++j) a(i, j) = m(i, j);
+  }
+  const auto ev = Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, N, N>>(a, Eigen::EigenvaluesOnly).eigenvalues();
+  const double hi = anisotropy * anisotropy;
+  if (ev[0] >= 1.0 - 1e-9 && ev[N - 1] <= hi * (1.0 + 1e-9)) return "";
+  return "has eigenvalues from " + engine::exactString(ev[0]) + " to " + engine::exactString(ev[N - 1]) +
+         "; a metric learned with anisotropy " + engine::exactString(anisotropy) + " has them in " +
+         engine::rangeString(1.0, hi);
+}
+
+template std::string learnedMetricDefect<2>(const engine::SymMatrix<2>&, double);
+template std::string learnedMetricDefect<3>(const engine::SymMatrix<3>&, double);
+template std::string learnedMetricDefect<4>(const engine::SymMatrix<4>&, double);
+
 #define EIKON_DIRECTION_FIELD(GRID)                                                                           \
   template GRID::Rebind<engine::SymMatrix<GRID::dims>> demonstrationMetric<GRID>(                             \
-      const Experience<GRID::dims>&, const GRID&, double, const DirectionOptions&);
+      const Experience<GRID::dims>&, const GRID&, double, const DirectionOptions&);                           \
+  template GRID::Rebind<engine::SymMatrix<GRID::dims>> metricAvoidingObstacles<GRID>(                         \
+      const GRID::Rebind<engine::SymMatrix<GRID::dims>>&, const GRID::Rebind<std::uint8_t>&);
 EIKON_DIRECTION_FIELD(engine::DenseGrid2d)
 EIKON_DIRECTION_FIELD(engine::DenseGrid3d)
 EIKON_DIRECTION_FIELD(engine::DenseGrid4d)

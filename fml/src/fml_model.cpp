@@ -110,6 +110,12 @@ void FmlModel<N, GridT>::requireMetricMatchesOptions() const {
 }
 
 template <int N, class GridT>
+void FmlModel<N, GridT>::refreshWaveMetric() {
+  waveMetric_.reset();
+  if (metric_ && obstacles_) waveMetric_ = metricAvoidingObstacles<GridT>(*metric_, *obstacles_);
+}
+
+template <int N, class GridT>
 DescentOptions FmlModel<N, GridT>::descentOptions(const DescentOptions& given) const {
   DescentOptions o = given;
   if (!(o.maxSpeed > 0)) o.maxSpeed = 1.0;  // FML velocities never exceed 1
@@ -142,6 +148,7 @@ FmlModel<N, GridT> FmlModel<N, GridT>::fromFields(Grid demoVelocity, Grid veloci
   model.obstacles_ = std::move(obstacles);
   model.metric_ = std::move(metric);
   model.requireMetricMatchesOptions();
+  model.refreshWaveMetric();
   return model;
 }
 
@@ -154,11 +161,15 @@ double FmlModel<N, GridT>::estimateLearnBytes(const engine::GridGeometry<N>& geo
     const auto info = solvers::Registry::global().info(options.solver);
     const double cells = static_cast<double>(geometry.cellCount());
     // Masks (2 bytes), F_demo, F, T (24), and a wave: its speed, arrival, scratch.
-    double bytes = 26.0 * cells + solvers::estimateSolveBytes(info, geometry);
+    const bool metric = options.metric == MetricKind::Anisotropic;
+    double bytes = 26.0 * cells + solvers::estimateSolveBytes(info, geometry,
+                                                              metric ? solvers::MetricBytes::Scheme
+                                                                     : solvers::MetricBytes::None);
     if (withObstacles) bytes += 9.0 * cells;  // the mask and the FM² map
-    if (options.metric == MetricKind::Anisotropic) {
-      // The metric, and while it is built the tangent sums, their count, the wave's speed and the means.
-      bytes += cells * (8.0 * engine::SymMatrix<N>::entries + 8.0 * (2 * N + 2)) +
+    if (metric) {
+      // The metric (twice with obstacles: the wave's copy), and while it is built the
+      // tangent sums, their count, the wave's speed and the means.
+      bytes += cells * (8.0 * engine::SymMatrix<N>::entries * (withObstacles ? 2.0 : 1.0) + 8.0 * (2 * N + 2)) +
                static_cast<double>(solvers::extensionScratchBytesPerCell) * cells;
     }
     return bytes;
@@ -171,6 +182,14 @@ FmlModel<N, GridT> FmlModel<N, GridT>::learn(const Experience<N>& experience, co
   engine::checkAllocation(estimateLearnBytes(geometry, options, obstacles != nullptr),
                           "learning on the " + engine::shapeString<N>(geometry.shape()) +
                               " grid (masks, F_demo, F, T and the waves' scratch)");
+  if (options.metric == MetricKind::Anisotropic) {
+    engine::checkAnisotropyRatio(options.anisotropy, "anisotropy");
+    if (!solvers::Registry::global().info(options.solver).traits.riemannian) {
+      throw InvalidArgument("an anisotropic metric needs a riemannian solver; '" + options.solver +
+                            "' solves isotropic problems only; solvers for a Riemannian metric: " +
+                            solvers::solverNamesWith(&solvers::SolverTraits::riemannian));
+    }
+  }
   const engine::Stopwatch watch;
   LearnReport report;
   report.cells = geometry.cellCount();
@@ -205,7 +224,6 @@ FmlModel<N, GridT> FmlModel<N, GridT>::learn(const Experience<N>& experience, co
     DirectionOptions d;
     d.anisotropy = options.anisotropy;
     d.solver = options.solver;
-    d.solverParams = options.solverParams;
     d.solveOptions = options.solveOptions;
     model.metric_ = demonstrationMetric<GridT>(experience, model.demoVelocity_, options.sat, d);
     model.report_.directionSeconds = directions.seconds();
@@ -232,6 +250,7 @@ void FmlModel<N, GridT>::setObstacles(std::optional<Mask> obstacles) {
   std::optional<Mask> previous = std::move(obstacles_);
   Grid velocity = velocity_;
   Grid arrival = arrival_;
+  std::optional<MetricGrid> waveMetric = waveMetric_;
   const LearnReport report = report_;
   obstacles_ = std::move(obstacles);
   try {
@@ -240,6 +259,7 @@ void FmlModel<N, GridT>::setObstacles(std::optional<Mask> obstacles) {
     obstacles_ = std::move(previous);
     velocity_ = std::move(velocity);
     arrival_ = std::move(arrival);
+    waveMetric_ = std::move(waveMetric);
     report_ = report;
     throw;
   }
@@ -275,6 +295,7 @@ void FmlModel<N, GridT>::update() {
       throw InvalidArgument("the goal " + engine::toString<N>(goalCell) + " lies in an obstacle");
     }
   }
+  refreshWaveMetric();
   report_.obstacleSeconds = watch.seconds();
   watch.restart();
   if (!options_.fullArrival) {
@@ -284,7 +305,7 @@ void FmlModel<N, GridT>::update() {
   }
   solvers::Problem<Grid> problem(velocity_);
   problem.addSource(goalCell, 0.0);
-  if (metric_) problem.setMetric(*metric_);
+  if (waveMetric()) problem.setMetric(*waveMetric());
   auto solution = solvers::solve(problem, options_.solver, options_.solverParams, options_.solveOptions);
   arrival_ = std::move(solution.arrival);
   report_.secondWave = solution.report;
@@ -294,7 +315,7 @@ void FmlModel<N, GridT>::update() {
 template <int N, class GridT>
 Reproduction<N> FmlModel<N, GridT>::reproduce(const engine::WorldPoint<N>& start, const DescentOptions& options) const {
   if (!options_.fullArrival) return query(start, options);
-  return descend(arrival_, velocity_, goal_, start, descentOptions(options), metric_ ? &*metric_ : nullptr);
+  return descend(arrival_, velocity_, goal_, start, descentOptions(options), waveMetric());
 }
 
 template <int N, class GridT>
@@ -317,7 +338,7 @@ Reproduction<N> FmlModel<N, GridT>::query(const engine::WorldPoint<N>& start, co
   const engine::Coord<N> startCell = g.nearestCellOf(start);
   solvers::Problem<Grid> problem(velocity_);
   problem.addSource(goalCell(), 0.0);
-  if (metric_) problem.setMetric(*metric_);
+  if (waveMetric()) problem.setMetric(*waveMetric());
   const bool usable = g.contains(startCell) && velocity_.get(velocity_.layout().indexOf(startCell)) > 0;
   if (usable) {
     // The descent from the start moves to lower T only, so it needs the cells
@@ -344,7 +365,7 @@ Reproduction<N> FmlModel<N, GridT>::query(const engine::WorldPoint<N>& start, co
           static_cast<double>(solution.arrival.allocatedTiles()) / static_cast<double>(solution.arrival.tileCount());
     }
   }
-  return descend(solution.arrival, velocity_, goal_, start, o, metric_ ? &*metric_ : nullptr);
+  return descend(solution.arrival, velocity_, goal_, start, o, waveMetric());
 }
 
 template class FmlModel<2>;

@@ -97,7 +97,7 @@ std::vector<std::pair<double, engine::WorldPoint<N>>> SpeedProfile<N>::timeParam
   }
   const std::int64_t limit = prefix ? firstSamples : maxSamples + 1;
   std::vector<std::pair<double, engine::WorldPoint<N>>> out;
-  out.reserve(static_cast<std::size_t>(prefix ? static_cast<double>(firstSamples) : samples + 1));
+  out.reserve(static_cast<std::size_t>(prefix ? std::min(static_cast<double>(firstSamples), samples + 1) : samples + 1));
   std::size_t k = 0;
   for (std::int64_t i = 0; i < limit && static_cast<double>(i) * dt < t.back(); ++i) {
     const double time = static_cast<double>(i) * dt;

@@ -173,7 +173,8 @@ nlohmann::json describeModel(const fml::FmlModel<N, GridT>& model, const std::ve
   const auto& o = model.options();
   nlohmann::json j;
   j["format"] = "eikon-fml-model";
-  j["version"] = 1;
+  // Version 2: an anisotropic model (its metric fields); an older reader must refuse it, not drop the metric.
+  j["version"] = o.metric == fml::MetricKind::Anisotropic ? 2 : 1;
   j["dims"] = N;
   j["grid"] = npyShape(g);
   j["tiled"] = isTiled<GridT>;
@@ -242,7 +243,7 @@ namespace {
 ModelJson checkedModelJson(const nlohmann::json& j, const std::string& file) {
   ModelJson m(j, file);
   if (m.string("format", "") != "eikon-fml-model") m.fail("format", "is not \"eikon-fml-model\": not an eikon FML model");
-  m.integer("version", 1, 1);
+  m.integer("version", 1, 2);
   return m;
 }
 
@@ -332,8 +333,18 @@ fml::LearnOptions readOptions(const ModelJson& j) {
   if (o.obstacleDistance != 0.0) fml::checkObstacleDistance(o.obstacleDistance, j.field("obstacle_distance"));
   o.variant = j.choice("variant", "paper", {"paper", "authors"}) == "authors" ? fml::Variant::Authors : fml::Variant::Paper;
   o.metric = fml::parseMetricKind(j.choice("metric", "isotropic", {"isotropic", "anisotropic"}));
-  if (o.metric == fml::MetricKind::Anisotropic) {
+  const bool anisotropic = o.metric == fml::MetricKind::Anisotropic;
+  if (j.integer("version", 1, 2) != (anisotropic ? 2 : 1)) {
+    j.fail("version", anisotropic ? "is 1, but the model is anisotropic (version 2)"
+                                  : "is 2, but the model is isotropic (version 1)");
+  }
+  if (anisotropic) {
     o.anisotropy = engine::checkAnisotropyRatio(j.number("anisotropy"), j.field("anisotropy"));
+    if (!solvers::Registry::global().info(o.solver).traits.riemannian) {
+      j.fail("solver", "is not riemannian, and the model is anisotropic");
+    }
+  } else if (j.has("anisotropy")) {
+    j.fail("anisotropy", "is given, but the model is isotropic");
   }
   return o;
 }
@@ -359,7 +370,8 @@ std::vector<std::string> readNames(const ModelJson& j, int n) {
 template <class GridT>
 typename GridT::template Rebind<engine::SymMatrix<GridT::dims>> readMetric(const std::string& dir,
                                                                           const engine::GridGeometry<GridT::dims>& g,
-                                                                          const nlohmann::json& uniforms) {
+                                                                          const nlohmann::json& uniforms,
+                                                                          double anisotropy) {
   constexpr int N = GridT::dims;
   const auto names = metricFieldNames<N>();
   std::vector<GridT> entries;
@@ -369,7 +381,9 @@ typename GridT::template Rebind<engine::SymMatrix<GridT::dims>> readMetric(const
   metric.layout().forEachIndex([&](engine::Index i) {
     engine::SymMatrix<N> m;
     for (std::size_t k = 0; k < entries.size(); ++k) m.v[k] = entries[k].get(i);
-    if (const std::string defect = solvers::metricDefect<N>(m); !defect.empty()) {
+    std::string defect = solvers::metricDefect<N>(m);
+    if (defect.empty()) defect = fml::learnedMetricDefect<N>(m, anisotropy);
+    if (!defect.empty()) {
       throw IoError(dir + ": the metric (fields metric_IJ) at cell " + engine::toString<N>(metric.layout().cellOf(i)) +
                     ": " + defect);
     }
@@ -420,7 +434,7 @@ StoredModel<GridT> loadModel(const std::string& dir) {
   GridT velocity = field("F", 0.0, 1.0);
   GridT arrival = field("T", 0.0, std::numeric_limits<double>::infinity());
   std::optional<typename Model::MetricGrid> metric;
-  if (o.metric == fml::MetricKind::Anisotropic) metric = readMetric<GridT>(dir, g, uniforms);
+  if (o.metric == fml::MetricKind::Anisotropic) metric = readMetric<GridT>(dir, g, uniforms, o.anisotropy);
   auto model = [&] {
     try {
       return Model::fromFields(std::move(demo), std::move(velocity), std::move(arrival), goal, o, std::move(obstacles),

@@ -3,6 +3,7 @@
 
 #include "eikon/error.hpp"
 #include "eikon/fml/fml_model.hpp"
+#include "eikon/fml/rasterise.hpp"
 #include "eikon/fml/synthetic.hpp"
 #include "eikon/fml/workspace.hpp"
 #include "eikon/fml_io/model_io.hpp"
@@ -207,4 +208,40 @@ TEST_CASE("anisotropic fml: a saved model loads with its metric and descends the
   std::filesystem::remove(dir / "metric_11.npy");
   CHECK_THROWS_WITH(fml_io::loadModel<2>(dir.string()), Contains("metric_11.npy"));
   std::filesystem::remove_all(dir.parent_path());
+}
+
+TEST_CASE("anisotropic fml: an obstacle on the demonstrations: every start still reaches the goal, around it",
+          "[fml][anisotropic]") {
+  const auto experience = fml::syntheticDemonstrations<2>(4, 300, 7);
+  const auto g = fml::makeWorkspace<2>(experience.bounds(), cubeCells<2>(120));
+  const auto& demo = experience.demonstrations()[1].points;
+  const P2 centre = demo[demo.size() / 2];  // on the tube's ridge, where the stencils are longest
+  fml::FmlModel<2>::Mask mask(g, 0);
+  fml::rasteriseObstaclesInto<2>(mask, {}, {{centre, 3.0}});
+  const auto model = fml::FmlModel<2>::learn(experience, g, anisotropic(8, 0.02), &mask);
+  REQUIRE(model.waveMetric());
+  REQUIRE(model.waveMetric() != &*model.metric());  // a copy without stencils across the ball
+  // Cells whose stencil reaches into the ball lost their anisotropy; the learned metric kept it.
+  std::int64_t cleared = 0;
+  model.metric()->layout().forEachIndex([&](engine::Index i) {
+    cleared += !(model.metric()->get(i) == model.waveMetric()->get(i)) ? 1 : 0;
+  });
+  CHECK(cleared > 0);
+  std::int64_t reached = 0, starts = 0;
+  for (std::int64_t i = 0; i < 12; ++i) {
+    for (std::int64_t j = 0; j < 12; ++j) {
+      const engine::Coord<2> c{(g.extent(0) - 1) * i / 11, (g.extent(1) - 1) * j / 11};
+      if (mask.at(c)) continue;
+      const auto r = model.reproduce(g.worldOf(c));
+      ++starts;
+      reached += r.reached() ? 1 : 0;
+      for (const P2& p : r.path) REQUIRE((p - centre).norm() > 3.0 - g.spacing()[0]);  // never through the ball
+    }
+  }
+  CHECK(reached == starts);
+  for (const auto& d : experience.demonstrations()) CHECK(model.reproduce(d.points.front()).reached());
+  // Without the obstacle the learned metric is used as it is.
+  auto free = model;
+  free.setObstacles(std::nullopt);
+  CHECK(free.waveMetric() == &*free.metric());
 }

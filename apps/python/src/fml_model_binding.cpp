@@ -184,7 +184,7 @@ class ModelImpl final : public PyModel {
         if (d) o.obstacleDistance = *d;
         if (t >= 0) o.solveOptions.threads = t;
         o.solveOptions.observer = &CallObserver::instance();
-        next.emplace(model_.demoVelocity(), model_.goal(), o, std::move(mask));
+        next.emplace(model_.demoVelocity(), model_.goal(), o, std::move(mask), model_.metric());
       } else {
         next.emplace(model_);
         next->setObstacles(std::move(mask));

@@ -28,14 +28,16 @@
 ///   demonstrations cross or disagree the motion stays isotropic.
 /// Outside the tube M = I (sat, isotropic, as the paper).
 ///
-/// Cost: one isotropic wave over the tube's cells, N extensions, and a
-/// metric per cell; O(n log n) in the tube's cells for a marcher.
+/// Cost: one isotropic wave over the tube's cells (O(t log t) for a marcher,
+/// t tube cells), N extensions and a metric per cell: passes over the whole
+/// grid, O(cells).
 
 #include "eikon/engine/sym_matrix.hpp"
 #include "eikon/fml/experience.hpp"
 #include "eikon/solvers/eikonal_solver.hpp"
 #include "eikon/solvers/param_set.hpp"
 
+#include <cstdint>
 #include <string>
 #include <string_view>
 
@@ -54,15 +56,15 @@ constexpr std::string_view toString(MetricKind m) { return m == MetricKind::Anis
 /// @throw eikon::InvalidArgument "WHAT must be 'isotropic' or 'anisotropic', got 'NAME'".
 MetricKind parseMetricKind(std::string_view name, std::string_view what = "metric");
 
-/// Mean resultant lengths: at or above the first full anisotropy, at or below the second none.
-inline constexpr double agreementFull = 0.9;
-inline constexpr double agreementNone = 0.6;
+/// Mean resultant lengths: at or above the first full anisotropy, at or below the
+/// second none. Two directions at a right angle give 0.707: isotropic.
+inline constexpr double agreementFull = 0.95;
+inline constexpr double agreementNone = 0.75;
 
 /// Options of the direction-aware metric.
 struct DirectionOptions {
   double anisotropy = 10.0;      ///< R, in [1, engine::maxAnisotropyRatio]
-  std::string solver = "fmm";    ///< registered solver for the wave that carries the directions
-  solvers::ParamSet solverParams;
+  std::string solver = "fmm";    ///< registered solver for the wave that carries the directions (its defaults)
   solvers::SolveOptions solveOptions;
 };
 
@@ -74,5 +76,25 @@ struct DirectionOptions {
 template <class GridT>
 typename GridT::template Rebind<engine::SymMatrix<GridT::dims>> demonstrationMetric(
     const Experience<GridT::dims>& experience, const GridT& demoVelocity, double sat, const DirectionOptions& options);
+
+/// @brief Why @p m is not a metric demonstrationMetric can learn with ratio
+/// @p anisotropy ("" if it is): its eigenvalues must lie in [1, R²] (to a
+/// relative 1e-9), as u uᵀ + r² (I − u uᵀ) with 1 <= r <= R has them. The
+/// model loader's check of a stored metric; M must be symmetric positive
+/// definite already (solvers::metricDefect).
+template <int N>
+std::string learnedMetricDefect(const engine::SymMatrix<N>& m, double anisotropy);
+
+/// @brief @p metric with M = I at every cell whose scheme stencil (the cells
+/// c ± e_k of Mirebeau's decomposition, solvers/metric_stencil.hpp) reaches
+/// across or into an obstacle cell of @p obstacles: the Riemannian scheme
+/// would read T across a wall there, and a descent could not follow.
+/// Cells where @p metric is the identity are left as they are.
+/// Cost: one decomposition and 2·terms segment walks per anisotropic cell.
+/// @throw eikon::InvalidArgument if the layouts differ.
+template <class GridT>
+typename GridT::template Rebind<engine::SymMatrix<GridT::dims>> metricAvoidingObstacles(
+    const typename GridT::template Rebind<engine::SymMatrix<GridT::dims>>& metric,
+    const typename GridT::template Rebind<std::uint8_t>& obstacles);
 
 }  // namespace eikon::fml

@@ -133,9 +133,11 @@ class FmlModel {
   using MetricGrid = typename GridT::template Rebind<engine::SymMatrix<N>>;
 
   /// @brief Learns from @p experience on @p geometry (see makeWorkspace).
-  /// @throw eikon::InvalidArgument on bad options (aoi, sat, solver name or
-  ///        parameters), when no demonstration point lies in the grid, the goal
-  ///        is outside it or in an obstacle, or the tube covers the whole grid.
+  /// @throw eikon::InvalidArgument on bad options (aoi, sat, anisotropy, solver
+  ///        name or parameters; an anisotropic metric with a solver that is not
+  ///        riemannian, before any wave), when no demonstration point lies in the
+  ///        grid, the goal is outside it or in an obstacle, or the tube covers
+  ///        the whole grid.
   ///        eikon::ResourceError if estimateLearnBytes exceeds the memory available.
   static FmlModel learn(const Experience<N>& experience, const engine::GridGeometry<N>& geometry,
                         const LearnOptions& options = {}, const Mask* obstacles = nullptr);
@@ -143,7 +145,8 @@ class FmlModel {
   /// @brief Bytes a learn on @p geometry needs at most, for a dense grid: the
   /// demonstration and tube masks, F_demo, F and T, the first wave's speed and
   /// arrival, the solver's scratch, and the obstacle maps when obstacles are
-  /// given. Tiled grids allocate tiles as the waves reach them (each tile
+  /// given, and for an anisotropic metric the metric, the direction field's
+  /// grids and the Riemannian scheme's scratch. Tiled grids allocate tiles as the waves reach them (each tile
   /// table is checked as it is made): 0.
   /// @throw eikon::InvalidArgument for an unknown solver name.
   static double estimateLearnBytes(const engine::GridGeometry<N>& geometry, const LearnOptions& options,
@@ -179,7 +182,8 @@ class FmlModel {
   Reproduction<N> reproduce(const engine::WorldPoint<N>& start, const DescentOptions& options = {}) const;
 
   /// @brief The unit direction a reproduction from @p p sets off in: along
-  /// −∇T where the descent takes a gradient step, else towards the cell its
+  /// −∇T (−M⁻¹∇T on an anisotropic model) where the descent takes a gradient
+  /// step, else towards the cell its
   /// fallback moves to (reproduce.hpp), so it is the motion the model makes
   /// from there. Zero where no reproduction starts (unreachable, obstacle,
   /// outside) or @p p is the goal. With the learned speed it is the model's
@@ -202,8 +206,12 @@ class FmlModel {
   const Grid& velocity() const { return velocity_; }
   const Grid& arrival() const { return arrival_; }
   const std::optional<Mask>& obstacles() const { return obstacles_; }
-  /// The second wave's metric (MetricKind::Anisotropic), or none.
+  /// The learned metric (MetricKind::Anisotropic), or none.
   const std::optional<MetricGrid>& metric() const { return metric_; }
+  /// The metric the second wave and the descent use: the learned one, with
+  /// M = I where a cell's stencil reaches across an obstacle
+  /// (metricAvoidingObstacles); null for an isotropic model.
+  const MetricGrid* waveMetric() const { return waveMetric_ ? &*waveMetric_ : (metric_ ? &*metric_ : nullptr); }
   const LearnReport& report() const { return report_; }
   double obstacleDistance() const;
 
@@ -211,6 +219,7 @@ class FmlModel {
   FmlModel(Grid demoVelocity, const engine::WorldPoint<N>& goal, const LearnOptions& options, LearnReport report);
   void update();  // velocity_ and arrival_ from demoVelocity_, obstacles_ and metric_
   void requireMetricMatchesOptions() const;
+  void refreshWaveMetric();
   DescentOptions descentOptions(const DescentOptions& given) const;
 
   Grid demoVelocity_;
@@ -218,6 +227,7 @@ class FmlModel {
   Grid arrival_;
   std::optional<Mask> obstacles_;
   std::optional<MetricGrid> metric_;
+  std::optional<MetricGrid> waveMetric_;  // with obstacles: metric_ without stencils across them
   engine::WorldPoint<N> goal_;
   LearnOptions options_;
   LearnReport report_;

@@ -92,7 +92,9 @@ using DescentMetric = typename GridT::template Rebind<engine::SymMatrix<GridT::d
 ///        along −M⁻¹∇T (M of the cell nearest the point), the geodesic
 ///        direction of the Riemannian problem and a descent direction of T
 ///        (M is positive definite), with Armijo's condition on T's decrease
-///        along it; the fallback is the same.
+///        along it; the fallback also tries the cells of the scheme's stencil.
+///        Every cell's M must pass solvers::metricDefect (as a solve checks).
+///        Null: −∇T.
 /// @throw eikon::InvalidArgument if the grids' geometries differ, an axis has
 ///        fewer than 2 cells, @p start or @p goal is not finite, or an option
 ///        is out of range. An unusable start is a status, not an error.

@@ -271,10 +271,12 @@ Reproduction<GridT::dims> descend(const GridT& arrival, const GridT& speed, cons
     for (int a = 0; a < N; ++a) perimeter += g.extent(a);
     // Gradient steps lower T by at least armijo·step·|∇T| ≥ armijo·step/F_max.
     // Accepted steps are at least an eighth of the largest; the bound is generous.
-    // With a metric the rate along −M⁻¹∇T is at least |∇T| / κ(M) (κ: M's condition number).
-    const double gradientSteps =
-        potential * fMax * (options.metricCondition > 0 ? options.metricCondition : detail::largestCondition(metric)) /
-        (armijo * options.stepFraction * hMin / 8.0);
+    // With a metric the rate along −M⁻¹∇T is at least |∇T| · 2√κ/(1 + κ) (Kantorovich's
+    // inequality for the angle between g and M⁻¹g; κ: M's condition number).
+    const double kappa = metric ? (options.metricCondition > 0 ? options.metricCondition : detail::largestCondition(metric))
+                                : 1.0;
+    const double slowdown = (1.0 + kappa) / (2.0 * std::sqrt(kappa));
+    const double gradientSteps = potential * fMax * slowdown / (armijo * options.stepFraction * hMin / 8.0);
     maxSteps = static_cast<std::int64_t>(std::min(1e12, std::ceil(gradientSteps))) + 10 * perimeter + 100;
   }
 
