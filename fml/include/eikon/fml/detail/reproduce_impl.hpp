@@ -307,7 +307,11 @@ Reproduction<GridT::dims> descend(const GridT& arrival, const GridT& speed, cons
     bool moved = false;
     if (s.gradOk) {
       // The unit direction u and T's rate of decrease along it, −∇T·u > 0.
-      const engine::WorldPoint<N> u = detail::descentDirection<N>(s.grad, metric, g, p);
+      // Isotropic: −∇T/|∇T| here, without the metric's solve (the hot path of every reproduction).
+      const double gn = s.grad.norm();
+      const engine::WorldPoint<N> u = metric ? detail::descentDirection<N>(s.grad, metric, g, p)
+                                             : (gn > 0 && std::isfinite(gn) ? engine::WorldPoint<N>(-s.grad / gn)
+                                                                           : engine::WorldPoint<N>::Zero());
       const double rate = -s.grad.dot(u);
       if (rate > 0 && std::isfinite(rate)) {
         for (double len = step; len >= step * 0.25 && !moved; len *= 0.5) {
