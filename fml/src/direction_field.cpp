@@ -3,13 +3,12 @@
 #include "eikon/engine/metric_fields.hpp"
 #include "eikon/engine/tiled_grid.hpp"
 #include "eikon/error.hpp"
+#include "eikon/fml/detail/sym_eigen.hpp"
 #include "eikon/fml/rasterise.hpp"
 #include "eikon/solvers/extension.hpp"
 #include "eikon/solvers/metric_stencil.hpp"
 #include "eikon/solvers/registry.hpp"
 #include "eikon/solvers/solve.hpp"
-
-#include <Eigen/Dense>
 
 #include <algorithm>
 #include <array>
@@ -153,11 +152,7 @@ typename GridT::template Rebind<engine::SymMatrix<GridT::dims>> metricAvoidingOb
 
 template <int N>
 std::string learnedMetricDefect(const engine::SymMatrix<N>& m, double anisotropy) {
-  Eigen::Matrix<double, N, N> a;
-  for (int i = 0; i < N; ++i) {
-    for (int j = 0; j < N; ++j) a(i, j) = m(i, j);
-  }
-  const auto ev = Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, N, N>>(a, Eigen::EigenvaluesOnly).eigenvalues();
+  const auto ev = detail::eigenvalues<N>(m);
   const double hi = anisotropy * anisotropy;
   if (ev[0] >= 1.0 - 1e-9 && ev[N - 1] <= hi * (1.0 + 1e-9)) return "";
   return "has eigenvalues from " + engine::exactString(ev[0]) + " to " + engine::exactString(ev[N - 1]) +

@@ -6,7 +6,7 @@
 
 #include "eikon/solvers/metric_stencil.hpp"
 
-#include <Eigen/Dense>
+#include "eikon/fml/detail/sym_eigen.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -176,12 +176,7 @@ engine::WorldPoint<N> descentDirection(const engine::WorldPoint<N>& grad, const 
   if (metric) {
     engine::Coord<N> c = g.nearestCellOf(p);
     for (int a = 0; a < N; ++a) c[a] = std::clamp<std::int64_t>(c[a], 0, g.extent(a) - 1);
-    const engine::SymMatrix<N> m = metric->get(metric->layout().indexOf(c));
-    Eigen::Matrix<double, N, N> mm;
-    for (int i = 0; i < N; ++i) {
-      for (int j = 0; j < N; ++j) mm(i, j) = m(i, j);
-    }
-    d = mm.ldlt().solve(-grad);
+    d = toEigen<N>(metric->get(metric->layout().indexOf(c))).ldlt().solve(-grad);
   }
   const double n = d.norm();
   return n > 0 && std::isfinite(n) ? engine::WorldPoint<N>(d / n) : engine::WorldPoint<N>::Zero();
@@ -194,12 +189,7 @@ double largestCondition(const MetricT* metric) {
   constexpr int N = MetricT::dims;
   double worst = 1.0;
   metric->layout().forEachIndex([&](engine::Index i) {
-    const engine::SymMatrix<N> m = metric->get(i);
-    Eigen::Matrix<double, N, N> mm;
-    for (int a = 0; a < N; ++a) {
-      for (int b = 0; b < N; ++b) mm(a, b) = m(a, b);
-    }
-    const auto ev = Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, N, N>>(mm, Eigen::EigenvaluesOnly).eigenvalues();
+    const auto ev = eigenvalues<N>(metric->get(i));
     if (ev[0] > 0) worst = std::max(worst, ev[N - 1] / ev[0]);
   });
   return std::min(worst, 1e12);
