@@ -100,8 +100,9 @@ void evaluateGrid(const std::vector<fs::path>& files, GridRun& run, const fml::L
   nlohmann::json shapesJson = nlohmann::json::array();
   std::ostringstream summary;
   summary << "shape,demos,reached,lattice_reached,lattice,frechet_mean,dtw_sum_mean,dtw_per_point_mean,sea_mean,"
-             "final_distance_max,learn_seconds,reproduce_seconds\n";
+             "final_distance_max,learn_seconds,reproduce_seconds,aoi,sat,anisotropy,cv_frechet\n";
   fml::EvaluationTotals totals;
+  double cvSum = 0;  // the searches' held-out scores (--auto)
   if (!json) {
     std::printf("%-18s %7s %8s %9s %10s %9s %9s %10s %11s\n", ("grid " + run.grid).c_str(), "reached", "lattice",
                 "frechet", "dtw/point", "dtw_sum", "sea", "learn_ms", "repro_ms");
@@ -130,7 +131,12 @@ void evaluateGrid(const std::vector<fs::path>& files, GridRun& run, const fml::L
     row << "," << e.demos.size() << "," << e.reached << "," << e.latticeReached << "," << e.latticeStarts << ","
         << e.frechetMean << "," << e.dtwSumMean << "," << e.dtwPerPointMean << "," << e.seaMean << ","
         << e.finalDistanceMax << "," << e.learnSeconds << "," << e.reproduceSeconds;
-    summary << name << row.str() << "\n";
+    const auto& chosen = e.model.options();
+    const auto& search = e.model.report().search;
+    summary << name << row.str() << "," << chosen.aoi << "," << chosen.sat << ","
+            << (chosen.metric == fml::MetricKind::Anisotropic ? std::to_string(chosen.anisotropy) : "") << ","
+            << (search ? std::to_string(search->score) : "") << "\n";
+    if (search) cvSum += search->score;
     std::ostringstream sized;  // the cell's and the tube's size in the data's units (mm for LASA)
     sized << unit << "," << shapeOptions.aoi << "," << shapeOptions.aoi * unit << "," << name << row.str();
     run.shapeRows.push_back(sized.str());
@@ -144,6 +150,10 @@ void evaluateGrid(const std::vector<fs::path>& files, GridRun& run, const fml::L
   run.all = totals.summary();
   run.overall = nlohmann::json::parse(fml_io::evaluationSummaryJson(run.all, run.spec, o, protocol));
   if (tubeFrom) run.overall["fixed_tube"] = true;  // aoi counts cells of the first grid
+  if (o.autoParameters) {
+    run.overall["auto"] = true;  // aoi, sat (and anisotropy) are each shape's own, the start values above
+    run.overall["cv_frechet_mean"] = files.empty() ? 0.0 : cvSum / static_cast<double>(files.size());
+  }
   writeFileChecked(outputs.stage(run.dir + "/summary.json"),
                    nlohmann::json{{"overall", run.overall}, {"shapes", shapesJson}}.dump(2) + "\n");
   writeFileChecked(run.summaryPath, summary.str());
@@ -206,6 +216,10 @@ fml::LearnOptions lasaLearnOptions(const LasaArgs& args) {
   o.firstWave = fml::parseFirstWave(args.firstWave, "--first-wave");
   o.metric = fml::parseMetricKind(args.metric, "--metric");
   o.anisotropy = engine::checkAnisotropyRatio(args.anisotropy, "--anisotropy");
+  applySearch(args.search, o);
+  if (o.autoParameters && args.fixedTube) {
+    throw InvalidArgument("--fixed-tube sets each grid's aoi, --auto chooses it: give one of them");
+  }
   return o;
 }
 

@@ -73,6 +73,7 @@ int learnImpl(const LearnArgs& args, const fml_io::DemoSet& set) {
   o.solverParams = parseParams(args.params);
   o.solveOptions.threads = solvers::checkThreads(args.threads, "--threads");
   o.obstacleDistance = args.obstacles.distance.value_or(0.0);
+  applySearch(args.search, o);
   // The whole job before any grid: the learn, and the copies written out.
   engine::checkAllocation(Model::estimateLearnBytes(g, o, args.obstacles.any()) +
                               (tiled ? 0.0 : 8.0 * static_cast<double>(g.cellCount())),
@@ -83,7 +84,8 @@ int learnImpl(const LearnArgs& args, const fml_io::DemoSet& set) {
     obstacles = engine::convertGrid<typename Model::Mask>(obstacleMask<N>(args.obstacles, g), 0);
   }
   o.solveOptions.observer = progress.observer();
-  progress.stage("learning on the " + engine::shapeString<N>(g.shape()) + " grid");
+  progress.stage(std::string(o.autoParameters ? "choosing the parameters and learning" : "learning") + " on the " +
+                 engine::shapeString<N>(g.shape()) + " grid");
   const Model model = Model::learn(experience, g, o, obstacles ? &*obstacles : nullptr);
   progress.stage("writing the model");
   std::optional<fml::SpeedProfile<N>> speed;
@@ -108,6 +110,15 @@ int learnImpl(const LearnArgs& args, const fml_io::DemoSet& set) {
     std::printf("learned %zu demonstrations on %s cells (%lld in the tube) in %.2f ms; model in %s\n", experience.size(),
                 engine::shapeString<N>(g.shape()).c_str(), static_cast<long long>(r.tubeCells), r.seconds * 1e3,
                 args.out.c_str());
+    if (r.search) {
+      std::printf("chosen by leave-one-out over %zu settings (%zu learns): aoi %g, sat %g%s; held-out Frechet %.3g "
+                  "(start %.3g)\n",
+                  r.search->tried.size(), r.search->learns, r.search->aoi, r.search->sat,
+                  model.options().metric == fml::MetricKind::Anisotropic
+                      ? (", anisotropy " + engine::exactString(r.search->anisotropy)).c_str()
+                      : "",
+                  r.search->score, r.search->startScore);
+    }
   }
   return 0;
 }

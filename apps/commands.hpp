@@ -49,6 +49,13 @@ struct ObstacleOptions {
   bool any() const { return !file.empty() || !boxes.empty() || !balls.empty(); }
 };
 
+// --auto, --auto-candidates, --auto-budget: the parameter search (fml/parameter_search.hpp).
+struct SearchArgs {
+  bool enabled = false;
+  std::optional<int> candidates;  // settings scored at most; unset: ParameterSearchOptions' default
+  std::optional<double> budget;   // seconds; 0: none
+};
+
 struct LearnArgs {
   std::string demos;
   std::string grid;       // "250x185"
@@ -62,6 +69,7 @@ struct LearnArgs {
   std::string variant = "paper";
   std::string metric = "isotropic";  // or "anisotropic": direction-aware FML
   double anisotropy = 10.0;          // R of an anisotropic metric
+  SearchArgs search;
   ObstacleOptions obstacles;
   std::string solver = "fmm";
   std::vector<std::string> params;
@@ -107,6 +115,7 @@ struct LasaArgs {
   int reps = 1;        // learn/reproduce repetitions for the timings (median)
   std::string metric = "isotropic";  // or "anisotropic": direction-aware FML
   double anisotropy = 10.0;          // R of an anisotropic metric
+  SearchArgs search;
   std::string protocol = "fml";  // "fml": every demonstration and a lattice; "ds-opt": vs stored SEDS results
   std::string reference;         // ds-opt: the SEDS table; empty: DATA/reference/seds_ds-opt_stats.csv
   std::string out;

@@ -86,6 +86,15 @@ void markFile(engine::DenseGrid<std::uint8_t, N>& mask, const std::string& file)
 
 }  // namespace
 
+void applySearch(const SearchArgs& args, fml::LearnOptions& options) {
+  if (!args.enabled && (args.candidates || args.budget)) {
+    throw InvalidArgument(std::string(args.candidates ? "--auto-candidates" : "--auto-budget") + " needs --auto");
+  }
+  options.autoParameters = args.enabled;
+  if (args.candidates) options.search.maxCandidates = fml::checkSearchCandidates(*args.candidates, "--auto-candidates");
+  if (args.budget) options.search.budgetSeconds = fml::checkSearchBudget(*args.budget, "--auto-budget");
+}
+
 template <int N>
 engine::DenseGrid<std::uint8_t, N> obstacleMask(const ObstacleOptions& args, const engine::GridGeometry<N>& g) {
   engine::DenseGrid<std::uint8_t, N> mask(g, 0);

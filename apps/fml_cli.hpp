@@ -16,6 +16,11 @@
 
 namespace eikon::apps {
 
+/// @brief --auto, --auto-candidates and --auto-budget into @p options, each
+/// checked; without --auto, either of the others is refused.
+/// @throw eikon::InvalidArgument naming the option and its value.
+void applySearch(const SearchArgs& args, fml::LearnOptions& options);
+
 /// @brief The occupancy mask of @p args on @p g: the file's cells, and the cells
 /// whose centres lie in a box or ball (fml::rasteriseObstaclesInto).
 /// @throw eikon::InvalidArgument naming the option text that is malformed.

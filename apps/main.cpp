@@ -100,6 +100,17 @@ int main(int argc, char** argv) {
                     "Distance over which obstacles slow the motion (world units; default aoi cells)");
   };
 
+  auto addSearch = [](CLI::App* cmd, eikon::apps::SearchArgs& a) {
+    cmd->add_flag("--auto", a.enabled,
+                  "Choose --aoi, --sat (and --anisotropy) by leave-one-demonstration-out: a pattern search from "
+                  "the given values, scoring each setting by the mean Frechet distance of the reproduction from a "
+                  "left-out demonstration's start to it");
+    cmd->add_option("--auto-candidates", a.candidates, "With --auto: settings scored at most, in [1, 1000] (default 8)");
+    cmd->add_option("--auto-budget", a.budget,
+                    "With --auto: stop the search after this many seconds (0: no limit; the choice then depends on "
+                    "the machine's speed; default 0)");
+  };
+
   eikon::apps::LearnArgs learn;
   CLI::App* learnCmd = app.add_subcommand("learn", "Fast Marching Learning: learn a motion from demonstrations");
   learnCmd->add_option("--demos", learn.demos, "Demonstrations: CSV (demo,t,<coordinates>) or LASA-format .mat")->check(nonEmpty)
@@ -124,6 +135,7 @@ int main(int argc, char** argv) {
   learnCmd->add_option("--variant", learn.variant, "Obstacles merged as in the 'paper' (min) or the 'authors' "
                                                    "MATLAB code (tube velocity added, FM2 joins)")
       ->capture_default_str();
+  addSearch(learnCmd, learn.search);
   addObstacles(learnCmd, learn.obstacles);
   learnCmd->add_option("--solver", learn.solver, "Solver for both waves (see `eikon solvers`)")->capture_default_str();
   learnCmd->add_option("--param", learn.params, "Solver parameter key=value (repeatable)");
@@ -182,6 +194,7 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   lasaCmd->add_option("--anisotropy", lasa.anisotropy, "With --metric anisotropic: R, in [1, 1e4]")
       ->capture_default_str();
+  addSearch(lasaCmd, lasa.search);
   lasaCmd->add_option("--shapes", lasa.shapes, "Only these shapes, comma-separated (file names without .mat)");
   lasaCmd->add_option("--reps", lasa.reps, "Repetitions for the timings (medians)")->capture_default_str();
   lasaCmd->add_option("--protocol", lasa.protocol,

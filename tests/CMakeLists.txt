@@ -31,6 +31,7 @@ add_executable(eikon_tests
   fml/test_lasa.cpp
   fml/test_ds_opt.cpp
   fml/test_fml_anisotropic.cpp
+  fml/test_parameter_search.cpp
   fml_io/test_demonstrations_io.cpp
   fml_io/test_npy_io.cpp
   fml_io/test_model_io.cpp
@@ -52,8 +53,9 @@ catch_discover_tests(eikon_tests TEST_PREFIX "unit: ")
 
 # --- Race checking: scripts/test --tsan ----------------------------------------
 # Under ThreadSanitizer only the tests of parallel code, in an executable of
-# their own, so that the race build compiles these files and eikon::solvers,
-# not the whole suite (fml, the command line, the benchmarks). OpenMP must be
+# their own, so that the race build compiles these files, eikon::solvers and
+# eikon::fml (the parameter search), not the whole suite (the command line,
+# the benchmarks). OpenMP must be
 # LLVM's libomp, with its Archer tool loaded through OMP_TOOL_LIBRARIES: TSan
 # sees libomp's barriers, locks and reductions only through Archer. Threads=0
 # in a test means OMP_NUM_THREADS, here 4: more threads than CI has cores.
@@ -71,8 +73,9 @@ if(EIKON_SANITIZE MATCHES "thread")
     solvers/test_tiled_solvers.cpp
     solvers/test_metric_solvers.cpp
     engine/test_tiled_grid.cpp
-    engine/test_distance_transform.cpp)
-  target_link_libraries(eikon_race_tests PRIVATE eikon::solvers Catch2::Catch2)
+    engine/test_distance_transform.cpp
+    fml/test_parameter_search.cpp)  # the search's folds run in parallel
+  target_link_libraries(eikon_race_tests PRIVATE eikon::solvers eikon::fml Catch2::Catch2)
   eikon_target_options(eikon_race_tests)
 
   get_filename_component(_omp_dir "${OpenMP_omp_LIBRARY}" DIRECTORY)

@@ -172,6 +172,8 @@ double FmlModel<N, GridT>::estimateLearnBytes(const engine::GridGeometry<N>& geo
       bytes += cells * (8.0 * engine::SymMatrix<N>::entries * (withObstacles ? 2.0 : 1.0) + 8.0 * (2 * N + 2)) +
                static_cast<double>(solvers::extensionScratchBytesPerCell) * cells;
     }
+    // A search holds one learn per fold it runs at once; the final learn comes after them.
+    if (options.autoParameters) bytes *= static_cast<double>(std::max(1, searchThreads(options)));
     return bytes;
   }
 }
@@ -179,6 +181,15 @@ double FmlModel<N, GridT>::estimateLearnBytes(const engine::GridGeometry<N>& geo
 template <int N, class GridT>
 FmlModel<N, GridT> FmlModel<N, GridT>::learn(const Experience<N>& experience, const engine::GridGeometry<N>& geometry,
                                const LearnOptions& options, const Mask* obstacles) {
+  if (options.autoParameters) {
+    // The search learns once per demonstration and setting, then the choice once from them all.
+    ParameterSearch search = searchParameters<N, GridT>(experience, geometry, options, obstacles);
+    FmlModel model = learn(experience, geometry, withSearchChoice(options, search), obstacles);
+    model.report_.searchSeconds = search.seconds;
+    model.report_.seconds += search.seconds;
+    model.report_.search = std::move(search);
+    return model;
+  }
   engine::checkAllocation(estimateLearnBytes(geometry, options, obstacles != nullptr),
                           "learning on the " + engine::shapeString<N>(geometry.shape()) +
                               " grid (masks, F_demo, F, T and the waves' scratch)");

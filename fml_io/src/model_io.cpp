@@ -6,6 +6,7 @@
 #include "eikon/error.hpp"
 #include "eikon/fml_io/checked_files.hpp"
 #include "eikon/fml_io/npy_io.hpp"
+#include "eikon/fml_io/report_json.hpp"
 #include "eikon/engine/metric_fields.hpp"
 #include "eikon/solvers/metric_stencil.hpp"
 #include "eikon/solvers/registry.hpp"
@@ -199,6 +200,7 @@ nlohmann::json describeModel(const fml::FmlModel<N, GridT>& model, const std::ve
   j["learn_seconds"] = model.report().seconds;
   j["speed"] = speed;
   j["obstacles"] = model.obstacles().has_value();
+  if (model.report().search) j["auto"] = nlohmann::json::parse(parameterSearchJson(*model.report().search));
   return j;
 }
 
@@ -313,6 +315,25 @@ engine::WorldPoint<N> readGoal(const ModelJson& j) {
   return worldPoint<N>(goalV);
 }
 
+// "auto", the record of a parameter search: the setting it names must be the
+// model's, its score a distance. It is a record only: nothing is rebuilt from it.
+void checkSearchRecord(const ModelJson& model, const fml::LearnOptions& o) {
+  const ModelJson a(model.at("auto"), model.field("auto"));
+  auto same = [&](const char* key, double value) {
+    if (a.number(key) != value) {
+      a.fail(key, "is " + engine::exactString(a.number(key)) + ", but the model's " + key + " is " +
+                      engine::exactString(value));
+    }
+  };
+  same("aoi", o.aoi);
+  same("sat", o.sat);
+  if (o.metric == fml::MetricKind::Anisotropic) same("anisotropy", o.anisotropy);
+  const double score = a.number("score");
+  if (!(std::isfinite(score) && score >= 0)) a.fail("score", "is " + engine::exactString(score) + "; it must be finite and >= 0");
+  (void)a.integer("folds", 2, static_cast<std::int64_t>(fml::maxStartsPerBatch));
+  (void)fml::parseSearchStop(a.string("stop", ""), a.field("stop"));
+}
+
 // The learn options, each with the check learning gives it.
 template <class GridT>
 fml::LearnOptions readOptions(const ModelJson& j) {
@@ -346,6 +367,7 @@ fml::LearnOptions readOptions(const ModelJson& j) {
   } else if (j.has("anisotropy")) {
     j.fail("anisotropy", "is given, but the model is isotropic");
   }
+  if (j.has("auto")) checkSearchRecord(j, o);
   return o;
 }
 

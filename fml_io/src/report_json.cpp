@@ -4,10 +4,37 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
 namespace eikon::fml_io {
+
+namespace {
+
+nlohmann::json scoreJson(double score) { return std::isfinite(score) ? nlohmann::json(score) : nlohmann::json(); }
+
+}  // namespace
+
+std::string parameterSearchJson(const fml::ParameterSearch& s) {
+  nlohmann::json tried = nlohmann::json::array();
+  for (const fml::SearchCandidate& c : s.tried) {
+    tried.push_back({{"aoi", c.aoi}, {"sat", c.sat}, {"anisotropy", c.anisotropy}, {"score", scoreJson(c.score)},
+                     {"reached", c.reached}, {"failure", c.failure}});
+  }
+  const nlohmann::json j = {{"aoi", s.aoi},
+                            {"sat", s.sat},
+                            {"anisotropy", s.anisotropy},
+                            {"score", s.score},
+                            {"start_score", scoreJson(s.startScore)},
+                            {"folds", s.folds},
+                            {"learns", s.learns},
+                            {"seconds", s.seconds},
+                            {"fold_seconds", s.foldSeconds},
+                            {"stop", std::string(fml::toString(s.stop))},
+                            {"tried", tried}};
+  return j.dump();
+}
 
 template <int N, class GridT>
 std::string learnReportJson(const fml::FmlModel<N, GridT>& model) {
@@ -27,7 +54,14 @@ std::string learnReportJson(const fml::FmlModel<N, GridT>& model) {
                       {"goal", std::vector<double>(model.goal().data(), model.goal().data() + N)},
                       {"solver", model.options().solver},
                       {"status", solvers::toString(r.secondWave.status)},
-                      {"tiled", !engine::isDenseGrid<GridT>}};
+                      {"tiled", !engine::isDenseGrid<GridT>},
+                      {"aoi", model.options().aoi},
+                      {"sat", model.options().sat}};
+  if (model.options().metric == fml::MetricKind::Anisotropic) j["anisotropy"] = model.options().anisotropy;
+  if (r.search) {
+    j["auto"] = nlohmann::json::parse(parameterSearchJson(*r.search));
+    j["search_seconds"] = r.searchSeconds;
+  }
   if constexpr (!engine::isDenseGrid<GridT>) {
     j["f_allocated_tiles"] = model.velocity().allocatedTiles();
     j["t_allocated_tiles"] = model.arrival().allocatedTiles();
@@ -45,7 +79,7 @@ std::string shapeEvaluationJson(const std::string& name, const fml::ShapeEvaluat
                      {"dtw_per_point", s.dtw.perPoint}, {"sea", s.sea}, {"final_distance", s.finalDistance},
                      {"length", s.length}, {"steps", s.steps}, {"reproduce_seconds", s.reproduceSeconds}});
   }
-  const nlohmann::json j = {{"shape", name},
+  nlohmann::json j = {{"shape", name},
                             {"demos", e.demos.size()},
                             {"reached", e.reached},
                             {"lattice", e.latticeStarts},
@@ -59,6 +93,11 @@ std::string shapeEvaluationJson(const std::string& name, const fml::ShapeEvaluat
                             {"reproduce_seconds", e.reproduceSeconds},
                             {"grid", std::vector<std::int64_t>(shape.begin(), shape.end())},
                             {"demonstrations", demos}};
+  const auto& o = e.model.options();
+  j["aoi"] = o.aoi;
+  j["sat"] = o.sat;
+  if (o.metric == fml::MetricKind::Anisotropic) j["anisotropy"] = o.anisotropy;
+  if (e.model.report().search) j["auto"] = nlohmann::json::parse(parameterSearchJson(*e.model.report().search));
   return j.dump();
 }
 

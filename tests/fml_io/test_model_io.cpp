@@ -222,3 +222,41 @@ TEST_CASE("A model directory's model.json is checked before it is used", "[fml_i
                     Contains("field 'obstacles' must be true or false, not \"yes\""));
   std::filesystem::remove_all(scratchDir());
 }
+
+TEST_CASE("A learn's parameter search is stored in model.json as 'auto', checked against the model on load",
+          "[fml_io][model][search]") {
+  using Dense2 = engine::DenseGrid<double, 2>;
+  const auto experience = fml::syntheticDemonstrations<2>(3, 120, 9);
+  fml::WorkspaceSpec<2> spec;
+  spec.cells = engine::Coord<2>{64, 48};
+  const auto g = fml::makeWorkspace<2>(experience.bounds(), spec);
+  fml::LearnOptions o;
+  o.aoi = 4;
+  o.autoParameters = true;
+  o.search.aois = {2, 4, 6};
+  o.search.sats = {0.05, 0.1};
+  o.search.maxCandidates = 3;
+  const auto model = fml::FmlModel<2>::learn(experience, g, o);
+  REQUIRE(model.report().search);
+  const auto dir = scratchDir() / "searched";
+  std::filesystem::remove_all(dir);
+  fml_io::saveModel(model, dir.string());
+  const std::string file = (dir / "model.json").string();
+  std::ifstream in(file);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  in.close();
+  CHECK_THAT(text, Contains("\"auto\"") && Contains("\"tried\"") && Contains("\"folds\": 3"));
+  const auto loaded = fml_io::loadModel<Dense2>(dir.string());
+  CHECK(loaded.model.options().aoi == model.report().search->aoi);
+  // A record that names another setting than the model's is refused by name.
+  const std::string aoiKey = "\"aoi\": " + engine::exactString(model.report().search->aoi);
+  const auto at = text.find(aoiKey, text.find("\"auto\""));
+  REQUIRE(at != std::string::npos);
+  std::string tampered = text;
+  tampered.replace(at, aoiKey.size(), "\"aoi\": 17");
+  std::ofstream(file) << tampered;
+  CHECK_THROWS_WITH(fml_io::loadModel<Dense2>(dir.string()),
+                    Contains("field 'auto' field 'aoi' is 17, but the model's aoi is " +
+                             engine::exactString(model.options().aoi)));
+  std::filesystem::remove_all(scratchDir());
+}

@@ -107,6 +107,7 @@ learn exact_authors_2d --demos tests/data/demos_2d.csv --grid 8x6 --aoi 1 --firs
 learn periodic_2d --demos tests/data/demos_2d.csv --grid 12x10 --aoi 2 --periodic 0 --period=-40,40
 learn anisotropic_2d --demos tests/data/demos_2d.csv --grid 12x10 --aoi 2 --metric anisotropic --anisotropy 5
 learn anisotropic_tiled_2d --demos tests/data/demos_2d.csv --grid 12x10 --aoi 2 --metric anisotropic --tiled
+learn auto_2d --demos tests/data/demos_2d.csv --grid 12x10 --aoi 2 --auto --auto-candidates 3
 learn dense_4d --demos tests/data/demos_4d.csv --grid 3x3x3x3 --aoi 1
 learn tiled_4d --demos tests/data/demos_4d.csv --grid 3x3x3x3 --aoi 1 --tiled
 # a 3-D model: the 2-D demonstrations lifted onto a plane

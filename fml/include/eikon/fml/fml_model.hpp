@@ -17,6 +17,8 @@
 #include "eikon/engine/tiled_grid.hpp"
 #include "eikon/fml/direction_field.hpp"
 #include "eikon/fml/experience.hpp"
+#include "eikon/fml/learn_options.hpp"
+#include "eikon/fml/parameter_search.hpp"
 #include "eikon/fml/reproduce.hpp"
 #include "eikon/fml/velocity_map.hpp"
 
@@ -45,24 +47,6 @@ void requireFieldInRange(const GridT& field, double lo, double hi, std::string_v
   });
 }
 
-/// How the demonstrations' tube and the obstacles combine.
-enum class Variant {
-  /// The paper (§3.2, Eq. 5): F := min(F_o,sat, F) where F_o,sat < sat; consecutive
-  /// samples joined by straight segments.
-  Paper,
-  /// The authors' MATLAB code: the tube's velocity (F − sat) is added to the
-  /// saturated obstacle map sat · F_o, and consecutive samples whose segment
-  /// crosses an obstacle are joined by an FM² path around it instead.
-  Authors,
-};
-
-/// The variant's name ("paper", "authors"): on the command line, in Python, in model files.
-constexpr std::string_view toString(Variant v) { return v == Variant::Authors ? "authors" : "paper"; }
-
-/// @brief The variant named @p name ("paper" or "authors").
-/// @throw eikon::InvalidArgument "WHAT must be 'paper' or 'authors', got 'NAME'".
-Variant parseVariant(std::string_view name, std::string_view what = "variant");
-
 /// The most starts one batch of reproductions takes (a command, a Python
 /// call): each runs a descent and, on a model without the full T, a wave of
 /// its own; far above any data set's demonstrations.
@@ -78,28 +62,6 @@ inline std::size_t checkStartCount(std::size_t starts, std::string_view what = "
   return starts;
 }
 
-struct LearnOptions {
-  double aoi = 25.0;  ///< area of influence, cells (the paper's aoi)
-  double sat = 0.1;   ///< velocity away from the demonstrations (the paper's sat), in (0, 1)
-  FirstWave firstWave = FirstWave::Solver;
-  std::string solver = "fmm";  ///< registered solver for both waves
-  solvers::ParamSet solverParams;
-  solvers::SolveOptions solveOptions;
-  /// Distance (world units) over which an obstacle slows the motion down
-  /// (the FM² saturation distance); 0: aoi cells.
-  double obstacleDistance = 0.0;
-  Variant variant = Variant::Paper;
-  /// How the second wave measures a step (direction_field.hpp): isotropic as
-  /// the paper, or along the demonstrated direction at F and across it at
-  /// F / anisotropy. Anisotropic needs a solver whose traits say riemannian.
-  MetricKind metric = MetricKind::Isotropic;
-  double anisotropy = 10.0;  ///< R of MetricKind::Anisotropic, in [1, engine::maxAnisotropyRatio]
-  /// Solve T over the whole grid at learn time (figures, many queries). If
-  /// false, every reproduction runs its own second wave, stopped once the
-  /// start's cell is accepted: a query touches a fraction of the grid.
-  bool fullArrival = true;
-};
-
 /// What a query's own second wave did.
 struct QueryReport {
   solvers::SolveReport wave;
@@ -114,11 +76,15 @@ struct LearnReport {
   double directionSeconds = 0.0;  ///< the direction field and metric (MetricKind::Anisotropic)
   double obstacleSeconds = 0.0;
   double secondWaveSeconds = 0.0;
-  double seconds = 0.0;  ///< the whole learn: rasterise, dilate, both waves (and obstacles, directions)
+  double searchSeconds = 0.0;  ///< the parameter search (LearnOptions::autoParameters)
+  /// The whole learn: the search, rasterise, dilate, both waves (and obstacles, directions).
+  double seconds = 0.0;
   std::int64_t cells = 0;
   std::int64_t tubeCells = 0;
   solvers::SolveReport firstWave;
   solvers::SolveReport secondWave;
+  /// What the parameter search chose (LearnOptions::autoParameters), or none.
+  std::optional<ParameterSearch> search;
 };
 
 /// @brief A learned motion: velocity map F, arrival field T and the goal.

@@ -18,10 +18,18 @@ namespace eikon::fml_io {
 
 /// @brief The learn report: dims, grid, cells, tube_cells, seconds,
 /// rasterise_seconds, dilate_seconds, first_wave_seconds, second_wave_seconds,
-/// goal, solver, status (the second wave's), tiled, and for a tiled model
+/// goal, solver, status (the second wave's), tiled, aoi, sat (and anisotropy),
+/// auto (parameterSearchJson) and search_seconds after a parameter search, and for a tiled model
 /// f_allocated_tiles, t_allocated_tiles and total_tiles.
 template <int N, class GridT>
 std::string learnReportJson(const fml::FmlModel<N, GridT>& model);
+
+/// @brief What a parameter search chose and how (model.json's and the learn
+/// report's "auto"): aoi, sat, anisotropy, score (the chosen setting's mean
+/// held-out Fréchet distance, world units), start_score, folds, learns,
+/// seconds, fold_seconds, stop, and tried (a row per setting scored: aoi, sat,
+/// anisotropy, score, reached, failure). An infeasible score is null.
+std::string parameterSearchJson(const fml::ParameterSearch& search);
 
 /// @brief One shape of the LASA protocol: shape (@p name), demos, reached,
 /// lattice, lattice_reached, frechet_mean, dtw_sum_mean, dtw_per_point_mean,

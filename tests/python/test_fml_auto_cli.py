@@ -1,0 +1,133 @@
+"""Automatic parameters through the command line, in fresh processes, on a real
+LASA shape: `eikon learn --auto` chooses aoi, sat and R by leave-one-out, stores
+the choice and its score in model.json, and `eikon reproduce` reads the model
+back; `eikon lasa --auto` reports each shape's choice.
+
+Run: EIKON_CLI=build/apps/eikon /usr/bin/python3 -m pytest tests/python/test_fml_auto_cli.py -q
+Real data is found through EIKON_DATA_DIR (default: ../shared/data beside the
+repository); the tests skip with a message when it or the command line is missing.
+"""
+
+import csv
+import json
+import math
+import os
+import pathlib
+import subprocess
+
+import pytest
+
+REPO = pathlib.Path(__file__).resolve().parents[2]
+DATA = pathlib.Path(os.environ.get("EIKON_DATA_DIR", REPO.parent / "shared" / "data"))
+LASA = DATA / "lasa"
+SHAPE = LASA / "Leaf_1.mat"
+CLI = os.environ.get("EIKON_CLI", "")
+
+
+@pytest.fixture(scope="module")
+def cli():
+    if not CLI or not os.access(CLI, os.X_OK):
+        pytest.skip("the eikon command line is not available (set EIKON_CLI to the eikon binary)")
+    if not SHAPE.is_file():
+        pytest.skip(f"real data not found: {SHAPE} (set EIKON_DATA_DIR)")
+    return CLI
+
+
+def eikon(cli, *args):
+    return subprocess.run([cli, *map(str, args)], capture_output=True, text=True, timeout=300)
+
+
+@pytest.fixture(scope="module")
+def learned(cli, tmp_path_factory):
+    out = tmp_path_factory.mktemp("auto") / "model"
+    done = eikon(cli, "learn", "--demos", SHAPE, "--metric", "anisotropic", "--aoi", 5, "--sat", 0.01,
+                 "--auto", "--auto-candidates", 5, "--out", out, "--json")
+    assert done.returncode == 0, done.stderr
+    return out, json.loads(done.stdout)
+
+
+def test_the_choice_and_its_score_are_in_the_report_and_model_json(learned):
+    out, report = learned
+    meta = json.loads((out / "model.json").read_text())
+    search = meta["auto"]
+    assert search == report["auto"]
+    assert (meta["aoi"], meta["sat"], meta["anisotropy"]) == (search["aoi"], search["sat"], search["anisotropy"])
+    assert (report["aoi"], report["sat"]) == (search["aoi"], search["sat"])
+    assert search["folds"] == 7 and search["learns"] == 7 * len(search["tried"])
+    assert 1 <= len(search["tried"]) <= 5
+    first = search["tried"][0]
+    assert (first["aoi"], first["sat"], first["anisotropy"]) == (5, 0.01, 10)
+    scores = [t["score"] for t in search["tried"] if t["score"] is not None]
+    assert search["score"] == min(scores) <= search["start_score"] == first["score"]
+    # A LASA shape is in millimetres: a held-out reproduction within a few of its demonstration.
+    assert 0 < search["score"] < 10
+    assert report["seconds"] >= report["search_seconds"] == search["seconds"]
+
+
+def test_every_start_reaches_the_goal_in_a_new_process(cli, learned):
+    out, _ = learned
+    done = eikon(cli, "reproduce", "--model", out, "--demos", SHAPE, "--json")
+    assert done.returncode == 0, done.stderr
+    report = json.loads(done.stdout)
+    assert report["count"] == 7 and report["reached"] == 7
+
+
+def test_a_model_json_whose_record_names_another_setting_is_refused(cli, learned, tmp_path):
+    out, _ = learned
+    copy = tmp_path / "model"
+    copy.mkdir()
+    for f in out.iterdir():
+        (copy / f.name).write_bytes(f.read_bytes())
+    meta = json.loads((copy / "model.json").read_text())
+    meta["auto"]["sat"] = 0.5
+    (copy / "model.json").write_text(json.dumps(meta))
+    done = eikon(cli, "reproduce", "--model", copy, "--from", "-20,10")
+    assert done.returncode == 2
+    assert "field 'auto' field 'sat' is 0.5" in done.stderr and len(done.stderr.strip().splitlines()) == 1
+
+
+@pytest.mark.parametrize("args, message", [
+    (["--auto-candidates", 4], "--auto-candidates needs --auto"),
+    (["--auto-budget", 1], "--auto-budget needs --auto"),
+    (["--auto", "--auto-candidates", 0], "--auto-candidates"),
+    (["--auto", "--auto-budget", -1], "--auto-budget"),
+])
+def test_bad_search_options_exit_2_with_one_line(cli, tmp_path, args, message):
+    done = eikon(cli, "learn", "--demos", SHAPE, *args, "--out", tmp_path / "m")
+    assert done.returncode == 2
+    assert message in done.stderr and len(done.stderr.strip().splitlines()) == 1
+    assert not (tmp_path / "m").exists()
+
+
+def test_one_demonstration_cannot_be_left_out(cli, tmp_path):
+    demos = tmp_path / "one.csv"
+    demos.write_text("demo,t,x,y\n" + "".join(f"0,{k * 0.1},{10 - k},{0.5 * k}\n" for k in range(11)))
+    done = eikon(cli, "learn", "--demos", demos, "--auto", "--out", tmp_path / "m")
+    assert done.returncode == 2
+    assert "at least two demonstrations" in done.stderr and "got 1" in done.stderr
+    assert not (tmp_path / "m").exists()
+
+
+def test_lasa_reports_each_shapes_choice(cli, tmp_path):
+    out = tmp_path / "lasa"
+    done = eikon(cli, "lasa", "--data", LASA, "--shapes", "Leaf_1,Line", "--metric", "anisotropic",
+                 "--auto", "--auto-candidates", 3, "--out", out, "--json")
+    assert done.returncode == 0, done.stderr
+    overall = json.loads(done.stdout)
+    assert overall["auto"] is True and overall["reached"] == overall["demos"] == 14
+    rows = {r["shape"]: r for r in csv.DictReader(open(out / "summary.csv"))}
+    cv = []
+    for shape in ("Leaf_1", "Line"):
+        per = json.loads((out / f"{shape}.json").read_text())
+        row = rows[shape]
+        assert float(row["aoi"]) == per["aoi"] == per["auto"]["aoi"]
+        assert float(row["sat"]) == per["sat"] == per["auto"]["sat"]
+        assert math.isclose(float(row["cv_frechet"]), per["auto"]["score"], rel_tol=1e-5)
+        cv.append(per["auto"]["score"])
+    assert math.isclose(overall["cv_frechet_mean"], sum(cv) / 2, rel_tol=1e-12)
+
+
+def test_lasa_refuses_fixed_tube_with_auto(cli, tmp_path):
+    done = eikon(cli, "lasa", "--data", LASA, "--grids", "125x93,250x185", "--fixed-tube", "--auto",
+                 "--out", tmp_path / "x")
+    assert done.returncode == 2 and "--fixed-tube" in done.stderr
