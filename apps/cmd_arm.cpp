@@ -13,6 +13,7 @@
 #include "eikon/engine/ranges.hpp"
 #include "eikon/engine/stopwatch.hpp"
 #include "eikon/solvers/eikonal_solver.hpp"
+#include "eikon/engine/metric_fields.hpp"
 #include "eikon/error.hpp"
 #include "eikon/fml/fml_model.hpp"
 #include "eikon/fml/split_mix.hpp"
@@ -133,10 +134,14 @@ int armIn(const ArmArgs& args) {
   }
   const double obstacleSeconds = obstacleWatch.seconds();
 
-  fml::LearnOptions o;
+  // The arm keeps the paper's isotropic settings by default: 64^4 cells' metric
+  // would need 10 doubles a cell, and no parallel solver is riemannian yet.
+  fml::LearnOptions o = fml::LearnOptions::paper();
   o.aoi = args.aoi;
-  o.sat = 0.1;
-  const std::string solver = args.solver != "auto" ? args.solver : args.perQuery ? "ufmm" : "pufmm";
+  o.metric = fml::parseMetricKind(args.metric, "--metric");
+  o.anisotropy = engine::checkAnisotropyRatio(args.anisotropy, "--anisotropy");
+  const bool anisotropic = o.metric == fml::MetricKind::Anisotropic;
+  const std::string solver = args.solver != "auto" ? args.solver : anisotropic ? "fmm" : args.perQuery ? "ufmm" : "pufmm";
   o.solver = solver;
   o.solveOptions.threads = args.threads;
   o.fullArrival = !args.perQuery;
@@ -234,6 +239,8 @@ int armIn(const ArmArgs& args) {
     nlohmann::json j = {{"grid", args.grid},
                         {"cells", g.cellCount()},
                         {"solver", solver},
+                        {"metric", std::string(fml::toString(o.metric))},
+                        {"direction_seconds", rep.directionSeconds},
                         {"threads", args.threads},
                         {"per_query", args.perQuery},
                         {"obstacle_fraction", static_cast<double>(occupied) / static_cast<double>(g.cellCount())},

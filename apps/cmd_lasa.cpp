@@ -208,15 +208,9 @@ std::string resolutionCsv(const std::vector<GridRun>& runs) {
 }  // namespace
 
 fml::LearnOptions lasaLearnOptions(const LasaArgs& args) {
-  fml::LearnOptions o;
-  o.aoi = fml::checkAoi(args.aoi, "--aoi");
-  fml::checkSaturation(args.sat, "--sat");
-  o.sat = args.sat;
+  fml::LearnOptions o = chosenLearnOptions(args.choice);
   o.solver = args.solver;
   o.firstWave = fml::parseFirstWave(args.firstWave, "--first-wave");
-  o.metric = fml::parseMetricKind(args.metric, "--metric");
-  o.anisotropy = engine::checkAnisotropyRatio(args.anisotropy, "--anisotropy");
-  applySearch(args.search, o);
   if (o.autoParameters && args.fixedTube) {
     throw InvalidArgument("--fixed-tube sets each grid's aoi, --auto chooses it: give one of them");
   }

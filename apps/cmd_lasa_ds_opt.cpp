@@ -57,7 +57,7 @@ const Method* sameSettingsBefore(const std::vector<Method>& methods, const Metho
     const fml::LearnOptions& b = m.options;
     if (other.fml && a.aoi == b.aoi && a.sat == b.sat && a.metric == b.metric &&
         (a.metric == fml::MetricKind::Isotropic || a.anisotropy == b.anisotropy) && a.firstWave == b.firstWave &&
-        a.solver == b.solver && a.variant == b.variant) {
+        a.solver == b.solver && a.variant == b.variant && a.autoParameters == b.autoParameters) {
       return &other;
     }
   }
@@ -199,9 +199,11 @@ std::string markdownTable(const std::vector<Method>& methods, const std::string&
 // FML at the paper's settings (isotropic, aoi 25, sat 0.1) and at the given ones, then SEDS.
 std::vector<Method> methodsOf(const LasaArgs& args) {
   Method paper{"fml-paper", lasaLearnOptions(args), true, {}, {}};
-  paper.options.aoi = 25.0;
-  paper.options.sat = 0.1;
-  paper.options.metric = fml::MetricKind::Isotropic;
+  const fml::LearnOptions paperSettings = fml::LearnOptions::paper();
+  paper.options.aoi = paperSettings.aoi;
+  paper.options.sat = paperSettings.sat;
+  paper.options.metric = paperSettings.metric;
+  paper.options.autoParameters = false;  // the paper's values as they are
   return {paper, Method{"fml", lasaLearnOptions(args), true, {}, {}}, Method{"seds", {}, false, {}, {}}};
 }
 

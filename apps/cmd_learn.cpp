@@ -49,8 +49,7 @@ int learnImpl(const LearnArgs& args, const fml_io::DemoSet& set) {
   StagedOutputs outputs;
   outputs.stageDirectory(args.out, fml_io::isModelEntry, fml_io::isModelDirectory);
   ProgressLine progress(ProgressLine::wanted(args.json));  // outlives the model, which refers to it
-  fml::checkAoi(args.aoi, "--aoi");
-  fml::checkSaturation(args.sat, "--sat");
+  fml::LearnOptions o = chosenLearnOptions(args.choice);
   if (args.obstacles.distance) fml::checkObstacleDistance(*args.obstacles.distance, "--obstacle-distance");
   if (!args.obstacles.any() && args.obstacles.distance) {
     throw InvalidArgument("--obstacle-distance needs obstacles (--obstacles, --box or --ball)");
@@ -62,18 +61,12 @@ int learnImpl(const LearnArgs& args, const fml_io::DemoSet& set) {
       experience.bounds(), fml::workspaceSpec<N>(gridCells(args.grid), args.cellSize, args.margin,
                                                  {"--grid", "--cell-size", "--margin", "--periodic", "--period"},
                                                  periodic, parsePeriod(args.period)));
-  fml::LearnOptions o;
-  o.aoi = args.aoi;
-  o.sat = args.sat;
   o.firstWave = fml::parseFirstWave(args.firstWave, "--first-wave");
   o.variant = fml::parseVariant(args.variant, "--variant");
-  o.metric = fml::parseMetricKind(args.metric, "--metric");
-  o.anisotropy = engine::checkAnisotropyRatio(args.anisotropy, "--anisotropy");
   o.solver = args.solver;
   o.solverParams = parseParams(args.params);
   o.solveOptions.threads = solvers::checkThreads(args.threads, "--threads");
   o.obstacleDistance = args.obstacles.distance.value_or(0.0);
-  applySearch(args.search, o);
   // The whole job before any grid: the learn, and the copies written out.
   engine::checkAllocation(Model::estimateLearnBytes(g, o, args.obstacles.any()) +
                               (tiled ? 0.0 : 8.0 * static_cast<double>(g.cellCount())),

@@ -56,6 +56,17 @@ struct SearchArgs {
   std::optional<double> budget;   // seconds; 0: none
 };
 
+// The learn settings `eikon learn` and `eikon lasa` share. Unset values take
+// the library's defaults (fml::LearnOptions), or with --paper the paper's.
+struct LearnChoiceArgs {
+  std::optional<double> aoi;
+  std::optional<double> sat;
+  std::optional<std::string> metric;  // "isotropic" or "anisotropic": direction-aware FML
+  std::optional<double> anisotropy;   // R of an anisotropic metric
+  bool paper = false;                 // the paper's settings: isotropic, aoi 25, sat 0.1
+  SearchArgs search;
+};
+
 struct LearnArgs {
   std::string demos;
   std::string grid;       // "250x185"
@@ -63,13 +74,9 @@ struct LearnArgs {
   std::optional<double> margin;    // unset: 10 % of the largest extent
   std::string periodic;  // --periodic AXES: joint angles that wrap; empty: none
   std::string period;    // --period LO,HI: one turn of those axes; empty: -pi,pi
-  double aoi = 25.0;
-  double sat = 0.1;
+  LearnChoiceArgs choice;
   std::string firstWave = "solver";
   std::string variant = "paper";
-  std::string metric = "isotropic";  // or "anisotropic": direction-aware FML
-  double anisotropy = 10.0;          // R of an anisotropic metric
-  SearchArgs search;
   ObstacleOptions obstacles;
   std::string solver = "fmm";
   std::vector<std::string> params;
@@ -107,15 +114,11 @@ struct LasaArgs {
   std::string grid = "250x185";
   std::string grids;  // comma-separated: the grid-resolution study; empty: --grid alone
   bool fixedTube = false;  // with grids: aoi in cells of the first grid, scaled with the others
-  double aoi = 25.0;
-  double sat = 0.1;
+  LearnChoiceArgs choice;
   std::string firstWave = "solver";
   std::string solver = "fmm";
   std::string shapes;  // comma-separated subset; empty: every .mat file
   int reps = 1;        // learn/reproduce repetitions for the timings (median)
-  std::string metric = "isotropic";  // or "anisotropic": direction-aware FML
-  double anisotropy = 10.0;          // R of an anisotropic metric
-  SearchArgs search;
   std::string protocol = "fml";  // "fml": every demonstration and a lattice; "ds-opt": vs stored SEDS results
   std::string reference;         // ds-opt: the SEDS table; empty: DATA/reference/seds_ds-opt_stats.csv
   std::string out;
@@ -127,7 +130,9 @@ struct ArmArgs {
   int demos = 5;
   int starts = 20;
   double aoi = 3.0;
-  std::string solver = "auto";  // pufmm for a full field, ufmm for per-query waves
+  std::string metric = "isotropic";  // or "anisotropic": direction-aware FML
+  double anisotropy = 10.0;          // R of an anisotropic metric
+  std::string solver = "auto";  // pufmm for a full field, ufmm for per-query waves; fmm for an anisotropic metric
   int threads = 2;
   bool perQuery = false;
   bool jointLimits = false;  // joints within limits instead of wrapping around

@@ -86,13 +86,18 @@ void markFile(engine::DenseGrid<std::uint8_t, N>& mask, const std::string& file)
 
 }  // namespace
 
-void applySearch(const SearchArgs& args, fml::LearnOptions& options) {
-  if (!args.enabled && (args.candidates || args.budget)) {
-    throw InvalidArgument(std::string(args.candidates ? "--auto-candidates" : "--auto-budget") + " needs --auto");
+fml::LearnOptions chosenLearnOptions(const LearnChoiceArgs& args) {
+  fml::LearnChoice choice{args.aoi, args.sat, std::nullopt, args.anisotropy, args.paper};
+  if (args.metric) choice.metric = fml::parseMetricKind(*args.metric, "--metric");
+  fml::LearnOptions o = fml::chooseLearnOptions(choice, "--");
+  const SearchArgs& search = args.search;
+  if (!search.enabled && (search.candidates || search.budget)) {
+    throw InvalidArgument(std::string(search.candidates ? "--auto-candidates" : "--auto-budget") + " needs --auto");
   }
-  options.autoParameters = args.enabled;
-  if (args.candidates) options.search.maxCandidates = fml::checkSearchCandidates(*args.candidates, "--auto-candidates");
-  if (args.budget) options.search.budgetSeconds = fml::checkSearchBudget(*args.budget, "--auto-budget");
+  o.autoParameters = search.enabled;
+  if (search.candidates) o.search.maxCandidates = fml::checkSearchCandidates(*search.candidates, "--auto-candidates");
+  if (search.budget) o.search.budgetSeconds = fml::checkSearchBudget(*search.budget, "--auto-budget");
+  return o;
 }
 
 template <int N>

@@ -16,10 +16,12 @@
 
 namespace eikon::apps {
 
-/// @brief --auto, --auto-candidates and --auto-budget into @p options, each
-/// checked; without --auto, either of the others is refused.
+/// @brief The learn options @p args choose: fml::LearnOptions' defaults, or with
+/// --paper LearnOptions::paper(), with --aoi, --sat, --metric, --anisotropy and
+/// the search's options (--auto, --auto-candidates, --auto-budget) over them,
+/// each checked; without --auto, either of the search's counts is refused.
 /// @throw eikon::InvalidArgument naming the option and its value.
-void applySearch(const SearchArgs& args, fml::LearnOptions& options);
+fml::LearnOptions chosenLearnOptions(const LearnChoiceArgs& args);
 
 /// @brief The occupancy mask of @p args on @p g: the file's cells, and the cells
 /// whose centres lie in a box or ball (fml::rasteriseObstaclesInto).

@@ -100,15 +100,31 @@ int main(int argc, char** argv) {
                     "Distance over which obstacles slow the motion (world units; default aoi cells)");
   };
 
-  auto addSearch = [](CLI::App* cmd, eikon::apps::SearchArgs& a) {
-    cmd->add_flag("--auto", a.enabled,
-                  "Choose --aoi, --sat (and --anisotropy) by leave-one-demonstration-out: a pattern search from "
-                  "the given values, scoring each setting by the mean Frechet distance of the reproduction from a "
-                  "left-out demonstration's start to it");
-    cmd->add_option("--auto-candidates", a.candidates, "With --auto: settings scored at most, in [1, 1000] (default 8)");
-    cmd->add_option("--auto-budget", a.budget,
+  // --aoi, --sat, --metric, --anisotropy, --paper and the search: eikon learn's and eikon lasa's.
+  auto addLearnChoice = [](CLI::App* cmd, eikon::apps::LearnChoiceArgs& c) {
+    CLI::Option* aoi = cmd->add_option("--aoi", c.aoi, "Area of influence: dilation radius in cells (default 3)");
+    CLI::Option* sat = cmd->add_option("--sat", c.sat, "Velocity away from the demonstrations, in (0, 1) (default 0.005)");
+    CLI::Option* metric = cmd->add_option("--metric", c.metric,
+                                          "'anisotropic' (the default: the second wave travels along the demonstrated "
+                                          "direction at F and across it at F / --anisotropy; needs a riemannian "
+                                          "solver) or 'isotropic' (the paper)");
+    CLI::Option* ratio = cmd->add_option("--anisotropy", c.anisotropy, "With --metric anisotropic: R, in [1, 1e4] (default 10)");
+    CLI::Option* search = cmd->add_flag("--auto", c.search.enabled,
+                                        "Choose --aoi, --sat (and --anisotropy) by leave-one-demonstration-out: a "
+                                        "pattern search from the given values, scoring each setting by the mean "
+                                        "Frechet distance of the reproduction from a left-out demonstration's start "
+                                        "to it");
+    cmd->add_option("--auto-candidates", c.search.candidates, "With --auto: settings scored at most, in [1, 1000] (default 8)");
+    cmd->add_option("--auto-budget", c.search.budget,
                     "With --auto: stop the search after this many seconds (0: no limit; the choice then depends on "
                     "the machine's speed; default 0)");
+    cmd->add_flag("--paper", c.paper,
+                  "The FML paper's settings (Gomez et al. 2017): isotropic, aoi 25, sat 0.1, any solver")
+        ->excludes(aoi)
+        ->excludes(sat)
+        ->excludes(metric)
+        ->excludes(ratio)
+        ->excludes(search);
   };
 
   eikon::apps::LearnArgs learn;
@@ -122,20 +138,12 @@ int main(int argc, char** argv) {
                        "Axes that wrap around (joint angles): 'all' or axis numbers such as '0,1'");
   learnCmd->add_option("--period", learn.period,
                        "One turn of the periodic axes, LO,HI in world units (default -pi,pi); write --period=LO,HI");
-  learnCmd->add_option("--aoi", learn.aoi, "Area of influence: dilation radius in cells")->capture_default_str();
-  learnCmd->add_option("--sat", learn.sat, "Velocity away from the demonstrations, in (0, 1)")->capture_default_str();
-  learnCmd->add_option("--metric", learn.metric,
-                       "'isotropic' (the paper) or 'anisotropic': the second wave travels along the demonstrated "
-                       "direction at F and across it at F / --anisotropy (needs a riemannian solver)")
-      ->capture_default_str();
-  learnCmd->add_option("--anisotropy", learn.anisotropy, "With --metric anisotropic: R, in [1, 1e4]")
-      ->capture_default_str();
+  addLearnChoice(learnCmd, learn.choice);
   learnCmd->add_option("--first-wave", learn.firstWave, "F_p by 'solver' (the paper's FMM) or 'exact' distance transform")
       ->capture_default_str();
   learnCmd->add_option("--variant", learn.variant, "Obstacles merged as in the 'paper' (min) or the 'authors' "
                                                    "MATLAB code (tube velocity added, FM2 joins)")
       ->capture_default_str();
-  addSearch(learnCmd, learn.search);
   addObstacles(learnCmd, learn.obstacles);
   learnCmd->add_option("--solver", learn.solver, "Solver for both waves (see `eikon solvers`)")->capture_default_str();
   learnCmd->add_option("--param", learn.params, "Solver parameter key=value (repeatable)");
@@ -184,17 +192,9 @@ int main(int argc, char** argv) {
   lasaCmd->add_flag("--fixed-tube", lasa.fixedTube,
                     "With --grids: --aoi counts cells of the first grid and scales with the others, so the tube is "
                     "as wide in mm at every grid (without it, --aoi cells at each grid)");
-  lasaCmd->add_option("--aoi", lasa.aoi, "Area of influence, cells")->capture_default_str();
-  lasaCmd->add_option("--sat", lasa.sat, "Velocity away from the demonstrations")->capture_default_str();
+  addLearnChoice(lasaCmd, lasa.choice);
   lasaCmd->add_option("--first-wave", lasa.firstWave, "'solver' or 'exact'")->capture_default_str();
   lasaCmd->add_option("--solver", lasa.solver, "Solver for both waves")->capture_default_str();
-  lasaCmd->add_option("--metric", lasa.metric,
-                      "'isotropic' (the paper) or 'anisotropic': the second wave travels along the demonstrated "
-                      "direction at F and across it at F / --anisotropy")
-      ->capture_default_str();
-  lasaCmd->add_option("--anisotropy", lasa.anisotropy, "With --metric anisotropic: R, in [1, 1e4]")
-      ->capture_default_str();
-  addSearch(lasaCmd, lasa.search);
   lasaCmd->add_option("--shapes", lasa.shapes, "Only these shapes, comma-separated (file names without .mat)");
   lasaCmd->add_option("--reps", lasa.reps, "Repetitions for the timings (medians)")->capture_default_str();
   lasaCmd->add_option("--protocol", lasa.protocol,
@@ -215,6 +215,11 @@ int main(int argc, char** argv) {
   armCmd->add_option("--demos", arm.demos, "Demonstrations to generate")->capture_default_str();
   armCmd->add_option("--starts", arm.starts, "New start configurations to reproduce from")->capture_default_str();
   armCmd->add_option("--aoi", arm.aoi, "Area of influence, cells")->capture_default_str();
+  armCmd->add_option("--metric", arm.metric,
+                     "'isotropic' (the paper) or 'anisotropic': the second wave travels along the demonstrated "
+                     "direction at F and across it at F / --anisotropy (solver auto: fmm)")
+      ->capture_default_str();
+  armCmd->add_option("--anisotropy", arm.anisotropy, "With --metric anisotropic: R, in [1, 1e4]")->capture_default_str();
   armCmd->add_option("--solver", arm.solver,
                      "Solver for both waves; auto: pufmm for the full field, ufmm with --per-query (its waves "
                      "stop early, which pufmm does not)")

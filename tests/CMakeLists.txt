@@ -231,7 +231,7 @@ eikon_cli_test("learn with a PNG obstacle map"
   ARGS learn --demos ${_data}/demos_2d.csv --grid 120x100 --aoi 10 --obstacles ${_data}/map_wall.png --first-wave exact
        --out ${_cli_out}/model2o --json
   STDOUT_REGEX "\"status\":\"converged\"")
-eikon_cli_test("learn 4-D from CSV" ARGS learn --demos ${_data}/demos_4d.csv --grid 16x16x16x16 --aoi 3 --solver lsm
+eikon_cli_test("learn 4-D from CSV" ARGS learn --demos ${_data}/demos_4d.csv --grid 16x16x16x16 --aoi 3 --metric isotropic --solver lsm
   --threads 2 --out ${_cli_out}/model4 --json STDOUT_REGEX "\"dims\":4")
 eikon_cli_test("reproduce in 4-D reaches the goal"
   ARGS reproduce --model ${_cli_out}/model4 --from 1,-0.5,0.4,0.5 --json STDOUT_REGEX "\"reached\":1,")

@@ -193,14 +193,7 @@ FmlModel<N, GridT> FmlModel<N, GridT>::learn(const Experience<N>& experience, co
   engine::checkAllocation(estimateLearnBytes(geometry, options, obstacles != nullptr),
                           "learning on the " + engine::shapeString<N>(geometry.shape()) +
                               " grid (masks, F_demo, F, T and the waves' scratch)");
-  if (options.metric == MetricKind::Anisotropic) {
-    engine::checkAnisotropyRatio(options.anisotropy, "anisotropy");
-    if (!solvers::Registry::global().info(options.solver).traits.riemannian) {
-      throw InvalidArgument("an anisotropic metric needs a riemannian solver; '" + options.solver +
-                            "' solves isotropic problems only; solvers for a Riemannian metric: " +
-                            solvers::solverNamesWith(&solvers::SolverTraits::riemannian));
-    }
-  }
+  checkLearnSolver(options);
   const engine::Stopwatch watch;
   LearnReport report;
   report.cells = geometry.cellCount();

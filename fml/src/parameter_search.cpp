@@ -273,7 +273,7 @@ ParameterSearch searchParameters(const Experience<N>& experience, const engine::
   checkSearchOptions(options.search);
   checkAoi(options.aoi);
   checkSaturation(options.sat);
-  if (options.metric == MetricKind::Anisotropic) engine::checkAnisotropyRatio(options.anisotropy, "anisotropy");
+  checkLearnSolver(options);
   return Search<N, GridT>(experience, geometry, options, obstacles).run();
 }
 

@@ -130,7 +130,9 @@ case $case in
     check_field sat 1.5 "m/model.json field 'sat' is 1.5; it must lie in .1e-06, 1."
     check_field variant '"mine"' "field 'variant' is 'mine'; it must be one of paper, authors"
     check_field spacing '[1e300, 1]' "field 'spacing' is 1e.300; it must lie in"
-    check_field version 2 "field 'version' is 2"
+    # learn's default metric is anisotropic: a version-2 model
+    check_field version 1 "field 'version' is 1, but the model is anisotropic"
+    check_field anisotropy 0.5 "field 'anisotropy' is 0.5; it must lie in"
     rm -rf m && cp -r good m && write_npy m/F.npy 1
     run 2 "m/F.npy: its shape does not match the model's grid 40x30" reproduce --model m --from 20,20 ;;
   corrupted-tiled-model-is-refused)

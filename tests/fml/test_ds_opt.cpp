@@ -101,7 +101,7 @@ TEST_CASE("ds-opt: a malformed SEDS table names the file, line and field", "[fml
 TEST_CASE("ds-opt: the descent direction follows a straight tube and is zero where no motion starts",
           "[fml][ds-opt]") {
   const fml::Experience<2> e = straightMotions(0.05);
-  fml::LearnOptions o;
+  fml::LearnOptions o = fml::LearnOptions::paper();
   o.aoi = 5;
   o.sat = 0.05;
   const auto g = fml::makeWorkspace<2>(e.bounds(), cells(120, 40));
@@ -117,7 +117,7 @@ TEST_CASE("ds-opt: the descent direction follows a straight tube and is zero whe
 
 TEST_CASE("ds-opt: the protocol on straight motions: velocities, reproductions, DTWD", "[fml][ds-opt]") {
   const fml::Experience<2> e = straightMotions();
-  fml::LearnOptions o;
+  fml::LearnOptions o = fml::LearnOptions::paper();
   o.aoi = 5;
   o.sat = 0.05;
   const fml::DsOptEvaluation r = fml::evaluateDsOpt(e, cells(120, 40), o);
@@ -151,7 +151,7 @@ TEST_CASE("ds-opt: the protocol on straight motions: velocities, reproductions, 
 
 TEST_CASE("ds-opt: a reproduction longer than maxSamples is cut there and does not count as reached",
           "[fml][ds-opt]") {
-  fml::LearnOptions o;
+  fml::LearnOptions o = fml::LearnOptions::paper();
   o.aoi = 5;
   o.sat = 0.05;
   fml::DsOptProtocol p;
@@ -180,7 +180,7 @@ TEST_CASE("ds-opt: a time-parametrised prefix is the start of the whole", "[fml]
 
 TEST_CASE("ds-opt: the protocol refuses what it cannot score", "[fml][ds-opt][errors]") {
   const fml::Experience<2> e = straightMotions();
-  fml::LearnOptions o;
+  fml::LearnOptions o = fml::LearnOptions::paper();
   fml::DsOptProtocol p;
   p.trainDemos = 5;
   CHECK_THROWS_WITH(fml::evaluateDsOpt(e, cells(60, 20), o, p),

@@ -80,7 +80,7 @@ TEST_CASE("anisotropic fml: the motion follows the demonstrated direction where 
   fml::WorkspaceSpec<2> spec;
   spec.cells = engine::Coord<2>{120, 40};
   const auto g = fml::makeWorkspace<2>(e.bounds(), spec);
-  fml::LearnOptions iso;
+  fml::LearnOptions iso = fml::LearnOptions::paper();
   iso.aoi = 5;
   iso.sat = 0.05;
   const auto isotropic = fml::FmlModel<2>::learn(e, g, iso);

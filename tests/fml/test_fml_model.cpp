@@ -180,7 +180,7 @@ TEMPLATE_TEST_CASE_SIG("fml: every reproduction reaches the goal, from the demon
   cells.fill(N == 2 ? 120 : (N == 3 ? 40 : 18));
   spec.cells = cells;
   const auto g = fml::makeWorkspace<N>(experience.bounds(), spec);
-  fml::LearnOptions o;
+  fml::LearnOptions o = fml::LearnOptions::paper();
   o.aoi = N == 2 ? 10 : 3;
   o.sat = 0.1;
   const auto model = fml::FmlModel<N>::learn(experience, g, o);
@@ -210,7 +210,7 @@ TEST_CASE("fml: an added obstacle updates F and T, and reproductions go around i
   fml::WorkspaceSpec<2> spec;
   spec.cells = engine::Coord<2>{150, 120};
   const auto g = fml::makeWorkspace<2>(experience.bounds(), spec);
-  fml::LearnOptions o;
+  fml::LearnOptions o = fml::LearnOptions::paper();
   o.aoi = 12;
   auto model = fml::FmlModel<2>::learn(experience, g, o);
   const auto before = model.reproduce(experience.demonstrations()[0].points.front());
@@ -254,7 +254,7 @@ TEST_CASE("fml: starts that cannot reach the goal get a status, bad input an err
     const double r = std::hypot(static_cast<double>(c[0] - 90), static_cast<double>(c[1] - 70));
     if (r > 4 && r < 6.5) obstacles[i] = 1;
   });
-  fml::LearnOptions o;
+  fml::LearnOptions o = fml::LearnOptions::paper();
   o.aoi = 8;
   const auto model = fml::FmlModel<2>::learn(experience, g, o, &obstacles);
   REQUIRE(model.report().secondWave.status == solvers::SolveStatus::Unreachable);
@@ -281,7 +281,7 @@ TEST_CASE("fml: solvers agree on the learned arrival field", "[fml][model]") {
   fml::WorkspaceSpec<2> spec;
   spec.cells = engine::Coord<2>{120, 100};
   const auto g = fml::makeWorkspace<2>(experience.bounds(), spec);
-  fml::LearnOptions o;
+  fml::LearnOptions o = fml::LearnOptions::paper();
   o.aoi = 10;
   const auto reference = fml::FmlModel<2>::learn(experience, g, o);
   for (const char* name : {"lsm", "fsm", "fim", "ufmm", "pufmm"}) {
@@ -305,7 +305,7 @@ TEST_CASE("fml: the authors' variant adds the tube to the obstacle map and joins
   fml::WorkspaceSpec<2> spec;
   spec.cells = engine::Coord<2>{140, 110};
   const auto g = fml::makeWorkspace<2>(experience.bounds(), spec);
-  fml::LearnOptions paper;
+  fml::LearnOptions paper = fml::LearnOptions::paper();
   paper.aoi = 10;
   fml::LearnOptions authors = paper;
   authors.variant = fml::Variant::Authors;
@@ -353,7 +353,7 @@ TEMPLATE_TEST_CASE_SIG("fml on tiled grids: the same F and T as on dense grids, 
   cells.fill(N == 2 ? 150 : 24);
   spec.cells = cells;
   const auto g = fml::makeWorkspace<N>(experience.bounds(), spec);
-  fml::LearnOptions o;
+  fml::LearnOptions o = fml::LearnOptions::paper();
   o.aoi = N == 2 ? 12 : 3;
   for (auto wave : {fml::FirstWave::Solver, fml::FirstWave::Exact}) {
     o.firstWave = wave;
@@ -383,7 +383,7 @@ TEST_CASE("fml: a query's own early-stopped wave reaches the goal and touches pa
   fml::WorkspaceSpec<4> spec;
   spec.cells = engine::Coord<4>{24, 24, 24, 24};
   const auto g = fml::makeWorkspace<4>(experience.bounds(), spec);
-  fml::LearnOptions o;
+  fml::LearnOptions o = fml::LearnOptions::paper();
   o.aoi = 3;
   o.fullArrival = false;
   const auto model = fml::FmlModel<4, Tiled>::learn(experience, g, o);
@@ -398,4 +398,33 @@ TEST_CASE("fml: a query's own early-stopped wave reaches the goal and touches pa
   REQUIRE(report.touchedFraction < 0.5);
   // reproduce() uses the same per-query wave, and the starts of every demonstration reach the goal.
   for (const auto& d : experience.demonstrations()) REQUIRE(model.reproduce(d.points.front()).reached());
+}
+
+TEST_CASE("LearnOptions: direction-aware by default, the paper's settings one call away, one check of a choice",
+          "[fml][options]") {
+  const fml::LearnOptions d;
+  CHECK(d.metric == fml::MetricKind::Anisotropic);
+  CHECK((d.aoi == 3.0 && d.sat == 0.005 && d.anisotropy == 10.0 && !d.autoParameters));
+  const fml::LearnOptions p = fml::LearnOptions::paper();
+  CHECK(p.metric == fml::MetricKind::Isotropic);
+  CHECK((p.aoi == 25.0 && p.sat == 0.1));
+  fml::LearnChoice c;
+  c.paper = true;
+  CHECK(fml::chooseLearnOptions(c).aoi == 25.0);
+  c.sat = 0.2;
+  CHECK_THROWS_WITH(fml::chooseLearnOptions(c, "--"), Catch::Contains("--paper sets --aoi, --sat and --metric"));
+  c.paper = false;
+  const fml::LearnOptions chosen = fml::chooseLearnOptions(c);
+  CHECK((chosen.sat == 0.2 && chosen.aoi == 3.0 && chosen.metric == fml::MetricKind::Anisotropic));
+  c.aoi = -2;
+  CHECK_THROWS_WITH(fml::chooseLearnOptions(c, "--"), Catch::Contains("--aoi is -2"));
+  c.aoi.reset();
+  c.anisotropy = 0.5;
+  CHECK_THROWS_WITH(fml::chooseLearnOptions(c), Catch::Contains("anisotropy is 0.5"));
+  // The default metric needs a riemannian solver: refused before any work, naming those that are.
+  fml::LearnOptions lsm;
+  lsm.solver = "lsm";
+  CHECK_THROWS_WITH(fml::checkLearnSolver(lsm), Catch::Contains("'lsm' solves isotropic problems only") && Catch::Contains("fmm"));
+  lsm.metric = fml::MetricKind::Isotropic;
+  CHECK_NOTHROW(fml::checkLearnSolver(lsm));
 }

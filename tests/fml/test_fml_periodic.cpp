@@ -129,7 +129,7 @@ TEST_CASE("fml on a periodic axis: demonstrations across the seam, reproductions
           "[fml][periodic]") {
   const fml::Experience<2> demos = seamDemos();
   const auto g = fml::makeWorkspace<2>(demos.bounds(), periodicSpec(96));
-  fml::LearnOptions o;
+  fml::LearnOptions o = fml::LearnOptions::paper();
   o.aoi = 4;
   const auto model = fml::FmlModel<2>::learn(demos, g, o);
   // The goal is near the seam, at -2.7, not the arithmetic mean of angles.
@@ -159,7 +159,7 @@ TEST_CASE("fml on a periodic axis: tiled equals dense, and a saved model loads w
           "[fml][periodic]") {
   const fml::Experience<2> demos = seamDemos();
   const auto g = fml::makeWorkspace<2>(demos.bounds(), periodicSpec(64));
-  fml::LearnOptions o;
+  fml::LearnOptions o = fml::LearnOptions::paper();
   o.aoi = 4;
   const auto dense = fml::FmlModel<2>::learn(demos, g, o);
   const auto tiled = fml::FmlModel<2, engine::TiledGrid<double, 2>>::learn(demos, g, o);

@@ -38,7 +38,7 @@ TEST_CASE("lasa: every reproduction reaches the goal on every shape, from each d
   REQUIRE(files.size() == 30);
   fml::WorkspaceSpec<2> spec;
   spec.cells = engine::Coord<2>{250, 185};  // the paper's settings
-  fml::LearnOptions o;
+  fml::LearnOptions o = fml::LearnOptions::paper();
   o.aoi = 25;
   o.sat = 0.1;
   for (const auto& file : files) {
@@ -101,7 +101,7 @@ TEST_CASE("lasa: the older SEDS library and the KUKA 3-D sets are read and every
     const auto experience = fml_io::toExperience<3>(set);
     fml::WorkspaceSpec<3> spec;
     spec.cells = engine::Coord<3>{48, 48, 48};
-    fml::LearnOptions o;
+    fml::LearnOptions o = fml::LearnOptions::paper();
     o.aoi = 4;
     const auto model = fml::FmlModel<3>::learn(experience, fml::makeWorkspace<3>(experience.bounds(), spec), o);
     for (const auto& demo : experience.demonstrations()) REQUIRE(model.reproduce(demo.points.front()).reached());

@@ -29,7 +29,7 @@ engine::GridGeometry<N> workspace(const fml::Experience<N>& e, std::int64_t cell
 
 // A small search: three rungs an axis around the start.
 fml::LearnOptions searching(fml::MetricKind metric) {
-  fml::LearnOptions o;
+  fml::LearnOptions o = fml::LearnOptions::paper();
   o.aoi = 4;
   o.sat = 0.02;
   o.metric = metric;

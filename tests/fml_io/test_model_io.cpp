@@ -35,7 +35,7 @@ fml::FmlModel<2, GridT> learnedModel(const fml::Experience<2>& experience) {
   using Model = fml::FmlModel<2, GridT>;
   typename Model::Mask mask(g, 0);
   fml::rasteriseObstaclesInto<2>(mask, {}, {{engine::WorldPoint<2>{-35.0, 5.0}, 3.0}});
-  fml::LearnOptions o;
+  fml::LearnOptions o = fml::LearnOptions::paper();
   o.aoi = 4;
   return Model::learn(experience, g, o, &mask);
 }
@@ -230,7 +230,7 @@ TEST_CASE("A learn's parameter search is stored in model.json as 'auto', checked
   fml::WorkspaceSpec<2> spec;
   spec.cells = engine::Coord<2>{64, 48};
   const auto g = fml::makeWorkspace<2>(experience.bounds(), spec);
-  fml::LearnOptions o;
+  fml::LearnOptions o = fml::LearnOptions::paper();
   o.aoi = 4;
   o.autoParameters = true;
   o.search.aois = {2, 4, 6};

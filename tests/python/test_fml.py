@@ -278,6 +278,25 @@ def test_python_learns_what_the_cli_learns(angle, cli, tmp_path):
     assert np.array_equal(model.speed, np.load(tmp_path / "m" / "speed.npy"), equal_nan=True)
 
 
+def test_the_defaults_paper_and_auto_are_the_clis(angle, cli, tmp_path):
+    for args, kwargs in (((), {}), (("--paper",), dict(paper=True)),
+                         (("--auto", "--auto-candidates", 3), dict(auto=True, search_candidates=3))):
+        out = tmp_path / f"m{len(args)}"
+        cli_report = json.loads(run_cli(cli, "learn", "--demos", angle, "--grid", "125x93", *args, "--json",
+                                        "--out", out))
+        candidates = kwargs.pop("search_candidates", None)
+        if candidates:  # Python's search takes the library's default count: compare its first settings
+            model = fml.learn(angle, grid=(125, 93), **kwargs)
+            tried = model.report["auto"]["tried"]
+            assert tried[:candidates] == cli_report["auto"]["tried"]
+            continue
+        model = fml.learn(angle, grid=(125, 93), **kwargs)
+        stored = json.loads((out / "model.json").read_text())
+        assert model.options["metric"] == stored["metric"]
+        assert (model.options["aoi"], model.options["sat"]) == (stored["aoi"], stored["sat"])
+        assert np.array_equal(model.arrival, np.load(out / "T.npy"))
+
+
 def test_the_default_grid_is_the_clis(angle, cli, tmp_path):
     cli_report = json.loads(run_cli(cli, "learn", "--demos", angle, "--json", "--out", tmp_path / "m"))
     assert list(fml.workspace(angle).shape) == cli_report["grid"]
@@ -375,6 +394,14 @@ def bad_inputs():
         "bad radius": (lambda: fml.Ball((1, 2), -1.0), ValueError, "radius is -1"),
         "NaN box": (lambda: fml.Box((0, float("nan")), (1, 1)), ValueError, "nan"),
         "bad times": (lambda: fml.learn([demo], times=[np.arange(29.0)]), ValueError, "30 points but 29"),
+        "bad metric": (lambda: fml.learn(demo, metric="round"), ValueError, "metric must be 'isotropic' or "
+                       "'anisotropic', got 'round'"),
+        "metric not a str": (lambda: fml.learn(demo, metric=2), ValueError, "metric must be a str, got 2"),
+        "bad anisotropy": (lambda: fml.learn(demo, anisotropy=0.5), ValueError, "anisotropy is 0.5"),
+        "paper and aoi": (lambda: fml.learn(demo, paper=True, aoi=4), ValueError, "paper sets aoi, sat and metric"),
+        "paper and auto": (lambda: fml.learn(demo, paper=True, auto=True), ValueError, "auto chooses them"),
+        "auto from one": (lambda: fml.learn(demo, auto=True), ValueError, "at least two demonstrations"),
+        "isotropic solver": (lambda: fml.learn(demo, solver="lsm"), ValueError, "'lsm' solves isotropic"),
     }
 
 
@@ -548,8 +575,10 @@ def test_cli_learns_on_a_periodic_axis_and_reproduces_the_short_way(cli, tmp_pat
     assert done["reached"] == 3
     model = fml.load(model_dir)
     for (_, points), start in zip(read_paths_csv(tmp_path / "paths.csv"), [(2.7, 0.0), (-3.0, 0.8), (3.1, 0.1)]):
-        # Unwrapped and continuous: no jump of a turn, and under half a turn along the angle.
-        assert np.max(np.linalg.norm(np.diff(points, axis=0), axis=1)) < 0.2
+        # Unwrapped and continuous: no jump of a turn (a step is at most a
+        # few cells: the anisotropic descent's fallback moves to a stencil
+        # cell), and under half a turn along the angle.
+        assert np.max(np.linalg.norm(np.diff(points, axis=0), axis=1)) < 8 * 2 * np.pi / 96
         assert abs(points[-1, 0] - start[0]) < np.pi
         assert np.array_equal(points, model.reproduce(start).points)  # the loader keeps the periodic axis
 

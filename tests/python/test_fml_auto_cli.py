@@ -131,3 +131,32 @@ def test_lasa_refuses_fixed_tube_with_auto(cli, tmp_path):
     done = eikon(cli, "lasa", "--data", LASA, "--grids", "125x93,250x185", "--fixed-tube", "--auto",
                  "--out", tmp_path / "x")
     assert done.returncode == 2 and "--fixed-tube" in done.stderr
+
+
+def test_learn_is_direction_aware_by_default_and_paper_gives_the_papers_settings(cli, tmp_path):
+    default = eikon(cli, "learn", "--demos", SHAPE, "--out", tmp_path / "default", "--json")
+    assert default.returncode == 0, default.stderr
+    meta = json.loads((tmp_path / "default" / "model.json").read_text())
+    assert (meta["metric"], meta["anisotropy"], meta["aoi"], meta["sat"], meta["version"]) == \
+        ("anisotropic", 10, 3, 0.005, 2)
+    paper = eikon(cli, "learn", "--demos", SHAPE, "--paper", "--out", tmp_path / "paper", "--json")
+    assert paper.returncode == 0, paper.stderr
+    meta = json.loads((tmp_path / "paper" / "model.json").read_text())
+    assert (meta["metric"], meta["aoi"], meta["sat"], meta["version"]) == ("isotropic", 25, 0.1, 1)
+    assert "anisotropy" not in meta
+    for model in ("default", "paper"):
+        done = eikon(cli, "reproduce", "--model", tmp_path / model, "--demos", SHAPE, "--json")
+        assert done.returncode == 0, done.stderr
+        assert json.loads(done.stdout)["reached"] == 7
+
+
+@pytest.mark.parametrize("args, message", [
+    (["--paper", "--aoi", 5], "excludes --paper"),
+    (["--paper", "--auto"], "excludes --paper"),
+    (["--solver", "lsm"], "'lsm' solves isotropic problems only"),
+])
+def test_paper_and_the_default_metric_refuse_what_contradicts_them(cli, tmp_path, args, message):
+    done = eikon(cli, "learn", "--demos", SHAPE, *args, "--out", tmp_path / "m")
+    assert done.returncode == 2
+    assert message in done.stderr and len(done.stderr.strip().splitlines()) == 1
+    assert not (tmp_path / "m").exists()

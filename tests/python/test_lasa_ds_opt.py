@@ -101,7 +101,7 @@ def test_overall_is_the_mean_over_the_shapes(run):
 
 
 def test_the_given_settings_at_the_papers_values_are_the_paper_column(cli, tmp_path):
-    done = lasa(cli, "--aoi", 25, "--sat", 0.1, "--out", tmp_path, "--json", shapes="Line")
+    done = lasa(cli, "--paper", "--out", tmp_path, "--json", shapes="Line")
     assert done.returncode == 0, done.stderr
     paper, given, _ = json.loads(done.stdout)["methods"]
     assert (paper["aoi"], paper["sat"]) == (given["aoi"], given["sat"]) == (25, 0.1)

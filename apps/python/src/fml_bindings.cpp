@@ -44,14 +44,32 @@ py::list arraysOf(const fml_io::DemoSet& set) {
   return out;
 }
 
+// aoi, sat, metric, anisotropy, paper and auto as the library chooses them
+// (fml::chooseLearnOptions): None keeps the default.
+struct PyLearnChoice {
+  py::handle aoi, sat, metric, anisotropy;
+  bool paper = false;
+  bool autoParameters = false;
+};
+
+fml::LearnOptions chosenOptions(const PyLearnChoice& c) {
+  fml::LearnChoice choice{toOptionalDouble(c.aoi, "aoi"), toOptionalDouble(c.sat, "sat"), std::nullopt,
+                          toOptionalDouble(c.anisotropy, "anisotropy"), c.paper};
+  if (!c.metric.is_none()) {
+    if (!py::isinstance<py::str>(c.metric)) throw InvalidArgument("metric must be a str, got " + reprText(c.metric));
+    choice.metric = fml::parseMetricKind(c.metric.cast<std::string>(), "metric");
+  }
+  if (c.paper && c.autoParameters) throw InvalidArgument("paper sets the paper's aoi and sat; auto chooses them: give one");
+  fml::LearnOptions o = fml::chooseLearnOptions(choice);
+  o.autoParameters = c.autoParameters;
+  return o;
+}
+
 // The learn options of a learn call, each checked by the library's own check.
-fml::LearnOptions learnOptions(py::handle aoi, py::handle sat, const std::string& solver, py::handle params,
+fml::LearnOptions learnOptions(const PyLearnChoice& choice, const std::string& solver, py::handle params,
                                const std::string& firstWave, const std::string& variant, py::handle obstacleDistance,
                                py::handle threads, bool fullArrival) {
-  fml::LearnOptions o;
-  o.aoi = fml::checkAoi(toDouble(aoi, "aoi"), "aoi");
-  o.sat = toDouble(sat, "sat");
-  fml::checkSaturation(o.sat, "sat");
+  fml::LearnOptions o = chosenOptions(choice);
   o.solver = solver;
   o.solverParams = toSolverParams(params);
   // A known solver with known parameters before any work (as the model loader checks).
@@ -67,7 +85,8 @@ fml::LearnOptions learnOptions(py::handle aoi, py::handle sat, const std::string
 }
 
 // eikon lasa's protocol on each file: (per-shape dicts with their models and paths, the overall dict).
-py::tuple evaluateShapes(py::handle files, py::handle grid, py::handle aoi, py::handle sat, const std::string& solver,
+py::tuple evaluateShapes(py::handle files, py::handle grid, py::handle aoi, py::handle sat, py::handle metric,
+                         py::handle anisotropy, bool paper, bool autoParameters, const std::string& solver,
                          const std::string& firstWave, py::handle reps, py::handle lattice, py::handle resampled) {
   std::vector<std::string> paths;
   if (isPath(files) || !py::isinstance<py::sequence>(files)) {
@@ -76,10 +95,7 @@ py::tuple evaluateShapes(py::handle files, py::handle grid, py::handle aoi, py::
   for (const py::handle f : files) paths.push_back(toPath(f, "shape file"));
   if (paths.empty()) throw InvalidArgument("no LASA shape file given");
   fml::WorkspaceSpec<2> spec = fml::workspaceSpec<2>(toGridCells(grid, 2), std::nullopt, std::nullopt);
-  fml::LearnOptions o;
-  o.aoi = fml::checkAoi(toDouble(aoi, "aoi"), "aoi");
-  o.sat = toDouble(sat, "sat");
-  fml::checkSaturation(o.sat, "sat");
+  fml::LearnOptions o = chosenOptions({aoi, sat, metric, anisotropy, paper, autoParameters});
   o.solver = solver;
   (void)solvers::Registry::global().info(solver);
   o.firstWave = fml::parseFirstWave(firstWave, "first_wave");
@@ -128,7 +144,7 @@ py::tuple evaluateShapes(py::handle files, py::handle grid, py::handle aoi, py::
 constexpr const char* moduleDoc = R"doc(Fast Marching Learning (Gomez et al. 2017): motions learned from demonstrations.
 
     >>> import eikon
-    >>> model = eikon.fml.learn("lasa/Angle.mat", grid=(250, 185), aoi=25, sat=0.1)
+    >>> model = eikon.fml.learn("lasa/Angle.mat", grid=(250, 185), paper=True)
     >>> r = model.reproduce(model.goal + [-20.0, 5.0])
     >>> r.reached, r.points.shape
     (True, (164, 2))
@@ -141,7 +157,7 @@ Models are the directories ``eikon learn`` writes and ``eikon reproduce``
 reads (``Model.save``, ``eikon.fml.load``). Learns, reproductions, loads and
 saves release the GIL; Ctrl-C stops a learn.)doc";
 
-constexpr const char* learnDoc = R"doc(learn(demos, *, times=None, names=None, grid=None, cell_size=None, margin=None, aoi=25.0, sat=0.1, solver="fmm", params=None, first_wave="solver", variant="paper", obstacles=None, obstacle_distance=None, threads=None, tiled=False, full_arrival=True, periodic=False, period=None) -> Model
+constexpr const char* learnDoc = R"doc(learn(demos, *, times=None, names=None, grid=None, cell_size=None, margin=None, aoi=None, sat=None, metric=None, anisotropy=None, paper=False, auto=False, solver="fmm", params=None, first_wave="solver", variant="paper", obstacles=None, obstacle_distance=None, threads=None, tiled=False, full_arrival=True, periodic=False, period=None) -> Model
 
 Learn a motion from demonstrations, as ``eikon learn`` does.
 
@@ -173,10 +189,26 @@ periodic : bool or sequence of bools
     near the seam, and reproductions are returned unwrapped (continuous).
 period : (lo, hi), optional
     The turn of the periodic axes in world units; default (-pi, pi).
-aoi : float
-    Area of influence: the tube's radius in cells, 0 to 10000 (default 25).
-sat : float
-    Velocity away from the demonstrations, in [1e-6, 1) (default 0.1).
+aoi : float, optional
+    Area of influence: the tube's radius in cells, 0 to 10000 (default 3; the
+    paper's 25).
+sat : float, optional
+    Velocity away from the demonstrations, in [1e-6, 1) (default 0.005; the
+    paper's 0.1).
+metric : {"anisotropic", "isotropic"}, optional
+    "anisotropic" (the default): the second wave travels along the
+    demonstrated direction at F and across it at F / anisotropy, and
+    reproductions descend along -M^-1 grad T; needs a riemannian solver.
+    "isotropic": the paper's.
+anisotropy : float, optional
+    R of the anisotropic metric, 1 to 1e4 (default 10).
+paper : bool
+    The paper's settings (isotropic, aoi 25, sat 0.1), as ``eikon learn
+    --paper``; not with aoi, sat, metric, anisotropy or auto.
+auto : bool
+    Choose aoi, sat (and anisotropy) by leave-one-demonstration-out from the
+    values given, as ``eikon learn --auto``; ``Model.report["auto"]`` says what
+    was chosen and its held-out score. Needs two demonstrations or more.
 solver : str
     A registered solver (``eikon.solvers()``) for both waves (default "fmm").
 params : dict, optional
@@ -579,7 +611,7 @@ void bindFml(py::module_& m) {
                              "The learned speed per cell (NaN where no sample passed), or None if untimed (a new array).")
       .def_property_readonly("obstacles", [](const PyModel& s) { return s.field(ModelField::Obstacles); },
                              "The obstacle cells as a bool array, or None (a new array).")
-      .def_property_readonly("options", &PyModel::options, "The learn options: aoi, sat, solver, params, first_wave, variant, obstacle_distance, full_arrival, threads.")
+      .def_property_readonly("options", &PyModel::options, "The learn options: aoi, sat, solver, params, first_wave, variant, metric (and anisotropy), obstacle_distance, full_arrival, threads.")
       .def_property_readonly("report", &PyModel::report, "What eikon learn --json prints for this model (timings 0 for a loaded one).")
       .def("reproduce", &PyModel::reproduce, py::arg("start"), py::kw_only(), py::arg("dt") = py::none(), reproduceDoc)
       .def("reproduce_many", &PyModel::reproduceMany, py::arg("starts"), py::kw_only(), py::arg("dt") = py::none(),
@@ -593,17 +625,21 @@ void bindFml(py::module_& m) {
   m.def(
       "learn",
       [](py::handle demos, py::handle times, py::handle names, py::object grid, py::object cellSize, py::object margin,
-         py::handle aoi, py::handle sat, const std::string& solver, py::handle params, const std::string& firstWave,
+         py::handle aoi, py::handle sat, py::handle metric, py::handle anisotropy, bool paper, bool autoParameters,
+         const std::string& solver, py::handle params, const std::string& firstWave,
          const std::string& variant, py::object obstacles, py::handle obstacleDistance, py::handle threads, bool tiled,
          bool fullArrival, py::object periodic, py::object period) {
         LearnCall call{std::move(grid), std::move(cellSize), std::move(margin), std::move(obstacles),
-                       learnOptions(aoi, sat, solver, params, firstWave, variant, obstacleDistance, threads, fullArrival),
+                       learnOptions({aoi, sat, metric, anisotropy, paper, autoParameters}, solver, params, firstWave,
+                                    variant, obstacleDistance, threads, fullArrival),
                        tiled, std::move(periodic), std::move(period)};
         return learnModel(toDemoSet(demos, times, names), call);
       },
       py::arg("demos"), py::kw_only(), py::arg("times") = py::none(), py::arg("names") = py::none(),
       py::arg("grid") = py::none(), py::arg("cell_size") = py::none(), py::arg("margin") = py::none(),
-      py::arg("aoi") = 25.0, py::arg("sat") = 0.1, py::arg("solver") = "fmm", py::arg("params") = py::none(),
+      py::arg("aoi") = py::none(), py::arg("sat") = py::none(), py::arg("metric") = py::none(),
+      py::arg("anisotropy") = py::none(), py::arg("paper") = false, py::arg("auto") = false, py::arg("solver") = "fmm",
+      py::arg("params") = py::none(),
       py::arg("first_wave") = "solver", py::arg("variant") = "paper", py::arg("obstacles") = py::none(),
       py::arg("obstacle_distance") = py::none(), py::arg("threads") = py::none(), py::arg("tiled") = false,
       py::arg("full_arrival") = true, py::arg("periodic") = false, py::arg("period") = py::none(), learnDoc);
@@ -654,9 +690,10 @@ The grid ``learn`` lays over these demonstrations with these options: build
 an obstacle mask of its ``shape`` before learning.)doc");
 
   m.def("_evaluate_shapes", &evaluateShapes, py::arg("files"), py::kw_only(), py::arg("grid"), py::arg("aoi"),
-        py::arg("sat"), py::arg("solver"), py::arg("first_wave"), py::arg("reps"), py::arg("lattice"),
-        py::arg("resampled"),
-        "_evaluate_shapes(files, *, grid, aoi, sat, solver, first_wave, reps, lattice, resampled)\n\n"
+        py::arg("sat"), py::arg("metric"), py::arg("anisotropy"), py::arg("paper"), py::arg("auto"), py::arg("solver"),
+        py::arg("first_wave"), py::arg("reps"), py::arg("lattice"), py::arg("resampled"),
+        "_evaluate_shapes(files, *, grid, aoi, sat, metric, anisotropy, paper, auto, solver, first_wave, reps, lattice, "
+        "resampled)\n\n"
         "The LASA protocol (fml::evaluateShape) on each file: (shapes, overall). Use eikon.fml.lasa.evaluate.");
 }
 

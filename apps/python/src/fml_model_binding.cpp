@@ -122,6 +122,8 @@ class ModelImpl final : public PyModel {
     d["params"] = params;
     d["first_wave"] = std::string(fml::toString(o.firstWave));
     d["variant"] = std::string(fml::toString(o.variant));
+    d["metric"] = std::string(fml::toString(o.metric));
+    if (o.metric == fml::MetricKind::Anisotropic) d["anisotropy"] = o.anisotropy;
     d["obstacle_distance"] = distance;
     d["full_arrival"] = o.fullArrival;
     d["threads"] = o.solveOptions.threads;

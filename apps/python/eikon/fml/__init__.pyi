@@ -145,7 +145,9 @@ class Model:
 
 def learn(demos: _Demos, *, times: Optional[Sequence[Optional[npt.ArrayLike]]] = None,
           names: Optional[Sequence[str]] = None, grid: Optional[_Grid] = None, cell_size: Optional[float] = None,
-          margin: Optional[float] = None, aoi: float = 25.0, sat: float = 0.1, solver: str = "fmm",
+          margin: Optional[float] = None, aoi: Optional[float] = None, sat: Optional[float] = None,
+          metric: Optional[str] = None, anisotropy: Optional[float] = None, paper: bool = False,
+          auto: bool = False, solver: str = "fmm",
           params: Optional[Dict[str, Union[float, int, str]]] = None, first_wave: str = "solver",
           variant: str = "paper", obstacles: _Obstacles = None, obstacle_distance: Optional[float] = None,
           threads: Optional[int] = None, tiled: bool = False, full_arrival: bool = True,

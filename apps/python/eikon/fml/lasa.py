@@ -1,7 +1,8 @@
 """The LASA handwriting protocol of ``eikon lasa``, from Python.
 
-For each shape: learn from its demonstrations (the paper's settings by
-default: 250 x 185 cells, aoi 25, sat 0.1, fmm), reproduce from every
+For each shape: learn from its demonstrations (by default as ``eikon lasa``:
+250 x 185 cells, direction-aware, aoi 3, sat 0.005, fmm; ``paper=True`` for
+the paper's aoi 25, sat 0.1, isotropic), reproduce from every
 demonstration's start and from a lattice of starts over the grid, and score
 the reproductions against the demonstrations (discrete Frechet distance, DTW,
 swept error area, all on paths resampled to the same number of points). The
@@ -57,7 +58,9 @@ def shapes(data: PathLike) -> List[str]:
 
 
 def evaluate(data: PathLike, *, shapes: Optional[Sequence[str]] = None,
-             grid: Union[int, Sequence[int]] = (250, 185), aoi: float = 25.0, sat: float = 0.1,
+             grid: Union[int, Sequence[int]] = (250, 185), aoi: Optional[float] = None,
+             sat: Optional[float] = None, metric: Optional[str] = None, anisotropy: Optional[float] = None,
+             paper: bool = False, auto: bool = False,
              solver: str = "fmm", first_wave: str = "solver", reps: int = 1, lattice: int = 7,
              resampled: int = 1000) -> Dict[str, Any]:
     """Run the LASA protocol on one shape file or a folder of them.
@@ -71,8 +74,9 @@ def evaluate(data: PathLike, *, shapes: Optional[Sequence[str]] = None,
         With a folder: only these shapes (file names without ``.mat``).
     grid : int or (int, int)
         Cells per axis (default 250 x 185, the paper's and ``eikon lasa``'s).
-    aoi, sat, solver, first_wave
-        The learn options (see ``eikon.fml.learn``).
+    aoi, sat, metric, anisotropy, paper, auto, solver, first_wave
+        The learn options (see ``eikon.fml.learn``): by default direction-aware
+        (anisotropic, R 10), aoi 3, sat 0.005; ``paper=True`` for the paper's.
     reps : int
         Learns and reproductions per start for the timings (medians), 1 to 1000.
     lattice : int
@@ -107,7 +111,8 @@ def evaluate(data: PathLike, *, shapes: Optional[Sequence[str]] = None,
     from .. import InvalidArgument
 
     path = os.fspath(data)
-    options = dict(grid=grid, aoi=aoi, sat=sat, solver=solver, first_wave=first_wave, reps=reps,
+    options = dict(grid=grid, aoi=aoi, sat=sat, metric=metric, anisotropy=anisotropy, paper=paper, auto=auto,
+                   solver=solver, first_wave=first_wave, reps=reps,
                    lattice=lattice, resampled=resampled)
     if not os.path.isdir(path):
         if shapes is not None:

@@ -9,6 +9,7 @@
 #include "eikon/solvers/param_set.hpp"
 
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -54,9 +55,15 @@ struct ParameterSearchOptions {
 /// The most candidates one search scores.
 inline constexpr int maxSearchCandidates = 1000;
 
+/// @brief How FmlModel::learn learns.
+///
+/// The defaults are the best fixed setting measured on the 30 LASA shapes at
+/// 250×185 (benchmarks/results/NOTES.md): direction-aware (anisotropic, R 10),
+/// aoi 3 cells, sat 0.005. paper() gives the paper's settings (isotropic,
+/// aoi 25, sat 0.1), which need no riemannian solver.
 struct LearnOptions {
-  double aoi = 25.0;  ///< area of influence, cells (the paper's aoi)
-  double sat = 0.1;   ///< velocity away from the demonstrations (the paper's sat), in (0, 1)
+  double aoi = 3.0;    ///< area of influence, cells (the paper's aoi)
+  double sat = 0.005;  ///< velocity away from the demonstrations (the paper's sat), in (0, 1)
   FirstWave firstWave = FirstWave::Solver;
   std::string solver = "fmm";  ///< registered solver for both waves
   solvers::ParamSet solverParams;
@@ -68,7 +75,7 @@ struct LearnOptions {
   /// How the second wave measures a step (direction_field.hpp): isotropic as
   /// the paper, or along the demonstrated direction at F and across it at
   /// F / anisotropy. Anisotropic needs a solver whose traits say riemannian.
-  MetricKind metric = MetricKind::Isotropic;
+  MetricKind metric = MetricKind::Anisotropic;
   double anisotropy = 10.0;  ///< R of MetricKind::Anisotropic, in [1, engine::maxAnisotropyRatio]
   /// Solve T over the whole grid at learn time (figures, many queries). If
   /// false, every reproduction runs its own second wave, stopped once the
@@ -80,7 +87,39 @@ struct LearnOptions {
   /// it chose and why. Needs at least two demonstrations.
   bool autoParameters = false;
   ParameterSearchOptions search;
+
+  /// The FML paper's settings (Gómez et al. 2017, §4): isotropic, aoi 25, sat 0.1.
+  static LearnOptions paper() {
+    LearnOptions o;
+    o.aoi = 25.0;
+    o.sat = 0.1;
+    o.metric = MetricKind::Isotropic;
+    return o;
+  }
 };
 
+/// The learn settings a front end was given (the command line's --aoi, --sat,
+/// --metric, --anisotropy, --paper; Python's keywords): unset ones keep
+/// LearnOptions' defaults, or with paper those of LearnOptions::paper().
+struct LearnChoice {
+  std::optional<double> aoi;
+  std::optional<double> sat;
+  std::optional<MetricKind> metric;
+  std::optional<double> anisotropy;
+  bool paper = false;
+};
+
+/// @brief The options @p choice gives, each value checked (checkAoi,
+/// checkSaturation, engine::checkAnisotropyRatio) under its name with
+/// @p prefix ("--" on the command line, "" in Python).
+/// @throw eikon::InvalidArgument naming the value, or if paper is set with any
+///        of aoi, sat, metric, anisotropy.
+LearnOptions chooseLearnOptions(const LearnChoice& choice, std::string_view prefix = "");
+
+/// @brief The check learn makes of @p options' metric and solver before any
+/// work: an anisotropic metric needs R in range and a riemannian solver.
+/// @throw eikon::InvalidArgument naming the solver and those that are riemannian,
+///        or for an unknown solver name.
+void checkLearnSolver(const LearnOptions& options);
 
 }  // namespace eikon::fml
