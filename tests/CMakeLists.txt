@@ -269,6 +269,11 @@ eikon_cli_test("arm: --joint-limits keeps the joints within limits"
 eikon_cli_test("arm: tiled storage with pufmm"
   ARGS arm --grid 20 --starts 6 --storage tiled --solver pufmm --json
   STDOUT_REGEX "\"collision_free\":6,.*\"reached\":6,.*\"solver\":\"pufmm\".*\"tiled\":true")
+eikon_cli_test("arm: --metric anisotropic learns the direction-aware metric in 4-D (fmm) and every start reaches the goal without collision"
+  ARGS arm --grid 20 --starts 8 --metric anisotropic --json
+  STDOUT_REGEX "\"collision_free\":8,.*\"demo_starts_reached\":5,.*\"metric\":\"anisotropic\",.*\"reached\":8,.*\"solver\":\"fmm\"")
+eikon_cli_test("error: arm --metric anisotropic with a solver that is not riemannian"
+  ARGS arm --grid 20 --metric anisotropic --solver pufmm EXPECT_CODE 2 STDERR_REGEX "'pufmm' solves isotropic problems only")
 eikon_cli_test("plan: FM2 through the gap of a wall"
   ARGS plan --map ${_data}/map_wall.png --start 5,5 --goal 60,10 --out ${_cli_out}/plan --json
   STDOUT_REGEX "\"reached\":true" PRESENT_FILE ${_cli_out}/plan/figure.png)
