@@ -240,6 +240,7 @@ int runLasa(const LasaArgs& args) {
   std::vector<GridRun> runs = gridRuns(args);
   fml::ShapeEvaluationOptions protocol;
   protocol.reps = fml::checkRepetitions(args.reps, "--reps");
+  if (args.lattice) protocol.lattice = fml::checkLattice(*args.lattice, "--lattice");
   ProgressLine progress(ProgressLine::wanted(args.json));
   fml::LearnOptions o = lasaLearnOptions(args);
   o.solveOptions.observer = progress.observer();

@@ -214,6 +214,7 @@ int runLasaDsOpt(const LasaArgs& args) {
   if (args.out.empty()) throw InvalidArgument("--out DIR is required");
   if (!args.grids.empty()) throw InvalidArgument("--protocol ds-opt takes one --grid, not --grids");
   if (args.fixedTube) throw InvalidArgument("--fixed-tube needs --grids, which --protocol ds-opt does not take");
+  if (args.lattice) throw InvalidArgument("--lattice is the fml protocol's; --protocol ds-opt reproduces from the demonstrations");
   const std::string referencePath =
       args.reference.empty() ? (fs::path(args.data) / "reference" / "seds_ds-opt_stats.csv").string() : args.reference;
   const auto reference = chosenShapes(args, fml_io::readSedsReference(referencePath), referencePath);

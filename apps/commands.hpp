@@ -119,6 +119,7 @@ struct LasaArgs {
   std::string solver = "fmm";
   std::string shapes;  // comma-separated subset; empty: every .mat file
   int reps = 1;        // learn/reproduce repetitions for the timings (median)
+  std::optional<int> lattice;  // lattice x lattice starts over the grid (global stability); unset: 11
   std::string protocol = "fml";  // "fml": every demonstration and a lattice; "ds-opt": vs stored SEDS results
   std::string reference;         // ds-opt: the SEDS table; empty: DATA/reference/seds_ds-opt_stats.csv
   std::string out;

@@ -197,6 +197,8 @@ int main(int argc, char** argv) {
   lasaCmd->add_option("--solver", lasa.solver, "Solver for both waves")->capture_default_str();
   lasaCmd->add_option("--shapes", lasa.shapes, "Only these shapes, comma-separated (file names without .mat)");
   lasaCmd->add_option("--reps", lasa.reps, "Repetitions for the timings (medians)")->capture_default_str();
+  lasaCmd->add_option("--lattice", lasa.lattice, "N: reproductions from N x N starts over the grid, corners included, "
+                                                 "in [2, 1000] (global stability; default 11)");
   lasaCmd->add_option("--protocol", lasa.protocol,
                       "'fml': learn from every demonstration, reproduce from each start and a lattice; 'ds-opt': "
                       "demonstrations 1-4 learn, 5-7 are held out, every 2nd sample, scored as the ds-opt toolbox "

@@ -70,10 +70,12 @@ std::size_t latticeReached(const FmlModel<2>& model, int lattice) {
 
 int checkRepetitions(int reps, std::string_view what) { return engine::requireInRange(reps, 1, 1000, what); }
 
+int checkLattice(int lattice, std::string_view what) { return engine::requireInRange(lattice, 2, 1000, what); }
+
 ShapeEvaluation evaluateShape(const Experience<2>& experience, const WorkspaceSpec<2>& spec,
                               const LearnOptions& options, const ShapeEvaluationOptions& protocol) {
   checkRepetitions(protocol.reps, "reps");
-  engine::requireInRange(protocol.lattice, 2, 1000, "lattice");
+  checkLattice(protocol.lattice);
   if (protocol.resampled < 2) throw InvalidArgument("resampled must be at least 2 points");
   const auto g = makeWorkspace<2>(experience.bounds(), spec);
   std::vector<double> learnTimes;

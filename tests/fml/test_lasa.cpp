@@ -38,11 +38,11 @@ TEST_CASE("lasa: every reproduction reaches the goal on every shape, from each d
   REQUIRE(files.size() == 30);
   fml::WorkspaceSpec<2> spec;
   spec.cells = engine::Coord<2>{250, 185};  // the paper's settings
-  fml::LearnOptions o = fml::LearnOptions::paper();
-  o.aoi = 25;
-  o.sat = 0.1;
+  // The paper's settings and the defaults (direction-aware).
+  const bool paper = GENERATE(true, false);
+  const fml::LearnOptions o = paper ? fml::LearnOptions::paper() : fml::LearnOptions{};
   for (const auto& file : files) {
-    INFO(file.stem().string());
+    INFO(file.stem().string() << (paper ? " at the paper's settings" : " at the defaults"));
     const fml_io::DemoSet set = fml_io::readDemonstrationsMat(file.string());
     REQUIRE(set.dims == 2);
     REQUIRE(set.demos.size() == 7);

@@ -497,7 +497,7 @@ def test_lasa_evaluate_gives_the_figures_of_eikon_lasa(angle, cli, tmp_path):
     ours = fml.lasa.evaluate(angle)
     assert set(ours) - {"model", "paths"} == set(cli_shape)
     assert strip_timings(ours) == strip_timings(cli_shape)
-    assert ours["reached"] == ours["demos"] == 7 and ours["lattice_reached"] == ours["lattice"] == 49
+    assert ours["reached"] == ours["demos"] == 7 and ours["lattice_reached"] == ours["lattice"] == 121
     assert ours["grid"] == [250, 185] and ours["model"].shape == (250, 185)
     assert len(ours["paths"]) == 7 and all(p.shape[1] == 2 for p in ours["paths"])
 

@@ -127,6 +127,17 @@ def test_lasa_reports_each_shapes_choice(cli, tmp_path):
     assert math.isclose(overall["cv_frechet_mean"], sum(cv) / 2, rel_tol=1e-12)
 
 
+def test_lasa_lattice_is_11_by_11_by_default_and_checked(cli, tmp_path):
+    done = eikon(cli, "lasa", "--data", LASA, "--shapes", "Line", "--out", tmp_path / "a", "--json")
+    assert done.returncode == 0, done.stderr
+    overall = json.loads(done.stdout)
+    assert overall["lattice"] == overall["lattice_reached"] == 121
+    done = eikon(cli, "lasa", "--data", LASA, "--shapes", "Line", "--lattice", 3, "--out", tmp_path / "b", "--json")
+    assert json.loads(done.stdout)["lattice"] == 9
+    done = eikon(cli, "lasa", "--data", LASA, "--shapes", "Line", "--lattice", 1, "--out", tmp_path / "c")
+    assert done.returncode == 2 and "--lattice is 1; it must lie in [2, 1000]" in done.stderr
+
+
 def test_lasa_refuses_fixed_tube_with_auto(cli, tmp_path):
     done = eikon(cli, "lasa", "--data", LASA, "--grids", "125x93,250x185", "--fixed-tube", "--auto",
                  "--out", tmp_path / "x")

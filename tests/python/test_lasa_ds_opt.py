@@ -120,6 +120,7 @@ def test_a_narrow_tube_follows_the_held_out_demonstrations_closer_than_the_paper
 @pytest.mark.parametrize("args, message", [
     (("--grids", "100x74,150x111"), "--protocol ds-opt takes one --grid, not --grids"),
     (("--fixed-tube",), "--fixed-tube needs --grids, which --protocol ds-opt does not take"),
+    (("--lattice", 5), "--lattice is the fml protocol's"),
     (("--metric", "round"), "--metric must be 'isotropic' or 'anisotropic', got 'round'"),
     (("--anisotropy", 0.5), "--anisotropy is 0.5; it must lie in [1, 10000]"),
     (("--aoi", -1), "--aoi is -1"),

@@ -102,7 +102,7 @@ py::tuple evaluateShapes(py::handle files, py::handle grid, py::handle aoi, py::
   o.solveOptions.observer = &CallObserver::instance();
   fml::ShapeEvaluationOptions protocol;
   protocol.reps = fml::checkRepetitions(toCheckedInt(reps, "reps"), "reps");
-  protocol.lattice = engine::requireInRange(toCheckedInt(lattice, "lattice"), 2, 1000, "lattice");
+  protocol.lattice = fml::checkLattice(toCheckedInt(lattice, "lattice"));
   const std::int64_t points = toInteger(resampled, "resampled");
   if (points < 2) throw InvalidArgument("resampled is " + std::to_string(points) + "; it must be at least 2 points");
   protocol.resampled = static_cast<std::size_t>(points);

@@ -26,7 +26,7 @@ namespace eikon::fml {
 /// How the protocol runs.
 struct ShapeEvaluationOptions {
   int reps = 1;                 ///< learns and reproductions per start, for the timings (medians); [1, 1000]
-  int lattice = 7;              ///< lattice × lattice starts over the grid's cells, corners included; [2, 1000]
+  int lattice = 11;             ///< lattice × lattice starts over the grid's cells, corners included; [2, 1000]
   std::size_t resampled = 1000; ///< points per path before comparing; >= 2
 };
 
@@ -80,6 +80,10 @@ class EvaluationTotals {
 /// @brief The one check of a repetition count: in [1, 1000].
 /// @throw eikon::InvalidArgument naming @p what and the value.
 int checkRepetitions(int reps, std::string_view what = "repetitions");
+
+/// @brief The one check of a lattice's size: in [2, 1000] starts an axis.
+/// @throw eikon::InvalidArgument naming @p what and the value.
+int checkLattice(int lattice, std::string_view what = "lattice");
 
 /// @brief Runs the protocol on one shape's demonstrations.
 /// @param spec the workspace (e.g. cells 250 × 185, the paper's setting).
