@@ -10,29 +10,18 @@ repository); the tests skip with a message when it or the command line is missin
 import csv
 import json
 import math
-import os
-import pathlib
-import subprocess
+import shutil
 
 import pytest
 
-REPO = pathlib.Path(__file__).resolve().parents[2]
-DATA = pathlib.Path(os.environ.get("EIKON_DATA_DIR", REPO.parent / "shared" / "data"))
+from cli_support import DATA, eikon, require_cli
+
 SHAPE = DATA / "lasa" / "Angle.mat"
-CLI = os.environ.get("EIKON_CLI", "")
 
 
 @pytest.fixture(scope="module")
 def cli():
-    if not CLI or not os.access(CLI, os.X_OK):
-        pytest.skip("the eikon command line is not available (set EIKON_CLI to the eikon binary)")
-    if not SHAPE.is_file():
-        pytest.skip(f"real data not found: {SHAPE} (set EIKON_DATA_DIR)")
-    return CLI
-
-
-def eikon(cli, *args):
-    return subprocess.run([cli, *map(str, args)], capture_output=True, text=True, timeout=300)
+    return require_cli(SHAPE)
 
 
 @pytest.fixture(scope="module")
@@ -85,7 +74,7 @@ def test_a_solver_without_riemannian_metrics_is_refused_before_learning(cli, tmp
 
 def test_a_model_json_that_drops_the_version_is_refused(cli, model, tmp_path):
     bad = tmp_path / "bad"
-    subprocess.run(["cp", "-r", str(model), str(bad)], check=True)
+    shutil.copytree(model, bad)
     meta = json.loads((bad / "model.json").read_text())
     meta["version"] = 1
     (bad / "model.json").write_text(json.dumps(meta))

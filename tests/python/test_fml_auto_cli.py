@@ -11,30 +11,18 @@ repository); the tests skip with a message when it or the command line is missin
 import csv
 import json
 import math
-import os
-import pathlib
-import subprocess
 
 import pytest
 
-REPO = pathlib.Path(__file__).resolve().parents[2]
-DATA = pathlib.Path(os.environ.get("EIKON_DATA_DIR", REPO.parent / "shared" / "data"))
+from cli_support import DATA, eikon, require_cli
+
 LASA = DATA / "lasa"
 SHAPE = LASA / "Leaf_1.mat"
-CLI = os.environ.get("EIKON_CLI", "")
 
 
 @pytest.fixture(scope="module")
 def cli():
-    if not CLI or not os.access(CLI, os.X_OK):
-        pytest.skip("the eikon command line is not available (set EIKON_CLI to the eikon binary)")
-    if not SHAPE.is_file():
-        pytest.skip(f"real data not found: {SHAPE} (set EIKON_DATA_DIR)")
-    return CLI
-
-
-def eikon(cli, *args):
-    return subprocess.run([cli, *map(str, args)], capture_output=True, text=True, timeout=300)
+    return require_cli(SHAPE)
 
 
 @pytest.fixture(scope="module")
