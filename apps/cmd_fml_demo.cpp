@@ -50,7 +50,8 @@ int runFmlDemo(const std::string& outDir) {
   }
   fmlFigure(model, &experience, paths).save(outputs.stage(outDir + "/fml_obstacle.png"));
   outputs.commit();
-  std::printf("eikon demo: Fast Marching Learning from 5 generated demonstrations on a 250x185 grid (aoi 25, sat 0.1)\n\n");
+  std::printf("eikon demo: Fast Marching Learning from 5 generated demonstrations on a 250x185 grid (%s, aoi %g, sat %g)\n\n",
+              std::string(fml::toString(o.metric)).c_str(), o.aoi, o.sat);
   std::printf("  learn            %.2f ms (rasterise, dilate, both waves; solver %s)\n", learnSeconds * 1e3, o.solver.c_str());
   std::printf("  reproduce        %.3f ms per start\n", reproduceSeconds * 1e3);
   std::printf("  obstacle added   T updated in %.2f ms without the demonstrations\n",

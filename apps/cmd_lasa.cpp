@@ -134,11 +134,11 @@ void evaluateGrid(const std::vector<fs::path>& files, GridRun& run, const fml::L
     const auto& chosen = e.model.options();
     const auto& search = e.model.report().search;
     summary << name << row.str() << "," << chosen.aoi << "," << chosen.sat << ","
-            << (chosen.metric == fml::MetricKind::Anisotropic ? std::to_string(chosen.anisotropy) : "") << ","
-            << (search ? std::to_string(search->score) : "") << "\n";
+            << (chosen.metric == fml::MetricKind::Anisotropic ? engine::exactString(chosen.anisotropy) : "") << ","
+            << (search ? engine::exactString(search->score) : "") << "\n";
     if (search) cvSum += search->score;
     std::ostringstream sized;  // the cell's and the tube's size in the data's units (mm for LASA)
-    sized << unit << "," << shapeOptions.aoi << "," << shapeOptions.aoi * unit << "," << name << row.str();
+    sized << unit << "," << chosen.aoi << "," << chosen.aoi * unit << "," << name << row.str();
     run.shapeRows.push_back(sized.str());
     totals.add(e);
     if (!json) {

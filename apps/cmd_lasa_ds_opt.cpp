@@ -38,6 +38,7 @@ struct ShapeScores {
   double rmseTrain = 0, rmseTest = 0, edotTrain = 0, edotTest = 0, dtwdTrain = 0, dtwdTest = 0;
   std::size_t reached = 0, reproductions = 0, truncated = 0;
   double learnSeconds = 0;
+  std::optional<fml::ParameterSearch> search;  // FML with --auto: what the shape's search chose
 };
 
 // A column of the comparison: FML at some settings, or the stored SEDS results.
@@ -105,17 +106,19 @@ ShapeScores scoresOf(const std::string& shape, const fml::DsOptEvaluation& e) {
                 e.train.reached + e.test.reached,
                 e.train.dtwd.size() + e.test.dtwd.size(),
                 e.train.truncated + e.test.truncated,
-                e.learnSeconds};
+                e.learnSeconds,
+                e.model.report().search};
   return s;
 }
 
 ShapeScores scoresOf(const fml_io::SedsShapeStats& r) {
-  return ShapeScores{r.shape, r.rmseTrain, r.rmseTest, r.edotTrain, r.edotTest, r.dtwdTrain, r.dtwdTest, 0, 0, 0, 0};
+  return ShapeScores{r.shape, r.rmseTrain, r.rmseTest, r.edotTrain, r.edotTest, r.dtwdTrain, r.dtwdTest, 0, 0, 0, 0,
+                     std::nullopt};
 }
 
 // Means over the shapes (every shape has as many demonstrations, so these are the pooled means too).
 ShapeScores overall(const Method& m) {
-  ShapeScores a{"all", 0, 0, 0, 0, 0, 0, 0, 0, 0, 0};
+  ShapeScores a{"all", 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, std::nullopt};
   std::vector<double> learn;
   for (const ShapeScores& s : m.shapes) {
     a.rmseTrain += s.rmseTrain;
@@ -144,6 +147,12 @@ nlohmann::json toJson(const ShapeScores& s, bool fml) {
     j["reproductions"] = s.reproductions;
     j["truncated"] = s.truncated;
     j["learn_seconds"] = s.learnSeconds;
+  }
+  if (s.search) {  // the setting this shape learned with, and its held-out score
+    j["aoi"] = s.search->aoi;
+    j["sat"] = s.search->sat;
+    j["anisotropy"] = s.search->anisotropy;
+    j["cv_frechet"] = s.search->score;
   }
   return j;
 }
@@ -291,6 +300,7 @@ int runLasaDsOpt(const LasaArgs& args) {
       j["sat"] = m.options.sat;
       j["metric"] = std::string(fml::toString(m.options.metric));
       if (m.options.metric == fml::MetricKind::Anisotropic) j["anisotropy"] = m.options.anisotropy;
+      if (m.options.autoParameters) j["auto"] = true;  // aoi, sat above are where each shape's search started
       allReached = allReached && a.reached == a.reproductions;
     }
     report["methods"].push_back(j);

@@ -1,5 +1,6 @@
 // Where the time of an FML learn goes, stage by stage, at the paper's LASA
-// settings (250 x 185, aoi 25, sat 0.1) on the project's generated
+// settings (250 x 185, aoi 25, sat 0.1, isotropic: LearnOptions::paper()) and
+// at the defaults (direction-aware, riemannian solvers only) on the project's generated
 // demonstrations (5 x 1000 samples, like a LASA shape). Medians of many reps.
 //   fml_learn [reps] [solver ...]
 #include "eikon/engine/distance_transform.hpp"
@@ -9,6 +10,7 @@
 #include "eikon/fml/rasterise.hpp"
 #include "eikon/fml/synthetic.hpp"
 #include "eikon/fml/workspace.hpp"
+#include "eikon/solvers/registry.hpp"
 
 #include <algorithm>
 #include <cstdio>
@@ -28,27 +30,31 @@ int main(int argc, char** argv) {
   fml::WorkspaceSpec<2> spec;
   spec.cells = engine::Coord<2>{250, 185};
   const auto g = fml::makeWorkspace<2>(experience.bounds(), spec);
-  std::printf("%-6s %-7s %9s %9s %9s %9s %9s   (ms, median of %d)\n", "solver", "wave1", "raster", "dilate", "wave1",
-              "wave2", "total", reps);
+  std::printf("%-6s %-9s %-7s %9s %9s %9s %9s %9s %9s   (ms, median of %d)\n", "solver", "settings", "wave1",
+              "raster", "dilate", "wave1", "direction", "wave2", "total", reps);
   for (const auto& name : solverNames) {
+    for (const bool paper : {true, false}) {
+    if (!paper && !solvers::Registry::global().info(name).traits.riemannian) continue;
     for (auto wave : {fml::FirstWave::Solver, fml::FirstWave::Exact}) {
-      fml::LearnOptions o;
+      fml::LearnOptions o = paper ? fml::LearnOptions::paper() : fml::LearnOptions{};
       o.solver = name;
       o.firstWave = wave;
       o.solveOptions.threads = 1;
-      std::vector<double> r, d, w1, w2, total;
+      std::vector<double> r, d, w1, dir, w2, total;
       for (int k = 0; k < reps; ++k) {
         const auto m = fml::FmlModel<2>::learn(experience, g, o);
         const auto& rep = m.report();
         r.push_back(rep.rasteriseSeconds);
         d.push_back(rep.dilateSeconds);
         w1.push_back(rep.firstWaveSeconds);
+        dir.push_back(rep.directionSeconds);
         w2.push_back(rep.secondWaveSeconds);
         total.push_back(rep.seconds);
       }
-      std::printf("%-6s %-7s %9.3f %9.3f %9.3f %9.3f %9.3f\n", name.c_str(),
+      std::printf("%-6s %-9s %-7s %9.3f %9.3f %9.3f %9.3f %9.3f %9.3f\n", name.c_str(), paper ? "paper" : "defaults",
                   wave == fml::FirstWave::Exact ? "exact" : "solver", median(r) * 1e3, median(d) * 1e3,
-                  median(w1) * 1e3, median(w2) * 1e3, median(total) * 1e3);
+                  median(w1) * 1e3, median(dir) * 1e3, median(w2) * 1e3, median(total) * 1e3);
+    }
     }
   }
   // The distance transform alone, for scale.

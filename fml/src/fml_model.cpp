@@ -182,7 +182,15 @@ template <int N, class GridT>
 FmlModel<N, GridT> FmlModel<N, GridT>::learn(const Experience<N>& experience, const engine::GridGeometry<N>& geometry,
                                const LearnOptions& options, const Mask* obstacles) {
   if (options.autoParameters) {
-    // The search learns once per demonstration and setting, then the choice once from them all.
+    // The search learns once per demonstration and setting, then the choice once from them all;
+    // its folds run side by side, each holding a learn's memory.
+    LearnOptions one = options;
+    one.autoParameters = false;
+    const double folds = static_cast<double>(std::min<std::size_t>(
+        static_cast<std::size_t>(std::max(1, searchThreads(options))), std::max<std::size_t>(experience.size(), 1)));
+    engine::checkAllocation(estimateLearnBytes(geometry, one, obstacles != nullptr) * folds,
+                            "choosing the parameters on the " + engine::shapeString<N>(geometry.shape()) +
+                                " grid (one learn for each fold run at once)");
     ParameterSearch search = searchParameters<N, GridT>(experience, geometry, options, obstacles);
     FmlModel model = learn(experience, geometry, withSearchChoice(options, search), obstacles);
     model.report_.searchSeconds = search.seconds;
@@ -237,6 +245,22 @@ FmlModel<N, GridT> FmlModel<N, GridT>::learn(const Experience<N>& experience, co
   model.update();
   model.report_.seconds = watch.seconds();
   return model;
+}
+
+template <int N, class GridT>
+void FmlModel<N, GridT>::setSearchRecord(std::optional<ParameterSearch> search) {
+  if (search) {
+    auto same = [](const char* what, double recorded, double model) {
+      if (recorded != model) {
+        throw InvalidArgument(std::string("the search record's ") + what + " is " + engine::exactString(recorded) +
+                              ", but the model's " + what + " is " + engine::exactString(model));
+      }
+    };
+    same("aoi", search->aoi, options_.aoi);
+    same("sat", search->sat, options_.sat);
+    if (options_.metric == MetricKind::Anisotropic) same("anisotropy", search->anisotropy, options_.anisotropy);
+  }
+  report_.search = std::move(search);
 }
 
 template <int N, class GridT>

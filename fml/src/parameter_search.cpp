@@ -184,8 +184,11 @@ class Search {
     return f;
   }
 
-  ParameterSearch finish(const SearchCandidate& best, double seconds) {
-    if (!(best.score < infeasible)) {
+  ParameterSearch finish(SearchCandidate best, double seconds) {
+    // Cancelled before any setting was feasible: the start's values, so that the
+    // learn that follows ends as a cancelled learn does, not as a failed search.
+    if (!(best.score < infeasible) && result_.stop == SearchStop::Cancelled) best = result_.tried.front();
+    if (!(best.score < infeasible) && result_.stop != SearchStop::Cancelled) {
       throw InvalidArgument("the parameter search found no setting that learns every fold and reaches the goal; "
                             "the start setting (aoi " + engine::exactString(result_.tried.front().aoi) + ", sat " +
                             engine::exactString(result_.tried.front().sat) + "): " + result_.tried.front().failure);

@@ -315,23 +315,53 @@ engine::WorldPoint<N> readGoal(const ModelJson& j) {
   return worldPoint<N>(goalV);
 }
 
-// "auto", the record of a parameter search: the setting it names must be the
-// model's, its score a distance. It is a record only: nothing is rebuilt from it.
-void checkSearchRecord(const ModelJson& model, const fml::LearnOptions& o) {
+// A distance or a time in model.json: finite and >= 0 (a score, seconds); null
+// for a score stands for an infeasible setting.
+double nonNegative(const ModelJson& j, const std::string& key, bool nullIsInfinite = false) {
+  if (nullIsInfinite && j.at(key).is_null()) return std::numeric_limits<double>::infinity();
+  const double v = j.number(key);
+  if (!(std::isfinite(v) && v >= 0)) j.fail(key, "is " + engine::exactString(v) + "; it must be finite and >= 0");
+  return v;
+}
+
+// "auto", the record of a parameter search, read whole; FmlModel::setSearchRecord
+// checks that it names the model's own setting.
+std::optional<fml::ParameterSearch> readSearchRecord(const ModelJson& model) {
+  if (!model.has("auto")) return std::nullopt;
   const ModelJson a(model.at("auto"), model.field("auto"));
-  auto same = [&](const char* key, double value) {
-    if (a.number(key) != value) {
-      a.fail(key, "is " + engine::exactString(a.number(key)) + ", but the model's " + key + " is " +
-                      engine::exactString(value));
-    }
-  };
-  same("aoi", o.aoi);
-  same("sat", o.sat);
-  if (o.metric == fml::MetricKind::Anisotropic) same("anisotropy", o.anisotropy);
-  const double score = a.number("score");
-  if (!(std::isfinite(score) && score >= 0)) a.fail("score", "is " + engine::exactString(score) + "; it must be finite and >= 0");
-  (void)a.integer("folds", 2, static_cast<std::int64_t>(fml::maxStartsPerBatch));
-  (void)fml::parseSearchStop(a.string("stop", ""), a.field("stop"));
+  fml::ParameterSearch s;
+  s.aoi = a.number("aoi");
+  s.sat = a.number("sat");
+  s.anisotropy = a.number("anisotropy");
+  s.score = nonNegative(a, "score");
+  s.startScore = nonNegative(a, "start_score", true);
+  s.folds = static_cast<std::size_t>(a.integer("folds", 2, static_cast<std::int64_t>(fml::maxStartsPerBatch)));
+  s.learns = static_cast<std::size_t>(a.integer("learns", 0, std::int64_t{1} << 40));
+  s.seconds = nonNegative(a, "seconds");
+  s.foldSeconds = nonNegative(a, "fold_seconds");
+  const std::string stop = a.string("stop", "");
+  if (!a.has("stop")) a.fail("stop", "is missing");
+  try {
+    s.stop = fml::parseSearchStop(stop, a.field("stop"));
+  } catch (const InvalidArgument& e) {
+    throw IoError(e.what());
+  }
+  const nlohmann::json& tried = a.at("tried");
+  if (!tried.is_array() || tried.size() > static_cast<std::size_t>(fml::maxSearchCandidates)) {
+    a.fail("tried", "must be an array of at most " + std::to_string(fml::maxSearchCandidates) + " settings");
+  }
+  for (std::size_t i = 0; i < tried.size(); ++i) {
+    const ModelJson t(tried[i], a.field("tried") + " entry " + std::to_string(i));
+    fml::SearchCandidate c;
+    c.aoi = t.number("aoi");
+    c.sat = t.number("sat");
+    c.anisotropy = t.number("anisotropy");
+    c.score = nonNegative(t, "score", true);
+    c.reached = static_cast<std::size_t>(t.integer("reached", 0, static_cast<std::int64_t>(s.folds)));
+    c.failure = t.string("failure", "");
+    s.tried.push_back(std::move(c));
+  }
+  return s;
 }
 
 // The learn options, each with the check learning gives it.
@@ -367,7 +397,6 @@ fml::LearnOptions readOptions(const ModelJson& j) {
   } else if (j.has("anisotropy")) {
     j.fail("anisotropy", "is given, but the model is isotropic");
   }
-  if (j.has("auto")) checkSearchRecord(j, o);
   return o;
 }
 
@@ -434,6 +463,7 @@ StoredModel<GridT> loadModel(const std::string& dir) {
   const engine::GridGeometry<N> g = readGeometry<N>(j);
   const engine::WorldPoint<N> goal = readGoal<N>(j);
   const fml::LearnOptions o = readOptions<GridT>(j);
+  std::optional<fml::ParameterSearch> search = readSearchRecord(j);
   std::vector<std::string> names = readNames(j, N);
 
   // Each field is checked against its range as it is read, naming its file.
@@ -465,6 +495,11 @@ StoredModel<GridT> loadModel(const std::string& dir) {
       throw IoError(dir + ": " + e.what());
     }
   }();
+  try {
+    model.setSearchRecord(std::move(search));
+  } catch (const InvalidArgument& e) {
+    throw IoError(j.field("auto") + ": " + e.what());
+  }
   std::optional<fml::SpeedProfile<N>> speed;
   if (j.boolean("speed", false)) {
     try {

@@ -256,7 +256,35 @@ TEST_CASE("A learn's parameter search is stored in model.json as 'auto', checked
   tampered.replace(at, aoiKey.size(), "\"aoi\": 17");
   std::ofstream(file) << tampered;
   CHECK_THROWS_WITH(fml_io::loadModel<Dense2>(dir.string()),
-                    Contains("field 'auto' field 'aoi' is 17, but the model's aoi is " +
+                    Contains("field 'auto': the search record's aoi is 17, but the model's aoi is " +
                              engine::exactString(model.options().aoi)));
+  // A loaded model keeps its record: saved again, model.json says the same.
+  std::ofstream(file) << text;
+  const auto again = fml_io::loadModel<Dense2>(dir.string());
+  REQUIRE(again.model.report().search);
+  const auto& r = *again.model.report().search;
+  const auto& w = *model.report().search;
+  CHECK((r.score == w.score && r.startScore == w.startScore && r.folds == w.folds && r.learns == w.learns &&
+         r.stop == w.stop && r.tried.size() == w.tried.size()));
+  for (std::size_t i = 0; i < r.tried.size(); ++i) {
+    CHECK((r.tried[i].aoi == w.tried[i].aoi && r.tried[i].score == w.tried[i].score &&
+           r.tried[i].reached == w.tried[i].reached && r.tried[i].failure == w.tried[i].failure));
+  }
+  // Malformed records: refused by field, each an IoError.
+  auto withAuto = [&](const std::string& from, const std::string& to) {
+    std::string t = text;
+    const auto where = t.find(from, t.find("\"auto\""));
+    REQUIRE(where != std::string::npos);
+    t.replace(where, from.size(), to);
+    std::ofstream(file) << t;
+  };
+  withAuto("\"tried\": [", "\"tried\": 5, \"x\": [");
+  CHECK_THROWS_AS(fml_io::loadModel<Dense2>(dir.string()), IoError);
+  CHECK_THROWS_WITH(fml_io::loadModel<Dense2>(dir.string()), Contains("field 'auto' field 'tried' must be an array"));
+  withAuto("\"stop\": \"", "\"stop\": \"never");
+  CHECK_THROWS_AS(fml_io::loadModel<Dense2>(dir.string()), IoError);
+  CHECK_THROWS_WITH(fml_io::loadModel<Dense2>(dir.string()), Contains("'stop'") && Contains("got 'never"));
+  withAuto("\"folds\": 3", "\"folds\": 1e300");
+  CHECK_THROWS_WITH(fml_io::loadModel<Dense2>(dir.string()), Contains("field 'folds' must hold integers"));
   std::filesystem::remove_all(scratchDir());
 }

@@ -71,7 +71,8 @@ def test_a_model_json_whose_record_names_another_setting_is_refused(cli, learned
     (copy / "model.json").write_text(json.dumps(meta))
     done = eikon(cli, "reproduce", "--model", copy, "--from", "-20,10")
     assert done.returncode == 2
-    assert "field 'auto' field 'sat' is 0.5" in done.stderr and len(done.stderr.strip().splitlines()) == 1
+    assert "field 'auto': the search record's sat is 0.5, but the model's sat is" in done.stderr
+    assert len(done.stderr.strip().splitlines()) == 1
 
 
 @pytest.mark.parametrize("args, message", [

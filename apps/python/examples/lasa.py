@@ -2,7 +2,7 @@
 """Learn a LASA handwriting shape with eikon.fml and plot it.
 
     PYTHONPATH=build/python /usr/bin/python3 apps/python/examples/lasa.py \\
-        [SHAPE.mat] [--out angle.png] [--grid 250x185] [--aoi 25] [--sat 0.1]
+        [SHAPE.mat] [--out angle.png] [--grid 250x185] [--aoi 3] [--sat 0.005] [--paper]
 
 Learns the shape (default: Angle.mat of the shared data, found through
 EIKON_DATA_DIR or ../shared/data beside the repository), reproduces it from
@@ -35,8 +35,10 @@ def parse_args(argv):
                    help="a LASA-format .mat file (default: %(default)s)")
     p.add_argument("--out", default="lasa.png", help="the PNG to write (default: %(default)s)")
     p.add_argument("--grid", default="250x185", help="cells per axis (default: %(default)s, the paper's)")
-    p.add_argument("--aoi", type=float, default=25.0, help="area of influence, cells (default: %(default)s)")
-    p.add_argument("--sat", type=float, default=0.1, help="velocity away from the demonstrations (default: %(default)s)")
+    p.add_argument("--aoi", type=float, default=None, help="area of influence, cells (default: the library's, 3)")
+    p.add_argument("--sat", type=float, default=None,
+                   help="velocity away from the demonstrations (default: the library's, 0.005)")
+    p.add_argument("--paper", action="store_true", help="the paper's settings: isotropic, aoi 25, sat 0.1")
     p.add_argument("--lattice", type=int, default=7, help="lattice x lattice extra starts (default: %(default)s)")
     return p.parse_args(argv)
 
@@ -45,14 +47,15 @@ def main(argv=None):
     args = parse_args(argv)
     grid = tuple(int(c) for c in args.grid.split("x"))
     demos = fml.read_demonstrations(args.shape)
-    model = fml.learn(demos, grid=grid, aoi=args.aoi, sat=args.sat)
+    settings = dict(paper=True) if args.paper else dict(aoi=args.aoi, sat=args.sat)
+    model = fml.learn(demos, grid=grid, **settings)
     starts = [d[0] for d in demos.points]
     reproductions = model.reproduce_many(starts)
     lo, hi = model.geometry.bounds
     u = np.linspace(0.0, 1.0, args.lattice)
     lattice = model.reproduce_many([lo + (hi - lo) * np.array([a, b]) for a in u for b in u])
 
-    scores = fml.lasa.evaluate(args.shape, grid=grid, aoi=args.aoi, sat=args.sat)
+    scores = fml.lasa.evaluate(args.shape, grid=grid, **settings)
     print(f"{pathlib.Path(args.shape).stem}: {scores['reached']}/{scores['demos']} reproductions and "
           f"{scores['lattice_reached']}/{scores['lattice']} lattice starts reached the goal; "
           f"Frechet {scores['frechet_mean']:.3f}, DTW {scores['dtw_per_point_mean']:.3f}/point, "
@@ -64,7 +67,8 @@ def main(argv=None):
     # Axis 0 of the fields is x: transpose for matplotlib's rows-are-y convention.
     filled = ax.contourf(x, y, arrival.T, levels=30, cmap="viridis")
     fig.colorbar(filled, ax=ax, label="arrival time T")
-    ax.contour(x, y, model.demo_velocity.T, levels=[args.sat + 1e-9], colors="white", linewidths=0.5,
+    o = model.options
+    ax.contour(x, y, model.demo_velocity.T, levels=[o["sat"] + 1e-9], colors="white", linewidths=0.5,
                linestyles="dotted")
     for r in lattice:
         ax.plot(*r.points.T, color="cyan", linewidth=0.6, alpha=0.7)
@@ -77,7 +81,7 @@ def main(argv=None):
     ax.set_ylabel(demos.names[1])
     ax.set_aspect("equal")
     ax.set_title(f"FML on {pathlib.Path(args.shape).stem} ({model.shape[0]}x{model.shape[1]}, "
-                 f"aoi {args.aoi:g}, sat {args.sat:g}; eikon {eikon.__version__})")
+                 f"{o['metric']}, aoi {o['aoi']:g}, sat {o['sat']:g}; eikon {eikon.__version__})")
     ax.legend(loc="best", fontsize="small")
     fig.tight_layout()
     fig.savefig(args.out, dpi=120)

@@ -108,7 +108,9 @@ class FmlModel {
   static FmlModel learn(const Experience<N>& experience, const engine::GridGeometry<N>& geometry,
                         const LearnOptions& options = {}, const Mask* obstacles = nullptr);
 
-  /// @brief Bytes a learn on @p geometry needs at most, for a dense grid: the
+  /// @brief Bytes a learn on @p geometry needs at most, for a dense grid (with
+  /// LearnOptions::autoParameters, times the search's threads: one learn per
+  /// fold run at once; learn checks times min(threads, demonstrations)): the
   /// demonstration and tube masks, F_demo, F and T, the first wave's speed and
   /// arrival, the solver's scratch, and the obstacle maps when obstacles are
   /// given, and for an anisotropic metric the metric, the direction field's
@@ -179,6 +181,12 @@ class FmlModel {
   /// (metricAvoidingObstacles); null for an isotropic model.
   const MetricGrid* waveMetric() const { return waveMetric_ ? &*waveMetric_ : (metric_ ? &*metric_ : nullptr); }
   const LearnReport& report() const { return report_; }
+  /// @brief Attaches the record of the parameter search that chose this model's
+  /// aoi, sat and R (report().search; learn sets it, a loader restores it), or
+  /// removes it (nullopt).
+  /// @throw eikon::InvalidArgument if the record names another setting than
+  ///        options(), printing both values.
+  void setSearchRecord(std::optional<ParameterSearch> search);
   double obstacleDistance() const;
 
  private:

@@ -29,7 +29,10 @@
 /// (LearnOptions::fullArrival = false), each followed by one reproduction,
 /// whose wave stops at the left-out start (FmlModel::query). The folds of a
 /// setting run in parallel on SolveOptions::threads threads (0: OpenMP's
-/// default), each fold's solves on one.
+/// default), each fold's solves on one. The observer (SolveOptions::observer)
+/// is polled for cancellation between settings only: the folds' solves run
+/// without it, as an observer need not be thread-safe. A search cancelled
+/// before any setting was feasible returns the start's values (score infinity).
 
 #include "eikon/engine/dense_grid.hpp"
 #include "eikon/engine/grid_geometry.hpp"
@@ -110,8 +113,9 @@ LearnOptions withSearchChoice(LearnOptions options, const ParameterSearch& searc
 /// option (solver, first wave, variant, metric, obstacle distance) is kept.
 /// @param obstacles the mask every fold learns with, or nullptr.
 /// @throw eikon::InvalidArgument for fewer than two demonstrations, bad search
-///        options (checkSearchOptions), or when no setting scored is
-///        feasible (naming the start's failure); eikon::ResourceError as learn.
+///        options (checkSearchOptions), a solver the metric cannot use
+///        (checkLearnSolver), or when no setting scored is feasible (naming the
+///        start's failure); eikon::ResourceError as learn.
 template <int N, class GridT = engine::DenseGrid<double, N>>
 ParameterSearch searchParameters(const Experience<N>& experience, const engine::GridGeometry<N>& geometry,
                                  const LearnOptions& options,
