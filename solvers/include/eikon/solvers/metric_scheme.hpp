@@ -30,6 +30,15 @@
 /// where a stencil can fail. Where the metric turns within a stencil length
 /// (spiral:100 on 256²) cells can still stay unreached (+inf).
 ///
+/// The cells an accepted cell x can update (forEachDependent) are those whose
+/// stencil reads x. On a dense grid they are listed once, when the scheme is
+/// built: each cell's dependents as indices into reach(), in reach() order
+/// (2 bytes each, 2·terms + 2n at most a cell, and 8 bytes a cell for where
+/// its list starts). Without the list each acceptance would test every offset
+/// of reach() (the union of all stencils' vectors: hundreds where the metric
+/// turns from cell to cell, as a learned direction field does). Tiled grids
+/// keep the test, so that the list does not cost memory in unallocated tiles.
+///
 /// Wide stencils have a property of every such scheme (Mirebeau 2019): a
 /// stencil vector e steps over the cells between x and x ± e, so an obstacle
 /// thinner than the longest vector (|e|∞ cells, about the anisotropy ratio at
@@ -102,6 +111,7 @@ class MetricScheme {
     idGrid_ = &ids;
     collectReach();
     markFallbacks(speed, ids, sources);
+    listDependents();
   }
 
   const Decomposition& at(engine::Index i) const { return table_[idGrid_->get(i) & ~fallbackBit]; }
@@ -117,7 +127,8 @@ class MetricScheme {
   std::span<const Offset> reach() const { return reach_; }
   std::size_t distinctStencils() const { return table_.size(); }
   std::size_t bytes() const {
-    return ids_.bytes() + table_.capacity() * sizeof(Decomposition) + fallback_.capacity() * sizeof(double);
+    return ids_.bytes() + table_.capacity() * sizeof(Decomposition) + fallback_.capacity() * sizeof(double) +
+           dependentsStart_.capacity() * sizeof(std::uint64_t) + dependents_.capacity() * sizeof(std::uint16_t);
   }
 
   /// @brief Calls fn(j, cell_j) for each cell y = x + u (u in reach()) inside
@@ -127,6 +138,24 @@ class MetricScheme {
   void forEachDependent(const engine::Coord<n>& x, FnT&& fn) const {
     // A stencil length from every border no step leaves the grid: no bounds checks.
     const bool deep = inside(x, margin_);
+    if (!dependentsStart_.empty()) {
+      const engine::Index i = layout_->indexOf(x);
+      const auto begin = dependentsStart_[static_cast<std::size_t>(i)];
+      const auto end = dependentsStart_[static_cast<std::size_t>(i) + 1];
+      for (auto p = begin; p < end; ++p) {
+        const std::size_t r = dependents_[p];
+        const Offset& u = reach_[r];
+        engine::Coord<n> y{};
+        if (deep) {
+          for (int a = 0; a < n; ++a) y[a] = x[a] + u[a];
+          fn(i + reachStep_[r], y);
+        } else {
+          (void)shift(x, u, y);  // listed only where it lands in the grid
+          fn(layout_->indexOf(y), y);
+        }
+      }
+      return;
+    }
     for (const Offset& u : reach_) {
       engine::Coord<n> y;
       if (deep) {
@@ -334,7 +363,85 @@ class MetricScheme {
     }
   }
 
+  // Lists every cell's dependents (see the file comment): for each cell y and
+  // each vector u its update reads (±e_k, and the face steps where it takes
+  // the fallback), y is a dependent of x = y - u. The lists hold exactly the
+  // cells forEachDependent's test would find, in the same order.
+  void listDependents() {
+    dependentsStart_.clear();
+    dependents_.clear();
+    reachStep_.clear();
+    if constexpr (requires { layout_->strides(); }) {
+      if (table_.empty() || reach_.size() > std::numeric_limits<std::uint16_t>::max()) return;
+      for (const Offset& u : reach_) {
+        engine::Index step = 0;
+        for (int a = 0; a < n; ++a) step += u[a] * layout_->strides()[a];
+        reachStep_.push_back(step);
+      }
+      const auto cells = static_cast<std::size_t>(layout_->indexSpace());
+      dependentsStart_.assign(cells + 1, 0);
+      const auto rung = [&](const Offset& u) {
+        return static_cast<std::size_t>(std::lower_bound(reach_.begin(), reach_.end(), u) - reach_.begin());
+      };
+      // Each distinct stencil's ±e_k as reach() indices, found once; and the face steps'.
+      std::vector<std::array<std::size_t, 2 * maxStencilTerms<n>>> stencilRungs(table_.size());
+      for (std::size_t t = 0; t < table_.size(); ++t) {
+        for (int k = 0; k < table_[t].count; ++k) {
+          stencilRungs[t][static_cast<std::size_t>(2 * k)] = rung(table_[t].offset[static_cast<std::size_t>(k)]);
+          stencilRungs[t][static_cast<std::size_t>(2 * k + 1)] = rung(negate(table_[t].offset[static_cast<std::size_t>(k)]));
+        }
+      }
+      std::array<std::size_t, 2 * n> faceRungs{};
+      for (int a = 0; a < n; ++a) {
+        Offset e{};
+        e[a] = 1;
+        faceRungs[static_cast<std::size_t>(2 * a)] = rung(e);
+        faceRungs[static_cast<std::size_t>(2 * a + 1)] = rung(negate(e));
+      }
+      // Calls fn(x, r) for each cell x that has y among its dependents, u = reach_[r].
+      auto forEachRead = [&](engine::Index j, auto&& fn) {
+        const engine::Coord<n> y = layout_->cellOf(j);
+        const std::size_t t = idGrid_->get(j) & ~fallbackBit;
+        std::array<std::size_t, 2 * maxStencilTerms<n> + 2 * n> used{};
+        int count = 0;
+        auto add = [&](std::size_t r) {
+          for (int k = 0; k < count; ++k) {
+            if (used[static_cast<std::size_t>(k)] == r) return;
+          }
+          used[static_cast<std::size_t>(count++)] = r;
+        };
+        for (int k = 0; k < 2 * table_[t].count; ++k) add(stencilRungs[t][static_cast<std::size_t>(k)]);
+        if (takesFallback(j, y)) {
+          for (const std::size_t r : faceRungs) add(r);
+        }
+        for (int k = 0; k < count; ++k) {
+          const std::size_t r = used[static_cast<std::size_t>(k)];
+          engine::Coord<n> x;
+          if (shift(y, reach_[r], -1, x)) fn(layout_->indexOf(x), r);
+        }
+      };
+      layout_->forEachIndex([&](engine::Index j) {
+        forEachRead(j, [&](engine::Index x, std::size_t) { ++dependentsStart_[static_cast<std::size_t>(x) + 1]; });
+      });
+      for (std::size_t c = 0; c < cells; ++c) dependentsStart_[c + 1] += dependentsStart_[c];
+      dependents_.resize(dependentsStart_[cells]);
+      std::vector<std::uint64_t> next(dependentsStart_.begin(), dependentsStart_.end() - 1);
+      layout_->forEachIndex([&](engine::Index j) {
+        forEachRead(j, [&](engine::Index x, std::size_t r) {
+          dependents_[next[static_cast<std::size_t>(x)]++] = static_cast<std::uint16_t>(r);
+        });
+      });
+      for (std::size_t c = 0; c < cells; ++c) {  // reach() order, as the test finds them
+        std::sort(dependents_.begin() + static_cast<std::ptrdiff_t>(dependentsStart_[c]),
+                  dependents_.begin() + static_cast<std::ptrdiff_t>(dependentsStart_[c + 1]));
+      }
+    }
+  }
+
   const typename GridT::LayoutType* layout_ = nullptr;
+  std::vector<std::uint64_t> dependentsStart_;  // dense grids: where each cell's dependents start in dependents_
+  std::vector<std::uint16_t> dependents_;       // indices into reach_
+  std::vector<engine::Index> reachStep_;        // each reach_ offset as an index step (dense)
   std::vector<Decomposition> table_;
   std::vector<double> fallback_;
   std::vector<Offset> reach_;
