@@ -9,6 +9,7 @@
 #include "eikon/engine/speed_fields.hpp"
 #include "eikon/engine/tiled_grid.hpp"
 #include "eikon/error.hpp"
+#include "eikon/solvers/metric_scheme.hpp"
 #include "eikon/solvers/solve.hpp"
 
 #include "../test_support.hpp"
@@ -16,6 +17,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <memory>
 #include <vector>
 
 using namespace eikon;
@@ -387,4 +389,56 @@ TEST_CASE("bad metrics and unsupported solvers are clear errors", "[metric][seri
   const MetricGrid<2> small(engine::GridGeometry<2>({16, 15}, {1.0, 1.0}));
   solvers::Problem<Grid<2>> q(ones);
   CHECK_THROWS_WITH(q.setMetric(small), Catch::Contains("metric grid 16x15 does not match the speed grid 16x16"));
+}
+
+TEST_CASE("the dependents a dense scheme lists are those the tiled scheme's test finds, in the same order",
+          "[metric][serial]") {
+  // A direction that turns from cell to cell (as a learned direction field's), an
+  // obstacle block and a source: hundreds of distinct stencils, fallback cells
+  // around the source, beside the block and along the borders.
+  const bool periodic = GENERATE(false, true);
+  engine::Periodicity<2> wrap{};
+  wrap[0] = periodic;
+  const engine::GridGeometry<2> g(engine::Coord<2>{47, 31}, {1.0, 1.0}, engine::WorldPoint<2>::Zero(), wrap);
+  MetricGrid<2> dense(g, engine::SymMatrix<2>::scaledIdentity(1.0));
+  engine::TiledGrid<engine::SymMatrix<2>, 2> tiled(g, engine::SymMatrix<2>::scaledIdentity(1.0));
+  Grid<2> speed(g, 1.0);
+  engine::TiledGrid<double, 2> tiledSpeed(g, 1.0);
+  for (Index i = 0; i < dense.layout().indexSpace(); ++i) {
+    const auto c = dense.layout().cellOf(i);
+    const double angle = 0.37 * static_cast<double>(c[0]) + 0.11 * static_cast<double>(c[0] * c[1] % 17);
+    const auto m = engine::alongDirection<2>({std::cos(angle), std::sin(angle)}, 10.0);
+    dense[i] = m;
+    tiled.set(c, m);
+    if (c[0] >= 20 && c[0] < 24 && c[1] >= 5 && c[1] < 25) {
+      speed[i] = 0.0;
+      tiledSpeed.set(c, 0.0);
+    }
+  }
+  // On the heap: GCC 12 sees the schemes' scratch grids as maybe uninitialised on the stack.
+  const auto listedScheme = std::make_unique<solvers::MetricScheme<Grid<2>>>();
+  const auto testedScheme = std::make_unique<solvers::MetricScheme<engine::TiledGrid<double, 2>>>();
+  auto& listed = *listedScheme;
+  auto& tested = *testedScheme;
+  const Index source = dense.layout().indexOf({10, 15});
+  const std::vector<Index> denseSources{source};
+  const std::vector<Index> tiledSources{tiledSpeed.layout().indexOf({10, 15})};
+  listed.build(speed, dense, denseSources);
+  tested.build(tiledSpeed, tiled, tiledSources);
+  REQUIRE(listed.distinctStencils() > 100);
+  REQUIRE(listed.reach().size() == tested.reach().size());
+  std::size_t total = 0;
+  for (Index i = 0; i < dense.layout().indexSpace(); ++i) {
+    const auto x = dense.layout().cellOf(i);
+    std::vector<engine::Coord<2>> a, b;
+    listed.forEachDependent(x, [&](Index j, const engine::Coord<2>& y) {
+      REQUIRE(dense.layout().indexOf(y) == j);
+      a.push_back(y);
+    });
+    tested.forEachDependent(x, [&](Index, const engine::Coord<2>& y) { b.push_back(y); });
+    INFO("cell " << x[0] << "," << x[1]);
+    REQUIRE(a == b);
+    total += a.size();
+  }
+  CHECK(total > 0);
 }
