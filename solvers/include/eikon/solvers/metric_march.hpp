@@ -33,7 +33,8 @@ class MetricMarch : public GenericMarch<GridT> {
     layout_ = &problem.layout();
     std::vector<engine::Index> sources;
     for (const Source& src : problem.sources()) sources.push_back(src.index);
-    scheme_.build(problem.speed(), *problem.metric(), sources);
+    // An early-stopped wave reaches a fraction of the cells: no list of every cell's dependents.
+    scheme_.build(problem.speed(), *problem.metric(), sources, !problem.stop().any());
     Base::begin(problem.speed(), arrival);
   }
 

@@ -31,13 +31,15 @@
 /// (spiral:100 on 256²) cells can still stay unreached (+inf).
 ///
 /// The cells an accepted cell x can update (forEachDependent) are those whose
-/// stencil reads x. On a dense grid they are listed once, when the scheme is
-/// built: each cell's dependents as indices into reach(), in reach() order
+/// stencil reads x. On a dense grid, for a solve that is not stopped early,
+/// they are listed once, when the scheme is built: each cell's dependents as indices into reach(), in reach() order
 /// (2 bytes each, 2·terms + 2n at most a cell, and 8 bytes a cell for where
 /// its list starts). Without the list each acceptance would test every offset
 /// of reach() (the union of all stencils' vectors: hundreds where the metric
 /// turns from cell to cell, as a learned direction field does). Tiled grids
-/// keep the test, so that the list does not cost memory in unallocated tiles.
+/// keep the test, so that the list does not cost memory in unallocated tiles,
+/// and so do early-stopped waves (an FML query), which accept a fraction of
+/// the cells the list would cost.
 ///
 /// Wide stencils have a property of every such scheme (Mirebeau 2019): a
 /// stencil vector e steps over the cells between x and x ± e, so an obstacle
@@ -83,7 +85,11 @@ class MetricScheme {
   /// obstacle; those whose stencil leaves the grid are found as they update.
   /// @throw eikon::InvalidArgument naming the first cell (index order) whose
   ///        metric is not supported (metricDefect), with the reason.
-  void build(const GridT& speed, const MetricGrid& metric, std::span<const engine::Index> sources) {
+  /// @param listDependents list every cell's dependents (dense grids; see the
+  ///        file comment): worth its O(cells) cost when the solve reaches most
+  ///        cells, not for an early-stopped wave that touches a fraction of them.
+  void build(const GridT& speed, const MetricGrid& metric, std::span<const engine::Index> sources,
+             bool listDependents = true) {
     layout_ = &speed.layout();
     table_.clear();
     fallback_.clear();
@@ -111,7 +117,9 @@ class MetricScheme {
     idGrid_ = &ids;
     collectReach();
     markFallbacks(speed, ids, sources);
-    listDependents();
+    dependentsStart_.clear();
+    dependents_.clear();
+    if (listDependents) listAllDependents();
   }
 
   const Decomposition& at(engine::Index i) const { return table_[idGrid_->get(i) & ~fallbackBit]; }
@@ -367,9 +375,7 @@ class MetricScheme {
   // each vector u its update reads (±e_k, and the face steps where it takes
   // the fallback), y is a dependent of x = y - u. The lists hold exactly the
   // cells forEachDependent's test would find, in the same order.
-  void listDependents() {
-    dependentsStart_.clear();
-    dependents_.clear();
+  void listAllDependents() {
     reachStep_.clear();
     if constexpr (requires { layout_->strides(); }) {
       if (table_.empty() || reach_.size() > std::numeric_limits<std::uint16_t>::max()) return;
@@ -383,12 +389,19 @@ class MetricScheme {
       const auto rung = [&](const Offset& u) {
         return static_cast<std::size_t>(std::lower_bound(reach_.begin(), reach_.end(), u) - reach_.begin());
       };
-      // Each distinct stencil's ±e_k as reach() indices, found once; and the face steps'.
+      // Each distinct stencil's ±e_k as distinct reach() indices, found once; and the face steps'.
       std::vector<std::array<std::size_t, 2 * maxStencilTerms<n>>> stencilRungs(table_.size());
+      std::vector<int> stencilCounts(table_.size(), 0);
       for (std::size_t t = 0; t < table_.size(); ++t) {
+        auto& rungs = stencilRungs[t];
+        int& count = stencilCounts[t];
         for (int k = 0; k < table_[t].count; ++k) {
-          stencilRungs[t][static_cast<std::size_t>(2 * k)] = rung(table_[t].offset[static_cast<std::size_t>(k)]);
-          stencilRungs[t][static_cast<std::size_t>(2 * k + 1)] = rung(negate(table_[t].offset[static_cast<std::size_t>(k)]));
+          for (const Offset& u : {table_[t].offset[static_cast<std::size_t>(k)], negate(table_[t].offset[static_cast<std::size_t>(k)])}) {
+            const std::size_t r = rung(u);
+            if (std::find(rungs.begin(), rungs.begin() + count, r) == rungs.begin() + count) {
+              rungs[static_cast<std::size_t>(count++)] = r;
+            }
+          }
         }
       }
       std::array<std::size_t, 2 * n> faceRungs{};
@@ -402,38 +415,52 @@ class MetricScheme {
       auto forEachRead = [&](engine::Index j, auto&& fn) {
         const engine::Coord<n> y = layout_->cellOf(j);
         const std::size_t t = idGrid_->get(j) & ~fallbackBit;
-        std::array<std::size_t, 2 * maxStencilTerms<n> + 2 * n> used{};
-        int count = 0;
-        auto add = [&](std::size_t r) {
-          for (int k = 0; k < count; ++k) {
-            if (used[static_cast<std::size_t>(k)] == r) return;
-          }
-          used[static_cast<std::size_t>(count++)] = r;
-        };
-        for (int k = 0; k < 2 * table_[t].count; ++k) add(stencilRungs[t][static_cast<std::size_t>(k)]);
+        std::array<std::size_t, 2 * maxStencilTerms<n> + 2 * n> used;
+        int count = stencilCounts[t];
+        std::copy_n(stencilRungs[t].begin(), count, used.begin());
         if (takesFallback(j, y)) {
-          for (const std::size_t r : faceRungs) add(r);
+          const int stencil = count;
+          for (const std::size_t r : faceRungs) {
+            if (std::find(used.begin(), used.begin() + stencil, r) == used.begin() + stencil) {
+              used[static_cast<std::size_t>(count++)] = r;
+            }
+          }
         }
+        const bool deep = inside(y, margin_);
         for (int k = 0; k < count; ++k) {
           const std::size_t r = used[static_cast<std::size_t>(k)];
           engine::Coord<n> x;
-          if (shift(y, reach_[r], -1, x)) fn(layout_->indexOf(x), r);
+          if (deep) {
+            fn(j - reachStep_[r], r);
+          } else if (shift(y, reach_[r], -1, x)) {
+            fn(layout_->indexOf(x), r);
+          }
         }
       };
+      // Counts, then each list filled from its end (dependentsStart_[x + 1]
+      // counts down to x's first entry), then the starts moved back one place.
       layout_->forEachIndex([&](engine::Index j) {
         forEachRead(j, [&](engine::Index x, std::size_t) { ++dependentsStart_[static_cast<std::size_t>(x) + 1]; });
       });
       for (std::size_t c = 0; c < cells; ++c) dependentsStart_[c + 1] += dependentsStart_[c];
-      dependents_.resize(dependentsStart_[cells]);
-      std::vector<std::uint64_t> next(dependentsStart_.begin(), dependentsStart_.end() - 1);
+      const std::uint64_t total = dependentsStart_[cells];
+      dependents_.resize(total);
       layout_->forEachIndex([&](engine::Index j) {
         forEachRead(j, [&](engine::Index x, std::size_t r) {
-          dependents_[next[static_cast<std::size_t>(x)]++] = static_cast<std::uint16_t>(r);
+          dependents_[--dependentsStart_[static_cast<std::size_t>(x) + 1]] = static_cast<std::uint16_t>(r);
         });
       });
-      for (std::size_t c = 0; c < cells; ++c) {  // reach() order, as the test finds them
-        std::sort(dependents_.begin() + static_cast<std::ptrdiff_t>(dependentsStart_[c]),
-                  dependents_.begin() + static_cast<std::ptrdiff_t>(dependentsStart_[c + 1]));
+      for (std::size_t c = 0; c < cells; ++c) dependentsStart_[c] = dependentsStart_[c + 1];
+      dependentsStart_[cells] = total;
+      for (std::size_t c = 0; c < cells; ++c) {  // reach() order, as the test finds them: a few entries, insertion sort
+        std::uint16_t* first = dependents_.data() + dependentsStart_[c];
+        std::uint16_t* last = dependents_.data() + dependentsStart_[c + 1];
+        for (std::uint16_t* p = first + 1; p < last; ++p) {
+          const std::uint16_t v = *p;
+          std::uint16_t* q = p;
+          for (; q > first && *(q - 1) > v; --q) *q = *(q - 1);
+          *q = v;
+        }
       }
     }
   }
