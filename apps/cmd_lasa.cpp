@@ -133,12 +133,12 @@ void evaluateGrid(const std::vector<fs::path>& files, GridRun& run, const fml::L
         << e.finalDistanceMax << "," << e.learnSeconds << "," << e.reproduceSeconds;
     const auto& chosen = e.model.options();
     const auto& search = e.model.report().search;
-    summary << name << row.str() << "," << chosen.aoi << "," << chosen.sat << ","
+    summary << name << row.str() << "," << engine::exactString(chosen.aoi) << "," << engine::exactString(chosen.sat) << ","
             << (chosen.metric == fml::MetricKind::Anisotropic ? engine::exactString(chosen.anisotropy) : "") << ","
             << (search ? engine::exactString(search->score) : "") << "\n";
     if (search) cvSum += search->score;
     std::ostringstream sized;  // the cell's and the tube's size in the data's units (mm for LASA)
-    sized << unit << "," << chosen.aoi << "," << chosen.aoi * unit << "," << name << row.str();
+    sized << unit << "," << engine::exactString(chosen.aoi) << "," << chosen.aoi * unit << "," << name << row.str();
     run.shapeRows.push_back(sized.str());
     totals.add(e);
     if (!json) {

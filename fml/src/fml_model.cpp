@@ -182,15 +182,7 @@ template <int N, class GridT>
 FmlModel<N, GridT> FmlModel<N, GridT>::learn(const Experience<N>& experience, const engine::GridGeometry<N>& geometry,
                                const LearnOptions& options, const Mask* obstacles) {
   if (options.autoParameters) {
-    // The search learns once per demonstration and setting, then the choice once from them all;
-    // its folds run side by side, each holding a learn's memory.
-    LearnOptions one = options;
-    one.autoParameters = false;
-    const double folds = static_cast<double>(std::min<std::size_t>(
-        static_cast<std::size_t>(std::max(1, searchThreads(options))), std::max<std::size_t>(experience.size(), 1)));
-    engine::checkAllocation(estimateLearnBytes(geometry, one, obstacles != nullptr) * folds,
-                            "choosing the parameters on the " + engine::shapeString<N>(geometry.shape()) +
-                                " grid (one learn for each fold run at once)");
+    // The search learns once per demonstration and setting, then the choice once from them all.
     ParameterSearch search = searchParameters<N, GridT>(experience, geometry, options, obstacles);
     FmlModel model = learn(experience, geometry, withSearchChoice(options, search), obstacles);
     model.report_.searchSeconds = search.seconds;

@@ -1,5 +1,6 @@
 #include "eikon/fml/parameter_search.hpp"
 
+#include "eikon/engine/memory.hpp"
 #include "eikon/engine/metric_fields.hpp"
 #include "eikon/engine/ranges.hpp"
 #include "eikon/engine/stopwatch.hpp"
@@ -187,6 +188,8 @@ class Search {
   ParameterSearch finish(SearchCandidate best, double seconds) {
     // Cancelled before any setting was feasible: the start's values, so that the
     // learn that follows ends as a cancelled learn does, not as a failed search.
+    auto* observer = options_.solveOptions.observer;
+    if (!(best.score < infeasible) && observer && observer->cancelled()) result_.stop = SearchStop::Cancelled;
     if (!(best.score < infeasible) && result_.stop == SearchStop::Cancelled) best = result_.tried.front();
     if (!(best.score < infeasible) && result_.stop != SearchStop::Cancelled) {
       throw InvalidArgument("the parameter search found no setting that learns every fold and reaches the goal; "
@@ -277,6 +280,14 @@ ParameterSearch searchParameters(const Experience<N>& experience, const engine::
   checkAoi(options.aoi);
   checkSaturation(options.sat);
   checkLearnSolver(options);
+  // The folds run side by side, each holding a learn's memory.
+  LearnOptions one = options;
+  one.autoParameters = false;
+  const double folds = static_cast<double>(
+      std::min<std::size_t>(static_cast<std::size_t>(std::max(1, searchThreads(options))), experience.size()));
+  engine::checkAllocation(FmlModel<N, GridT>::estimateLearnBytes(geometry, one, obstacles != nullptr) * folds,
+                          "choosing the parameters on the " + engine::shapeString<N>(geometry.shape()) +
+                              " grid (one learn for each fold run at once)");
   return Search<N, GridT>(experience, geometry, options, obstacles).run();
 }
 

@@ -326,26 +326,32 @@ double nonNegative(const ModelJson& j, const std::string& key, bool nullIsInfini
 
 // "auto", the record of a parameter search, read whole; FmlModel::setSearchRecord
 // checks that it names the model's own setting.
+std::optional<fml::ParameterSearch> readSearchRecordFields(const ModelJson& model);
+
+// A record's range errors, like its type errors, are IoErrors: it is a file's content.
 std::optional<fml::ParameterSearch> readSearchRecord(const ModelJson& model) {
+  try {
+    return readSearchRecordFields(model);
+  } catch (const InvalidArgument& e) {
+    throw IoError(e.what());
+  }
+}
+
+std::optional<fml::ParameterSearch> readSearchRecordFields(const ModelJson& model) {
   if (!model.has("auto")) return std::nullopt;
   const ModelJson a(model.at("auto"), model.field("auto"));
   fml::ParameterSearch s;
   s.aoi = a.number("aoi");
   s.sat = a.number("sat");
   s.anisotropy = a.number("anisotropy");
-  s.score = nonNegative(a, "score");
+  s.score = nonNegative(a, "score", true);  // null: a search cancelled before any feasible setting
   s.startScore = nonNegative(a, "start_score", true);
   s.folds = static_cast<std::size_t>(a.integer("folds", 2, static_cast<std::int64_t>(fml::maxStartsPerBatch)));
   s.learns = static_cast<std::size_t>(a.integer("learns", 0, std::int64_t{1} << 40));
   s.seconds = nonNegative(a, "seconds");
   s.foldSeconds = nonNegative(a, "fold_seconds");
-  const std::string stop = a.string("stop", "");
   if (!a.has("stop")) a.fail("stop", "is missing");
-  try {
-    s.stop = fml::parseSearchStop(stop, a.field("stop"));
-  } catch (const InvalidArgument& e) {
-    throw IoError(e.what());
-  }
+  s.stop = fml::parseSearchStop(a.string("stop", ""), a.field("stop"));
   const nlohmann::json& tried = a.at("tried");
   if (!tried.is_array() || tried.size() > static_cast<std::size_t>(fml::maxSearchCandidates)) {
     a.fail("tried", "must be an array of at most " + std::to_string(fml::maxSearchCandidates) + " settings");

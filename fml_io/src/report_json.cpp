@@ -25,7 +25,7 @@ std::string parameterSearchJson(const fml::ParameterSearch& s) {
   const nlohmann::json j = {{"aoi", s.aoi},
                             {"sat", s.sat},
                             {"anisotropy", s.anisotropy},
-                            {"score", s.score},
+                            {"score", scoreJson(s.score)},
                             {"start_score", scoreJson(s.startScore)},
                             {"folds", s.folds},
                             {"learns", s.learns},

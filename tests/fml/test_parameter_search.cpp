@@ -199,3 +199,28 @@ TEST_CASE("parameter search: bad input gets a clear error", "[fml][search]") {
   CHECK(fml::parseSearchStop("budget") == fml::SearchStop::Budget);
   CHECK_THROWS_WITH(fml::parseSearchStop("done", "M/model.json field 'stop'"), Contains("'done'"));
 }
+
+namespace {
+struct CancelAtOnce : solvers::SolveObserver {
+  bool cancelled() override { return true; }
+};
+}  // namespace
+
+TEST_CASE("parameter search: a cancel is seen between settings, and ends as a cancelled learn does", "[fml][search]") {
+  const auto e = fml::syntheticDemonstrations<2>(3, 100, 4);
+  const auto g = workspace<2>(e, 40);
+  fml::LearnOptions o = searching(fml::MetricKind::Isotropic);
+  CancelAtOnce cancel;
+  o.solveOptions.observer = &cancel;
+  // The start's folds run without the observer; the search stops before the next setting.
+  const auto s = fml::searchParameters<2>(e, g, o);
+  CHECK(s.stop == fml::SearchStop::Cancelled);
+  CHECK(s.tried.size() == 1);
+  // Nothing feasible when the cancel comes: the start's values, no "no setting" error.
+  o.aoi = 1000;
+  o.search.aois = {1000, 2000};
+  const auto none = fml::searchParameters<2>(e, g, o);
+  CHECK(none.stop == fml::SearchStop::Cancelled);
+  CHECK(none.aoi == 1000);
+  CHECK(std::isinf(none.score));
+}

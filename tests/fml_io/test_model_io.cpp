@@ -286,5 +286,11 @@ TEST_CASE("A learn's parameter search is stored in model.json as 'auto', checked
   CHECK_THROWS_WITH(fml_io::loadModel<Dense2>(dir.string()), Contains("'stop'") && Contains("got 'never"));
   withAuto("\"folds\": 3", "\"folds\": 1e300");
   CHECK_THROWS_WITH(fml_io::loadModel<Dense2>(dir.string()), Contains("field 'folds' must hold integers"));
+  withAuto("\"folds\": 3", "\"folds\": 1");
+  CHECK_THROWS_AS(fml_io::loadModel<Dense2>(dir.string()), IoError);
+  CHECK_THROWS_WITH(fml_io::loadModel<Dense2>(dir.string()), Contains("field 'folds' is 1; it must lie in [2,"));
+  // A search cancelled before any feasible setting records no score (null): still a model.
+  withAuto("\"score\": " + engine::exactString(w.score), "\"score\": null");
+  CHECK(std::isinf(fml_io::loadModel<Dense2>(dir.string()).model.report().search->score));
   std::filesystem::remove_all(scratchDir());
 }

@@ -94,6 +94,8 @@ class MetricScheme {
     table_.clear();
     fallback_.clear();
     reach_.clear();
+    dependentsStart_.clear();
+    dependents_.clear();
     std::unordered_map<engine::SymMatrix<n>, std::uint32_t, engine::SymMatrixBitsHash<n>, engine::SymMatrixBitsEqual<n>>
         seen;
     std::uint32_t uniformId = 0;
@@ -117,8 +119,6 @@ class MetricScheme {
     idGrid_ = &ids;
     collectReach();
     markFallbacks(speed, ids, sources);
-    dependentsStart_.clear();
-    dependents_.clear();
     if (listDependents) listAllDependents();
   }
 
@@ -390,37 +390,35 @@ class MetricScheme {
         return static_cast<std::size_t>(std::lower_bound(reach_.begin(), reach_.end(), u) - reach_.begin());
       };
       // Each distinct stencil's ±e_k as distinct reach() indices, found once; and the face steps'.
-      std::vector<std::array<std::size_t, 2 * maxStencilTerms<n>>> stencilRungs(table_.size());
-      std::vector<int> stencilCounts(table_.size(), 0);
+      std::vector<std::array<std::uint16_t, 2 * maxStencilTerms<n>>> stencilRungs(table_.size());
+      std::vector<std::uint8_t> stencilCounts(table_.size(), 0);
       for (std::size_t t = 0; t < table_.size(); ++t) {
         auto& rungs = stencilRungs[t];
-        int& count = stencilCounts[t];
+        std::uint8_t& count = stencilCounts[t];
         for (int k = 0; k < table_[t].count; ++k) {
           for (const Offset& u : {table_[t].offset[static_cast<std::size_t>(k)], negate(table_[t].offset[static_cast<std::size_t>(k)])}) {
-            const std::size_t r = rung(u);
-            if (std::find(rungs.begin(), rungs.begin() + count, r) == rungs.begin() + count) {
-              rungs[static_cast<std::size_t>(count++)] = r;
-            }
+            const auto r = static_cast<std::uint16_t>(rung(u));
+            if (std::find(rungs.begin(), rungs.begin() + count, r) == rungs.begin() + count) rungs[count++] = r;
           }
         }
       }
-      std::array<std::size_t, 2 * n> faceRungs{};
+      std::array<std::uint16_t, 2 * n> faceRungs{};
       for (int a = 0; a < n; ++a) {
         Offset e{};
         e[a] = 1;
-        faceRungs[static_cast<std::size_t>(2 * a)] = rung(e);
-        faceRungs[static_cast<std::size_t>(2 * a + 1)] = rung(negate(e));
+        faceRungs[static_cast<std::size_t>(2 * a)] = static_cast<std::uint16_t>(rung(e));
+        faceRungs[static_cast<std::size_t>(2 * a + 1)] = static_cast<std::uint16_t>(rung(negate(e)));
       }
       // Calls fn(x, r) for each cell x that has y among its dependents, u = reach_[r].
       auto forEachRead = [&](engine::Index j, auto&& fn) {
         const engine::Coord<n> y = layout_->cellOf(j);
         const std::size_t t = idGrid_->get(j) & ~fallbackBit;
-        std::array<std::size_t, 2 * maxStencilTerms<n> + 2 * n> used;
+        std::array<std::uint16_t, 2 * maxStencilTerms<n> + 2 * n> used;
         int count = stencilCounts[t];
         std::copy_n(stencilRungs[t].begin(), count, used.begin());
         if (takesFallback(j, y)) {
           const int stencil = count;
-          for (const std::size_t r : faceRungs) {
+          for (const std::uint16_t r : faceRungs) {
             if (std::find(used.begin(), used.begin() + stencil, r) == used.begin() + stencil) {
               used[static_cast<std::size_t>(count++)] = r;
             }
@@ -445,11 +443,13 @@ class MetricScheme {
       for (std::size_t c = 0; c < cells; ++c) dependentsStart_[c + 1] += dependentsStart_[c];
       const std::uint64_t total = dependentsStart_[cells];
       dependents_.resize(total);
-      layout_->forEachIndex([&](engine::Index j) {
+      // Cells in descending order: each list, filled from its end, comes out in
+      // ascending y, nearly the ascending reach() order the sort below makes exact.
+      for (auto j = static_cast<engine::Index>(cells) - 1; j >= 0; --j) {
         forEachRead(j, [&](engine::Index x, std::size_t r) {
           dependents_[--dependentsStart_[static_cast<std::size_t>(x) + 1]] = static_cast<std::uint16_t>(r);
         });
-      });
+      }
       for (std::size_t c = 0; c < cells; ++c) dependentsStart_[c] = dependentsStart_[c + 1];
       dependentsStart_[cells] = total;
       for (std::size_t c = 0; c < cells; ++c) {  // reach() order, as the test finds them: a few entries, insertion sort

@@ -49,11 +49,13 @@ enum class MetricBytes {
 /// one fallback coefficient per cell (twice: the tables grow by doubling) and
 /// one entry of the tables' hash map (key, id, cached hash, link, bucket)
 /// while they are built, and the list of every cell's dependents (dense grids:
-/// a start and a cursor, 8 B each, and 2 B a dependent, 2·terms + 2N at most).
+/// a start, 8 B, and 2 B a dependent, 2·terms + 2N at most; while it is built,
+/// each distinct stencil's 2·terms offsets as 2-byte indices and a count).
 template <int N>
 inline constexpr double metricSchemeBytesPerCell =
     4.0 + 2.0 * static_cast<double>(sizeof(StencilDecomposition<N>) + sizeof(double)) +
-    static_cast<double>(sizeof(engine::SymMatrix<N>)) + 32.0 + 16.0 + 2.0 * (2.0 * maxStencilTerms<N> + 2.0 * N);
+    static_cast<double>(sizeof(engine::SymMatrix<N>)) + 32.0 + 8.0 + 2.0 * (2.0 * maxStencilTerms<N> + 2.0 * N) +
+    2.0 * (2.0 * maxStencilTerms<N>) + 1.0;
 
 /// @brief Bytes a solve on @p geometry with the solver @p info needs at most,
 /// the speed grid included: speed and arrival (8 bytes a cell each) and the
