@@ -1,10 +1,16 @@
 """Fast Marching Learning (Gomez et al. 2017): motions learned from demonstrations.
 
     >>> import eikon
-    >>> model = eikon.fml.learn("lasa/Angle.mat", grid=(250, 185), aoi=25, sat=0.1)
+    >>> model = eikon.fml.learn("lasa/Angle.mat", grid=(250, 185))   # direction-aware, aoi 3, sat 0.005
     >>> r = model.reproduce(model.goal + [-20.0, 5.0])
     >>> r.reached, r.points.shape
-    (True, (164, 2))
+    (True, (204, 2))
+    >>> eikon.fml.learn("lasa/Angle.mat", grid=(250, 185), paper=True).options["metric"]
+    'isotropic'
+
+The defaults are direction-aware (an anisotropic metric along the
+demonstrations, R 10); ``paper=True`` gives the paper's isotropic aoi 25,
+sat 0.1, and ``auto=True`` chooses aoi, sat and R by leave-one-out.
 
 A model is the velocity map F learned from the demonstrations (1 on them,
 falling to ``sat`` at ``aoi`` cells away), obstacles merged in, and the
