@@ -140,9 +140,7 @@ int armIn(const ArmArgs& args) {
   o.aoi = args.aoi;
   o.metric = fml::parseMetricKind(args.metric, "--metric");
   o.anisotropy = engine::checkAnisotropyRatio(args.anisotropy, "--anisotropy");
-  const bool anisotropic = o.metric == fml::MetricKind::Anisotropic;
-  const std::string solver = args.solver != "auto" ? args.solver : anisotropic ? "fmm" : args.perQuery ? "ufmm" : "pufmm";
-  o.solver = solver;
+  o.solver = args.solver;
   o.solveOptions.threads = args.threads;
   o.fullArrival = !args.perQuery;
   o.solveOptions.observer = progress.observer();
@@ -238,7 +236,8 @@ int armIn(const ArmArgs& args) {
   if (args.json) {
     nlohmann::json j = {{"grid", args.grid},
                         {"cells", g.cellCount()},
-                        {"solver", solver},
+                        {"solver", args.solver},
+                        {"second_wave_solver", rep.secondWave.solver},
                         {"metric", std::string(fml::toString(o.metric))},
                         {"direction_seconds", rep.directionSeconds},
                         {"threads", args.threads},
@@ -272,8 +271,9 @@ int armIn(const ArmArgs& args) {
     std::printf("4-link arm, joint space %d^4 = %lld cells (%s), %.1f %% of it in collision\n", args.grid,
                 static_cast<long long>(g.cellCount()), tiled ? "tiled" : "dense", 100.0 * static_cast<double>(occupied) / static_cast<double>(g.cellCount()));
     std::printf("  obstacles   %.2f s (collision checks of every cell's links)\n", obstacleSeconds);
-    std::printf("  learn       %.2f s with %s (first wave %.2f s, obstacles %.2f s, second wave %.2f s)\n", learnSeconds,
-                solver.c_str(), rep.firstWaveSeconds, rep.obstacleSeconds, rep.secondWaveSeconds);
+    std::printf("  learn       %.2f s with %s (first wave %.2f s, obstacles %.2f s, second wave %.2f s by %s)\n",
+                learnSeconds, args.solver.c_str(), rep.firstWaveSeconds, rep.obstacleSeconds, rep.secondWaveSeconds,
+                rep.secondWave.solver.empty() ? "per-query waves" : rep.secondWave.solver.c_str());
     if constexpr (tiled) {
       std::printf("  tiles       F in %lld, T in %lld of %lld\n", static_cast<long long>(model.velocity().allocatedTiles()),
                   static_cast<long long>(model.arrival().allocatedTiles()), static_cast<long long>(model.velocity().tileCount()));

@@ -255,6 +255,7 @@ int solveIn(const SolveArgs& args, const std::vector<std::int64_t>& shapeVec) {
     std::cout << j.dump() << "\n";
   } else {
     std::printf("solver      %s (%s)\n", info.name.c_str(), info.summary.c_str());
+    if (!report.choice.empty()) std::printf("chose       %s\n", report.choice.c_str());
     std::printf("grid        %s, %lld cells, order %d, speed %s\n", engine::shapeString<N>(geometry.shape()).c_str(),
                 static_cast<long long>(geometry.cellCount()), order, args.speed.c_str());
     if (metricSpec) std::printf("metric      %s\n", args.metric.c_str());

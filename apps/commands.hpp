@@ -78,7 +78,7 @@ struct LearnArgs {
   std::string firstWave = "solver";
   std::string variant = "paper";
   ObstacleOptions obstacles;
-  std::string solver = "fmm";
+  std::string solver = "auto";
   std::vector<std::string> params;
   int threads = 0;
   bool tiled = false;
@@ -104,7 +104,7 @@ struct PlanArgs {
   std::string start;
   std::string goal;
   double sat = 0.2;
-  std::string solver = "fmm";
+  std::string solver = "auto";
   std::string out;
   bool json = false;
 };
@@ -116,7 +116,7 @@ struct LasaArgs {
   bool fixedTube = false;  // with grids: aoi in cells of the first grid, scaled with the others
   LearnChoiceArgs choice;
   std::string firstWave = "solver";
-  std::string solver = "fmm";
+  std::string solver = "auto";
   std::string shapes;  // comma-separated subset; empty: every .mat file
   int reps = 1;        // learn/reproduce repetitions for the timings (median)
   std::optional<int> lattice;  // lattice x lattice starts over the grid (global stability); unset: 11
@@ -133,7 +133,7 @@ struct ArmArgs {
   double aoi = 3.0;
   std::string metric = "isotropic";  // or "anisotropic": direction-aware FML
   double anisotropy = 10.0;          // R of an anisotropic metric
-  std::string solver = "auto";  // pufmm for a full field, ufmm for per-query waves; fmm for an anisotropic metric
+  std::string solver = "auto";  // the registered auto: chosen per wave
   int threads = 2;
   bool perQuery = false;
   bool jointLimits = false;  // joints within limits instead of wrapping around

@@ -219,12 +219,12 @@ int main(int argc, char** argv) {
   armCmd->add_option("--aoi", arm.aoi, "Area of influence, cells")->capture_default_str();
   armCmd->add_option("--metric", arm.metric,
                      "'isotropic' (the paper) or 'anisotropic': the second wave travels along the demonstrated "
-                     "direction at F and across it at F / --anisotropy (solver auto: fmm)")
+                     "direction at F and across it at F / --anisotropy (auto: fmm)")
       ->capture_default_str();
   armCmd->add_option("--anisotropy", arm.anisotropy, "With --metric anisotropic: R, in [1, 1e4]")->capture_default_str();
   armCmd->add_option("--solver", arm.solver,
-                     "Solver for both waves; auto: pufmm for the full field, ufmm with --per-query (its waves "
-                     "stop early, which pufmm does not)")
+                     "Solver for both waves; auto chooses per wave (an early-stopped --per-query wave goes to a "
+                     "marching solver, an anisotropic metric to fmm)")
       ->capture_default_str();
   armCmd->add_option("--threads", arm.threads, "Threads")->capture_default_str();
   armCmd->add_option("--storage", arm.storage,

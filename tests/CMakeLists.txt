@@ -23,6 +23,7 @@ add_executable(eikon_tests
   solvers/test_metric_stencil.cpp
   solvers/test_metric_decomposition_4d.cpp
   solvers/test_metric_solvers.cpp
+  solvers/test_auto_solver.cpp
   fml/test_experience.cpp
   fml/test_fml_model.cpp
   fml/test_fml_periodic.cpp
@@ -171,7 +172,7 @@ eikon_cli_test("bench aniso-const rows: time, exact error, ratio and angle"
   JSON_KEYS scenario solver seconds max_err mean_err ratio angle_deg reference MAX_ERR_BELOW 30)
 eikon_cli_test("bench aniso-spiral runs every metric-capable solver of those named"
   ARGS bench --scenario aniso-spiral --dims 2 --sizes 64 --solvers all --threads 1 --reps 1
-  STDOUT_REGEX "^{[^\n]*\"reference\":\"fmm\"[^\n]*\"scenario\":\"aniso-spiral\"[^\n]*\"solver\":\"fmm\"[^\n]*}\n{[^\n]*\"solver\":\"fmm-binary\"[^\n]*}\n{[^\n]*\"solver\":\"fim\"[^\n]*}\n$")
+  STDOUT_REGEX "^{[^\n]*\"reference\":\"fmm\"[^\n]*\"scenario\":\"aniso-spiral\"[^\n]*\"solver\":\"fmm\"[^\n]*}\n{[^\n]*\"solver\":\"fmm-binary\"[^\n]*}\n{[^\n]*\"solver\":\"fim\"[^\n]*}\n{[^\n]*\"solved_by\":\"fmm\"[^\n]*\"solver\":\"auto\"[^\n]*}\n$")
 # Periodic axes (--periodic): the error is against the nearest image's distance.
 eikon_cli_test("solve on a torus is within the first-order bound of the nearest image's distance"
   ARGS solve --grid 300x240 --periodic all --source 2,235 --json
@@ -254,12 +255,12 @@ set_tests_properties("cli: reproduce in 4-D reaches the goal" PROPERTIES FIXTURE
 eikon_cli_test("arm: 4-D joint-space FML on a tiled grid, every new start reaches the goal without collision"
   ARGS arm --grid 20 --starts 12 --storage tiled --out ${_cli_out}/arm --json
   STDOUT_REGEX "\"collision_free\":12,.*\"reached\":12,.*\"tiled\":true" PRESENT_FILE ${_cli_out}/arm/arm.png)
-eikon_cli_test("arm: the default (dense up to 64^4, pufmm) reaches the goal without collision from every start"
+eikon_cli_test("arm: the default (dense up to 64^4, auto) reaches the goal without collision from every start"
   ARGS arm --grid 20 --starts 12 --json
-  STDOUT_REGEX "\"collision_free\":12,.*\"reached\":12,.*\"solver\":\"pufmm\".*\"tiled\":false")
-eikon_cli_test("arm: the same with per-query early-stopped waves (ufmm by default)"
+  STDOUT_REGEX "\"collision_free\":12,.*\"reached\":12,.*\"second_wave_solver\":\"(lsm|pufmm|ufmm|fmm|fim|fsm)\",.*\"solver\":\"auto\".*\"tiled\":false")
+eikon_cli_test("arm: the same with per-query early-stopped waves (auto; no full wave)"
   ARGS arm --grid 20 --starts 6 --per-query --json
-  STDOUT_REGEX "\"collision_free\":6,.*\"reached\":6,.*\"solver\":\"ufmm\"")
+  STDOUT_REGEX "\"collision_free\":6,.*\"reached\":6,.*\"second_wave_solver\":\"\",.*\"solver\":\"auto\"")
 eikon_cli_test("arm: revolute joints wrap; the demonstrations cross +-pi and their starts reach the goal the short way"
   ARGS arm --grid 24 --starts 12 --json
   STDOUT_REGEX "\"collision_free\":12,\"demo_length_ratio_max\":(0\\.[0-9]+|1\\.[0-4][0-9]*),\"demo_starts_reached\":5,.*\"periodic\":true,.*\"reached\":12,")
@@ -271,7 +272,7 @@ eikon_cli_test("arm: tiled storage with pufmm"
   STDOUT_REGEX "\"collision_free\":6,.*\"reached\":6,.*\"solver\":\"pufmm\".*\"tiled\":true")
 eikon_cli_test("arm: --metric anisotropic learns the direction-aware metric in 4-D (fmm) and every start reaches the goal without collision"
   ARGS arm --grid 20 --starts 8 --metric anisotropic --json
-  STDOUT_REGEX "\"collision_free\":8,.*\"demo_starts_reached\":5,.*\"metric\":\"anisotropic\",.*\"reached\":8,.*\"solver\":\"fmm\"")
+  STDOUT_REGEX "\"collision_free\":8,.*\"demo_starts_reached\":5,.*\"metric\":\"anisotropic\",.*\"reached\":8,.*\"second_wave_solver\":\"fmm\",.*\"solver\":\"auto\"")
 eikon_cli_test("error: arm --metric anisotropic with a solver that is not riemannian"
   ARGS arm --grid 20 --metric anisotropic --solver pufmm EXPECT_CODE 2 STDERR_REGEX "'pufmm' solves isotropic problems only")
 eikon_cli_test("plan: FM2 through the gap of a wall"

@@ -13,7 +13,9 @@ nlohmann::json toJson(const solvers::SolveReport& report) {
           {"updates", report.updates},
           {"seconds", report.seconds},
           {"peak_bytes", report.peakBytes},
-          {"threads", report.threads}};
+          {"threads", report.threads},
+          {"solved_by", report.solver},
+          {"choice", report.choice}};
 }
 
 nlohmann::json metricKinds(const solvers::SolverTraits& traits) {

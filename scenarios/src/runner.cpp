@@ -7,6 +7,7 @@
 #include "eikon/scenarios/metric_error.hpp"
 #include "eikon/scenarios/report_json.hpp"
 #include "eikon/scenarios/scenario.hpp"
+#include "eikon/solvers/problem_features.hpp"
 #include "eikon/solvers/registry.hpp"
 #include "eikon/solvers/solve.hpp"
 
@@ -104,6 +105,9 @@ void runDims(const BenchConfig& config, const MachineInfo& machine, const std::f
       std::optional<double> referenceMax;
       if (instance.metric) referenceMax = largestReference<N>(instance, reference);
       Grid arrival(instance.speed.layout());
+      // What `auto` decides from (benchmarks/derive_auto_rules.py reads it from the rows).
+      const solvers::ProblemFeatures features =
+          solvers::describeProblem(problem, solvers::validateProblem(problem, arrival));
       nlohmann::json paramsJson = nlohmann::json::object();
       for (const auto& [k, v] : config.params.values()) paramsJson[k] = v;
       for (const auto& name : names) {
@@ -138,6 +142,8 @@ void runDims(const BenchConfig& config, const MachineInfo& machine, const std::f
                     {"cores", machine.cores},
                     {"compiler", machine.compiler},
                     {"revision", machine.revision}});
+          j["features"] = {{"roughness", features.roughness}, {"contrast", features.contrast},
+                           {"passable", features.passable}, {"sources", features.sources}};
           if (referenceMax) j["reference_max"] = *referenceMax;
           if (instance.ratio) j["ratio"] = *instance.ratio;
           if (instance.angleDeg) j["angle_deg"] = *instance.angleDeg;

@@ -4,6 +4,7 @@
 // heavy instantiations compile in parallel) and their registration
 // (builtin_solvers.cpp). Adding a solver is adding its kind here.
 
+#include "eikon/solvers/auto_solver.hpp"
 #include "eikon/solvers/fim_solver.hpp"
 #include "eikon/solvers/fmm_solver.hpp"
 #include "eikon/solvers/registry.hpp"
@@ -18,9 +19,10 @@ namespace eikon::solvers {
 
 /// What users choose between, in the order `eikon solvers` lists them. `fmm`
 /// uses the queue benchmarks/fmm_heaps finds fastest (the radix heap); the
-/// other heaps are that benchmark's own (heap_variants.hpp).
+/// other heaps are that benchmark's own (heap_variants.hpp). `auto` comes
+/// last: it creates the others by name when it first chooses them.
 using BuiltinKinds = KindList<FmmKind<RadixHeapPolicy>, FmmKind<BinaryHeapPolicy>, UfmmKind, SplitUfmmKind,
-                              SweepingKind<false>, SweepingKind<true>, FimKind>;
+                              SweepingKind<false>, SweepingKind<true>, FimKind, AutoKind>;
 
 /// The built-in kinds' factories for @p GridT; explicitly instantiated, one
 /// dimension per translation unit (instances_<N>d.cpp).

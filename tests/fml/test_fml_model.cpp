@@ -283,8 +283,9 @@ TEST_CASE("fml: solvers agree on the learned arrival field", "[fml][model]") {
   const auto g = fml::makeWorkspace<2>(experience.bounds(), spec);
   fml::LearnOptions o = fml::LearnOptions::paper();
   o.aoi = 10;
+  o.solver = "fmm";
   const auto reference = fml::FmlModel<2>::learn(experience, g, o);
-  for (const char* name : {"lsm", "fsm", "fim", "ufmm", "pufmm"}) {
+  for (const char* name : {"lsm", "fsm", "fim", "ufmm", "pufmm", "auto"}) {
     fml::LearnOptions other = o;
     other.solver = name;
     const auto m = fml::FmlModel<2>::learn(experience, g, other);
@@ -294,7 +295,7 @@ TEST_CASE("fml: solvers agree on the learned arrival field", "[fml][model]") {
     }
     INFO(name);
     // Exact solvers converge to the same discrete solution; the untidy queues stay within 1 %.
-    const bool untidy = std::string(name) == "ufmm" || std::string(name) == "pufmm";
+    const bool untidy = std::string(name) == "ufmm" || std::string(name) == "pufmm" || std::string(name) == "auto";
     REQUIRE(worst < (untidy ? 1e-2 : 1e-6));
     for (const auto& demo : experience.demonstrations()) REQUIRE(m.reproduce(demo.points.front()).reached());
   }

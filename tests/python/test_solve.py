@@ -90,6 +90,34 @@ def test_second_order_matches_the_cpp_solver_bitwise(tmp_path):
     assert report["order"] == 2
 
 
+# --- auto ------------------------------------------------------------------
+
+def test_auto_names_the_solver_it_chose_and_gives_that_solvers_field():
+    n = np.arange(300)
+    smooth = 1.0 + 0.5 * np.outer(np.sin(2 * np.pi * n / 300), np.sin(2 * np.pi * n[:200] / 200))
+    rough = np.random.default_rng(4).uniform(1.0, 10.0, size=(300, 200))
+    chosen = {}
+    for name, f in [("smooth", smooth), ("rough", rough)]:
+        for threads in (1, 2):
+            T, report = eikon.solve(f, (40, 50), solver="auto", threads=threads)
+            assert report["solver"] == "auto"
+            assert report["solved_by"] in SOLVERS and report["solved_by"] != "auto"
+            assert report["choice"]
+            T2, direct = eikon.solve(f, (40, 50), solver=report["solved_by"], threads=threads)
+            np.testing.assert_array_equal(T, T2)
+            assert direct["choice"] == ""
+            chosen[name] = report["solved_by"]
+    # The benchmark's table: sweeps on smooth speeds, a queue on per-cell noise.
+    assert chosen["smooth"] == "lsm"
+    assert chosen["rough"] in {"ufmm", "pufmm"}
+    # exact=1: never an untidy queue; a stop condition: a marching solver.
+    _, report = eikon.solve(rough, (40, 50), solver="auto", params={"exact": 1})
+    assert report["solved_by"] == "fmm"
+    _, report = eikon.solve(smooth, (40, 50), solver="auto", stop_at=[(200, 150)])
+    assert report["status"] == "stopped_early"
+    assert next(s for s in eikon.solvers() if s["name"] == report["solved_by"])["early_stop"]
+
+
 # --- exactness -------------------------------------------------------------
 
 @pytest.mark.parametrize("order", [1, 2])

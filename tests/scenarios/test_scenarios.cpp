@@ -97,9 +97,9 @@ TEST_CASE("The runner gives a Riemannian scenario to the solvers that solve it o
                            [&](std::string_view line) { progress.emplace_back(line); });
   std::multiset<std::string> solvers;
   for (const auto& r : rows) solvers.insert(r["solver"].get<std::string>());
-  CHECK(solvers == std::multiset<std::string>{"fim", "fim", "fmm", "fmm", "fmm-binary", "fmm-binary"});
+  CHECK(solvers == std::multiset<std::string>{"auto", "auto", "fim", "fim", "fmm", "fmm", "fmm-binary", "fmm-binary"});
   CHECK(progress.size() == rows.size());
-  CHECK(progress.back().rfind("[6/6]", 0) == 0);
+  CHECK(progress.back().rfind("[8/8]", 0) == 0);
   for (const auto& r : rows) {
     INFO(r.dump());
     CHECK(r["ratio"].get<double>() == (r["scenario"] == "aniso-const" ? 10.0 : 5.0));
@@ -222,8 +222,12 @@ TEST_CASE("toJson writes every field of a SolveReport under one name", "[scenari
   r.seconds = 0.25;
   r.peakBytes = 4096;
   r.threads = 2;
+  r.solver = "lsm";
+  r.choice = "smooth speed";
   const nlohmann::json j = scenarios::toJson(r);
-  CHECK(j.size() == 9);
+  CHECK(j.size() == 11);
+  CHECK(j["solved_by"] == "lsm");
+  CHECK(j["choice"] == "smooth speed");
   CHECK(j["status"] == "stopped_early");
   CHECK(j["stop_reason"] == "target_reached");
   CHECK(j["accepted"] == 12);

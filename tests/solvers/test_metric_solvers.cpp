@@ -33,7 +33,9 @@ using MetricGrid = engine::DenseGrid<engine::SymMatrix<N>, N>;
 [[maybe_unused]] std::vector<std::string> riemannianSolvers() {
   std::vector<std::string> out;
   for (const auto& info : solvers::Registry::global().list()) {
-    if (info.traits.riemannian) out.push_back(info.name);
+    // auto hands a problem to one of the others, an isotropic one perhaps to
+    // a non-Riemannian solver (test_auto_solver.cpp checks what it chooses).
+    if (info.traits.riemannian && info.name != "auto") out.push_back(info.name);
   }
   return out;
 }

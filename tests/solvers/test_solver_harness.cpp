@@ -418,7 +418,10 @@ TEST_CASE("Every early-stopping solver honours targets, arrival limits and time 
     if (!info.traits.earlyStop) continue;
     Problem<DenseGrid<double, 2>> full(speed);
     full.addSource({50, 50});
-    const auto reference = run<2>(name, full);
+    // auto: the full solve by the marcher it hands stopped solves to (its
+    // full solve may go to a sweeper, whose values are not a marcher's bits).
+    const auto stopping = run<2>(name, Problem<DenseGrid<double, 2>>(speed).addSource({50, 50}).setArrivalLimit(1.0));
+    const auto reference = run<2>(stopping.report.solver, full);
     // Early-stopped values are final: they equal the full solve's.
     auto checkFinalValues = [&](const DenseGrid<double, 2>& t) {
       for (Index i = 0; i < t.size(); ++i) {
@@ -480,7 +483,9 @@ TEST_CASE("Every early-stopping solver honours targets, arrival limits and time 
       CHECK(s.report.acceptedCells < big.cellCount());
       Problem<DenseGrid<double, 2>> full301(unit);
       full301.addSource({150, 150});
-      const auto whole = run<2>(name, full301);
+      // The solver that did the work (auto hands a stopped solve to a marcher,
+      // the full one on this smooth speed perhaps to a sweeper).
+      const auto whole = run<2>(s.report.solver, full301);
       for (Index i = 0; i < s.arrival.size(); ++i) {
         if (std::isfinite(s.arrival[i])) REQUIRE(s.arrival[i] == whole.arrival[i]);
       }

@@ -157,7 +157,7 @@ Models are the directories ``eikon learn`` writes and ``eikon reproduce``
 reads (``Model.save``, ``eikon.fml.load``). Learns, reproductions, loads and
 saves release the GIL; Ctrl-C stops a learn.)doc";
 
-constexpr const char* learnDoc = R"doc(learn(demos, *, times=None, names=None, grid=None, cell_size=None, margin=None, aoi=None, sat=None, metric=None, anisotropy=None, paper=False, auto=False, solver="fmm", params=None, first_wave="solver", variant="paper", obstacles=None, obstacle_distance=None, threads=None, tiled=False, full_arrival=True, periodic=False, period=None) -> Model
+constexpr const char* learnDoc = R"doc(learn(demos, *, times=None, names=None, grid=None, cell_size=None, margin=None, aoi=None, sat=None, metric=None, anisotropy=None, paper=False, auto=False, solver="auto", params=None, first_wave="solver", variant="paper", obstacles=None, obstacle_distance=None, threads=None, tiled=False, full_arrival=True, periodic=False, period=None) -> Model
 
 Learn a motion from demonstrations, as ``eikon learn`` does.
 
@@ -210,7 +210,7 @@ auto : bool
     values given, as ``eikon learn --auto``; ``Model.report["auto"]`` says what
     was chosen and its held-out score. Needs two demonstrations or more.
 solver : str
-    A registered solver (``eikon.solvers()``) for both waves (default "fmm").
+    A registered solver (``eikon.solvers()``) for both waves (default "auto": chosen per wave from the problem, see ``eikon.solvers()``).
 params : dict, optional
     Solver parameters by name.
 first_wave : {"solver", "exact"}
@@ -638,7 +638,7 @@ void bindFml(py::module_& m) {
       py::arg("demos"), py::kw_only(), py::arg("times") = py::none(), py::arg("names") = py::none(),
       py::arg("grid") = py::none(), py::arg("cell_size") = py::none(), py::arg("margin") = py::none(),
       py::arg("aoi") = py::none(), py::arg("sat") = py::none(), py::arg("metric") = py::none(),
-      py::arg("anisotropy") = py::none(), py::arg("paper") = false, py::arg("auto") = false, py::arg("solver") = "fmm",
+      py::arg("anisotropy") = py::none(), py::arg("paper") = false, py::arg("auto") = false, py::arg("solver") = "auto",
       py::arg("params") = py::none(),
       py::arg("first_wave") = "solver", py::arg("variant") = "paper", py::arg("obstacles") = py::none(),
       py::arg("obstacle_distance") = py::none(), py::arg("threads") = py::none(), py::arg("tiled") = false,

@@ -61,7 +61,7 @@ def evaluate(data: PathLike, *, shapes: Optional[Sequence[str]] = None,
              grid: Union[int, Sequence[int]] = (250, 185), aoi: Optional[float] = None,
              sat: Optional[float] = None, metric: Optional[str] = None, anisotropy: Optional[float] = None,
              paper: bool = False, auto: bool = False,
-             solver: str = "fmm", first_wave: str = "solver", reps: int = 1, lattice: int = 11,
+             solver: str = "auto", first_wave: str = "solver", reps: int = 1, lattice: int = 11,
              resampled: int = 1000) -> Dict[str, Any]:
     """Run the LASA protocol on one shape file or a folder of them.
 

@@ -64,7 +64,7 @@ inline constexpr double agreementNone = 0.75;
 /// Options of the direction-aware metric.
 struct DirectionOptions {
   double anisotropy = 10.0;      ///< R, in [1, engine::maxAnisotropyRatio]
-  std::string solver = "fmm";    ///< registered solver for the wave that carries the directions (its defaults)
+  std::string solver = "auto";   ///< registered solver for the wave that carries the directions (its defaults)
   solvers::SolveOptions solveOptions;
 };
 

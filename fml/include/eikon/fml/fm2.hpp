@@ -27,7 +27,7 @@ namespace eikon::fml {
 
 struct Fm2Options {
   double sat = 0.2;  ///< saturation of the normalised distance map, in (0, 1]
-  std::string solver = "fmm";
+  std::string solver = "auto";
   solvers::ParamSet solverParams;
   solvers::SolveOptions solveOptions;
   DescentOptions descent;

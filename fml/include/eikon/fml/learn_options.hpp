@@ -65,7 +65,7 @@ struct LearnOptions {
   double aoi = 3.0;    ///< area of influence, cells (the paper's aoi)
   double sat = 0.005;  ///< velocity away from the demonstrations (the paper's sat), in (0, 1)
   FirstWave firstWave = FirstWave::Solver;
-  std::string solver = "fmm";  ///< registered solver for both waves
+  std::string solver = "auto";  ///< registered solver for both waves (auto: chosen per wave, auto_choice.hpp)
   solvers::ParamSet solverParams;
   solvers::SolveOptions solveOptions;
   /// Distance (world units) over which an obstacle slows the motion down

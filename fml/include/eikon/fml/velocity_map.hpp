@@ -43,7 +43,7 @@ struct VelocityOptions {
   double aoi = 25.0;   ///< area of influence: dilation radius in cells (of the smallest spacing)
   double sat = 0.1;    ///< velocity away from the demonstrations, in (0, 1)
   FirstWave firstWave = FirstWave::Solver;
-  std::string solver = "fmm";    ///< registered solver for FirstWave::Solver
+  std::string solver = "auto";   ///< registered solver for FirstWave::Solver
   solvers::ParamSet solverParams;
   solvers::SolveOptions solveOptions;
 };

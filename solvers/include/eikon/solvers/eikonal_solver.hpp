@@ -152,12 +152,29 @@ class EikonalSolver {
       report = doSolve(problem, arrival, context);
       settleStatus(report, context.stats.passable);
     }
-    report.threads = context.threads;
+    if (report.solver.empty()) {
+      report.solver = name();
+      report.threads = context.threads;
+    }
     report.seconds = context.elapsed();
     return report;
   }
 
  protected:
+  /// @brief For a solver that hands its solve to another (`auto`): runs
+  /// @p other's doSolve on the problem solve() has checked and seeded, with
+  /// the threads @p other's traits allow; the report names @p other.
+  /// @pre @p other honours the problem (stop conditions, metric, periodic axes).
+  static SolveReport delegateSolve(EikonalSolver& other, const Problem<GridT>& problem, GridT& arrival,
+                                   const SolveContext& context) {
+    SolveContext own = context;
+    if (!other.traits().parallel) own.threads = 1;
+    SolveReport report = other.doSolve(problem, arrival, own);
+    report.solver = other.name();
+    report.threads = own.threads;
+    return report;
+  }
+
   /// @brief The solver's own work.
   /// @pre @p problem is valid and has sources; @p arrival matches its layout
   ///      and holds +inf everywhere but at the sources, which hold their values

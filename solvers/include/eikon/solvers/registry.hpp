@@ -43,7 +43,7 @@ std::vector<SolverFactory<GridT>> kindFactories(KindList<KindTs...> /*kinds*/) {
 /// @brief Solvers by name, each available for every grid in SupportedGrids.
 ///
 /// `Registry::global()` holds the solvers users choose between: `fmm`,
-/// `fmm-binary`, `ufmm`, `pufmm`, `fsm`, `lsm`, `fim` (registered explicitly by
+/// `fmm-binary`, `ufmm`, `pufmm`, `fsm`, `lsm`, `fim`, `auto` (registered explicitly by
 /// registerBuiltinSolvers on first use, not by static initialisers, which
 /// vanish when linked from a static library). Users add their own with
 /// add<KindT>() or add<SolverT>(info), into the global registry or one of

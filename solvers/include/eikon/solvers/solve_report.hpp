@@ -4,6 +4,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <string>
 #include <string_view>
 
 namespace eikon::solvers {
@@ -38,6 +39,8 @@ struct SolveReport {
   double seconds = 0.0;               ///< wall time of the solve, validation included
   std::size_t peakBytes = 0;          ///< scratch the solver allocated at its peak (not the caller's grids)
   int threads = 1;                    ///< threads the solve ran with
+  std::string solver;                 ///< the registered solver that did the work (auto: the one it chose)
+  std::string choice;                 ///< why `auto` chose it (one sentence); empty for the other solvers
 };
 
 constexpr std::string_view toString(SolveStatus s) {
