@@ -148,10 +148,15 @@ def main():
     parser.add_argument("--goal", type=float, default=1.25, help="largest acceptable auto / fastest")
     parser.add_argument("--threads", type=int, default=2, help="the thread count the rules are chosen for")
     args = parser.parse_args()
-    groups, features = groups_of(load(args.rows))
+    loaded = load(args.rows)
+    groups, features = groups_of(loaded)
     rules = derive(groups, features, args.threads)
     lines, worst, over = table(groups, features, args.goal, args.threads)
-    out = ["# auto's rules, derived", ""]
+    origin = sorted({(r.get("revision", "?"), r.get("cpu", "?"), r.get("cores", "?"), r.get("compiler", "?")) for r in loaded})
+    out = ["# auto's rules, derived", "",
+           f"From {len(loaded)} rows of `eikon bench` ({', '.join(args.rows)}): " +
+           "; ".join(f"revision {rev}, {cpu}, {cores} cores, {cc}" for rev, cpu, cores, cc in origin) +
+           ". Times are medians of the row's solves; ratios are to the fastest solver of the row, `auto` aside.", ""]
     if rules:
         cells = ", ".join(f"{d}-D {c:.4g}" for d, c in rules["parallelQueueCells"].items())
         out += [f"- roughSweeps = {rules['roughSweeps']:.3g}; parallelQueueCells: {cells}. "

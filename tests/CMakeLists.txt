@@ -165,6 +165,23 @@ eikon_cli_test("solve with the spiral metric prints it"
 eikon_cli_test("solvers --json shows which solve a Riemannian metric"
   ARGS solvers --json JSON_KEYS metric
   STDOUT_REGEX "\"metric\": \\[\n +\"isotropic\",\n +\"riemannian\"\n +\\],\n +\"name\": \"fmm\"")
+eikon_cli_test("solve --solver auto names the solver it chose and why: a queue for a rough speed"
+  ARGS solve --grid 300x300 --source 150,150 --speed random:1:10:1 --solver auto --json
+  STDOUT_REGEX "\"choice\":\"rough speed \\(roughness 0\\.[0-9]+\\)[^\"]*ufmm[^\"]*\".*\"solved_by\":\"ufmm\",.*\"solver\":\"auto\"")
+eikon_cli_test("solve --solver auto: lsm for a smooth speed"
+  ARGS solve --grid 300x300 --source 150,150 --speed sine --solver auto --json
+  STDOUT_REGEX "\"choice\":\"smooth speed[^\"]*lsm[^\"]*\".*\"solved_by\":\"lsm\"")
+eikon_cli_test("solve --solver auto --param exact=1 never takes an untidy queue"
+  ARGS solve --grid 300x300 --source 150,150 --speed random:1:10:1 --solver auto --param exact=1 --json
+  STDOUT_REGEX "\"solved_by\":\"fmm\"")
+eikon_cli_test("solve --solver auto: a stop target goes to a marching solver"
+  ARGS solve --grid 300x300 --source 150,150 --speed sine --stop-at 10,10 --solver auto --json
+  STDOUT_REGEX "\"choice\":\"a stop condition[^\"]*\".*\"solved_by\":\"ufmm\",.*\"status\":\"stopped_early\"")
+eikon_cli_test("solve --solver auto prints its choice"
+  ARGS solve --grid 64x64 --source 3,3 --solver auto
+  STDOUT_REGEX "chose +smooth speed \\(roughness 0\\): lsm, locking sweeps")
+eikon_cli_test("error: auto's exact parameter is 0 or 1"
+  ARGS solve --grid 9x9 --source 4,4 --solver auto --param exact=2 EXPECT_CODE 2 STDERR_REGEX "exact")
 eikon_cli_test("solvers table shows the metric column" ARGS solvers
   STDOUT_REGEX "lsm +yes +yes +1 +no +isotropic .*fim +yes +yes +1 +no +isotropic,riemannian ")
 eikon_cli_test("bench aniso-const rows: time, exact error, ratio and angle"

@@ -53,6 +53,7 @@ std::string learnReportJson(const fml::FmlModel<N, GridT>& model) {
                       {"second_wave_seconds", r.secondWaveSeconds},
                       {"goal", std::vector<double>(model.goal().data(), model.goal().data() + N)},
                       {"solver", model.options().solver},
+                      {"second_wave_solver", r.secondWave.solver},
                       {"status", solvers::toString(r.secondWave.status)},
                       {"tiled", !engine::isDenseGrid<GridT>},
                       {"aoi", model.options().aoi},

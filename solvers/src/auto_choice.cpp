@@ -1,6 +1,7 @@
 #include "eikon/solvers/auto_choice.hpp"
 
 #include <cstdio>
+#include <limits>
 
 namespace eikon::solvers {
 
@@ -12,43 +13,40 @@ std::string formatted(const char* prefix, double value, const char* suffix) {
   return std::string(prefix) + text + suffix;
 }
 
-SolverChoice exactMarcher(const std::string& why) { return {"fmm", why + ": fmm, exact ordering"}; }
-
-// An untidy queue, the serial one or the split one by size.
-SolverChoice queue(const ProblemFeatures& f, bool exactRequired, const AutoRules& rules, const std::string& why) {
-  if (exactRequired) return exactMarcher(why);
+// An untidy queue: pufmm from @p parallelFrom cells, ufmm below; fmm if exact
+// ordering is required or the queue cannot number the buckets.
+SolverChoice queue(const ProblemFeatures& f, bool exactRequired, const std::string& why, std::int64_t parallelFrom) {
+  if (exactRequired) return {"fmm", why + ": fmm, exact ordering"};
   if (!f.untidyFits) return {"fmm", why + ": fmm (the speed contrast is beyond the untidy queue's buckets)"};
-  if (f.cells >= rules.parallelQueueCells[static_cast<std::size_t>(f.dims - 2)]) {
-    return {"pufmm", why + ": pufmm, untidy queues on two halves of the grid at once"};
-  }
+  if (f.cells >= parallelFrom) return {"pufmm", why + ": pufmm, untidy queues on two halves of the grid at once"};
   return {"ufmm", why + ": ufmm, the untidy queue, O(n)"};
 }
 
-SolverChoice serialQueue(const ProblemFeatures& f, bool exactRequired, const std::string& why) {
-  if (exactRequired) return exactMarcher(why);
-  if (!f.untidyFits) return {"fmm", why + ": fmm (the speed contrast is beyond the untidy queue's buckets)"};
-  return {"ufmm", why + ": ufmm, the untidy queue, O(n)"};
-}
+// ufmm only: stop conditions need early stop, which pufmm lacks, and in 4-D
+// with obstacles ufmm measured faster than pufmm at every size.
+constexpr std::int64_t serialOnly = std::numeric_limits<std::int64_t>::max();
 
 }  // namespace
 
 AutoRules measuredAutoRules() {
   // Fitted by benchmarks/derive_auto_rules.py to benchmarks/results/auto.jsonl
   // (the table: benchmarks/results/auto_rules.md).
-  return {.roughSweeps = 0.048, .parallelQueueCells = {1048576, 741455, 32768}};
+  return {.roughSweeps = 0.0478, .parallelQueueCells = {1048576, 741455, 32768}};
 }
 
 SolverChoice chooseSolver(const ProblemFeatures& f, bool exactRequired, const AutoRules& rules) {
   if (f.metric) return {"fmm", "a Riemannian metric: fmm, exact ordering on adaptive stencils"};
-  if (f.stop) return serialQueue(f, exactRequired, "a stop condition needs a marching solver");
+  if (f.stop) return queue(f, exactRequired, "a stop condition needs a marching solver", serialOnly);
+  const std::int64_t parallelFrom = rules.parallelQueueCells[static_cast<std::size_t>(f.dims - 2)];
   if (f.roughness > rules.roughSweeps) {
-    return queue(f, exactRequired, rules, formatted("rough speed (roughness ", f.roughness, "): too many bends to sweep"));
+    return queue(f, exactRequired, formatted("rough speed (roughness ", f.roughness, "): too many bends to sweep"),
+                 parallelFrom);
   }
   const std::string smooth = formatted("smooth speed (roughness ", f.roughness, ")");
   if (f.dims < 4) return {"lsm", smooth + ": lsm, locking sweeps"};
-  if (f.passable < f.cells) return serialQueue(f, exactRequired, smooth + " with obstacles in 4-D");
+  if (f.passable < f.cells) return queue(f, exactRequired, smooth + " with obstacles in 4-D", serialOnly);
   if (f.contrast == 1.0 && f.sources == 1) return {"fim", "a uniform speed from one source in 4-D: fim"};
-  return queue(f, exactRequired, rules, smooth + " in 4-D, where a sweep round needs 16 orderings");
+  return queue(f, exactRequired, smooth + " in 4-D, where a sweep round needs 16 orderings", parallelFrom);
 }
 
 }  // namespace eikon::solvers

@@ -147,7 +147,7 @@ def learn(demos: _Demos, *, times: Optional[Sequence[Optional[npt.ArrayLike]]] =
           names: Optional[Sequence[str]] = None, grid: Optional[_Grid] = None, cell_size: Optional[float] = None,
           margin: Optional[float] = None, aoi: Optional[float] = None, sat: Optional[float] = None,
           metric: Optional[str] = None, anisotropy: Optional[float] = None, paper: bool = False,
-          auto: bool = False, solver: str = "fmm",
+          auto: bool = False, solver: str = "auto",
           params: Optional[Dict[str, Union[float, int, str]]] = None, first_wave: str = "solver",
           variant: str = "paper", obstacles: _Obstacles = None, obstacle_distance: Optional[float] = None,
           threads: Optional[int] = None, tiled: bool = False, full_arrival: bool = True,
