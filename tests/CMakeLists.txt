@@ -512,9 +512,8 @@ if(EIKON_INSTALL)
     set_tests_properties("${_name}" PROPERTIES FIXTURES_REQUIRED eikon_installed LABELS package PASS_REGULAR_EXPRESSION "^ok ")
   endif()
 endif()
-add_test(NAME "package: add_subdirectory(eikon) in a consumer project" COMMAND ${CMAKE_COMMAND}
+set(_name "package: add_subdirectory(eikon) in a consumer project: it configures, the consumers compile against every target, the engine consumer runs")
+add_test(NAME "${_name}" COMMAND ${CMAKE_COMMAND}
   -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/package/subdir -DBINARY=${CMAKE_CURRENT_BINARY_DIR}/package/subdir
-  -DEIKON_SOURCE_DIR=${PROJECT_SOURCE_DIR} -DUNOPTIMISED=ON -P ${CMAKE_CURRENT_SOURCE_DIR}/package/build_and_run.cmake)
-# COST: the longest test (it compiles the libraries) starts first, beside the
-# others, rather than last and alone (ctest has no timings on a fresh clone).
-set_tests_properties("package: add_subdirectory(eikon) in a consumer project" PROPERTIES LABELS package COST 10000)
+  -DEIKON_SOURCE_DIR=${PROJECT_SOURCE_DIR} -DSUBDIR=ON -P ${CMAKE_CURRENT_SOURCE_DIR}/package/build_and_run.cmake)
+set_tests_properties("${_name}" PROPERTIES LABELS package)

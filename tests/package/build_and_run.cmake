@@ -1,11 +1,13 @@
 # Configures, builds and runs a consumer project: SOURCE, BINARY, and optional
 # PREFIX (for find_package) or EIKON_SOURCE_DIR (for add_subdirectory); with
-# SCENARIOS, also the consumer of eikon::scenarios; with UNOPTIMISED, at -O0.
+# SCENARIOS, also the consumer of eikon::scenarios; with SUBDIR (the
+# add_subdirectory consumer, subdir/CMakeLists.txt), at -O0 with Ninja, only the
+# consumers' objects and the engine consumer: Ninja compiles a target's sources
+# without waiting for the libraries it links, so eikon's solvers and FML are
+# not compiled a second time.
 file(REMOVE_RECURSE "${BINARY}")
-if(UNOPTIMISED)
-  # The add_subdirectory consumer compiles eikon's libraries anew: what it checks
-  # is the wiring, not the code's speed, and -O0 takes 0.6 of Release's time.
-  set(args -S "${SOURCE}" -B "${BINARY}" -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG=-O0)
+if(SUBDIR)
+  set(args -S "${SOURCE}" -B "${BINARY}" -G Ninja -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG=-O0)
 else()
   set(args -S "${SOURCE}" -B "${BINARY}" -DCMAKE_BUILD_TYPE=Release)
 endif()
@@ -17,6 +19,10 @@ if(EIKON_SOURCE_DIR)
 endif()
 set(steps configure build run run_engine)
 set(targets consumer consumer_engine consumer_fml_io)
+if(SUBDIR)
+  set(steps configure build run_engine)
+  set(targets consumer_engine consumer_objects consumer_fml_io_objects)
+endif()
 if(SCENARIOS)
   list(APPEND steps run_scenarios)
   list(APPEND targets consumer_scenarios)
