@@ -23,6 +23,7 @@ int runBench(const BenchArgs& args) {
   for (const auto& t : split(args.threads, ',')) config.threads.push_back(solvers::checkThreads(parseInt(t, "--threads"), "--threads"));
   config.reps = args.reps;
   config.params = parseParams(args.params);
+  config.precision = args.precision;
   config = scenarios::expandConfig(config);  // all names checked before any solve
 
   StagedOutputs outputs;

@@ -91,11 +91,12 @@ void writeSlicePng(const std::string& path, const GridT& arrival, const GridT& s
 
 template <int N, class GridT>
 GridT speedGrid(SpeedField<N>&& field) {
-  if constexpr (engine::isDenseGrid<GridT>) {
+  if constexpr (std::is_same_v<GridT, engine::DenseGrid<double, N>>) {
     return std::move(field.grid);
   } else {
-    // Tiles hold only what differs from the first cell's speed (all of a uniform field).
-    return engine::toTiled(field.grid);
+    // Float fields: the values rounded. Tiles hold only what differs from the
+    // first cell's speed (all of a uniform field).
+    return engine::convertGrid<GridT>(field.grid);
   }
 }
 
@@ -152,6 +153,11 @@ int solveIn(const SolveArgs& args, const std::vector<std::int64_t>& shapeVec) {
     throw InvalidArgument("--extend VALUES.npy and --out-extension E.npy go together");
   }
   const bool extend = !args.extend.empty();
+  using Value = typename Grid::value_type;
+  constexpr bool floatFields = std::is_same_v<Value, float>;
+  if (extend && floatFields) {
+    throw InvalidArgument("--extend: extension velocities are computed on double fields; use --precision double");
+  }
   if (extend && metricSpec) {
     throw InvalidArgument("--extend: extension velocities are computed for isotropic problems, not with --metric");
   }
@@ -169,7 +175,9 @@ int solveIn(const SolveArgs& args, const std::vector<std::int64_t>& shapeVec) {
   // The speed is generated dense (a tiled run converts it), and .npy output
   // copies the field. So is a metric that is not constant; a metric file's
   // values are read whole before they are copied into the grid.
-  double extra = (tiled ? 16.0 : 0.0) * cells + (args.out.empty() ? 0.0 : 8.0 * cells);
+  // Float fields: the double speed generated, then its float copy.
+  constexpr double valueBytes = sizeof(Value);
+  double extra = (tiled ? 16.0 : floatFields ? 8.0 : 0.0) * cells + (args.out.empty() ? 0.0 : valueBytes * cells);
   if (metricSpec) {
     const double metricCell = static_cast<double>(sizeof(engine::SymMatrix<N>));
     if (tiled && metricSpec->kind != MetricKind::Constant) extra += metricCell * cells;
@@ -182,7 +190,7 @@ int solveIn(const SolveArgs& args, const std::vector<std::int64_t>& shapeVec) {
   const char* parts = metricSpec ? " (speed, metric, arrival, the solver's and the stencils' scratch and the outputs)"
                      : extend    ? " (speed, arrival, the values to extend, the solver's and the extension's scratch and the outputs)"
                                  : " (speed, arrival, the solver's scratch and the outputs)";
-  engine::checkAllocation(solvers::estimateSolveBytes(info, geometry, metricBytes) + extra,
+  engine::checkAllocation(solvers::estimateSolveBytes(info, geometry, metricBytes, sizeof(Value)) + extra,
                           "solving the " + engine::shapeString<N>(geometry.shape()) + " grid with " + info.name + parts);
   SpeedField<N> field = makeSpeed<N>(args.speed, geometry);
   const std::optional<double> uniformSpeed = field.uniform;
@@ -192,20 +200,24 @@ int solveIn(const SolveArgs& args, const std::vector<std::int64_t>& shapeVec) {
   if (metricSpec) problem.setMetric(metric.emplace(metricGrid<N, Grid>(*metricSpec, geometry)));
   for (const auto& c : sources) problem.addSource(c);
   std::optional<Grid> extension;
-  if (extend) {
-    extension.emplace(extensionValues<N, Grid>(args.extend, geometry));
-    solvers::checkExtensionInput(problem, *extension);
+  if constexpr (!floatFields) {
+    if (extend) {
+      extension.emplace(extensionValues<N, Grid>(args.extend, geometry));
+      solvers::checkExtensionInput(problem, *extension);
+    }
   }
   for (const auto& c : targets) problem.stopWhenAccepted(c);
   if (timeBudget) problem.setTimeBudget(*timeBudget);
 
-  Grid arrival(geometry, std::numeric_limits<double>::infinity());
+  Grid arrival(geometry, std::numeric_limits<Value>::infinity());
   solvers::SolveOptions options;
   options.threads = args.threads;
   const solvers::SolveReport report = solver->solve(problem, arrival, options);
   const int order = static_cast<int>(params.getInt("order", 1, 1, 9));
   std::optional<solvers::ExtensionReport> extended;
-  if (extend) extended = solvers::extendFromSources(problem, arrival, *extension, order);
+  if constexpr (!floatFields) {
+    if (extend) extended = solvers::extendFromSources(problem, arrival, *extension, order);
+  }
 
   std::optional<engine::FieldError> err;
   if (uniformSpeed && !problem.sources().empty()) {
@@ -219,7 +231,9 @@ int solveIn(const SolveArgs& args, const std::vector<std::int64_t>& shapeVec) {
   }
 
   if (!args.out.empty()) fml_io::writeNpy(npyPath, shapeVec, engine::toDense(arrival).data());
-  if (extend) fml_io::writeNpy(extensionPath, shapeVec, engine::toDense(*extension).data());
+  if constexpr (!floatFields) {
+    if (extend) fml_io::writeNpy(extensionPath, shapeVec, engine::toDense(*extension).data());
+  }
   if (!args.png.empty()) {
     engine::Coord<N> through{};
     for (int a = 0; a < N; ++a) through[a] = geometry.shape()[a] / 2;
@@ -236,6 +250,7 @@ int solveIn(const SolveArgs& args, const std::vector<std::int64_t>& shapeVec) {
               {"spacing", spacing},
               {"cells", geometry.cellCount()},
               {"order", order},
+              {"precision", floatFields ? "float" : "double"},
               {"speed", args.speed},
               {"grid_bytes", speed.bytes() + arrival.bytes() + (metric ? metric->bytes() : 0)},
               {"rss_peak_bytes", engine::peakRssBytes()}});
@@ -256,8 +271,9 @@ int solveIn(const SolveArgs& args, const std::vector<std::int64_t>& shapeVec) {
   } else {
     std::printf("solver      %s (%s)\n", info.name.c_str(), info.summary.c_str());
     if (!report.choice.empty()) std::printf("chose       %s\n", report.choice.c_str());
-    std::printf("grid        %s, %lld cells, order %d, speed %s\n", engine::shapeString<N>(geometry.shape()).c_str(),
-                static_cast<long long>(geometry.cellCount()), order, args.speed.c_str());
+    std::printf("grid        %s, %lld cells, order %d, speed %s%s\n", engine::shapeString<N>(geometry.shape()).c_str(),
+                static_cast<long long>(geometry.cellCount()), order, args.speed.c_str(),
+                floatFields ? ", float fields" : "");
     if (metricSpec) std::printf("metric      %s\n", args.metric.c_str());
     if (geometry.anyPeriodic()) std::printf("periodic    %s\n", engine::geometryString<N>(geometry).c_str());
     std::printf("status      %s", std::string(solvers::toString(report.status)).c_str());
@@ -284,7 +300,15 @@ int solveIn(const SolveArgs& args, const std::vector<std::int64_t>& shapeVec) {
 int runSolve(const SolveArgs& args) {
   if (args.grid.empty()) throw InvalidArgument("--grid is required, e.g. --grid 1001x1001");
   const auto shape = parseShape(args.grid);
+  if (args.precision != "double" && args.precision != "float") {
+    throw InvalidArgument("--precision must be double or float, got '" + args.precision + "'");
+  }
+  const bool single = args.precision == "float";
   return engine::withDims(static_cast<std::int64_t>(shape.size()), "--grid " + args.grid, [&]<int N>() {
+    if (single) {
+      return args.tiled ? solveIn<N, engine::TiledGrid<float, N>>(args, shape)
+                        : solveIn<N, engine::DenseGrid<float, N>>(args, shape);
+    }
     return args.tiled ? solveIn<N, engine::TiledGrid<double, N>>(args, shape)
                       : solveIn<N, engine::DenseGrid<double, N>>(args, shape);
   });

@@ -27,6 +27,7 @@ struct SolveArgs {
   std::string png;
   std::string outDir;  // created (and removed on failure) for the outputs: the solver demo's folder
   bool tiled = false;
+  std::string precision = "double";  // --precision: the fields' type, double or float
   bool json = false;
 };
 
@@ -38,6 +39,7 @@ struct BenchArgs {
   std::string threads = "1,2";
   int reps = 3;
   std::vector<std::string> params;
+  std::string precision = "double";  // --precision: the fields' type, double or float
   std::string out;
 };
 

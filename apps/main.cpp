@@ -69,6 +69,11 @@ int main(int argc, char** argv) {
   solveCmd->add_option("--png", solve.png, "Write a picture of the arrival field (2-D, or the slice "
                                            "through the first source on axes 0 and 1)")->check(nonEmpty);
   solveCmd->add_flag("--tiled", solve.tiled, "Store speed and arrival in tiles allocated where the front writes");
+  solveCmd->add_option("--precision", solve.precision,
+                       "Field type of speed and arrival: double, or float (half the memory; updates computed in double "
+                       "and rounded; --out writes float32)")
+      ->check(CLI::IsMember({"double", "float"}))
+      ->capture_default_str();
   solveCmd->add_flag("--json", solve.json, "Print the report as one JSON object");
 
   eikon::apps::BenchArgs bench;
@@ -83,6 +88,9 @@ int main(int argc, char** argv) {
   benchCmd->add_option("--threads", bench.threads, "Thread counts, comma-separated")->capture_default_str();
   benchCmd->add_option("--reps", bench.reps, "Solves per row (the row reports the median)")->capture_default_str();
   benchCmd->add_option("--param", bench.params, "Solver parameter key=value for every solver of the run (repeatable)");
+  benchCmd->add_option("--precision", bench.precision, "Field type of speed and arrival: double or float")
+      ->check(CLI::IsMember({"double", "float"}))
+      ->capture_default_str();
   benchCmd->add_option("--out", bench.out, "Write the rows to this .jsonl file instead of stdout")->check(nonEmpty);
 
   std::string demoOut = "eikon-demo";

@@ -227,7 +227,10 @@ NpyArray readNpy(const std::string& path) {
   return out;
 }
 
-void writeNpy(const std::string& path, const std::vector<std::int64_t>& shape, const double* values) {
+namespace {
+
+template <class ValueT>
+void writeNpyOf(const std::string& path, const std::vector<std::int64_t>& shape, const ValueT* values) {
   std::vector<std::size_t> extents(shape.begin(), shape.end());
   std::size_t count = 1;
   for (std::size_t e : extents) count *= e;
@@ -243,6 +246,16 @@ void writeNpy(const std::string& path, const std::vector<std::int64_t>& shape, c
   if (!stream) throw IoError("cannot write '" + path + "': the write failed (disk full?)");
   stream.close();
   if (!stream) throw IoError("cannot write '" + path + "': closing it failed");
+}
+
+}  // namespace
+
+void writeNpy(const std::string& path, const std::vector<std::int64_t>& shape, const double* values) {
+  writeNpyOf(path, shape, values);
+}
+
+void writeNpy(const std::string& path, const std::vector<std::int64_t>& shape, const float* values) {
+  writeNpyOf(path, shape, values);
 }
 
 NpyArray readNpyOfShape(const std::string& path, const std::vector<std::int64_t>& shape, std::string_view what) {

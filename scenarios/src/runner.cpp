@@ -1,6 +1,7 @@
 #include "eikon/scenarios/runner.hpp"
 
 #include "eikon/engine/field_error.hpp"
+#include "eikon/engine/grid_convert.hpp"
 #include "eikon/engine/median.hpp"
 #include "eikon/engine/with_dims.hpp"
 #include "eikon/error.hpp"
@@ -16,6 +17,7 @@
 #include <cstdio>
 #include <fstream>
 #include <limits>
+#include <optional>
 #include <thread>
 
 #ifndef EIKON_GIT_REVISION
@@ -81,6 +83,26 @@ std::vector<std::string> solversFor(const BenchConfig& config, const std::string
   return out;
 }
 
+// The reps of one solver at one thread count: the last report and every rep's time.
+struct TimedSolve {
+  solvers::SolveReport report;
+  std::vector<double> seconds;
+};
+
+template <class GridT>
+TimedSolve timeSolve(const solvers::Problem<GridT>& problem, const std::string& name, const BenchConfig& config,
+                     int threads, GridT& arrival) {
+  auto solver = solvers::Registry::global().create<GridT>(name, config.params);
+  solvers::SolveOptions options;
+  options.threads = threads;
+  TimedSolve out;
+  for (int r = 0; r < config.reps; ++r) {
+    out.report = solver->solve(problem, arrival, options);
+    out.seconds.push_back(out.report.seconds);
+  }
+  return out;
+}
+
 template <int N>
 void runDims(const BenchConfig& config, const MachineInfo& machine, const std::function<void(const nlohmann::json&)>& row,
              const std::function<void(std::string_view)>& progress) {
@@ -105,22 +127,35 @@ void runDims(const BenchConfig& config, const MachineInfo& machine, const std::f
       std::optional<double> referenceMax;
       if (instance.metric) referenceMax = largestReference<N>(instance, reference);
       Grid arrival(instance.speed.layout());
+      // Float fields: the same problem on float grids (the speed rounded),
+      // solved into floatArrival and compared in double like the others.
+      using FloatGrid = engine::DenseGrid<float, N>;
+      const bool single = config.precision == "float";
+      std::optional<FloatGrid> floatSpeed, floatArrival;
+      std::optional<solvers::Problem<FloatGrid>> floatProblem;
+      if (single) {
+        floatSpeed.emplace(engine::convertGrid<FloatGrid>(instance.speed));
+        floatArrival.emplace(instance.speed.layout());
+        floatProblem.emplace(*floatSpeed);
+        if (instance.metric) floatProblem->setMetric(*instance.metric);
+        for (const auto& c : instance.sources) floatProblem->addSource(c);
+      }
       // What `auto` decides from (benchmarks/derive_auto_rules.py reads it from the rows).
       const solvers::ProblemFeatures features =
           solvers::describeProblem(problem, solvers::validateProblem(problem, arrival));
       nlohmann::json paramsJson = nlohmann::json::object();
       for (const auto& [k, v] : config.params.values()) paramsJson[k] = v;
       for (const auto& name : names) {
-        auto solver = solvers::Registry::global().create<Grid>(name, config.params);
         for (const int threads : config.threads) {
-          solvers::SolveOptions options;
-          options.threads = threads;
-          std::vector<double> seconds;
-          solvers::SolveReport report;
-          for (int r = 0; r < config.reps; ++r) {
-            report = solver->solve(problem, arrival, options);
-            seconds.push_back(report.seconds);
+          TimedSolve timed;
+          if (single) {
+            timed = timeSolve(*floatProblem, name, config, threads, *floatArrival);
+            engine::copyValues(*floatArrival, arrival);
+          } else {
+            timed = timeSolve(problem, name, config, threads, arrival);
           }
+          const solvers::SolveReport& report = timed.report;
+          const std::vector<double>& seconds = timed.seconds;
           const engine::FieldError err = errorOf<N>(arrival, instance, reference);
           nlohmann::json j = toJson(report);
           j.update({{"scenario", scenario},
@@ -137,6 +172,7 @@ void runDims(const BenchConfig& config, const MachineInfo& machine, const std::f
                     {"max_err", finiteOrNull(err.maxErr)},
                     {"mean_err", finiteOrNull(err.meanErr)},
                     {"reference", reference ? "fmm" : "exact"},
+                    {"precision", config.precision},
                     {"params", paramsJson},
                     {"cpu", machine.cpu},
                     {"cores", machine.cores},
@@ -215,6 +251,9 @@ BenchConfig expandConfig(BenchConfig config) {
   if (config.sizes.empty()) throw InvalidArgument("no size given");
   if (config.threads.empty()) throw InvalidArgument("no thread count given");
   if (config.reps < 1) throw InvalidArgument("--reps must be at least 1");
+  if (config.precision != "double" && config.precision != "float") {
+    throw InvalidArgument("--precision must be double or float, got '" + config.precision + "'");
+  }
   for (const auto& s : config.scenarios) {
     const ScenarioInfo& info = scenarioInfo(s);
     if (std::find(info.dims.begin(), info.dims.end(), config.dims) == info.dims.end()) {

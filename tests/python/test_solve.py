@@ -186,7 +186,8 @@ def test_every_layout_gives_the_field_of_its_float64_c_copy(layout):
     src = first_passable(c)
     expected, _ = eikon.solve(c, src)
     before = np.array(f, copy=True)
-    T, report = eikon.solve(f, src)
+    # A float32 speed is solved in float unless asked (the float tests below).
+    T, report = eikon.solve(f, src, precision="double")
     np.testing.assert_array_equal(T, expected)
     np.testing.assert_array_equal(np.asarray(f), before)  # the input is never written
     # A list becomes a float64 C array on the way in: nothing further to copy.
@@ -547,3 +548,63 @@ def test_cli_extension_is_what_the_library_computes(tmp_path):
 def test_extend_order_without_extend_is_an_error():
     with pytest.raises(eikon.InvalidArgument, match="extend_order needs extend"):
         eikon.solve(np.ones((5, 5)), (1, 1), extend_order=1)
+
+
+# --- single-precision fields -----------------------------------------------
+
+@pytest.mark.parametrize("solver", SOLVERS)
+def test_a_float32_speed_is_solved_in_float_without_a_copy_and_agrees_with_float64(solver):
+    f32 = random_speed((48, 40), seed=5).astype(np.float32)
+    src = first_passable(f32)
+    T32, r32 = eikon.solve(f32, src, solver=solver)
+    assert T32.dtype == np.float32 and r32["precision"] == "float" and r32["speed_copied"] is False
+    # The same speeds in float64 (float32 values are exact there): only the fields' precision differs.
+    T64, r64 = eikon.solve(f32.astype(np.float64), src, solver=solver)
+    assert T64.dtype == np.float64 and r64["precision"] == "double"
+    assert r32["grid_bytes"] * 2 == r64["grid_bytes"]
+    reached = np.isfinite(T64)
+    assert np.array_equal(np.isfinite(T32), reached)
+    # Float rounding along a path of at most rows + cols updates (test_float_fields.cpp).
+    bound = (48 + 40) * 2.0**-24 * T64[reached] + 1e-12 * T64[reached]
+    assert np.all(np.abs(T32[reached].astype(np.float64) - T64[reached]) <= bound)
+
+
+def test_precision_overrides_the_dtype_with_one_converting_copy():
+    f = random_speed((30, 20), seed=6)
+    T, r = eikon.solve(f, first_passable(f), precision="float")
+    assert T.dtype == np.float32 and r["precision"] == "float" and r["speed_copied"] is True
+    T, r = eikon.solve(f.astype(np.float32), first_passable(f), precision="double")
+    assert T.dtype == np.float64 and r["precision"] == "double" and r["speed_copied"] is True
+    T, r = eikon.Solver("lsm").solve(f.astype(np.float32), first_passable(f), tiled=True)
+    assert T.dtype == np.float32 and r["precision"] == "float" and r["tiled"] is True
+
+
+def test_bad_precision_and_float_extension_and_unholdable_values_are_errors():
+    f = np.ones((10, 10), dtype=np.float32)
+    with pytest.raises(eikon.InvalidArgument, match="precision must be 'float', 'double' or None, got 'half'"):
+        eikon.solve(f, (0, 0), precision="half")
+    with pytest.raises(eikon.InvalidArgument, match="extend is computed on float64 fields"):
+        eikon.solve(f, (0, 0), extend=[1.0])
+    with pytest.raises(eikon.InvalidArgument, match="a float field cannot hold this problem's arrival times"):
+        eikon.solve(np.full((10, 10), 1e-29, dtype=np.float32), (0, 0))
+
+
+def test_cli_float_fields_write_float32_that_the_library_reproduces(tmp_path):
+    needs_cli()
+    f = random_speed((37, 29), seed=8).astype(np.float32)
+    np.save(tmp_path / "speed.npy", f.astype(np.float64))
+    src = first_passable(f)
+    for solver in ("fmm", "lsm", "pufmm"):
+        out = tmp_path / f"{solver}.npy"
+        run = subprocess.run([CLI, "solve", "--grid", "37x29", "--speed", str(tmp_path / "speed.npy"), "--source",
+                              f"{src[0]},{src[1]}", "--solver", solver, "--precision", "float", "--out", str(out),
+                              "--json"], capture_output=True, text=True, check=True)
+        report = json.loads(run.stdout)
+        assert report["precision"] == "float"
+        T = np.load(out)
+        assert T.dtype == np.float32
+        expected, _ = eikon.solve(f, src, solver=solver)
+        assert np.array_equal(T, expected)
+    bad = subprocess.run([CLI, "solve", "--grid", "9x9", "--source", "0,0", "--precision", "half"],
+                         capture_output=True, text=True)
+    assert bad.returncode == 2 and "half" in bad.stderr

@@ -1,7 +1,7 @@
 """Type stubs of eikon's compiled core (the solver registry and solves)."""
 
 from types import ModuleType
-from typing import Any, Mapping, Optional, Sequence, Tuple, Union
+from typing import Any, Literal, Mapping, Optional, Sequence, Tuple, Union
 
 import numpy as np
 import numpy.typing as npt
@@ -38,7 +38,8 @@ def solve(
     exact_error: bool = False,
     extend: Optional[npt.ArrayLike] = None,
     extend_order: Optional[int] = None,
-) -> Union[Tuple[npt.NDArray[np.float64], Report], Tuple[npt.NDArray[np.float64], npt.NDArray[np.float64], Report]]: ...
+    precision: Optional[Literal["float", "double"]] = None,
+) -> Union[Tuple[npt.NDArray[np.floating[Any]], Report], Tuple[npt.NDArray[np.float64], npt.NDArray[np.float64], Report]]: ...
 
 class Solver:
     def __init__(self, name: str = "fmm", params: Optional[Mapping[str, Union[int, float, str]]] = None, *,
@@ -68,6 +69,7 @@ class Solver:
         exact_error: bool = False,
         extend: Optional[npt.ArrayLike] = None,
         extend_order: Optional[int] = None,
-    ) -> Union[Tuple[npt.NDArray[np.float64], Report], Tuple[npt.NDArray[np.float64], npt.NDArray[np.float64], Report]]: ...
+        precision: Optional[Literal["float", "double"]] = None,
+    ) -> Union[Tuple[npt.NDArray[np.floating[Any]], Report], Tuple[npt.NDArray[np.float64], npt.NDArray[np.float64], Report]]: ...
 
 fml: ModuleType

@@ -623,7 +623,7 @@ def _solve(speed, cells, values, options, extend=None):
     result = solve(speed, cells, source_values=values, spacing=options["spacing"], periodic=options["periodic"],
                    solver=options["solver"], order=options["order"], threads=options["threads"],
                    arrival_limit=limit if early else None, extend=extend,
-                   extend_order=None if extend is None else 1)
+                   extend_order=None if extend is None else 1, precision="double")
     T, E, report = result if extend is not None else (result[0], None, result[1])
     if limit is not None and not early:
         beyond = T > limit

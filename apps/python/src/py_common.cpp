@@ -132,7 +132,7 @@ bool toFlag(py::handle v, const std::string& what) {
   throw InvalidArgument(what + " must be True or False (or a sequence of them, one per axis), got " + reprText(v));
 }
 
-Float64Array::Float64Array(py::handle v, const std::string& what) {
+py::array numericArray(py::handle v, const std::string& what) {
   if (py::isinstance<py::module_>(v) || v.is_none()) {
     throw InvalidArgument(what + " must be a NumPy array, got " + reprText(v));
   }
@@ -141,33 +141,44 @@ Float64Array::Float64Array(py::handle v, const std::string& what) {
     throw InvalidArgument(what + " is a masked array; fill it first (masked cells as obstacles: " + what +
                           ".filled(0)), or use eikon.skfmm, which reads masks as scikit-fmm does");
   }
+  py::array a;
   try {
-    source_ = np.attr("asanyarray")(v);
+    a = np.attr("asanyarray")(v);
   } catch (const py::error_already_set& e) {
     throw InvalidArgument(what + " is not array-like: " + std::string(e.what()));
   }
-  const char kind = source_.dtype().kind();
+  const char kind = a.dtype().kind();
   if (kind != 'f' && kind != 'i' && kind != 'u' && kind != 'b') {
-    throw InvalidArgument(what + " has dtype " + std::string(py::str(source_.dtype())) +
-                          "; give real numbers (float64 is read without a copy, float32 and integers are converted)");
+    throw InvalidArgument(what + " has dtype " + std::string(py::str(a.dtype())) +
+                          "; give real numbers (float64 and float32 are read without a copy, the others converted)");
   }
-  if (source_.ndim() < 2 || source_.ndim() > 4) {
-    throw InvalidArgument(what + " has " + std::to_string(source_.ndim()) + " dimensions; eikon works in 2 to 4");
+  if (a.ndim() < 2 || a.ndim() > 4) {
+    throw InvalidArgument(what + " has " + std::to_string(a.ndim()) + " dimensions; eikon works in 2 to 4");
   }
+  return a;
+}
+
+template <class ValueT>
+FieldArray<ValueT>::FieldArray(py::handle v, const std::string& what) : source_(numericArray(v, what)) {
   const int flags = source_.flags();
-  needsCopy_ = !(source_.dtype().is(py::dtype::of<double>()) && (flags & py::array::c_style) != 0 &&
+  needsCopy_ = !(source_.dtype().is(py::dtype::of<ValueT>()) && (flags & py::array::c_style) != 0 &&
                  (flags & py::detail::npy_api::NPY_ARRAY_ALIGNED_) != 0 &&
-                 py::type::handle_of(source_).is(np.attr("ndarray")));
+                 py::type::handle_of(source_).is(py::module_::import("numpy").attr("ndarray")));
   array_ = source_;  // replaced by the copy when one is needed
 }
 
-void Float64Array::materialise() {
+template <class ValueT>
+void FieldArray<ValueT>::materialise() {
   if (!needsCopy_ || copied_) return;
   copied_ = true;
-  // One converting copy: float32, integers, Fortran order, strided views, unaligned data, subclasses.
-  array_ = py::module_::import("numpy").attr("array")(source_, py::arg("dtype") = "float64", py::arg("order") = "C",
-                                                      py::arg("copy") = true, py::arg("subok") = false);
+  // One converting copy: another dtype, Fortran order, strided views, unaligned data, subclasses.
+  array_ = py::module_::import("numpy").attr("array")(source_, py::arg("dtype") = py::dtype::of<ValueT>(),
+                                                      py::arg("order") = "C", py::arg("copy") = true,
+                                                      py::arg("subok") = false);
 }
+
+template class FieldArray<double>;
+template class FieldArray<float>;
 
 std::int64_t toInteger(py::handle v, const std::string& what) {
   const bool boolean = py::isinstance<py::bool_>(v) || py::isinstance(v, py::module_::import("numpy").attr("bool_"));

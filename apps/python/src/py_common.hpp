@@ -134,15 +134,17 @@ engine::GridGeometry<N> geometryOf(const engine::Coord<N>& shape, py::handle spa
 }
 
 /// @brief A NumPy array of numbers (float, integer or bool dtypes) to be read
-/// as float64 in C order: the caller's memory when it already is (an ndarray,
-/// float64, C-contiguous, aligned), else one converted copy, made by
-/// materialise() once the memory guard has weighed it. Holds the arrays.
-class Float64Array {
+/// as @p ValueT (double: float64; float: float32) in C order: the caller's
+/// memory when it already is (an ndarray of that dtype, C-contiguous,
+/// aligned), else one converted copy, made by materialise() once the memory
+/// guard has weighed it. Holds the arrays.
+template <class ValueT>
+class FieldArray {
  public:
   /// @throw eikon::InvalidArgument naming @p what for an object that is not
   ///        array-like, a masked array, a non-numeric dtype, or a dimension
   ///        outside 2 to 4.
-  Float64Array(py::handle v, const std::string& what);
+  FieldArray(py::handle v, const std::string& what);
 
   const py::array& source() const { return source_; }
   int ndim() const { return static_cast<int>(source_.ndim()); }
@@ -150,7 +152,7 @@ class Float64Array {
   bool needsCopy() const { return needsCopy_; }
   /// Makes the copy if one is needed; data() is valid only afterwards.
   void materialise();
-  const double* data() const { return static_cast<const double*>(array_.data()); }
+  const ValueT* data() const { return static_cast<const ValueT*>(array_.data()); }
 
  private:
   py::array source_;
@@ -158,6 +160,14 @@ class Float64Array {
   bool needsCopy_ = false;
   bool copied_ = false;
 };
+
+using Float64Array = FieldArray<double>;
+using Float32Array = FieldArray<float>;
+
+/// @brief The array-like @p v as an ndarray (numpy.asanyarray), checked as
+/// FieldArray checks it.
+/// @throw eikon::InvalidArgument as FieldArray's constructor.
+py::array numericArray(py::handle v, const std::string& what);
 
 /// The shape of @p a as a cell count per axis.
 template <int N>

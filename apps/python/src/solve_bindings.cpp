@@ -37,6 +37,7 @@ struct SolveCall {
   bool exactError = false;
   py::object extend;  // None, or one value per source to extend
   py::object extendOrder;  // None: the solve's order
+  py::object precision;    // None (the speed's dtype decides), "float" or "double"
 };
 
 template <int N>
@@ -154,27 +155,24 @@ class CachedSolvers {
   solvers::SolverInfo info_;
   solvers::ParamSet params_;
   int order_ = 1;
-  std::tuple<std::unique_ptr<solvers::EikonalSolver<engine::DenseGrid2d>>,
-             std::unique_ptr<solvers::EikonalSolver<engine::DenseGrid3d>>,
-             std::unique_ptr<solvers::EikonalSolver<engine::DenseGrid4d>>,
-             std::unique_ptr<solvers::EikonalSolver<engine::TiledGrid2d>>,
-             std::unique_ptr<solvers::EikonalSolver<engine::TiledGrid3d>>,
-             std::unique_ptr<solvers::EikonalSolver<engine::TiledGrid4d>>>
-      solvers_;
+  template <class GridT>
+  using SolverPtr = std::unique_ptr<solvers::EikonalSolver<GridT>>;
+  solvers::PerGrid<SolverPtr, solvers::SupportedGrids>::type solvers_;
   std::mutex mutex_;  // one solve at a time per solver object
 };
 
 // Whether every cell has the speed of the first (exact distances are known then).
-std::optional<double> uniformSpeed(const double* f, engine::Index n) {
+template <class ValueT>
+std::optional<double> uniformSpeed(const ValueT* f, engine::Index n) {
   for (engine::Index i = 1; i < n; ++i) {
     if (f[i] != f[0]) return std::nullopt;
   }
-  return f[0];
+  return static_cast<double>(f[0]);
 }
 
 template <int N, class GridT>
 py::dict reportDict(const solvers::SolveReport& report, CachedSolvers& solvers, const engine::GridGeometry<N>& g,
-                    const Float64Array& speed, const GridT& speedGrid, const GridT& arrival,
+                    const FieldArray<typename GridT::value_type>& speed, const GridT& speedGrid, const GridT& arrival,
                     const solvers::Problem<GridT>& problem, bool exactError) {
   nlohmann::json j = scenarios::toJson(report);
   const auto& shape = g.shape();
@@ -189,6 +187,7 @@ py::dict reportDict(const solvers::SolveReport& report, CachedSolvers& solvers, 
             {"speed", "array"},
             {"speed_copied", speed.needsCopy()},
             {"tiled", !engine::isDenseGrid<GridT>},
+            {"precision", std::is_same_v<typename GridT::value_type, float> ? "float" : "double"},
             {"grid_bytes", speedGrid.bytes() + arrival.bytes()},
             {"rss_peak_bytes", engine::peakRssBytes()}});
   if constexpr (!engine::isDenseGrid<GridT>) {
@@ -209,7 +208,9 @@ py::dict reportDict(const solvers::SolveReport& report, CachedSolvers& solvers, 
 }
 
 template <int N, class GridT>
-py::tuple solveOn(CachedSolvers& cached, Float64Array& speed, const SolveCall& call) {
+py::tuple solveOn(CachedSolvers& cached, FieldArray<typename GridT::value_type>& speed, const SolveCall& call) {
+  using Value = typename GridT::value_type;
+  constexpr double valueBytes = sizeof(Value);
   const engine::GridGeometry<N> g = geometryOf<N>(shapeOf<N>(speed.source()), call.spacing, call.origin, call.periodic);
   const auto sources = toSources<N>(call.sources, call.sourceValues);
   const auto targets = toCells<N>(call.stopAt, "stop_at");
@@ -228,21 +229,24 @@ py::tuple solveOn(CachedSolvers& cached, Float64Array& speed, const SolveCall& c
   std::vector<double> extensionValues;
   if (extend) extensionValues = toValues(call.extend, sources.size(), "extend", "sources");
   if (!extend && !call.extendOrder.is_none()) throw InvalidArgument("extend_order needs extend");
+  if (extend && !std::is_same_v<Value, double>) {
+    throw InvalidArgument("extend is computed on float64 fields; give precision='double' (or a float64 speed)");
+  }
   const int extendOrder = call.extendOrder.is_none()
                               ? cached.order()
                               : static_cast<int>(engine::requireInRange(toInteger(call.extendOrder, "extend_order"), 1, 2,
                                                                         "extend_order"));
   // The extension: its grid (tiled: and the array it becomes) and scratch.
-  const double extra = (speed.needsCopy() ? 8.0 : 0.0) * cells + (tiled ? 16.0 : 0.0) * cells +
-                       (extend ? (tiled ? 16.0 : 8.0) + solvers::extensionScratchBytesPerCell : 0.0) * cells;
-  engine::checkAllocation(solvers::estimateSolveBytes(cached.info(), g) - 8.0 * cells + extra,
+  const double extra = (speed.needsCopy() ? valueBytes : 0.0) * cells + (tiled ? 2.0 * valueBytes : 0.0) * cells +
+                       (extend ? (tiled ? 2.0 : 1.0) * valueBytes + solvers::extensionScratchBytesPerCell : 0.0) * cells;
+  engine::checkAllocation(solvers::estimateSolveBytes(cached.info(), g, solvers::MetricBytes::None, sizeof(Value)) -
+                              valueBytes * cells + extra,
                           "a " + cached.info().name + " solve on the " + engine::shapeString<N>(g.shape()) +
                               " grid (arrival, the solver's scratch and a copy of the speed)");
   speed.materialise();
   const engine::DenseLayout<N> layout(g);
   // The speed is only read: the borrowed grid stays const.
-  const engine::DenseGrid<double, N> dense =
-      engine::DenseGrid<double, N>::borrow(layout, const_cast<double*>(speed.data()));
+  const engine::DenseGrid<Value, N> dense = engine::DenseGrid<Value, N>::borrow(layout, const_cast<Value*>(speed.data()));
   std::optional<GridT> tiledSpeed;
   if constexpr (tiled) tiledSpeed = engine::toTiled(dense);
   const GridT& speedGrid = [&]() -> const GridT& {
@@ -258,24 +262,26 @@ py::tuple solveOn(CachedSolvers& cached, Float64Array& speed, const SolveCall& c
   if (budget) problem.setTimeBudget(*budget);
   if (limit) problem.setArrivalLimit(*limit);
 
-  py::array_t<double> out;
-  py::array_t<double> extensionOut;
+  py::array_t<Value> out;
+  py::array_t<Value> extensionOut;
   std::optional<GridT> arrival;
   std::optional<GridT> extension;
   if constexpr (tiled) {
-    arrival.emplace(g, std::numeric_limits<double>::infinity());
+    arrival.emplace(g, std::numeric_limits<Value>::infinity());
     if (extend) extension.emplace(g, 0.0);
   } else {
-    out = newArray<double, N>(g.shape());
+    out = newArray<Value, N>(g.shape());
     arrival.emplace(GridT::borrow(layout, out.mutable_data()));  // solved straight into the result
     if (extend) {
-      extensionOut = newArray<double, N>(g.shape());
+      extensionOut = newArray<Value, N>(g.shape());
       extension.emplace(GridT::borrow(layout, extensionOut.mutable_data()));
     }
   }
-  if (extend) {
-    solvers::seedExtension(problem, std::span<const double>(extensionValues), *extension);
-    solvers::checkExtensionInput(problem, *extension);
+  if constexpr (std::is_same_v<Value, double>) {
+    if (extend) {
+      solvers::seedExtension(problem, std::span<const double>(extensionValues), *extension);
+      solvers::checkExtensionInput(problem, *extension);
+    }
   }
   InterruptObserver interrupt;
   options.observer = &interrupt;
@@ -287,9 +293,11 @@ py::tuple solveOn(CachedSolvers& cached, Float64Array& speed, const SolveCall& c
   }
   interrupt.raiseIfInterrupted();
   std::optional<solvers::ExtensionReport> extended;
-  if (extend) {
-    py::gil_scoped_release release;
-    extended = solvers::extendFromSources(problem, *arrival, *extension, extendOrder);
+  if constexpr (std::is_same_v<Value, double>) {
+    if (extend) {
+      py::gil_scoped_release release;
+      extended = solvers::extendFromSources(problem, *arrival, *extension, extendOrder);
+    }
   }
   if constexpr (tiled) out = toNumpy(*arrival);
   py::dict dict = reportDict<N>(report, cached, g, speed, speedGrid, *arrival, problem, call.exactError);
@@ -302,15 +310,33 @@ py::tuple solveOn(CachedSolvers& cached, Float64Array& speed, const SolveCall& c
   return py::make_tuple(out, extensionOut, dict);
 }
 
-py::tuple solveAny(CachedSolvers& cached, py::handle speedArg, const SolveCall& call) {
-  Float64Array speed(speedArg, "speed");
+// Whether the solve runs on float fields: precision="float", or None and a float32 speed.
+bool floatFields(py::handle speedArg, py::handle precision) {
+  if (precision.is_none()) return numericArray(speedArg, "speed").dtype().is(py::dtype::of<float>());
+  if (!py::isinstance<py::str>(precision)) {
+    throw InvalidArgument("precision must be 'float', 'double' or None, got " + reprText(precision));
+  }
+  const std::string p = py::str(precision);
+  if (p == "float") return true;
+  if (p == "double") return false;
+  throw InvalidArgument("precision must be 'float', 'double' or None, got " + reprText(precision));
+}
+
+template <class ValueT>
+py::tuple solveIn(CachedSolvers& cached, py::handle speedArg, const SolveCall& call) {
+  FieldArray<ValueT> speed(speedArg, "speed");
   return engine::withDims(speed.ndim(), "speed", [&]<int N>() {
-    return call.tiled ? solveOn<N, engine::TiledGrid<double, N>>(cached, speed, call)
-                      : solveOn<N, engine::DenseGrid<double, N>>(cached, speed, call);
+    return call.tiled ? solveOn<N, engine::TiledGrid<ValueT, N>>(cached, speed, call)
+                      : solveOn<N, engine::DenseGrid<ValueT, N>>(cached, speed, call);
   });
 }
 
-constexpr const char* solveDoc = R"doc(solve(speed, sources, *, source_values=None, spacing=1.0, origin=None, periodic=False, solver="fmm", order=1, threads=None, stop_at=None, time_budget=None, arrival_limit=None, params=None, tiled=False, exact_error=False, extend=None, extend_order=None) -> (T, report) or (T, E, report)
+py::tuple solveAny(CachedSolvers& cached, py::handle speedArg, const SolveCall& call) {
+  return floatFields(speedArg, call.precision) ? solveIn<float>(cached, speedArg, call)
+                                               : solveIn<double>(cached, speedArg, call);
+}
+
+constexpr const char* solveDoc = R"doc(solve(speed, sources, *, source_values=None, spacing=1.0, origin=None, periodic=False, solver="fmm", order=1, threads=None, stop_at=None, time_budget=None, arrival_limit=None, params=None, tiled=False, exact_error=False, extend=None, extend_order=None, precision=None) -> (T, report) or (T, E, report)
 
 Solve the Eikonal equation |grad T| F = 1 on a grid; with ``extend``, also
 extend values from the sources along its characteristics.
@@ -319,9 +345,10 @@ Parameters
 ----------
 speed : array_like, 2-D to 4-D
     The speed F of every cell: 0 is an obstacle, otherwise within
-    [1e-50, 1e50]. float64 C-contiguous arrays are read without a copy;
-    float32, integer, bool, Fortran-order and strided arrays are converted
-    once (the report's ``speed_copied`` says which happened).
+    [1e-50, 1e50]. C-contiguous arrays of the solve's precision (float64,
+    or float32 for precision 'float') are read without a copy; other dtypes,
+    Fortran-order and strided arrays are converted once (the report's
+    ``speed_copied`` says which happened).
 sources : index tuple, list of index tuples, (k, N) integer array, or dict
     The source cells, T = 0 there; a dict maps each index tuple to its
     initial value (Dirichlet data, within +-1e100). None: no source.
@@ -365,13 +392,21 @@ extend : 1-D array of k numbers, optional
 extend_order : int, optional
     The order of the extension's upwind terms, 1 or 2; default the solve's
     (2 reads the second neighbour where T's update did: (4 E1 - E2) / 3).
+precision : 'float', 'double' or None
+    The fields' type: 'double' (float64 speed and T) or 'float' (float32:
+    half the memory; every update is computed in double and rounded to
+    float, so T differs from the double solve by float rounding, a relative
+    1e-6 or less, far below the scheme's first-order error). None: float
+    for a float32 speed, else double. A float solve needs arrival times
+    within 1e30 and cell crossing times h/F of at least 1e-30
+    (eikon.InvalidArgument otherwise), and no ``extend``.
 
 Returns
 -------
 (T, report), or (T, E, report) with ``extend``
     E: float64, the speed's shape, NaN where T is +inf; report["extension"]
     holds cells and seconds.
-    T: a new float64 array of the speed's shape, +inf where no wave arrived
+    T: a new float64 (precision 'float': float32) array of the speed's shape, +inf where no wave arrived
     (obstacles, unreachable cells, cells beyond a stop). report: a dict with
     the fields of ``eikon solve --json`` (status, stop_reason, accepted,
     unreachable, iterations, updates, seconds, peak_bytes, threads, solver,
@@ -407,19 +442,20 @@ void bindSolve(py::module_& m) {
       [](py::handle speed, py::object sources, py::object sourceValues, py::object spacing, py::object origin,
          py::object periodic, const std::string& solver,
          long long order, py::object threads, py::object stopAt, py::object timeBudget, py::object arrivalLimit,
-         py::object params, bool tiled, bool exactError, py::object extend, py::object extendOrder) {
+         py::object params, bool tiled, bool exactError, py::object extend, py::object extendOrder,
+         py::object precision) {
         CachedSolvers cached(solver, toSolverParams(params), order);
         return solveAny(cached, speed,
                         {std::move(sources), std::move(sourceValues), std::move(spacing), std::move(origin),
                          std::move(periodic), std::move(threads),
                          std::move(stopAt), std::move(timeBudget), std::move(arrivalLimit), tiled, exactError,
-                         std::move(extend), std::move(extendOrder)});
+                         std::move(extend), std::move(extendOrder), std::move(precision)});
       },
       py::arg("speed"), py::arg("sources"), py::kw_only(), py::arg("source_values") = py::none(),
       py::arg("spacing") = 1.0, py::arg("origin") = py::none(), py::arg("periodic") = false, py::arg("solver") = "fmm", py::arg("order") = 1, py::arg("threads") = py::none(),
       py::arg("stop_at") = py::none(), py::arg("time_budget") = py::none(), py::arg("arrival_limit") = py::none(),
       py::arg("params") = py::none(), py::arg("tiled") = false, py::arg("exact_error") = false,
-      py::arg("extend") = py::none(), py::arg("extend_order") = py::none(), solveDoc);
+      py::arg("extend") = py::none(), py::arg("extend_order") = py::none(), py::arg("precision") = py::none(), solveDoc);
 
   py::class_<CachedSolvers>(m, "Solver",
                             "A configured solver, reused over repeated solves (as a planner would): its scratch\n"
@@ -450,18 +486,19 @@ void bindSolve(py::module_& m) {
           [](CachedSolvers& self, py::handle speed, py::object sources, py::object sourceValues, py::object spacing,
              py::object origin, py::object periodic,
              py::object threads, py::object stopAt, py::object timeBudget, py::object arrivalLimit, bool tiled,
-             bool exactError, py::object extend, py::object extendOrder) {
+             bool exactError, py::object extend, py::object extendOrder, py::object precision) {
             return solveAny(self, speed,
                             {std::move(sources), std::move(sourceValues), std::move(spacing), std::move(origin),
                              std::move(periodic), std::move(threads), std::move(stopAt), std::move(timeBudget),
-                             std::move(arrivalLimit), tiled, exactError, std::move(extend), std::move(extendOrder)});
+                             std::move(arrivalLimit), tiled, exactError, std::move(extend), std::move(extendOrder),
+                             std::move(precision)});
           },
           py::arg("speed"), py::arg("sources"), py::kw_only(), py::arg("source_values") = py::none(),
           py::arg("spacing") = 1.0, py::arg("origin") = py::none(), py::arg("periodic") = false, py::arg("threads") = py::none(), py::arg("stop_at") = py::none(), py::arg("time_budget") = py::none(),
           py::arg("arrival_limit") = py::none(), py::arg("tiled") = false, py::arg("exact_error") = false,
-          py::arg("extend") = py::none(), py::arg("extend_order") = py::none(),
+          py::arg("extend") = py::none(), py::arg("extend_order") = py::none(), py::arg("precision") = py::none(),
           "solve(speed, sources, *, source_values=None, spacing=1.0, origin=None, periodic=False, threads=None, stop_at=None, time_budget=None,\n"
-          "      arrival_limit=None, tiled=False, exact_error=False, extend=None, extend_order=None) -> (T, report) or, with extend, (T, E, report)\n\n"
+          "      arrival_limit=None, tiled=False, exact_error=False, extend=None, extend_order=None, precision=None) -> (T, report) or, with extend, (T, E, report)\n\n"
           "As eikon.solve, with this solver.")
       .def("__repr__", [](const CachedSolvers& s) {
         std::string r = "eikon.Solver('" + s.info().name + "'";

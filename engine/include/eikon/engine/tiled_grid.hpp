@@ -267,5 +267,8 @@ class TiledGrid {
 using TiledGrid2d = TiledGrid<double, 2>;
 using TiledGrid3d = TiledGrid<double, 3>;
 using TiledGrid4d = TiledGrid<double, 4>;
+using TiledGrid2f = TiledGrid<float, 2>;
+using TiledGrid3f = TiledGrid<float, 3>;
+using TiledGrid4f = TiledGrid<float, 4>;
 
 }  // namespace eikon::engine

@@ -37,5 +37,7 @@ NpyArray readNpyOfShape(const std::string& path, const std::vector<std::int64_t>
 /// @param values prod(shape) doubles in C order.
 /// @throw eikon::IoError naming @p path on any failure (a full disk included).
 void writeNpy(const std::string& path, const std::vector<std::int64_t>& shape, const double* values);
+/// As above, for float values: a float32 ('<f4') file.
+void writeNpy(const std::string& path, const std::vector<std::int64_t>& shape, const float* values);
 
 }  // namespace eikon::fml_io

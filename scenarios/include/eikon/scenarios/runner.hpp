@@ -29,6 +29,9 @@ struct BenchConfig {
   /// Solver parameters, given to every solver of the run; a solver that does
   /// not declare one is an error (before any solve).
   solvers::ParamSet params;
+  /// The fields' type: "double", or "float" (the scenario's speed rounded to
+  /// float, solved on float grids; errors measured in double as for double).
+  std::string precision = "double";
 };
 
 /// Facts about the machine and build, written into every row.

@@ -135,8 +135,9 @@ class FimSolver final : public EikonalSolver<GridT> {
       auto always = [](Index) { return true; };
       auto read = [this](Index j) { return value(j); };
       const double f = static_cast<double>(speed.get(i));
-      if (metric != nullptr) return metric->update(i, layout.cellOf(i), 1.0 / (f * f), read, always);
-      return upwindUpdate(layout, i, layout.cellOf(i), f, invH2, 1, read, always);
+      // Rounded to the field's type: see roundToField.
+      if (metric != nullptr) return roundToField<Value>(metric->update(i, layout.cellOf(i), 1.0 / (f * f), read, always));
+      return roundToField<Value>(upwindUpdate(layout, i, layout.cellOf(i), f, invH2, 1, read, always));
     }
     bool claim(Index j) {
       std::uint8_t& f = flag[static_cast<std::size_t>(j)];

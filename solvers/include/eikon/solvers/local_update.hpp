@@ -29,6 +29,16 @@
 
 namespace eikon::solvers {
 
+/// @brief @p t rounded to the field's value type @p ValueT (no change for
+/// double). Solvers compute in double and compare a new value with the stored
+/// one after this rounding: on a float field an update that rounds back to the
+/// stored value is no change, where in double it would count as a decrease
+/// that wakes the neighbours again and again without ever being stored.
+template <class ValueT>
+[[gnu::always_inline]] inline double roundToField(double t) {
+  return static_cast<double>(static_cast<ValueT>(t));
+}
+
 /// One upwind axis of the local quadratic: coef · (t - value)².
 struct UpwindTerm {
   double value;

@@ -15,6 +15,7 @@
 #include <span>
 #include <string_view>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 namespace eikon::solvers {
@@ -34,6 +35,13 @@ inline constexpr double minimumSpeed = 1e-50;
 inline constexpr double maximumSpeed = 1e50;
 /// Supported source values: within ±maxSourceValue.
 inline constexpr double maxSourceValue = 1e100;
+/// A float field (a grid of float) holds magnitudes from 1.2e-38 to 3.4e38 to
+/// about 7 digits. Its supported problems keep every arrival time within
+/// ±maxFloatArrival and every cell crossing time h/F at least
+/// minFloatCrossing, which leaves the updates' values normal floats with room
+/// for the sums they form.
+inline constexpr double maxFloatArrival = 1e30;
+inline constexpr double minFloatCrossing = 1e-30;
 
 /// @brief Conditions that end a solve before it converges. Solvers whose
 /// traits say `earlyStop` honour them; the others throw if any is set.
@@ -166,6 +174,42 @@ struct ProblemStats {
   std::size_t distinctSources = 0;  ///< source cells, each counted once
 };
 
+/// @brief The range check of a float field's problem (maxFloatArrival,
+/// minFloatCrossing), from validateProblem's @p stats. The bound on arrival
+/// times is every passable cell crossed at the largest spacing and the
+/// smallest speed, plus the largest source value: it holds for any path.
+/// @throw eikon::InvalidArgument naming the bound and its terms, exactly.
+template <engine::FieldGrid GridT>
+void checkFloatRange(const Problem<GridT>& problem, const ProblemStats& stats) {
+  if (stats.passable == 0) return;
+  const auto& g = problem.speed().geometry();
+  double hMin = std::numeric_limits<double>::infinity();
+  double hMax = 0.0;
+  for (int a = 0; a < GridT::dims; ++a) {
+    hMin = std::min(hMin, g.spacing()[static_cast<std::size_t>(a)]);
+    hMax = std::max(hMax, g.spacing()[static_cast<std::size_t>(a)]);
+  }
+  double largestSource = 0.0;
+  for (const Source& s : problem.sources()) largestSource = std::max(largestSource, std::abs(s.value));
+  const double bound = static_cast<double>(stats.passable) * hMax / stats.minSpeed + largestSource;
+  const std::string advice = "; solve with double fields (--precision double)";
+  if (!(bound <= maxFloatArrival)) {
+    throw InvalidArgument("a float field cannot hold this problem's arrival times: they may reach " +
+                          engine::exactString(bound) + " (" + std::to_string(stats.passable) +
+                          " passable cells x largest spacing " + engine::exactString(hMax) + " / smallest speed " +
+                          engine::exactString(stats.minSpeed) + " + largest |source value| " +
+                          engine::exactString(largestSource) + "), above the float limit " +
+                          engine::exactString(maxFloatArrival) + advice);
+  }
+  const double crossing = hMin / stats.maxSpeed;
+  if (!(crossing >= minFloatCrossing)) {
+    throw InvalidArgument("a float field cannot resolve this problem's cell crossing time " +
+                          engine::exactString(crossing) + " (smallest spacing " + engine::exactString(hMin) +
+                          " / largest speed " + engine::exactString(stats.maxSpeed) + "), below the float limit " +
+                          engine::exactString(minFloatCrossing) + advice);
+  }
+}
+
 /// @brief The checks every solver makes before it starts (EikonalSolver::solve
 /// runs them for every solver).
 /// @throw eikon::InvalidArgument if a speed is neither 0 nor within
@@ -252,6 +296,7 @@ ProblemStats validateProblem(const Problem<GridT>& problem, const GridT& arrival
     stats.minSpeed = lo;
     stats.maxSpeed = hi;
   }
+  if constexpr (!std::is_same_v<typename GridT::value_type, double>) checkFloatRange(problem, stats);
   return stats;
 }
 

@@ -22,9 +22,22 @@ namespace eikon::solvers {
 template <class... GridTs>
 struct GridList {};
 
-/// The grid types every registered solver is instantiated for.
+/// The grid types every registered solver is instantiated for: dense and
+/// tiled, 2-D to 4-D, of double and of float (single-precision fields: half
+/// the memory of speed and arrival; every solver computes its updates in
+/// double and rounds them to the field's type before comparing, so a float
+/// solve converges to the float-rounded discrete solution).
 using SupportedGrids = GridList<engine::DenseGrid2d, engine::DenseGrid3d, engine::DenseGrid4d, engine::TiledGrid2d,
-                                engine::TiledGrid3d, engine::TiledGrid4d>;
+                                engine::TiledGrid3d, engine::TiledGrid4d, engine::DenseGrid2f, engine::DenseGrid3f,
+                                engine::DenseGrid4f, engine::TiledGrid2f, engine::TiledGrid3f, engine::TiledGrid4f>;
+
+/// A tuple holding one `TemplateT<G>` per grid G of a GridList.
+template <template <class> class TemplateT, class ListT>
+struct PerGrid;
+template <template <class> class TemplateT, class... GridTs>
+struct PerGrid<TemplateT, GridList<GridTs...>> {
+  using type = std::tuple<TemplateT<GridTs>...>;
+};
 
 /// Creates a configured solver for one grid type.
 template <class GridT>
@@ -49,16 +62,9 @@ std::vector<SolverFactory<GridT>> kindFactories(KindList<KindTs...> /*kinds*/) {
 /// add<KindT>() or add<SolverT>(info), into the global registry or one of
 /// their own. All member functions are thread-safe.
 class Registry {
-  template <class List>
-  struct FactoryTuple;
-  template <class... GridTs>
-  struct FactoryTuple<GridList<GridTs...>> {
-    using type = std::tuple<SolverFactory<GridTs>...>;
-  };
-
  public:
   /// One factory per grid in SupportedGrids, in its order.
-  using FactorySet = typename FactoryTuple<SupportedGrids>::type;
+  using FactorySet = typename PerGrid<SolverFactory, SupportedGrids>::type;
 
   /// An empty registry (for tests, or a user's own selection of solvers).
   Registry() = default;
@@ -94,7 +100,7 @@ class Registry {
   template <class GridT>
   std::unique_ptr<EikonalSolver<GridT>> create(std::string_view name, const ParamSet& params = {}) const {
     static_assert(supports<GridT>(SupportedGrids{}),
-                  "solvers are registered for the grids in SupportedGrids only (DenseGrid and TiledGrid of double, 2..4-D)");
+                  "solvers are registered for the grids in SupportedGrids only (DenseGrid and TiledGrid of double or float, 2..4-D)");
     const Entry entry = find(name);
     params.checkKnown(entry.info.name, entry.info.params);
     return std::get<SolverFactory<GridT>>(entry.factories)(entry.info, params);

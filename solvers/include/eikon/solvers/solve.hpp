@@ -58,7 +58,8 @@ inline constexpr double metricSchemeBytesPerCell =
     2.0 * (2.0 * maxStencilTerms<N>) + 1.0;
 
 /// @brief Bytes a solve on @p geometry with the solver @p info needs at most,
-/// the speed grid included: speed and arrival (8 bytes a cell each) and the
+/// the speed grid included: speed and arrival (@p valueBytes a cell each: 8
+/// for double fields, 4 for float) and the
 /// solver's scratch (SolverTraits::scratchBytesPerCell over the grid padded by
 /// a cell on each side, two on a periodic axis, plus 2.125 bytes a cell with a
 /// periodic axis); with a metric (@p metric), the stencils' scratch
@@ -66,11 +67,11 @@ inline constexpr double metricSchemeBytesPerCell =
 /// (N(N+1)/2 doubles a cell). For tiled grids, the dense worst case.
 template <int N>
 double estimateSolveBytes(const SolverInfo& info, const engine::GridGeometry<N>& geometry,
-                          MetricBytes metric = MetricBytes::None) {
+                          MetricBytes metric = MetricBytes::None, std::size_t valueBytes = sizeof(double)) {
   double padded = 1.0;
   for (int a = 0; a < N; ++a) padded *= static_cast<double>(geometry.extent(a) + (geometry.periodic(a) ? 4 : 2));
   const double cells = static_cast<double>(geometry.cellCount());
-  double bytes = 16.0 * cells + info.traits.scratchBytesPerCell * padded;
+  double bytes = 2.0 * static_cast<double>(valueBytes) * cells + info.traits.scratchBytesPerCell * padded;
   if (geometry.anyPeriodic()) bytes += 2.125 * padded;  // the dense march's layer masks and bits (march_access.hpp)
   if (metric != MetricBytes::None) bytes += metricSchemeBytesPerCell<N> * cells;
   if (metric == MetricBytes::WithGrid) bytes += static_cast<double>(sizeof(engine::SymMatrix<N>)) * cells;
@@ -99,7 +100,9 @@ Solution<GridT> solve(const Problem<GridT>& problem, std::string_view solverName
   if constexpr (requires { problem.speed().data(); }) {
     const auto& g = problem.speed().geometry();
     const MetricBytes metric = problem.metric() != nullptr ? MetricBytes::Scheme : MetricBytes::None;
-    engine::checkAllocation(estimateSolveBytes(solver->info(), g, metric) - 8.0 * static_cast<double>(g.cellCount()),
+    constexpr std::size_t valueBytes = sizeof(typename GridT::value_type);
+    engine::checkAllocation(estimateSolveBytes(solver->info(), g, metric, valueBytes) -
+                                static_cast<double>(valueBytes) * static_cast<double>(g.cellCount()),
                             "a " + std::string(solverName) + " solve on the " + engine::shapeString<GridT::dims>(g.shape()) +
                                 " grid (arrival and the solver's scratch)");
   }
@@ -134,7 +137,9 @@ ExtendedSolution<GridT> solveExtended(const Problem<GridT>& problem, GridT value
   if constexpr (requires { problem.speed().data(); }) {
     const auto& g = problem.speed().geometry();
     const double cells = static_cast<double>(g.cellCount());
-    engine::checkAllocation(estimateSolveBytes(solver->info(), g) + (extensionScratchBytesPerCell - 8.0) * cells,
+    constexpr std::size_t valueBytes = sizeof(typename GridT::value_type);
+    engine::checkAllocation(estimateSolveBytes(solver->info(), g, MetricBytes::None, valueBytes) +
+                                (extensionScratchBytesPerCell - static_cast<double>(valueBytes)) * cells,
                             "an extended " + std::string(solverName) + " solve on the " +
                                 engine::shapeString<GridT::dims>(g.shape()) +
                                 " grid (arrival, the solver's and the extension's scratch)");

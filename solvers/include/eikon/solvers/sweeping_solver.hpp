@@ -412,9 +412,9 @@ class SweepingSolver final : public EikonalSolver<GridT> {
       ++counters.updates;
       const double fi = cells.speed(i);
       const double rhs = 1.0 / (fi * fi);
-      const double tNew = BorderT && onPeriodicBorder(c)
-                              ? upwindGather(CellUpwind<CellsT, true>{cells, layout, i, c, invH2, rhs}, 1)
-                              : upwindGather(CellUpwind<CellsT, false>{cells, layout, i, c, invH2, rhs}, 1);
+      const double tNew = roundToField<Value>(
+          BorderT && onPeriodicBorder(c) ? upwindGather(CellUpwind<CellsT, true>{cells, layout, i, c, invH2, rhs}, 1)
+                                         : upwindGather(CellUpwind<CellsT, false>{cells, layout, i, c, invH2, rhs}, 1));
       const double old = cells.value(i);
       if (!(tNew < old)) return;
       cells.setValue(i, tNew);
