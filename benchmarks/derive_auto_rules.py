@@ -9,10 +9,11 @@ sizes each, 1 and 2 threads, every solver and `auto` in one run). A row group
 is one problem (dimension, scenario, size) at one thread count.
 
 For isotropic problems without stop conditions the rule of auto_choice.cpp
-is, in order: a queue if roughness > roughSweeps; lsm in 2-D and 3-D; in 4-D
-fim for a uniform speed from one source without obstacles, ufmm with
-obstacles, else a queue; a queue is pufmm from parallelQueueCells[dims]
-cells, ufmm below. choose() below is that rule. Its thresholds do not depend
+is, in order: a queue if roughness > roughSweeps; lsm in 2-D and 3-D; in 4-D,
+for a uniform speed from one source fim below fimUniformBelow cells and lsm
+from it, or with obstacles fim from fimObstaclesFrom cells; ufmm for any
+other problem with obstacles; else a queue; a queue is pufmm from
+parallelQueueCells[dims] cells, ufmm below. choose() below is that rule. Its thresholds do not depend
 on the thread count (auto gives the same bits with any): they are fitted to
 the rows of the machine's threads (--threads, default 2, the project's 2-core
 machine); the rows of other thread counts are shown beside. Of the cut points
@@ -76,7 +77,7 @@ def rule_rows(groups, features, threads_for):
     return out
 
 
-def choose(f, rough_sweeps, parallel_cells):
+def choose(f, rough_sweeps, parallel_cells, fim_uniform_below, fim_obstacles_from):
     """auto_choice.cpp's rule for an isotropic problem without stop conditions."""
     def queue():
         return "pufmm" if f["cells"] >= parallel_cells[f["dims"]] else "ufmm"
@@ -84,10 +85,14 @@ def choose(f, rough_sweeps, parallel_cells):
         return queue()
     if f["dims"] < 4:
         return "lsm"
-    if f["passable"] < f["cells"]:
-        return "ufmm"
+    obstacles = f["passable"] < f["cells"]
     if f["contrast"] == 1.0 and f["sources"] == 1:
-        return "fim"
+        if obstacles and f["cells"] >= fim_obstacles_from:
+            return "fim"
+        if not obstacles:
+            return "fim" if f["cells"] < fim_uniform_below else "lsm"
+    if obstacles:
+        return "ufmm"
     return queue()
 
 
@@ -97,16 +102,19 @@ def derive(groups, features, threads_for):
         return None
     dims_seen = sorted({f["dims"] for f, _ in rows})
     cell_cuts = {d: cut_points([f["cells"] for f, _ in rows if f["dims"] == d]) for d in dims_seen}
+    four = cell_cuts.get(4, [math.inf])
     best = None
     for r_cut in cut_points([f["roughness"] for f, _ in rows]):
-        for cuts in itertools.product(*(cell_cuts[d] for d in dims_seen)):
-            parallel = dict(zip(dims_seen, cuts))
-            ratios = [t[choose(f, r_cut, parallel)] / min(t.values()) for f, t in rows]
+        for cuts in itertools.product(*(cell_cuts[d] for d in dims_seen), four, four):
+            parallel = dict(zip(dims_seen, cuts[:len(dims_seen)]))
+            uniform_below, obstacles_from = cuts[len(dims_seen):]
+            ratios = [t[choose(f, r_cut, parallel, uniform_below, obstacles_from)] / min(t.values()) for f, t in rows]
             score = (max(ratios), sum(ratios) / len(ratios))
             if best is None or score < best[0]:
-                best = (score, r_cut, parallel)
-    (worst, mean), r_cut, parallel = best
-    return {"roughSweeps": r_cut, "parallelQueueCells": parallel, "worst": worst, "mean": mean, "rows": len(rows)}
+                best = (score, r_cut, parallel, uniform_below, obstacles_from)
+    (worst, mean), r_cut, parallel, uniform_below, obstacles_from = best
+    return {"roughSweeps": r_cut, "parallelQueueCells": parallel, "fimUniformBelow": uniform_below,
+            "fimObstaclesFrom": obstacles_from, "worst": worst, "mean": mean, "rows": len(rows)}
 
 
 def table(groups, features, goal, threads_for):
@@ -159,7 +167,8 @@ def main():
            ". Times are medians of the row's solves; ratios are to the fastest solver of the row, `auto` aside.", ""]
     if rules:
         cells = ", ".join(f"{d}-D {c:.4g}" for d, c in rules["parallelQueueCells"].items())
-        out += [f"- roughSweeps = {rules['roughSweeps']:.3g}; parallelQueueCells: {cells}. "
+        out += [f"- roughSweeps = {rules['roughSweeps']:.3g}; parallelQueueCells: {cells}; "
+                f"fimUniformBelow {rules['fimUniformBelow']:.4g}; fimObstaclesFrom {rules['fimObstaclesFrom']:.4g}. "
                 f"over the {rules['rows']} isotropic rows with {args.threads} threads the rule's choice is at worst {rules['worst']:.2f}, "
                 f"on average {rules['mean']:.3f} times the fastest solver", ""]
     for threads in sorted(worst):

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The benchmark behind the `auto` solver's rules (solvers/src/auto_choice.cpp):
-# every scenario in 2-D, 3-D and 4-D at two sizes each, 1 and 2 threads, every
-# solver and `auto`, in one run (about 30 min on 2 cores), then the derivation:
+# every scenario in 2-D, 3-D and 4-D at two sizes each (4-D: three, 48^4 the
+# size where lsm overtakes fim), 1 and 2 threads, every solver and `auto`, in
+# one run (about 45 min on 2 cores), then the derivation:
 #   benchmarks/run_auto.sh [OUT_DIR=benchmarks/results]
 # writes OUT_DIR/auto.jsonl and OUT_DIR/auto_rules.md (thresholds, and auto
 # against the fastest solver of each row). fmm-binary is left out: it orders
@@ -18,7 +19,7 @@ trap 'rm -rf "$tmp"' EXIT
 $E bench --scenario empty,checker,checker100,random,sine,barriers,maze,multi --dims 2 --sizes 512,2048 \
   --solvers $S --threads 1,2 --reps 3 --out "$tmp/d2.jsonl"
 for d in 3 4; do
-  sizes=$([ $d = 3 ] && echo 64,128 || echo 16,32)
+  sizes=$([ $d = 3 ] && echo 64,128 || echo 16,32,48)
   $E bench --scenario empty,checker,checker100,random,sine,barriers,multi --dims $d --sizes $sizes \
     --solvers $S --threads 1,2 --reps 3 --out "$tmp/d$d.jsonl"
 done

@@ -31,7 +31,10 @@ constexpr std::int64_t serialOnly = std::numeric_limits<std::int64_t>::max();
 AutoRules measuredAutoRules() {
   // Fitted by benchmarks/derive_auto_rules.py to benchmarks/results/auto.jsonl
   // (the table: benchmarks/results/auto_rules.md).
-  return {.roughSweeps = 0.0478, .parallelQueueCells = {1048576, 741455, 32768}};
+  return {.roughSweeps = 0.0478,
+          .parallelQueueCells = {1048576, 741455, 32768},
+          .fimUniformBelow = 2359296,
+          .fimObstaclesFrom = 262144};
 }
 
 SolverChoice chooseSolver(const ProblemFeatures& f, bool exactRequired, const AutoRules& rules) {
@@ -44,8 +47,17 @@ SolverChoice chooseSolver(const ProblemFeatures& f, bool exactRequired, const Au
   }
   const std::string smooth = formatted("smooth speed (roughness ", f.roughness, ")");
   if (f.dims < 4) return {"lsm", smooth + ": lsm, locking sweeps"};
-  if (f.passable < f.cells) return queue(f, exactRequired, smooth + " with obstacles in 4-D", serialOnly);
-  if (f.contrast == 1.0 && f.sources == 1) return {"fim", "a uniform speed from one source in 4-D: fim"};
+  const bool obstacles = f.passable < f.cells;
+  if (f.contrast == 1.0 && f.sources == 1) {
+    if (obstacles && f.cells >= rules.fimObstaclesFrom) {
+      return {"fim", "a uniform speed from one source round obstacles on a large 4-D grid: fim"};
+    }
+    if (!obstacles && f.cells < rules.fimUniformBelow) {
+      return {"fim", "a uniform speed from one source on a small 4-D grid: fim"};
+    }
+    if (!obstacles) return {"lsm", "a uniform speed from one source on a large 4-D grid: lsm, locking sweeps"};
+  }
+  if (obstacles) return queue(f, exactRequired, smooth + " with obstacles in 4-D", serialOnly);
   return queue(f, exactRequired, smooth + " in 4-D, where a sweep round needs 16 orderings", parallelFrom);
 }
 

@@ -172,14 +172,25 @@ TEST_CASE("auto's choices on the benchmark's kinds of problem", "[solvers][auto]
   CHECK(choose(noise, false, true) == "fmm");
   CHECK(choose(sine, true, false) == "ufmm");
   CHECK(choose(sine, true, true) == "fmm");
-  // 4-D: fim for a uniform speed from one source, ufmm with obstacles, pufmm for the rest.
-  auto choose4 = [](const Grid<4>& speed, int sources) {
+  // 4-D: a uniform speed from one source, fim on small grids and lsm on large
+  // ones; with obstacles ufmm on small grids and fim on large ones; pufmm for the rest.
+  auto features4 = [](const Grid<4>& speed, int sources) {
     solvers::Problem<Grid<4>> p(speed);
     p.addSource({8, 8, 8, 8});
     if (sources > 1) p.addSource({2, 3, 4, 5});
     const auto stats = solvers::validateProblem(p, Grid<4>(speed.layout()));
-    return solvers::chooseSolver(solvers::describeProblem(p, stats), false).solver;
+    return solvers::describeProblem(p, stats);
   };
+  auto choose4 = [&](const Grid<4>& speed, int sources) {
+    return solvers::chooseSolver(features4(speed, sources), false).solver;
+  };
+  // The same features on a grid of @p cells (the rules read the count only).
+  auto chooseAt = [](solvers::ProblemFeatures f, std::int64_t cells) {
+    f.passable += cells - f.cells;
+    f.cells = cells;
+    return solvers::chooseSolver(f, false).solver;
+  };
+  const solvers::AutoRules rules = solvers::measuredAutoRules();
   const engine::GridGeometry<4> g4(test::cube<4>(16));
   Grid<4> unit(g4, 1.0);
   CHECK(choose4(unit, 1) == "fim");
@@ -190,6 +201,21 @@ TEST_CASE("auto's choices on the benchmark's kinds of problem", "[solvers][auto]
   Grid<4> walls(g4, 1.0);
   walls.at({3, 3, 3, 3}) = 0.0;
   CHECK(choose4(walls, 1) == "ufmm");
+  REQUIRE(g4.cellCount() < rules.fimObstaclesFrom);
+  REQUIRE(g4.cellCount() < rules.fimUniformBelow);
+  CHECK(chooseAt(features4(unit, 1), rules.fimUniformBelow - 1) == "fim");
+  CHECK(chooseAt(features4(unit, 1), rules.fimUniformBelow) == "lsm");
+  CHECK(chooseAt(features4(walls, 1), rules.fimObstaclesFrom - 1) == "ufmm");
+  CHECK(chooseAt(features4(walls, 1), rules.fimObstaclesFrom) == "fim");
+  CHECK(chooseAt(features4(unit, 2), rules.fimUniformBelow) == "pufmm");
+  // A smooth speed that varies (a ramp, 1 % a cell) round obstacles stays with ufmm at any size.
+  Grid<4> ramp(g4, 1.0);
+  test::forEachCell<4>(g4, [&](engine::Index i, const engine::Coord<4>& c) { ramp[i] = 1.0 + 0.01 * static_cast<double>(c[0]); });
+  ramp.at({3, 3, 3, 3}) = 0.0;
+  const solvers::ProblemFeatures rampFeatures = features4(ramp, 1);
+  REQUIRE(rampFeatures.roughness == 0.0);
+  REQUIRE(rampFeatures.contrast > 1.0);
+  CHECK(chooseAt(rampFeatures, rules.fimObstaclesFrom) == "ufmm");
 }
 
 TEST_CASE("auto solves what the untidy queue cannot number with fmm", "[solvers][auto]") {

@@ -17,7 +17,7 @@ struct SolverChoice {
 };
 
 /// @brief The thresholds of chooseSolver. They come from one `eikon bench`
-/// run of every scenario in 2-D to 4-D at two sizes each, with 1 and 2
+/// run of every scenario in 2-D to 4-D at two sizes each (4-D: three), with 1 and 2
 /// threads (benchmarks/run_auto.sh): benchmarks/results/auto_rules.md holds
 /// the table, and benchmarks/derive_auto_rules.py fits these numbers to the
 /// rows of the machine's thread count (2) again from
@@ -29,6 +29,14 @@ struct AutoRules {
   /// Problems for a queue with at least this many cells go to pufmm (two
   /// halves of the grid at once), smaller ones to ufmm; by dimension, 2-D first.
   std::array<std::int64_t, 3> parallelQueueCells{};
+  /// 4-D, a uniform speed from one source without obstacles: fim below this
+  /// many cells, lsm from it (fim's active list wins on small grids, the
+  /// locking sweeps on large ones).
+  std::int64_t fimUniformBelow = 0;
+  /// 4-D, a uniform speed from one source round obstacles: fim from this
+  /// many cells, ufmm below (a speed that varies goes to ufmm: no measured
+  /// row had fim faster there).
+  std::int64_t fimObstaclesFrom = 0;
 };
 /// The rules measured on this project's benchmark machine (see AutoRules).
 AutoRules measuredAutoRules();
@@ -42,8 +50,10 @@ AutoRules measuredAutoRules();
 /// 3. rough speeds (roughness > roughSweeps): a queue, pufmm from
 ///    parallelQueueCells cells, ufmm below (fmm if @p exactRequired);
 /// 4. 2-D and 3-D: lsm;
-/// 5. 4-D, where sweeps need 16 orderings a round: fim for a uniform speed
-///    from one source without obstacles; ufmm with obstacles; else a queue as in 3.
+/// 5. 4-D, where sweeps need 16 orderings a round: a uniform speed from one
+///    source, fim below fimUniformBelow cells and lsm from it, or with
+///    obstacles fim from fimObstaclesFrom cells; any other speed with
+///    obstacles (and a uniform one on a smaller grid), ufmm; else a queue as in 3.
 /// A queue is fmm where the untidy queue cannot number the buckets
 /// (ProblemFeatures::untidyFits). Only solvers that honour the request are
 /// chosen: stop conditions go to `earlyStop` solvers, a metric to `riemannian`
