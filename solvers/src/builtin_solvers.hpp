@@ -1,6 +1,6 @@
 #pragma once
 // The built-in solvers: one list drives both their instantiation (the
-// instances_<N>d.cpp files, one translation unit per dimension so that the
+// instances_<N><d|f>.cpp files, one translation unit per dimension and value type so that the
 // heavy instantiations compile in parallel) and their registration
 // (builtin_solvers.cpp). Adding a solver is adding its kind here.
 
@@ -24,9 +24,27 @@ namespace eikon::solvers {
 using BuiltinKinds = KindList<FmmKind<RadixHeapPolicy>, FmmKind<BinaryHeapPolicy>, UfmmKind, SplitUfmmKind,
                               SweepingKind<false>, SweepingKind<true>, FimKind, AutoKind>;
 
-/// The built-in kinds' factories for @p GridT; explicitly instantiated, one
-/// dimension per translation unit (instances_<N>d.cpp).
+/// The built-in kinds' factories for @p GridT.
 template <class GridT>
-std::vector<SolverFactory<GridT>> builtinFactories();
+std::vector<SolverFactory<GridT>> builtinFactories() {
+  return kindFactories<GridT>(BuiltinKinds{});
+}
+
+// Instantiated only where instances_<N><d|f>.cpp say so: one dimension and
+// value type a translation unit, so that the heavy instantiations compile in parallel.
+#define EIKON_BUILTIN_FACTORIES(GRID) extern template std::vector<SolverFactory<GRID>> builtinFactories<GRID>();
+EIKON_BUILTIN_FACTORIES(engine::DenseGrid2d)
+EIKON_BUILTIN_FACTORIES(engine::DenseGrid3d)
+EIKON_BUILTIN_FACTORIES(engine::DenseGrid4d)
+EIKON_BUILTIN_FACTORIES(engine::TiledGrid2d)
+EIKON_BUILTIN_FACTORIES(engine::TiledGrid3d)
+EIKON_BUILTIN_FACTORIES(engine::TiledGrid4d)
+EIKON_BUILTIN_FACTORIES(engine::DenseGrid2f)
+EIKON_BUILTIN_FACTORIES(engine::DenseGrid3f)
+EIKON_BUILTIN_FACTORIES(engine::DenseGrid4f)
+EIKON_BUILTIN_FACTORIES(engine::TiledGrid2f)
+EIKON_BUILTIN_FACTORIES(engine::TiledGrid3f)
+EIKON_BUILTIN_FACTORIES(engine::TiledGrid4f)
+#undef EIKON_BUILTIN_FACTORIES
 
 }  // namespace eikon::solvers

@@ -1,12 +1,7 @@
-// The built-in solvers on 2-D dense and tiled grids (see builtin_solvers.hpp).
+// The built-in solvers on 2-D dense and tiled grids of double (see builtin_solvers.hpp).
 #include "builtin_solvers.hpp"
 
 namespace eikon::solvers {
-
-template <class GridT>
-std::vector<SolverFactory<GridT>> builtinFactories() {
-  return kindFactories<GridT>(BuiltinKinds{});
-}
 
 template std::vector<SolverFactory<engine::DenseGrid2d>> builtinFactories<engine::DenseGrid2d>();
 template std::vector<SolverFactory<engine::TiledGrid2d>> builtinFactories<engine::TiledGrid2d>();

@@ -1,12 +1,7 @@
-// The built-in solvers on 3-D dense and tiled grids (see builtin_solvers.hpp).
+// The built-in solvers on 3-D dense and tiled grids of double (see builtin_solvers.hpp).
 #include "builtin_solvers.hpp"
 
 namespace eikon::solvers {
-
-template <class GridT>
-std::vector<SolverFactory<GridT>> builtinFactories() {
-  return kindFactories<GridT>(BuiltinKinds{});
-}
 
 template std::vector<SolverFactory<engine::DenseGrid3d>> builtinFactories<engine::DenseGrid3d>();
 template std::vector<SolverFactory<engine::TiledGrid3d>> builtinFactories<engine::TiledGrid3d>();
