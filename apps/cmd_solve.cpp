@@ -95,8 +95,10 @@ GridT speedGrid(SpeedField<N>&& field) {
     return std::move(field.grid);
   } else {
     // Float fields: the values rounded. Tiles hold only what differs from the
-    // first cell's speed (all of a uniform field).
-    return engine::convertGrid<GridT>(field.grid);
+    // first cell's speed (all of a uniform field). The generated grid is
+    // released once converted, before arrival is allocated.
+    const engine::DenseGrid<double, N> generated = std::move(field.grid);
+    return engine::convertGrid<GridT>(generated);
   }
 }
 
