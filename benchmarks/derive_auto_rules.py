@@ -5,8 +5,11 @@
     benchmarks/derive_auto_rules.py ROWS.jsonl [ROWS.jsonl ...] [--markdown OUT.md]
 
 The rows come from benchmarks/run_auto.sh (every scenario in 2-D to 4-D, two
-sizes each, 1 and 2 threads, every solver and `auto` in one run). A row group
-is one problem (dimension, scenario, size) at one thread count.
+sizes each, 1 and 2 threads, every solver and `auto` in one run). Each file is
+one run; a row group is one problem (dimension, scenario, size) at one thread
+count in one run, so that several runs of a problem whose winner changes
+from run to run all count: the thresholds minimise the worst ratio over every
+run given.
 
 For isotropic problems without stop conditions the rule of auto_choice.cpp
 is, in order: a queue if roughness > roughSweeps; lsm in 2-D and 3-D; in 4-D,
@@ -35,10 +38,11 @@ ISOTROPIC_QUEUES = ("ufmm", "pufmm")
 
 
 def load(paths):
+    """Every row of every file, tagged with its file's index: each file is one run."""
     rows = []
-    for path in paths:
+    for run, path in enumerate(paths):
         with open(path) as f:
-            rows.extend(json.loads(line) for line in f if line.strip())
+            rows.extend(dict(json.loads(line), run=run) for line in f if line.strip())
     return rows
 
 
@@ -46,7 +50,7 @@ def groups_of(rows):
     groups = collections.defaultdict(dict)
     features = {}
     for r in rows:
-        key = (r["dims"], r["scenario"], r["size"], r["threads_requested"])
+        key = (r["dims"], r["scenario"], r["size"], r["threads_requested"], r["run"])
         groups[key][r["solver"]] = r
         if "features" in r:
             features[(r["dims"], r["scenario"], r["size"])] = r["features"]
@@ -67,7 +71,7 @@ def rule_rows(groups, features, threads_for):
     """(features, times) of every isotropic row at threads_for threads with
     lsm, ufmm, pufmm and fim measured."""
     out = []
-    for (dims, scenario, size, threads), solvers in groups.items():
+    for (dims, scenario, size, threads, _run), solvers in groups.items():
         if threads != threads_for or scenario.startswith("aniso") or (dims, scenario, size) not in features:
             continue
         times = {s: r["seconds"] for s, r in solvers.items() if s != "auto"}
@@ -119,13 +123,13 @@ def derive(groups, features, threads_for):
 
 def table(groups, features, goal, threads_for):
     names = ["lsm", "ufmm", "pufmm", "fmm", "fim", "fsm", "fmm-binary"]
-    lines = ["| dims | scenario | size | threads | roughness | fastest | s | " + " | ".join(names) +
+    lines = ["| dims | scenario | size | threads | run | roughness | fastest | s | " + " | ".join(names) +
              " | auto chose | auto / fastest |",
-             "|" + " --- |" * (9 + len(names))]
+             "|" + " --- |" * (10 + len(names))]
     worst = {}  # threads -> (ratio, row)
     over = []   # rows at threads_for above the goal
     for key in sorted(groups):
-        dims, scenario, size, threads = key
+        dims, scenario, size, threads, run = key
         solvers = groups[key]
         times = {s: r["seconds"] for s, r in solvers.items() if s != "auto"}
         if not times:
@@ -144,7 +148,7 @@ def table(groups, features, goal, threads_for):
                 worst[threads] = (r, key)
             if r > goal and threads == threads_for:
                 over.append((key, r))
-        lines.append(f"| {dims} | {scenario} | {size} | {threads} | {feature.get('roughness', float('nan')):.3g} | "
+        lines.append(f"| {dims} | {scenario} | {size} | {threads} | {run} | {feature.get('roughness', float('nan')):.3g} | "
                      f"{fastest} | {best:.4f} | " + " | ".join(cells) + f" | {chose} | {ratio} |")
     return lines, worst, over
 
@@ -164,7 +168,9 @@ def main():
     out = ["# auto's rules, derived", "",
            f"From {len(loaded)} rows of `eikon bench` ({', '.join(args.rows)}): " +
            "; ".join(f"revision {rev}, {cpu}, {cores} cores, {cc}" for rev, cpu, cores, cc in origin) +
-           ". Times are medians of the row's solves; ratios are to the fastest solver of the row, `auto` aside.", ""]
+           ". Times are medians of the row's solves; ratios are to the fastest solver of the row, `auto` aside. "
+           "The `auto` columns show what auto chose when its run was made, under the rules of that revision; "
+           "the rule's line below scores the rules fitted here on the other solvers' times.", ""]
     if rules:
         cells = ", ".join(f"{d}-D {c:.4g}" for d, c in rules["parallelQueueCells"].items())
         out += [f"- roughSweeps = {rules['roughSweeps']:.3g}; parallelQueueCells: {cells}; "

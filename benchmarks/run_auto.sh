@@ -29,4 +29,9 @@ $E bench --scenario aniso-const,aniso-spiral --dims 3 --sizes 64 --solvers auto,
 $E bench --scenario aniso-const,aniso-spiral --dims 4 --sizes 16 --solvers auto,fmm,fim --threads 1,2 --reps 1 --out "$tmp/a4.jsonl"
 cat "$tmp"/d2.jsonl "$tmp"/d3.jsonl "$tmp"/d4.jsonl "$tmp"/a2.jsonl "$tmp"/a3.jsonl "$tmp"/a4.jsonl > "$rows.part"
 mv "$rows.part" "$rows"
-/usr/bin/python3 benchmarks/derive_auto_rules.py "$rows" --markdown "$out/auto_rules.md" || true
+# The committed rules were fitted to this run and two more of 4-D alone, where
+# fim's two-thread speed changes from run to run (each file counts as a run):
+#   derive_auto_rules.py auto.jsonl auto_4d_r2.jsonl auto_4d_r3.jsonl
+extra=()
+for f in "$out"/auto_4d_r*.jsonl; do [ -e "$f" ] && extra+=("$f"); done
+/usr/bin/python3 benchmarks/derive_auto_rules.py "$rows" "${extra[@]}" --markdown "$out/auto_rules.md" || true

@@ -30,10 +30,12 @@ constexpr std::int64_t serialOnly = std::numeric_limits<std::int64_t>::max();
 
 AutoRules measuredAutoRules() {
   // Fitted by benchmarks/derive_auto_rules.py to benchmarks/results/auto.jsonl
-  // (the table: benchmarks/results/auto_rules.md).
+  // and the two 4-D runs auto_4d_r2.jsonl and auto_4d_r3.jsonl, whose winners
+  // differ where fim's two-thread speed varies from run to run (the table:
+  // benchmarks/results/auto_rules.md).
   return {.roughSweeps = 0.0478,
           .parallelQueueCells = {1048576, 741455, 32768},
-          .fimUniformBelow = 2359296,
+          .fimUniformBelow = 262144,
           .fimObstaclesFrom = 262144};
 }
 
