@@ -23,6 +23,16 @@ set(EIKON_SANITIZE "" CACHE STRING "Sanitizers for eikon's own targets, e.g. add
 # The Python package (apps/python): built when Python's development files and
 # pybind11 are found, for Debian's /usr/bin/python3 unless Python_EXECUTABLE says otherwise.
 option(EIKON_BUILD_PYTHON "Build the Python package eikon (needs python3-dev, pybind11-dev, python3-numpy)" ${_eikon_top})
+# Solvers on float grids beside double ones (single-precision fields). OFF
+# builds the double instances only, for the sanitizer builds of scripts/test
+# and scripts/fuzz: the float instances are the same templates, checked by the
+# plain build's tests, and cost each build three of its longest translation
+# units. The command line, the benchmarks and the Python package solve on
+# float grids and need it ON.
+option(EIKON_FLOAT_FIELDS "Register every solver for float grids too" ON)
+if(NOT EIKON_FLOAT_FIELDS AND EIKON_BUILD_PYTHON)
+  message(FATAL_ERROR "EIKON_BUILD_PYTHON needs EIKON_FLOAT_FIELDS: the Python package solves float32 arrays on float grids")
+endif()
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 # Before any target: the install include directory of every library comes from it.

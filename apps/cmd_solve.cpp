@@ -308,8 +308,12 @@ int runSolve(const SolveArgs& args) {
   const bool single = args.precision == "float";
   return engine::withDims(static_cast<std::int64_t>(shape.size()), "--grid " + args.grid, [&]<int N>() {
     if (single) {
+#if EIKON_FLOAT_FIELDS
       return args.tiled ? solveIn<N, engine::TiledGrid<float, N>>(args, shape)
                         : solveIn<N, engine::DenseGrid<float, N>>(args, shape);
+#else
+      throw InvalidArgument("--precision float: this build has no float fields (configured with EIKON_FLOAT_FIELDS=OFF)");
+#endif
     }
     return args.tiled ? solveIn<N, engine::TiledGrid<double, N>>(args, shape)
                       : solveIn<N, engine::DenseGrid<double, N>>(args, shape);

@@ -24,7 +24,7 @@ add_executable(eikon_tests
   solvers/test_metric_decomposition_4d.cpp
   solvers/test_metric_solvers.cpp
   solvers/test_auto_solver.cpp
-  solvers/test_float_fields.cpp
+  $<$<BOOL:${EIKON_FLOAT_FIELDS}>:solvers/test_float_fields.cpp>
   fml/test_experience.cpp
   fml/test_fml_model.cpp
   fml/test_fml_periodic.cpp
@@ -70,7 +70,7 @@ if(EIKON_SANITIZE MATCHES "thread")
     solvers/test_sweeping.cpp
     solvers/test_split_ufmm.cpp
     solvers/test_solver_harness.cpp
-    solvers/test_float_fields.cpp
+    $<$<BOOL:${EIKON_FLOAT_FIELDS}>:solvers/test_float_fields.cpp>
     solvers/test_periodic.cpp
     solvers/test_extension.cpp
     solvers/test_tiled_solvers.cpp

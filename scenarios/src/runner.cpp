@@ -129,7 +129,11 @@ void runDims(const BenchConfig& config, const MachineInfo& machine, const std::f
       Grid arrival(instance.speed.layout());
       // Float fields: the same problem on float grids (the speed rounded),
       // solved into floatArrival and compared in double like the others.
+#if EIKON_FLOAT_FIELDS
       using FloatGrid = engine::DenseGrid<float, N>;
+#else
+      using FloatGrid = Grid;  // not reached: expandConfig refuses "float" in such a build
+#endif
       const bool single = config.precision == "float";
       std::optional<FloatGrid> floatSpeed, floatArrival;
       std::optional<solvers::Problem<FloatGrid>> floatProblem;
@@ -254,6 +258,11 @@ BenchConfig expandConfig(BenchConfig config) {
   if (config.precision != "double" && config.precision != "float") {
     throw InvalidArgument("--precision must be double or float, got '" + config.precision + "'");
   }
+#if !EIKON_FLOAT_FIELDS
+  if (config.precision == "float") {
+    throw InvalidArgument("--precision float: this build has no float fields (configured with EIKON_FLOAT_FIELDS=OFF)");
+  }
+#endif
   for (const auto& s : config.scenarios) {
     const ScenarioInfo& info = scenarioInfo(s);
     if (std::find(info.dims.begin(), info.dims.end(), config.dims) == info.dims.end()) {

@@ -39,12 +39,14 @@ EIKON_BUILTIN_FACTORIES(engine::DenseGrid4d)
 EIKON_BUILTIN_FACTORIES(engine::TiledGrid2d)
 EIKON_BUILTIN_FACTORIES(engine::TiledGrid3d)
 EIKON_BUILTIN_FACTORIES(engine::TiledGrid4d)
+#if EIKON_FLOAT_FIELDS
 EIKON_BUILTIN_FACTORIES(engine::DenseGrid2f)
 EIKON_BUILTIN_FACTORIES(engine::DenseGrid3f)
 EIKON_BUILTIN_FACTORIES(engine::DenseGrid4f)
 EIKON_BUILTIN_FACTORIES(engine::TiledGrid2f)
 EIKON_BUILTIN_FACTORIES(engine::TiledGrid3f)
 EIKON_BUILTIN_FACTORIES(engine::TiledGrid4f)
+#endif
 #undef EIKON_BUILTIN_FACTORIES
 
 }  // namespace eikon::solvers

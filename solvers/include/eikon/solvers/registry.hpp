@@ -27,9 +27,19 @@ struct GridList {};
 /// the memory of speed and arrival; every solver computes its updates in
 /// double and rounds them to the field's type before comparing, so a float
 /// solve converges to the float-rounded discrete solution).
+/// A build configured with EIKON_FLOAT_FIELDS=OFF (the sanitizer builds) has the
+/// double grids only.
+#ifndef EIKON_FLOAT_FIELDS
+#define EIKON_FLOAT_FIELDS 1
+#endif
+#if EIKON_FLOAT_FIELDS
 using SupportedGrids = GridList<engine::DenseGrid2d, engine::DenseGrid3d, engine::DenseGrid4d, engine::TiledGrid2d,
                                 engine::TiledGrid3d, engine::TiledGrid4d, engine::DenseGrid2f, engine::DenseGrid3f,
                                 engine::DenseGrid4f, engine::TiledGrid2f, engine::TiledGrid3f, engine::TiledGrid4f>;
+#else
+using SupportedGrids = GridList<engine::DenseGrid2d, engine::DenseGrid3d, engine::DenseGrid4d, engine::TiledGrid2d,
+                                engine::TiledGrid3d, engine::TiledGrid4d>;
+#endif
 
 /// A tuple holding one `TemplateT<G>` per grid G of a GridList.
 template <template <class> class TemplateT, class ListT>
