@@ -30,9 +30,6 @@ option(EIKON_BUILD_PYTHON "Build the Python package eikon (needs python3-dev, py
 # units. The command line, the benchmarks and the Python package solve on
 # float grids and need it ON.
 option(EIKON_FLOAT_FIELDS "Register every solver for float grids too" ON)
-if(NOT EIKON_FLOAT_FIELDS AND EIKON_BUILD_PYTHON)
-  message(FATAL_ERROR "EIKON_BUILD_PYTHON needs EIKON_FLOAT_FIELDS: the Python package solves float32 arrays on float grids")
-endif()
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 # Before any target: the install include directory of every library comes from it.
@@ -43,6 +40,10 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 include(EikonPython)  # sets EIKON_WITH_PYTHON; before the libraries, which it makes position-independent
+if(NOT EIKON_FLOAT_FIELDS AND EIKON_WITH_PYTHON)
+  message(FATAL_ERROR "The Python package needs EIKON_FLOAT_FIELDS (it solves float32 arrays on float grids); "
+                      "configure with -DEIKON_BUILD_PYTHON=OFF to build without float fields")
+endif()
 
 add_subdirectory(engine)
 add_subdirectory(solvers)
