@@ -1,6 +1,20 @@
 find_package(Catch2 2 REQUIRED)
 include(Catch)
 
+# Catch2 and the solver interface parse in about as long as a test file's own
+# code: the test executables share them as one precompiled header (CI time).
+# main.cpp defines CATCH_CONFIG_MAIN before it includes Catch2, so it cannot
+# use the header; it only holds Catch2's runner, compiled without optimisation.
+function(eikon_test_headers target)
+  target_precompile_headers(${target} PRIVATE
+    <catch2/catch.hpp> <algorithm> <cmath> <filesystem> <random> <string> <vector>
+    "${PROJECT_SOURCE_DIR}/engine/include/eikon/error.hpp"
+    "${PROJECT_SOURCE_DIR}/engine/include/eikon/engine/tiled_grid.hpp"
+    "${PROJECT_SOURCE_DIR}/solvers/include/eikon/solvers/registry.hpp"
+    "${PROJECT_SOURCE_DIR}/solvers/include/eikon/solvers/solve.hpp")
+endfunction()
+set_source_files_properties(main.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON COMPILE_OPTIONS -O0)
+
 add_executable(eikon_tests
   main.cpp
   engine/test_grid_geometry.cpp
@@ -51,7 +65,15 @@ add_executable(eikon_tests
   scenarios/test_scenarios.cpp)
 target_link_libraries(eikon_tests PRIVATE eikon::solvers eikon::fml eikon::fml_io eikon::scenarios eikon_cli Catch2::Catch2)
 eikon_target_options(eikon_tests)
-catch_discover_tests(eikon_tests TEST_PREFIX "unit: ")
+eikon_test_headers(eikon_tests)
+# Under the sanitizers the resolution studies ([study]: the same solver code
+# as the other tests, at up to 1024² and 25⁴, a quarter of the instrumented
+# run) are left to the plain run.
+if(EIKON_SANITIZE)
+  catch_discover_tests(eikon_tests TEST_SPEC "~[study]" TEST_PREFIX "unit: ")
+else()
+  catch_discover_tests(eikon_tests TEST_PREFIX "unit: ")
+endif()
 
 # --- Race checking: scripts/test --tsan ----------------------------------------
 # Under ThreadSanitizer only the tests of parallel code, in an executable of
@@ -80,6 +102,7 @@ if(EIKON_SANITIZE MATCHES "thread")
     fml/test_parameter_search.cpp)  # the search's folds run in parallel
   target_link_libraries(eikon_race_tests PRIVATE eikon::solvers eikon::fml Catch2::Catch2)
   eikon_target_options(eikon_race_tests)
+  eikon_test_headers(eikon_race_tests)
 
   get_filename_component(_omp_dir "${OpenMP_omp_LIBRARY}" DIRECTORY)
   find_library(EIKON_ARCHER_LIBRARY archer HINTS "${_omp_dir}" /usr/lib/llvm-14/lib NO_DEFAULT_PATH)

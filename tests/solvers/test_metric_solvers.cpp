@@ -90,7 +90,7 @@ engine::GridGeometry<N> unitCube(std::int64_t n) {
 
 }  // namespace
 
-TEST_CASE("constant metrics: the error falls with the resolution, 2-D, ratios 1 to 100, angles 0 to 45", "[metric][serial]") {
+TEST_CASE("constant metrics: the error falls with the resolution, 2-D, ratios 1 to 100, angles 0 to 45", "[metric][serial][study]") {
   for (double ratio : {1.0, 10.0, 100.0}) {
     for (double angle : {0.0, 30.0, 45.0}) {
       const auto m = engine::alongDirection<2>(engine::planeDirection<2>(angle), ratio);
@@ -109,7 +109,7 @@ TEST_CASE("constant metrics: the error falls with the resolution, 2-D, ratios 1 
   }
 }
 
-TEST_CASE("constant metrics at 1024²: within 1 % of the largest distance at ratio 10, 3 % at ratio 100", "[metric][serial]") {
+TEST_CASE("constant metrics at 1024²: within 1 % of the largest distance at ratio 10, 3 % at ratio 100", "[metric][serial][study]") {
   for (double angle : {0.0, 30.0, 45.0}) {
     for (double ratio : {10.0, 100.0}) {
       const auto m = engine::alongDirection<2>(engine::planeDirection<2>(angle), ratio);
@@ -119,7 +119,7 @@ TEST_CASE("constant metrics at 1024²: within 1 % of the largest distance at rat
   }
 }
 
-TEST_CASE("constant metrics in 3-D: the error falls with the resolution", "[metric][serial]") {
+TEST_CASE("constant metrics in 3-D: the error falls with the resolution", "[metric][serial][study]") {
   for (double ratio : {1.0, 10.0, 100.0}) {
     const auto m = engine::alongDirection<3>({1.0, 0.5, 0.25}, ratio);
     double previous = test::inf;
@@ -131,7 +131,7 @@ TEST_CASE("constant metrics in 3-D: the error falls with the resolution", "[metr
   }
 }
 
-TEST_CASE("constant metrics in 4-D: the error falls with the resolution", "[metric][serial]") {
+TEST_CASE("constant metrics in 4-D: the error falls with the resolution", "[metric][serial][study]") {
   for (double ratio : {1.0, 10.0, 100.0}) {
     const auto m = engine::alongDirection<4>({1.0, 0.5, 0.25, -0.4}, ratio);
     double previous = test::inf;
