@@ -68,9 +68,9 @@ eikon_target_options(eikon_tests)
 eikon_test_headers(eikon_tests)
 # Under the sanitizers the resolution studies ([study]: the same solver code
 # as the other tests, at up to 1024² and 25⁴, a quarter of the instrumented
-# run) are left to the plain run.
+# run) are left to the plain run; [.] keeps the hidden cases out, as the default does.
 if(EIKON_SANITIZE)
-  catch_discover_tests(eikon_tests TEST_SPEC "~[study]" TEST_PREFIX "unit: ")
+  catch_discover_tests(eikon_tests TEST_SPEC "~[study]~[.]" TEST_PREFIX "unit: ")
 else()
   catch_discover_tests(eikon_tests TEST_PREFIX "unit: ")
 endif()
