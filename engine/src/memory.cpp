@@ -8,6 +8,7 @@
 #include <sys/resource.h>
 #include <unistd.h>
 
+#include <array>
 #include <cstdlib>
 
 #include <cstdio>
@@ -18,10 +19,73 @@ namespace eikon::engine {
 namespace {
 constexpr std::size_t hugePage = std::size_t{2} << 20;
 std::size_t roundedToHugePages(std::size_t bytes) { return (bytes + hugePage - 1) / hugePage * hugePage; }
+
+// The blocks a thread freed last, kept for its next grids of the same size
+// (reusableBlocks). Plain data, so that it stays usable while the thread
+// ends; CacheCloser frees the blocks then.
+struct CachedBlock {
+  void* p;
+  std::size_t bytes;
+};
+struct BlockCache {
+  std::array<CachedBlock, maxReusableBlocks> blocks;
+  std::size_t count;
+  std::size_t held;  // bytes of the blocks held
+  bool closed;       // the thread is ending: blocks are freed at once
+};
+constinit thread_local BlockCache cache{};
+
+void forget(std::size_t k) {
+  cache.held -= cache.blocks[k].bytes;
+  for (std::size_t j = k + 1; j < cache.count; ++j) cache.blocks[j - 1] = cache.blocks[j];
+  --cache.count;
+}
+
+struct CacheCloser {
+  CacheCloser() = default;
+  CacheCloser(const CacheCloser&) = delete;
+  CacheCloser& operator=(const CacheCloser&) = delete;
+  ~CacheCloser() {
+    for (std::size_t k = 0; k < cache.count; ++k) ::operator delete(cache.blocks[k].p);
+    cache.count = 0;
+    cache.held = 0;
+    cache.closed = true;
+  }
+};
+thread_local CacheCloser closer;
+
+void* takeCached(std::size_t bytes) {
+  for (std::size_t k = cache.count; k-- > 0;) {  // the most recently freed first: likeliest in the cache
+    if (cache.blocks[k].bytes == bytes) {
+      void* p = cache.blocks[k].p;
+      forget(k);
+      return p;
+    }
+  }
+  return nullptr;
+}
+
+bool keepCached(void* p, std::size_t bytes) noexcept {
+  if (cache.closed || bytes > maxReusableBytes) return false;
+  (void)&closer;  // its destructor frees what the thread still holds when it ends
+  while (cache.count > 0 && (cache.count == maxReusableBlocks || cache.held + bytes > maxReusableBytes)) {
+    ::operator delete(cache.blocks[0].p);  // the oldest goes
+    forget(0);
+  }
+  cache.blocks[cache.count++] = {p, bytes};
+  cache.held += bytes;
+  return true;
+}
+
 }  // namespace
 
 void* allocateLarge(std::size_t bytes) {
-  if (bytes < largePageThreshold) return ::operator new(bytes);
+  if (bytes < largePageThreshold) {
+    if (bytes >= minReusableBlock) {
+      if (void* p = takeCached(bytes)) return p;
+    }
+    return ::operator new(bytes);
+  }
   const std::size_t size = roundedToHugePages(bytes);
   void* p = std::aligned_alloc(hugePage, size);
   if (p == nullptr) throw std::bad_alloc();
@@ -34,6 +98,7 @@ void* allocateLarge(std::size_t bytes) {
 
 void deallocateLarge(void* p, std::size_t bytes) noexcept {
   if (bytes < largePageThreshold) {
+    if (p != nullptr && bytes >= minReusableBlock && keepCached(p, bytes)) return;
     ::operator delete(p);
   } else {
     std::free(p);  // NOLINT: aligned_alloc's block

@@ -12,6 +12,7 @@
 
 #include "eikon/engine/dense_grid.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -60,6 +61,24 @@ inline void parabolaEnvelope(const double* in, double* out, Index n, double w2, 
   }
 }
 
+/// One line whose values are all 0 or +inf (the first axis of a mask's
+/// transform): out[q] = w²·d² with d the distance to the nearest 0, +inf if
+/// none. Two scans, no division: the same values as parabolaEnvelope.
+inline void nearestZeroSquared(const double* in, double* out, Index n, double w2) {
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  Index last = -1;
+  for (Index q = 0; q < n; ++q) {
+    if (in[q] == 0.0) last = q;
+    out[q] = last < 0 ? inf : static_cast<double>(q - last);
+  }
+  Index next = -1;
+  for (Index q = n - 1; q >= 0; --q) {
+    if (in[q] == 0.0) next = q;
+    const double d = next < 0 ? out[q] : std::min(out[q], static_cast<double>(next - q));
+    out[q] = d < inf ? w2 * d * d : inf;
+  }
+}
+
 }  // namespace detail
 
 /// @brief Replaces f by its squared Euclidean distance transform, in world units:
@@ -82,6 +101,7 @@ void squaredDistanceTransform(DenseGrid<double, N>& f) {
   const auto& shape = layout.shape();
   const auto& strides = layout.strides();
   const Index total = layout.indexSpace();
+  constexpr double inf = std::numeric_limits<double>::infinity();
   Index longest = 0;
   for (int a = 0; a < N; ++a) longest = std::max(longest, shape[a]);
   double* data = f.data();
@@ -95,7 +115,7 @@ void squaredDistanceTransform(DenseGrid<double, N>& f) {
     const double w2 = w * w;
     // Lines are independent, so threads share them out and the result does not
     // depend on how many there are. Small grids stay serial (thread start-up).
-#pragma omp parallel if (total > (Index{1} << 16))
+#pragma omp parallel if (total > (Index{1} << 14))
     {
       const Index copies = f.geometry().periodic(a) ? 3 : 1;
       const Index length = copies * n;
@@ -105,8 +125,19 @@ void squaredDistanceTransform(DenseGrid<double, N>& f) {
 #pragma omp for schedule(static)
       for (Index l = 0; l < lines; ++l) {
         double* line = data + (l / stride) * block + l % stride;
-        for (Index q = 0; q < length; ++q) in[static_cast<std::size_t>(q)] = line[(q % n) * stride];
-        detail::parabolaEnvelope(in.data(), out.data(), length, w2, v.data(), z.data());
+        // No division per cell: a line is read once and copied for the wrap.
+        bool binary = true;  // only 0 and +inf: the scans do
+        for (Index q = 0; q < n; ++q) {
+          const double value = line[q * stride];
+          binary = binary && (value == 0.0 || value == inf);
+          in[static_cast<std::size_t>(q)] = value;
+        }
+        for (Index c = 1; c < copies; ++c) std::copy_n(in.begin(), n, in.begin() + c * n);
+        if (binary) {
+          detail::nearestZeroSquared(in.data(), out.data(), length, w2);
+        } else {
+          detail::parabolaEnvelope(in.data(), out.data(), length, w2, v.data(), z.data());
+        }
         for (Index q = 0; q < n; ++q) line[q * stride] = out[static_cast<std::size_t>(first + q)];
       }
     }

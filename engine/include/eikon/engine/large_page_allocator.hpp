@@ -8,14 +8,32 @@
 /// `largePageThreshold` bytes are therefore 2 MiB-aligned and advised
 /// MADV_HUGEPAGE (Linux; a hint the kernel may ignore, e.g. when transparent
 /// huge pages are disabled). Smaller blocks come from operator new.
+///
+/// Blocks from `minReusableBlock` up to `largePageThreshold` that a thread
+/// frees are kept for its next blocks of the same size: at most
+/// `maxReusableBlocks` of them and `maxReusableBytes` in all, the oldest
+/// freed first when a new one would exceed either; a thread's blocks are
+/// freed when it ends. Why: glibc returns such blocks to the kernel (mmap, or
+/// trimming the heap's top) and the next grid of the same size takes a page
+/// fault for every 4 KiB again. A LASA learn (250×185, ten grids of 45 to
+/// 370 KB) took about 150 faults and a quarter of its time in them on this
+/// project's machine; repeated learns, solves and reproductions on one grid
+/// now reuse the blocks.
 
 #include <cstddef>
 #include <new>
+#include <vector>
 
 namespace eikon::engine {
 
 /// Blocks from this size up are huge-page candidates.
 inline constexpr std::size_t largePageThreshold = std::size_t{8} << 20;
+/// Freed blocks from this size up (and below largePageThreshold) are kept for reuse by the thread.
+inline constexpr std::size_t minReusableBlock = std::size_t{32} << 10;
+/// At most this many blocks are kept per thread...
+inline constexpr std::size_t maxReusableBlocks = 16;
+/// ... and at most this many bytes.
+inline constexpr std::size_t maxReusableBytes = std::size_t{32} << 20;
 
 /// @throw std::bad_alloc if the memory cannot be had.
 void* allocateLarge(std::size_t bytes);
@@ -42,5 +60,10 @@ class LargePageAllocator {
     return true;
   }
 };
+
+/// A vector whose blocks come from allocateLarge: large per-cell lists
+/// (a tube's cells) reuse their blocks as grids do.
+template <class T>
+using LargeVector = std::vector<T, LargePageAllocator<T>>;
 
 }  // namespace eikon::engine

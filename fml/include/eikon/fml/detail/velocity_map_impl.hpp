@@ -44,7 +44,7 @@ GridT demonstrationVelocity(const typename GridT::template Rebind<std::uint8_t>&
 
   // Dilation: the tube is every cell within aoi of a demonstrated cell.
   Mask tube(layout, 0);
-  std::vector<engine::Index> tubeCells;
+  engine::LargeVector<engine::Index> tubeCells;  // engine blocks: reused by the next learn (no page faults)
   engine::Coord<N> lo, hi;
   lo.fill(std::numeric_limits<engine::Index>::max());
   hi.fill(-1);
@@ -71,7 +71,7 @@ GridT demonstrationVelocity(const typename GridT::template Rebind<std::uint8_t>&
   // F_p: the distance from the outside of the tube, for the tube's cells.
   const engine::Stopwatch waveWatch;
   solvers::SolveReport waveReport;
-  std::vector<double> fp(tubeCells.size(), std::numeric_limits<double>::infinity());
+  engine::LargeVector<double> fp(tubeCells.size(), std::numeric_limits<double>::infinity());
   // The nearest outside cell of a tube cell lies in the tube's bounding box
   // grown by one cell (clamping any outside cell into that box only brings
   // it closer); along a periodic axis the box is the whole axis, which wraps.
@@ -109,7 +109,7 @@ GridT demonstrationVelocity(const typename GridT::template Rebind<std::uint8_t>&
       for (int a = 0; a < N; ++a) c[a] -= boxLo[a];
       return c;
     };
-    std::vector<engine::Index> tubeInBox(tubeCells.size());
+    engine::LargeVector<engine::Index> tubeInBox(tubeCells.size());
     for (std::size_t k = 0; k < tubeCells.size(); ++k) {
       tubeInBox[k] = box.indexOf(boxCell(layout.cellOf(tubeCells[k])));
       speed.set(tubeInBox[k], 1.0);
