@@ -89,3 +89,27 @@ TEST_CASE("distance transform: a grid large enough to run in parallel is exact a
     REQUIRE(two[i] == Approx(bruteForce<4>(mask, layout.cellOf(i))).margin(1e-9));
   }
 }
+
+TEST_CASE("squared distance transform of any non-negative field: min over p of |x - p|² + f(p)", "[engine][distance]") {
+  // Lines of 0 and +inf only take the two-scan path, the others the parabola
+  // envelope: rows of each kind, and finite non-zero values.
+  const engine::GridGeometry<2> g({13, 11}, {0.7, 1.3});
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> value(0.0, 4.0);
+  std::bernoulli_distribution finite(0.2);
+  engine::DenseGrid<double, 2> f(g, test::inf);
+  for (engine::Index i = 0; i < f.size(); ++i) {
+    const engine::Coord<2> c = f.layout().cellOf(i);
+    if (c[0] == 3) f[i] = (c[1] % 4 == 0) ? 0.0 : test::inf;  // a binary line
+    else if (c[0] != 8 && finite(rng)) f[i] = value(rng);      // row 8 stays all +inf
+  }
+  const engine::DenseGrid<double, 2> input = f;
+  engine::squaredDistanceTransform(f);
+  forEachCell<2>(g, [&](engine::Index i, const engine::Coord<2>& c) {
+    double best = test::inf;
+    forEachCell<2>(g, [&](engine::Index j, const engine::Coord<2>& p) {
+      best = std::min(best, (g.worldOf(c) - g.worldOf(p)).squaredNorm() + input[j]);
+    });
+    REQUIRE(f[i] == Approx(best).margin(1e-9));
+  });
+}
