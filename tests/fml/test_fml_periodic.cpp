@@ -172,3 +172,34 @@ TEST_CASE("fml on a periodic axis: tiled equals dense, and a saved model loads w
   CHECK(loaded.model.arrival().geometry() == g);
   CHECK(loaded.model.reproduce(at(2.7, 0.0)).reached());
 }
+
+TEST_CASE("cells near marks on a periodic grid: exactly those within the radius of the nearest image, at its distance",
+          "[engine][periodic]") {
+  // forEachCellNear extends a periodic line by the radius, not by a whole copy:
+  // radii below, near and above half a period give the full transform's cells.
+  const engine::GridGeometry<3> g({23, 9, 17}, {0.5, 1.0, 0.8}, engine::WorldPoint<3>::Zero(), {true, false, true});
+  engine::DenseGrid<std::uint8_t, 3> mask(g, 0);
+  std::mt19937 rng(8);
+  std::vector<engine::Coord<3>> marked;
+  for (int k = 0; k < 3; ++k) {
+    const engine::Coord<3> c{static_cast<std::int64_t>(rng() % 23), static_cast<std::int64_t>(rng() % 9),
+                             static_cast<std::int64_t>(rng() % 17)};
+    mask.at(c) = 1;
+    marked.push_back(c);
+  }
+  for (double radius : {0.9, 2.3, 4.0, 6.5, 40.0}) {
+    engine::DenseGrid<double, 3> found(g, -1.0);
+    engine::forEachCellNear(mask.layout(), [&](engine::Index i) { return mask[i] != 0; }, radius,
+                            [&](engine::Index i, double d) { found[i] = d; });
+    test::forEachCell<3>(g, [&](engine::Index i, const engine::Coord<3>& c) {
+      double best = test::inf;
+      for (const auto& m : marked) best = std::min(best, g.worldDelta(g.worldOf(m), g.worldOf(c)).norm());
+      INFO("radius " << radius << " cell " << c[0] << "," << c[1] << "," << c[2] << " exact " << best);
+      if (best <= radius * (1 - 1e-12)) {
+        REQUIRE(found[i] == Approx(best).margin(1e-12));
+      } else if (best > radius * (1 + 1e-12)) {
+        REQUIRE(found[i] == -1.0);
+      }
+    });
+  }
+}

@@ -95,15 +95,20 @@ inline void nearestZeroSquared(const double* in, double* out, Index n, double w2
 /// transformed as three copies end to end and the middle one kept, which is
 /// exact (the nearest image of any cell lies within half a period, so inside
 /// the three copies) and costs three times that axis' pass.
+///
+/// @param reach where only values up to reach² matter (a dilation by a
+///        radius): a periodic line is extended by ceil(reach / h) + 1 cells
+///        on each side instead of a whole copy. Values at most reach² are
+///        exact all the same (their nearest point lies within reach along
+///        every axis, so each pass sees it), the others stay above reach²
+///        (restricting the candidates only raises a minimum). +inf: exact everywhere.
 template <int N>
-void squaredDistanceTransform(DenseGrid<double, N>& f) {
+void squaredDistanceTransform(DenseGrid<double, N>& f, double reach = std::numeric_limits<double>::infinity()) {
   const auto& layout = f.layout();
   const auto& shape = layout.shape();
   const auto& strides = layout.strides();
   const Index total = layout.indexSpace();
   constexpr double inf = std::numeric_limits<double>::infinity();
-  Index longest = 0;
-  for (int a = 0; a < N; ++a) longest = std::max(longest, shape[a]);
   double* data = f.data();
   for (int a = 0; a < N; ++a) {
     const Index n = shape[a];
@@ -117,28 +122,32 @@ void squaredDistanceTransform(DenseGrid<double, N>& f) {
     // depend on how many there are. Small grids stay serial (thread start-up).
 #pragma omp parallel if (total > (Index{1} << 14))
     {
-      const Index copies = f.geometry().periodic(a) ? 3 : 1;
-      const Index length = copies * n;
-      std::vector<double> in(static_cast<std::size_t>(copies * longest)), out(in.size()), z(in.size() + 1);
+      // A periodic line gets `margin` cells of its other end on each side.
+      const double cellsOfReach = std::ceil(reach / w) + 1.0;
+      const Index margin = !f.geometry().periodic(a) ? 0
+                           : cellsOfReach < static_cast<double>(n) ? static_cast<Index>(cellsOfReach)
+                                                                   : n;
+      const Index length = n + 2 * margin;
+      std::vector<double> in(static_cast<std::size_t>(length)), out(in.size()), z(in.size() + 1);
       std::vector<Index> v(in.size());
-      const Index first = copies == 3 ? n : 0;  // the middle copy of a periodic line
 #pragma omp for schedule(static)
       for (Index l = 0; l < lines; ++l) {
         double* line = data + (l / stride) * block + l % stride;
-        // No division per cell: a line is read once and copied for the wrap.
+        // No division per cell: a line is read once and its ends copied for the wrap.
         bool binary = true;  // only 0 and +inf: the scans do
         for (Index q = 0; q < n; ++q) {
           const double value = line[q * stride];
           binary = binary && (value == 0.0 || value == inf);
-          in[static_cast<std::size_t>(q)] = value;
+          in[static_cast<std::size_t>(margin + q)] = value;
         }
-        for (Index c = 1; c < copies; ++c) std::copy_n(in.begin(), n, in.begin() + c * n);
+        std::copy_n(in.begin() + n, margin, in.begin());                    // the line's last cells, before it
+        std::copy_n(in.begin() + margin, margin, in.begin() + margin + n);  // its first cells, after it
         if (binary) {
           detail::nearestZeroSquared(in.data(), out.data(), length, w2);
         } else {
           detail::parabolaEnvelope(in.data(), out.data(), length, w2, v.data(), z.data());
         }
-        for (Index q = 0; q < n; ++q) line[q * stride] = out[static_cast<std::size_t>(first + q)];
+        for (Index q = 0; q < n; ++q) line[q * stride] = out[static_cast<std::size_t>(margin + q)];
       }
     }
   }
@@ -194,7 +203,7 @@ void forEachDistanceInBox(const LayoutT& layout, const Coord<LayoutT::dims>& lo,
   walk([&](Index k, const Coord<n>& c) {
     if (marked(layout.indexOf(c))) d[k] = 0.0;
   });
-  squaredDistanceTransform(d);
+  squaredDistanceTransform(d, radius);
   const double r2 = radius * radius;
   walk([&](Index k, const Coord<n>& c) {
     if (d[k] <= r2) fn(layout.indexOf(c), std::sqrt(d[k]));
