@@ -66,7 +66,7 @@ void* takeCached(std::size_t bytes) {
 }
 
 bool keepCached(void* p, std::size_t bytes) noexcept {
-  if (cache.closed || bytes > maxReusableBytes) return false;
+  if (!reusesFreedBlocks || cache.closed || bytes > maxReusableBytes) return false;
   (void)&closer;  // its destructor frees what the thread still holds when it ends
   while (cache.count > 0 && (cache.count == maxReusableBlocks || cache.held + bytes > maxReusableBytes)) {
     ::operator delete(cache.blocks[0].p);  // the oldest goes

@@ -42,6 +42,10 @@ std::vector<void*> takeBlocks(std::size_t count, std::size_t bytes) {
 
 TEST_CASE("allocateLarge hands a thread's freed grid blocks back for its next blocks of the same size",
           "[engine][memory]") {
+  if (!engine::reusesFreedBlocks) {
+    WARN("built with AddressSanitizer: every block is freed at once, none is kept to reuse");
+    return;
+  }
   // Sizes no other test uses, so the thread's earlier blocks do not answer.
   constexpr std::size_t bytes = engine::minReusableBlock + 8 * 1237;
   void* first = engine::allocateLarge(bytes);

@@ -18,7 +18,8 @@
 /// fault for every 4 KiB again. A LASA learn (250×185, ten grids of 45 to
 /// 370 KB) took about 150 faults and a quarter of its time in them on this
 /// project's machine; repeated learns, solves and reproductions on one grid
-/// now reuse the blocks.
+/// now reuse the blocks. Under AddressSanitizer every block is freed at once
+/// (reusesFreedBlocks).
 
 #include <cstddef>
 #include <new>
@@ -28,6 +29,19 @@ namespace eikon::engine {
 
 /// Blocks from this size up are huge-page candidates.
 inline constexpr std::size_t largePageThreshold = std::size_t{8} << 20;
+/// Whether freed blocks are kept for reuse: not under AddressSanitizer, which
+/// must see every block freed to report a use after it.
+#if defined(__SANITIZE_ADDRESS__)
+inline constexpr bool reusesFreedBlocks = false;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+inline constexpr bool reusesFreedBlocks = false;
+#else
+inline constexpr bool reusesFreedBlocks = true;
+#endif
+#else
+inline constexpr bool reusesFreedBlocks = true;
+#endif
 /// Freed blocks from this size up (and below largePageThreshold) are kept for reuse by the thread.
 inline constexpr std::size_t minReusableBlock = std::size_t{32} << 10;
 /// At most this many blocks are kept per thread...
