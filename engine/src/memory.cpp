@@ -21,7 +21,7 @@ constexpr std::size_t hugePage = std::size_t{2} << 20;
 std::size_t roundedToHugePages(std::size_t bytes) { return (bytes + hugePage - 1) / hugePage * hugePage; }
 
 // The blocks a thread freed last, kept for its next grids of the same size
-// (reusableBlocks). Plain data, so that it stays usable while the thread
+// (large_page_allocator.hpp: minReusableBlock, maxReusableBlocks, maxReusableBytes). Plain data, so that it stays usable while the thread
 // ends; CacheCloser frees the blocks then.
 struct CachedBlock {
   void* p;
@@ -66,7 +66,7 @@ void* takeCached(std::size_t bytes) {
 }
 
 bool keepCached(void* p, std::size_t bytes) noexcept {
-  if (!reusesFreedBlocks || cache.closed || bytes > maxReusableBytes) return false;
+  if (!reusesFreedBlocks || cache.closed) return false;  // a block below largePageThreshold always fits
   (void)&closer;  // its destructor frees what the thread still holds when it ends
   while (cache.count > 0 && (cache.count == maxReusableBlocks || cache.held + bytes > maxReusableBytes)) {
     ::operator delete(cache.blocks[0].p);  // the oldest goes

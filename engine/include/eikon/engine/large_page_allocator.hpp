@@ -15,11 +15,9 @@
 /// freed first when a new one would exceed either; a thread's blocks are
 /// freed when it ends. Why: glibc returns such blocks to the kernel (mmap, or
 /// trimming the heap's top) and the next grid of the same size takes a page
-/// fault for every 4 KiB again. A LASA learn (250×185, ten grids of 45 to
-/// 370 KB) took about 150 faults and a quarter of its time in them on this
-/// project's machine; repeated learns, solves and reproductions on one grid
-/// now reuse the blocks. Under AddressSanitizer every block is freed at once
-/// (reusesFreedBlocks).
+/// fault for every 4 KiB again: repeated learns, solves and reproductions on
+/// one grid reuse the blocks instead (benchmarks/results/NOTES.md, stop 31).
+/// Under AddressSanitizer every block is freed at once (reusesFreedBlocks).
 
 #include <cstddef>
 #include <new>
@@ -48,6 +46,7 @@ inline constexpr std::size_t minReusableBlock = std::size_t{32} << 10;
 inline constexpr std::size_t maxReusableBlocks = 16;
 /// ... and at most this many bytes.
 inline constexpr std::size_t maxReusableBytes = std::size_t{32} << 20;
+static_assert(largePageThreshold <= maxReusableBytes, "every reusable block fits the cache alone");
 
 /// @throw std::bad_alloc if the memory cannot be had.
 void* allocateLarge(std::size_t bytes);
