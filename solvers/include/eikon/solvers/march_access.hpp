@@ -182,7 +182,8 @@ class GenericMarch {
 /// finding it, steps on by one period (a branch taken only where the step
 /// did not find an open cell). A cell of those layers is mirrored when it is
 /// frozen; which layers a cell is in, per periodic axis, is a bit mask
-/// (`layers_`, empty without periodic axes).
+/// computed from the key (layerMask: its padded coordinates by multiplication,
+/// no division and no table, so freezing a cell reads no memory but its own).
 template <class GridT>
 class PaddedMarch {
  public:
@@ -201,6 +202,7 @@ class PaddedMarch {
       total *= shape_[a] + 2 * ring_[a];
     }
     invH2_ = inverseSquaredSpacing(speed.layout());
+    for (int a = 0; a + 1 < n; ++a) divider_[a] = Divider::of(stride_[a], total);
     cells_.assign(static_cast<std::size_t>(total), Cell{inf, borderCode});
     const auto* f = speed.data();
     Cell* cells = cells_.data();
@@ -238,9 +240,7 @@ class PaddedMarch {
   void setState(Key k, CellState s) {
     if (s == CellState::Frozen) {
       cells_[static_cast<std::size_t>(k)].rhs = frozenCode;
-      if (!borders_.empty()) [[unlikely]] {
-        if ((borders_[static_cast<std::size_t>(k) >> 6] >> (k & 63)) & 1u) mirror(k);
-      }
+      if (periodic_) [[unlikely]] mirror(k);
     }
     if (s == CellState::Fixed) cells_[static_cast<std::size_t>(k)].rhs = fixedCode;
   }
@@ -283,8 +283,8 @@ class PaddedMarch {
   /// Calls fn(key) for all 2N face neighbours, border ring included (open() is false there).
   template <class FnT>
   void forEachNeighbour(Key k, FnT&& fn) const {
-    // From the layer masks, not the ring cells, which another thread may be mirroring into.
-    const std::uint16_t m = layers_.empty() ? 0 : layers_[static_cast<std::size_t>(k)];
+    // From the layer mask, not the ring cells, which another thread may be mirroring into.
+    const unsigned m = periodic_ ? layerMask(k) : 0u;
     for (int a = 0; a < n; ++a) {
       fn(k - stride_[a] + ((m >> (4 * a)) & firstLayer ? period_[a] : 0));
       fn(k + stride_[a] - ((m >> (4 * a)) & lastLayer ? period_[a] : 0));
@@ -330,8 +330,7 @@ class PaddedMarch {
   }
 
   std::size_t bytes() const {
-    return cells_.capacity() * sizeof(Cell) + layers_.capacity() * sizeof(std::uint16_t) +
-           borders_.capacity() * sizeof(std::uint64_t);
+    return cells_.capacity() * sizeof(Cell);
   }
 
  private:
@@ -364,11 +363,46 @@ class PaddedMarch {
   };
 
   // Per periodic axis a, bits 4a.. of a cell's layer mask: in layer 0, 1, extent - 2, extent - 1.
-  static constexpr std::uint16_t firstLayer = 1, secondLayer = 2, secondLastLayer = 4, lastLayer = 8;
+  static constexpr unsigned firstLayer = 1, secondLayer = 2, secondLastLayer = 4, lastLayer = 8;
+
+  // ⌊k / d⌋ for one padded stride d, by a multiplication: with m = ⌊(2⁶⁴ − 1)/d⌋ + 1,
+  // ⌊k·m / 2⁶⁴⌋ = ⌊k/d⌋ while k·d < 2⁶⁴ (the product's excess over k/d is below
+  // k/2⁶⁴ < 1/d, which the fraction of k/d never reaches). Keys and strides are below
+  // the padded cell count, so that holds below 2³² cells; beyond, a plain division.
+  struct Divider {
+    __extension__ using Wide = unsigned __int128;
+    std::uint64_t m = 0;
+    std::int64_t d = 1;
+    bool exact = false;
+    static Divider of(std::int64_t d, std::int64_t total) {
+      const auto ud = static_cast<std::uint64_t>(d);
+      return {~std::uint64_t{0} / ud + 1, d, total < (std::int64_t{1} << 32)};
+    }
+    std::int64_t quotient(std::int64_t k) const {
+      if (!exact) [[unlikely]] return k / d;
+      return static_cast<std::int64_t>((static_cast<Wide>(static_cast<std::uint64_t>(k)) * m) >> 64);
+    }
+  };
+
+  // Which periodic layers padded cell k lies in (see the layer bits above); 0 outside them.
+  unsigned layerMask(Key k) const {
+    unsigned m = 0;
+    std::int64_t rest = k;
+    for (int a = 0; a < n; ++a) {
+      const std::int64_t c = a + 1 < n ? divider_[a].quotient(rest) : rest;  // padded coordinate
+      rest -= c * stride_[a];
+      if (ring_[a] != 2) continue;
+      const std::int64_t g = c - 2, e = shape_[a];
+      const unsigned bits = (g == 0 ? firstLayer : 0u) | (g == 1 ? secondLayer : 0u) |
+                            (g == e - 2 ? secondLastLayer : 0u) | (g == e - 1 ? lastLayer : 0u);
+      m |= bits << (4 * a);
+    }
+    return m;
+  }
 
   // Copies frozen cell k into the ring cells that stand for it.
   void mirror(Key k) {
-    const std::uint16_t m = layers_[static_cast<std::size_t>(k)];
+    const unsigned m = layerMask(k);
     if (m == 0) return;
     const Cell frozen = cells_[static_cast<std::size_t>(k)];
     for (int a = 0; a < n; ++a) {
@@ -378,32 +412,18 @@ class PaddedMarch {
     }
   }
 
-  // The ring cells of periodic axes (those a step or two from a grid cell
-  // along that axis) and the layer masks of the grid cells they stand for.
+  // The ring cells of periodic axes: those a step or two from a grid cell along that axis.
   void markWrapRing() {
-    layers_.clear();
-    borders_.clear();
+    periodic_ = false;
     for (int a = 0; a < n; ++a) {
       if (ring_[a] == 1) continue;
-      if (layers_.empty()) {
-        layers_.assign(cells_.size(), 0);
-        borders_.assign((cells_.size() + 63) / 64, 0);
-      }
-      const std::int64_t last = period_[a] - stride_[a];  // from layer 0 to layer extent - 1
+      periodic_ = true;
       engine::Coord<n> c{};
       while (true) {  // every grid cell with c[a] == 0: its ring cells at -1, -2 and extent, extent + 1
         Key k = 0;
         for (int b = 0; b < n; ++b) k += (c[b] + ring_[b]) * stride_[b];
         for (const std::int64_t off : {-1, -2}) cells_[static_cast<std::size_t>(k + off * stride_[a])].rhs = wrapCode;
         for (const std::int64_t off : {0, 1}) cells_[static_cast<std::size_t>(k + period_[a] + off * stride_[a])].rhs = wrapCode;
-        const auto layer = [&](std::int64_t key, std::uint16_t bit) {
-          layers_[static_cast<std::size_t>(key)] |= static_cast<std::uint16_t>(bit << (4 * a));
-          borders_[static_cast<std::size_t>(key) >> 6] |= std::uint64_t{1} << (key & 63);
-        };
-        layer(k, firstLayer);
-        layer(k + stride_[a], secondLayer);
-        layer(k + last - stride_[a], secondLastLayer);
-        layer(k + last, lastLayer);
         int b = n - 1;
         while (b >= 0 && (b == a || ++c[b] == shape_[b])) {
           if (b != a) c[b] = 0;
@@ -436,8 +456,8 @@ class PaddedMarch {
   std::array<std::int64_t, n> stride_{};
   std::array<std::int64_t, n> period_{};  // extent × stride: a step across a periodic border
   std::array<std::int64_t, n> ring_{};    // the ring's width: 2 on periodic axes, else 1
-  std::vector<std::uint16_t> layers_;     // per padded cell, its layer bits (see mirror); empty without periodic axes
-  std::vector<std::uint64_t> borders_;    // a bit per padded cell: in a layer of layers_ (a small array to test at every freeze)
+  std::array<Divider, n> divider_{};      // by stride_[a], a < n - 1 (layerMask)
+  bool periodic_ = false;                 // any axis periodic: frozen cells of its layers are mirrored
   std::array<double, n> invH2_{};
   std::vector<Cell, engine::LargePageAllocator<Cell>> cells_;
 };

@@ -61,8 +61,7 @@ inline constexpr double metricSchemeBytesPerCell =
 /// the speed grid included: speed and arrival (@p valueBytes a cell each: 8
 /// for double fields, 4 for float) and the
 /// solver's scratch (SolverTraits::scratchBytesPerCell over the grid padded by
-/// a cell on each side, two on a periodic axis, plus 2.125 bytes a cell with a
-/// periodic axis); with a metric (@p metric), the stencils' scratch
+/// a cell on each side, two on a periodic axis); with a metric (@p metric), the stencils' scratch
 /// (metricSchemeBytesPerCell) and, for MetricBytes::WithGrid, the metric grid
 /// (N(N+1)/2 doubles a cell). For tiled grids, the dense worst case.
 template <int N>
@@ -72,7 +71,6 @@ double estimateSolveBytes(const SolverInfo& info, const engine::GridGeometry<N>&
   for (int a = 0; a < N; ++a) padded *= static_cast<double>(geometry.extent(a) + (geometry.periodic(a) ? 4 : 2));
   const double cells = static_cast<double>(geometry.cellCount());
   double bytes = 2.0 * static_cast<double>(valueBytes) * cells + info.traits.scratchBytesPerCell * padded;
-  if (geometry.anyPeriodic()) bytes += 2.125 * padded;  // the dense march's layer masks and bits (march_access.hpp)
   if (metric != MetricBytes::None) bytes += metricSchemeBytesPerCell<N> * cells;
   if (metric == MetricBytes::WithGrid) bytes += static_cast<double>(sizeof(engine::SymMatrix<N>)) * cells;
   return bytes;
