@@ -28,7 +28,7 @@ Fm2Plan<N> planFm2(const engine::DenseGrid<std::uint8_t, N>& obstacles, const en
   }
   if (obstacles.at(goalCell)) throw InvalidArgument("goal " + engine::toString<N>(goalCell) + " lies in an obstacle");
 
-  engine::DenseGrid<double, N> velocity = engine::distanceToMask(obstacles);
+  engine::DenseGrid<double, N> velocity = engine::distanceToMask(obstacles, options.solveOptions.threads);
   double largest = 0.0;
   for (double d : velocity.values()) {
     if (d < std::numeric_limits<double>::infinity()) largest = std::max(largest, d);

@@ -301,7 +301,7 @@ void FmlModel<N, GridT>::update() {
   velocity_ = demoVelocity_;
   if (obstacles_ && options_.variant == Variant::Authors) {
     if (!(obstacles_->geometry() == g)) throw InvalidArgument("obstacle grid does not match the model's grid");
-    const Grid fo = fm2Velocity<GridT>(*obstacles_, obstacleDistance());
+    const Grid fo = fm2Velocity<GridT>(*obstacles_, obstacleDistance(), options_.solveOptions.threads);
     velocity_.layout().forEachIndex([&](engine::Index i) {
       velocity_.set(i, obstacles_->get(i) ? 0.0
                                           : std::min(1.0, options_.sat * fo.get(i) + (demoVelocity_.get(i) - options_.sat)));
@@ -310,7 +310,7 @@ void FmlModel<N, GridT>::update() {
       throw InvalidArgument("the goal " + engine::toString<N>(goalCell) + " lies in an obstacle");
     }
   } else if (obstacles_) {
-    mergeObstacles<GridT>(velocity_, *obstacles_, options_.sat, obstacleDistance());
+    mergeObstacles<GridT>(velocity_, *obstacles_, options_.sat, obstacleDistance(), options_.solveOptions.threads);
     if (velocity_.get(goalIndex) <= 0) {
       throw InvalidArgument("the goal " + engine::toString<N>(goalCell) + " lies in an obstacle");
     }

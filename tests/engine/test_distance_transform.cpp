@@ -81,6 +81,14 @@ TEST_CASE("distance transform: a grid large enough to run in parallel is exact a
   const auto two = engine::distanceToMask(mask);
   omp_set_num_threads(before);
   for (engine::Index i = 0; i < one.size(); ++i) REQUIRE(one[i] == two[i]);
+  // The caller's thread count (a learn's threads option) rather than OpenMP's default: the same bits.
+  for (const int threads : {1, 2, 3}) {
+    const auto counted = engine::distanceToMask(mask, threads);
+    engine::Index differing = 0;
+    for (engine::Index i = 0; i < one.size(); ++i) differing += counted[i] == one[i] ? 0 : 1;
+    INFO("threads " << threads);
+    REQUIRE(differing == 0);
+  }
   // Exact against brute force on a sample of cells.
   std::uniform_int_distribution<engine::Index> pick(0, mask.size() - 1);
   const engine::DenseLayout<4> layout(g);

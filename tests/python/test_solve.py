@@ -585,8 +585,9 @@ def test_bad_precision_and_float_extension_and_unholdable_values_are_errors():
         eikon.solve(f, (0, 0), precision="half")
     with pytest.raises(eikon.InvalidArgument, match="extend is computed on float64 fields"):
         eikon.solve(f, (0, 0), extend=[1.0])
-    with pytest.raises(eikon.InvalidArgument, match="a float field cannot hold this problem's arrival times"):
+    with pytest.raises(eikon.InvalidArgument, match="a float field cannot hold this problem's arrival times") as raised:
         eikon.solve(np.full((10, 10), 1e-29, dtype=np.float32), (0, 0))
+    assert "float64 arrays in Python" in str(raised.value)  # the remedy a Python caller has
 
 
 def test_cli_float_fields_write_float32_that_the_library_reproduces(tmp_path):

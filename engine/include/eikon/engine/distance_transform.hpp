@@ -12,6 +12,8 @@
 
 #include "eikon/engine/dense_grid.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -87,9 +89,8 @@ inline void nearestZeroSquared(const double* in, double* out, Index n, double w2
 ///
 /// With f = 0 on a set S and +inf elsewhere the result is the squared distance
 /// from every cell centre to the nearest centre in S (+inf everywhere if S is
-/// empty). Values must be non-negative or +inf. Runs its lines on OpenMP's
-/// default number of threads (OMP_NUM_THREADS); lines are independent, so the
-/// result is the same for any count.
+/// empty). Values must be non-negative or +inf. Lines are independent, so the
+/// result is the same for any thread count.
 ///
 /// Along a periodic axis of f's geometry distances wrap: a line is
 /// transformed as three copies end to end and the middle one kept, which is
@@ -102,14 +103,19 @@ inline void nearestZeroSquared(const double* in, double* out, Index n, double w2
 ///        exact all the same (their nearest point lies within reach along
 ///        every axis, so each pass sees it), the others stay above reach²
 ///        (restricting the candidates only raises a minimum). +inf: exact everywhere.
+/// @param threads how many threads share the lines (the caller's thread
+///        option, checked by it: solvers::checkThreads); 0 or less: OpenMP's
+///        default (OMP_NUM_THREADS). Grids of up to 16384 cells run on one.
 template <int N>
-void squaredDistanceTransform(DenseGrid<double, N>& f, double reach = std::numeric_limits<double>::infinity()) {
+void squaredDistanceTransform(DenseGrid<double, N>& f, double reach = std::numeric_limits<double>::infinity(),
+                              int threads = 0) {
   const auto& layout = f.layout();
   const auto& shape = layout.shape();
   const auto& strides = layout.strides();
   const Index total = layout.indexSpace();
   constexpr double inf = std::numeric_limits<double>::infinity();
   double* data = f.data();
+  const int team = threads > 0 ? threads : omp_get_max_threads();
   for (int a = 0; a < N; ++a) {
     const Index n = shape[a];
     if (n == 1) continue;
@@ -120,7 +126,7 @@ void squaredDistanceTransform(DenseGrid<double, N>& f, double reach = std::numer
     const double w2 = w * w;
     // Lines are independent, so threads share them out and the result does not
     // depend on how many there are. Small grids stay serial (thread start-up).
-#pragma omp parallel if (total > (Index{1} << 14))
+#pragma omp parallel if (total > (Index{1} << 14)) num_threads(team)
     {
       // A periodic line gets `margin` cells of its other end on each side.
       const double cellsOfReach = std::ceil(reach / w) + 1.0;
@@ -155,14 +161,15 @@ void squaredDistanceTransform(DenseGrid<double, N>& f, double reach = std::numer
 
 /// @brief Euclidean distance (world units) from every cell centre to the
 /// nearest cell where @p mask is non-zero; +inf everywhere if there is none.
+/// @p threads as in squaredDistanceTransform.
 template <class MaskT, int N>
-DenseGrid<double, N> distanceToMask(const DenseGrid<MaskT, N>& mask) {
+DenseGrid<double, N> distanceToMask(const DenseGrid<MaskT, N>& mask, int threads = 0) {
   DenseGrid<double, N> d(mask.layout(), std::numeric_limits<double>::infinity());
   const Index n = mask.size();
   for (Index i = 0; i < n; ++i) {
     if (mask[i] != MaskT{}) d[i] = 0.0;
   }
-  squaredDistanceTransform(d);
+  squaredDistanceTransform(d, std::numeric_limits<double>::infinity(), threads);
   for (Index i = 0; i < n; ++i) d[i] = std::sqrt(d[i]);
   return d;
 }
@@ -172,10 +179,11 @@ DenseGrid<double, N> distanceToMask(const DenseGrid<MaskT, N>& mask) {
 /// (world units) to the nearest cell of the box where marked(index) holds is
 /// at most @p radius; along a periodic axis the box spans whole, distances
 /// wrap. The transform runs on a dense copy of the box only, so a
-/// tiled grid pays for the box, not for the whole grid.
+/// tiled grid pays for the box, not for the whole grid. @p threads as in
+/// squaredDistanceTransform (fn is called from the calling thread only).
 template <class LayoutT, class MarkedT, class FnT>
 void forEachDistanceInBox(const LayoutT& layout, const Coord<LayoutT::dims>& lo, const Coord<LayoutT::dims>& hi,
-                          MarkedT&& marked, double radius, FnT&& fn) {
+                          MarkedT&& marked, double radius, FnT&& fn, int threads = 0) {
   constexpr int n = LayoutT::dims;
   Coord<n> extent;
   for (int a = 0; a < n; ++a) {
@@ -203,7 +211,7 @@ void forEachDistanceInBox(const LayoutT& layout, const Coord<LayoutT::dims>& lo,
   walk([&](Index k, const Coord<n>& c) {
     if (marked(layout.indexOf(c))) d[k] = 0.0;
   });
-  squaredDistanceTransform(d, radius);
+  squaredDistanceTransform(d, radius, threads);
   const double r2 = radius * radius;
   walk([&](Index k, const Coord<n>& c) {
     if (d[k] <= r2) fn(layout.indexOf(c), std::sqrt(d[k]));
@@ -215,9 +223,9 @@ void forEachDistanceInBox(const LayoutT& layout, const Coord<LayoutT::dims>& lo,
 /// Euclidean distance, the short way round periodic axes; nothing if no
 /// cell is marked. Costs a pass over the grid's cells plus a distance
 /// transform of the marked cells' bounding box grown by the radius (whole
-/// along periodic axes).
+/// along periodic axes). @p threads as in squaredDistanceTransform.
 template <class LayoutT, class MarkedT, class FnT>
-void forEachCellNear(const LayoutT& layout, MarkedT&& marked, double radius, FnT&& fn) {
+void forEachCellNear(const LayoutT& layout, MarkedT&& marked, double radius, FnT&& fn, int threads = 0) {
   constexpr int n = LayoutT::dims;
   Coord<n> lo, hi;
   lo.fill(std::numeric_limits<Index>::max());
@@ -241,7 +249,7 @@ void forEachCellNear(const LayoutT& layout, MarkedT&& marked, double radius, FnT
       hi[a] = layout.shape()[a] - 1;
     }
   }
-  forEachDistanceInBox(layout, lo, hi, marked, radius, fn);
+  forEachDistanceInBox(layout, lo, hi, marked, radius, fn, threads);
 }
 
 }  // namespace eikon::engine

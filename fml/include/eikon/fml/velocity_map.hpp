@@ -98,23 +98,26 @@ engine::DenseGrid<double, N> demonstrationVelocity(const engine::DenseGrid<std::
 
 /// @brief The saturated FM² velocity: 0 in obstacle cells, d/distance within
 /// @p distance (world units) of the nearest obstacle cell, 1 beyond (and
-/// everywhere if there is no obstacle).
+/// everywhere if there is no obstacle). @p threads: the distance transform's
+/// (0: OpenMP's default; engine::squaredDistanceTransform).
 /// @throw eikon::InvalidArgument unless distance is finite and > 0.
 template <engine::FieldGrid GridT>
-GridT fm2Velocity(const typename GridT::template Rebind<std::uint8_t>& obstacles, double distance);
+GridT fm2Velocity(const typename GridT::template Rebind<std::uint8_t>& obstacles, double distance, int threads = 0);
 
 template <int N>
-engine::DenseGrid<double, N> fm2Velocity(const engine::DenseGrid<std::uint8_t, N>& obstacles, double distance) {
-  return fm2Velocity<engine::DenseGrid<double, N>>(obstacles, distance);
+engine::DenseGrid<double, N> fm2Velocity(const engine::DenseGrid<std::uint8_t, N>& obstacles, double distance,
+                                         int threads = 0) {
+  return fm2Velocity<engine::DenseGrid<double, N>>(obstacles, distance, threads);
 }
 
 /// @brief Eq. 5: F := min(sat · F_o, F) where sat · F_o < sat, with F_o the FM²
 /// velocity of @p obstacles over @p distance. Obstacle cells get F = 0.
+/// @p threads as in fm2Velocity.
 /// @throw eikon::InvalidArgument if the layouts differ, sat is not in (0, 1] or
 ///        distance is not finite and > 0.
 template <engine::FieldGrid GridT>
 void mergeObstacles(GridT& velocity, const typename GridT::template Rebind<std::uint8_t>& obstacles, double sat,
-                    double distance);
+                    double distance, int threads = 0);
 
 }  // namespace eikon::fml
 

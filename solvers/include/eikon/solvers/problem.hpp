@@ -192,7 +192,10 @@ void checkFloatRange(const Problem<GridT>& problem, const ProblemStats& stats) {
   double largestSource = 0.0;
   for (const Source& s : problem.sources()) largestSource = std::max(largestSource, std::abs(s.value));
   const double bound = static_cast<double>(stats.passable) * hMax / stats.minSpeed + largestSource;
-  const std::string advice = "; solve with double fields (--precision double)";
+  // Said for every caller: this is raised by the library, the CLI and Python alike.
+  const std::string advice =
+      "; solve with double fields instead (double grids; --precision double on the command line, float64 arrays in "
+      "Python)";
   if (!(bound <= maxFloatArrival)) {
     throw InvalidArgument("a float field cannot hold this problem's arrival times: they may reach " +
                           engine::exactString(bound) + " (" + std::to_string(stats.passable) +

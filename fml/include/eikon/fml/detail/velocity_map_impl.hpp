@@ -52,7 +52,8 @@ GridT demonstrationVelocity(const typename GridT::template Rebind<std::uint8_t>&
                           [&](engine::Index i, double) {
                             tube.set(i, 1);
                             tubeCells.push_back(i);
-                          });
+                          },
+                          options.solveOptions.threads);
   if (tubeCells.empty()) throw InvalidArgument("no grid cell is on a demonstration");
   if (static_cast<std::int64_t>(tubeCells.size()) == g.cellCount()) {
     throw InvalidArgument("the area of influence (aoi = " + engine::exactString(options.aoi) +
@@ -90,7 +91,8 @@ GridT demonstrationVelocity(const typename GridT::template Rebind<std::uint8_t>&
     engine::forEachDistanceInBox(layout, lo, hi, [&](engine::Index i) { return tube.get(i) == 0; },
                                  std::numeric_limits<double>::infinity(), [&](engine::Index i, double d) {
                                    if (tube.get(i)) distance.set(i, d);
-                                 });
+                                 },
+                                 options.solveOptions.threads);
     for (std::size_t k = 0; k < tubeCells.size(); ++k) fp[k] = distance.get(tubeCells[k]);
   } else {
     // Only the zero cells touching the tube can be nearest to a tube cell, so
@@ -153,17 +155,17 @@ GridT demonstrationVelocity(const typename GridT::template Rebind<std::uint8_t>&
 }
 
 template <engine::FieldGrid GridT>
-GridT fm2Velocity(const typename GridT::template Rebind<std::uint8_t>& obstacles, double distance) {
+GridT fm2Velocity(const typename GridT::template Rebind<std::uint8_t>& obstacles, double distance, int threads) {
   detail::checkDistance(distance);
   GridT f(obstacles.layout(), 1.0);
   engine::forEachCellNear(obstacles.layout(), [&](engine::Index i) { return obstacles.get(i) != 0; }, distance,
-                          [&](engine::Index i, double d) { f.set(i, std::min(1.0, d / distance)); });
+                          [&](engine::Index i, double d) { f.set(i, std::min(1.0, d / distance)); }, threads);
   return f;
 }
 
 template <engine::FieldGrid GridT>
 void mergeObstacles(GridT& velocity, const typename GridT::template Rebind<std::uint8_t>& obstacles, double sat,
-                    double distance) {
+                    double distance, int threads) {
   constexpr int N = GridT::dims;
   if (!(velocity.geometry() == obstacles.geometry())) {
     throw InvalidArgument("obstacle grid " + engine::shapeString<N>(obstacles.geometry().shape()) +
@@ -176,7 +178,8 @@ void mergeObstacles(GridT& velocity, const typename GridT::template Rebind<std::
                           [&](engine::Index i, double d) {
                             const double fos = sat * d / distance;
                             if (fos < sat) velocity.set(i, std::min(static_cast<double>(velocity.get(i)), fos));
-                          });
+                          },
+                          threads);
 }
 
 }  // namespace eikon::fml
