@@ -155,7 +155,7 @@ int main(int argc, char** argv) {
   addObstacles(learnCmd, learn.obstacles);
   learnCmd->add_option("--solver", learn.solver, "Solver for both waves (see `eikon solvers`)")->capture_default_str();
   learnCmd->add_option("--param", learn.params, "Solver parameter key=value (repeatable)");
-  learnCmd->add_option("--threads", learn.threads, "Threads for parallel solvers (0: OpenMP default)");
+  learnCmd->add_option("--threads", learn.threads, "Threads for the parallel solvers and the distance transforms (0: OpenMP default)");
   learnCmd->add_flag("--tiled", learn.tiled, "Tiled grids: F stored only where it differs from sat; fields written "
                                              "as their allocated tiles");
   learnCmd->add_option("--out", learn.out, "Model directory (model.json, F.npy, F_demo.npy, T.npy, figure.png)")->check(nonEmpty)
@@ -172,7 +172,7 @@ int main(int argc, char** argv) {
       ->check(nonEmpty);
   reproduceCmd->add_option("--dt", reproduce.dt, "Time-parametrise with the learned speed, one sample every DT");
   addObstacles(reproduceCmd, reproduce.obstacles);
-  reproduceCmd->add_option("--threads", reproduce.threads, "Threads for the solve when obstacles are added");
+  reproduceCmd->add_option("--threads", reproduce.threads, "Threads for the solve and the distance transform when obstacles are added");
   reproduceCmd->add_option("--out", reproduce.out, "Write the paths as CSV (start,step,[t,]<coordinates>)")->check(nonEmpty);
   reproduceCmd->add_flag("--json", reproduce.json, "Print one JSON object with a result per start");
 
@@ -234,7 +234,7 @@ int main(int argc, char** argv) {
                      "Solver for both waves; auto chooses per wave (an early-stopped --per-query wave goes to a "
                      "marching solver, an anisotropic metric to fmm)")
       ->capture_default_str();
-  armCmd->add_option("--threads", arm.threads, "Threads")->capture_default_str();
+  armCmd->add_option("--threads", arm.threads, "Threads for the parallel solvers and the distance transforms")->capture_default_str();
   armCmd->add_option("--storage", arm.storage,
                      "Grid storage: dense, tiled, or auto (dense up to 64^4 cells, where it is faster; tiled "
                      "beyond, where memory decides)")
