@@ -93,7 +93,11 @@ struct UpwindTerm {
     const double disc = b * b - a * (c - rhs);
     num = b + std::sqrt(disc > 0.0 ? disc : 0.0);
   }
-  return v0 + num / a;
+  // The reciprocal depends on the coefficients only, so it is computed while
+  // the square root is: the multiplication that uses it is the one step left
+  // after the root (a division there would wait for the root, and a sweep's
+  // next cell waits for this one).
+  return v0 + num * (1.0 / a);
 }
 
 /// @brief What the upwind gather reads around one cell: the one interface
