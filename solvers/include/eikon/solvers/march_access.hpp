@@ -366,9 +366,9 @@ class PaddedMarch {
   static constexpr unsigned firstLayer = 1, secondLayer = 2, secondLastLayer = 4, lastLayer = 8;
 
   // ⌊k / d⌋ for one padded stride d, by a multiplication: with m = ⌊(2⁶⁴ − 1)/d⌋ + 1,
-  // ⌊k·m / 2⁶⁴⌋ = ⌊k/d⌋ while k·d < 2⁶⁴ (the product's excess over k/d is below
-  // k/2⁶⁴ < 1/d, which the fraction of k/d never reaches). Keys and strides are below
-  // the padded cell count, so that holds below 2³² cells; beyond, a plain division.
+  // ⌊k·m / 2⁶⁴⌋ = ⌊k/d⌋ while k·d < 2⁶⁴ (k·m/2⁶⁴ exceeds k/d by less than
+  // k/2⁶⁴ < 1/d, and the fraction of k/d is at most 1 − 1/d). Keys and strides are
+  // below the padded cell count, so that holds below 2³² cells; beyond, a plain division.
   struct Divider {
     __extension__ using Wide = unsigned __int128;
     std::uint64_t m = 0;
