@@ -28,6 +28,26 @@ namespace {
 
 engine::WorldPoint<2> at(double x, double y) { return engine::WorldPoint<2>(x, y); }
 
+// @p count random cells of a 3-D grid (drawn axis by axis from @p seed).
+std::vector<engine::Coord<3>> randomCells(const engine::GridGeometry<3>& g, int count, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::vector<engine::Coord<3>> cells;
+  for (int k = 0; k < count; ++k) {
+    engine::Coord<3> c;
+    for (int a = 0; a < 3; ++a) c[a] = static_cast<std::int64_t>(rng() % static_cast<unsigned>(g.extent(a)));
+    cells.push_back(c);
+  }
+  return cells;
+}
+
+// The squared world distance from cell @p c to the nearest image of the nearest of @p marked.
+double nearestImageSquared(const engine::GridGeometry<3>& g, const std::vector<engine::Coord<3>>& marked,
+                           const engine::Coord<3>& c) {
+  double best = test::inf;
+  for (const auto& m : marked) best = std::min(best, g.worldDelta(g.worldOf(m), g.worldOf(c)).squaredNorm());
+  return best;
+}
+
 // Angle on axis 0 from 2.7 through the seam at ±pi to -2.7 (wrapped samples,
 // as an encoder reports them), while axis 1 goes from 0 to 1.
 fml::Experience<2> seamDemos() {
@@ -72,19 +92,11 @@ TEST_CASE("geometry: world points wrap into one turn, deltas go the short way, n
 TEST_CASE("distance transform: along a periodic axis the distance is the nearest image's", "[engine][periodic]") {
   const engine::GridGeometry<3> g({9, 7, 6}, {0.5, 1.0, 0.8}, engine::WorldPoint<3>::Zero(), {true, false, true});
   engine::DenseGrid<double, 3> f(g, test::inf);
-  std::mt19937 rng(2);
-  std::vector<engine::Coord<3>> marked;
-  for (int k = 0; k < 4; ++k) {
-    const engine::Coord<3> c{static_cast<std::int64_t>(rng() % 9), static_cast<std::int64_t>(rng() % 7),
-                             static_cast<std::int64_t>(rng() % 6)};
-    f.at(c) = 0.0;
-    marked.push_back(c);
-  }
+  const std::vector<engine::Coord<3>> marked = randomCells(g, 4, 2);
+  for (const auto& c : marked) f.at(c) = 0.0;
   engine::squaredDistanceTransform(f);
   test::forEachCell<3>(g, [&](engine::Index i, const engine::Coord<3>& c) {
-    double best = test::inf;
-    for (const auto& m : marked) best = std::min(best, g.worldDelta(g.worldOf(m), g.worldOf(c)).squaredNorm());
-    REQUIRE(f[i] == Approx(best).margin(1e-12));
+    REQUIRE(f[i] == Approx(nearestImageSquared(g, marked, c)).margin(1e-12));
   });
 }
 
@@ -179,21 +191,14 @@ TEST_CASE("cells near marks on a periodic grid: exactly those within the radius 
   // radii below, near and above half a period give the full transform's cells.
   const engine::GridGeometry<3> g({23, 9, 17}, {0.5, 1.0, 0.8}, engine::WorldPoint<3>::Zero(), {true, false, true});
   engine::DenseGrid<std::uint8_t, 3> mask(g, 0);
-  std::mt19937 rng(8);
-  std::vector<engine::Coord<3>> marked;
-  for (int k = 0; k < 3; ++k) {
-    const engine::Coord<3> c{static_cast<std::int64_t>(rng() % 23), static_cast<std::int64_t>(rng() % 9),
-                             static_cast<std::int64_t>(rng() % 17)};
-    mask.at(c) = 1;
-    marked.push_back(c);
-  }
+  const std::vector<engine::Coord<3>> marked = randomCells(g, 3, 8);
+  for (const auto& c : marked) mask.at(c) = 1;
   for (double radius : {0.9, 2.3, 4.0, 6.5, 40.0}) {
     engine::DenseGrid<double, 3> found(g, -1.0);
     engine::forEachCellNear(mask.layout(), [&](engine::Index i) { return mask[i] != 0; }, radius,
                             [&](engine::Index i, double d) { found[i] = d; });
     test::forEachCell<3>(g, [&](engine::Index i, const engine::Coord<3>& c) {
-      double best = test::inf;
-      for (const auto& m : marked) best = std::min(best, g.worldDelta(g.worldOf(m), g.worldOf(c)).norm());
+      const double best = std::sqrt(nearestImageSquared(g, marked, c));
       INFO("radius " << radius << " cell " << c[0] << "," << c[1] << "," << c[2] << " exact " << best);
       if (best <= radius * (1 - 1e-12)) {
         REQUIRE(found[i] == Approx(best).margin(1e-12));
