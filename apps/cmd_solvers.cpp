@@ -24,6 +24,9 @@ int runSolvers(bool json) {
     std::string metric;
     for (const auto& kind : scenarios::metricKinds(s.traits)) {
       metric.append(metric.empty() ? "" : ",").append(kind.get<std::string>());
+      if (kind.get<std::string>() == "riemannian" && s.traits.riemannianDims < 4) {
+        metric.append("(<=").append(std::to_string(s.traits.riemannianDims)).append("-D)");
+      }
     }
     std::printf("%-14s %-8s %-5s %-5d %-10s %-20s %s\n", s.name.c_str(), s.traits.parallel ? "yes" : "no",
                 s.traits.exact ? "yes" : "no", s.traits.order, s.traits.earlyStop ? "yes" : "no", metric.c_str(),

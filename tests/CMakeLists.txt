@@ -189,7 +189,7 @@ eikon_cli_test("solve with the spiral metric prints it"
   ARGS solve --grid 64x64 --source 32,16 --metric spiral:10 STDOUT_REGEX "metric +spiral:10\n.*status +converged")
 eikon_cli_test("solvers --json shows which solve a Riemannian metric"
   ARGS solvers --json JSON_KEYS metric
-  STDOUT_REGEX "\"metric\": \\[\n +\"isotropic\",\n +\"riemannian\"\n +\\],\n +\"name\": \"fmm\"")
+  STDOUT_REGEX "\"metric\": \\[\n +\"isotropic\",\n +\"riemannian\"\n +\\],\n +\"metric_scheme\": \"adaptive-stencils\",\n +\"name\": \"fmm\"")
 eikon_cli_test("solve --solver auto names the solver it chose and why: a queue for a rough speed"
   ARGS solve --grid 300x300 --source 150,150 --speed random:1:10:1 --solver auto --json
   STDOUT_REGEX "\"choice\":\"rough speed \\(roughness 0\\.[0-9]+\\)[^\"]*ufmm[^\"]*\".*\"solved_by\":\"ufmm\",.*\"solver\":\"auto\"")
@@ -208,13 +208,13 @@ eikon_cli_test("solve --solver auto prints its choice"
 eikon_cli_test("error: auto's exact parameter is 0 or 1"
   ARGS solve --grid 9x9 --source 4,4 --solver auto --param exact=2 EXPECT_CODE 2 STDERR_REGEX "exact")
 eikon_cli_test("solvers table shows the metric column" ARGS solvers
-  STDOUT_REGEX "lsm +yes +yes +1 +no +isotropic .*fim +yes +yes +1 +no +isotropic,riemannian ")
+  STDOUT_REGEX "ufmm +no +no +1 +yes +isotropic .*lsm +yes +yes +1 +no +isotropic,riemannian\\(<=2-D\\) .*fim +yes +yes +1 +no +isotropic,riemannian ")
 eikon_cli_test("bench aniso-const rows: time, exact error, ratio and angle"
   ARGS bench --scenario aniso-const:20:45 --dims 2 --sizes 64 --solvers fim --threads 1 --reps 1
   JSON_KEYS scenario solver seconds max_err mean_err ratio angle_deg reference MAX_ERR_BELOW 30)
 eikon_cli_test("bench aniso-spiral runs every metric-capable solver of those named"
   ARGS bench --scenario aniso-spiral --dims 2 --sizes 64 --solvers all --threads 1 --reps 1
-  STDOUT_REGEX "^{[^\n]*\"reference\":\"fmm\"[^\n]*\"scenario\":\"aniso-spiral\"[^\n]*\"solver\":\"fmm\"[^\n]*}\n{[^\n]*\"solver\":\"fmm-binary\"[^\n]*}\n{[^\n]*\"solver\":\"fim\"[^\n]*}\n{[^\n]*\"solved_by\":\"fmm\"[^\n]*\"solver\":\"auto\"[^\n]*}\n$")
+  STDOUT_REGEX "^{[^\n]*\"reference\":\"fmm\"[^\n]*\"scenario\":\"aniso-spiral\"[^\n]*\"solver\":\"fmm\"[^\n]*}\n{[^\n]*\"solver\":\"fmm-binary\"[^\n]*}\n{[^\n]*\"solver\":\"fsm\"[^\n]*}\n{[^\n]*\"solver\":\"lsm\"[^\n]*}\n{[^\n]*\"solver\":\"fim\"[^\n]*}\n{[^\n]*\"solved_by\":\"fmm\"[^\n]*\"solver\":\"auto\"[^\n]*}\n$")
 # Periodic axes (--periodic): the error is against the nearest image's distance.
 eikon_cli_test("solve on a torus is within the first-order bound of the nearest image's distance"
   ARGS solve --grid 300x240 --periodic all --source 2,235 --json
@@ -409,8 +409,11 @@ eikon_cli_error("metric angle not finite" "--metric 'const:10:nan' has the angle
 eikon_cli_error("metric direction of the wrong dimension" "a direction of 2 components; the grid is 3-D"
   solve --grid 10x10x10 --source 1,1,1 --metric const:10:1,1)
 eikon_cli_error("metric for a solver without the riemannian trait"
-  "solver 'lsm' solves isotropic problems only; solvers for a Riemannian metric: fmm, fmm-binary, fim"
-  solve --solver lsm --grid 10x10 --source 1,1 --metric const:10:30)
+  "solver 'ufmm' solves isotropic problems only; solvers for a Riemannian metric in 2-D: fmm, fmm-binary, .*lsm"
+  solve --solver ufmm --grid 10x10 --source 1,1 --metric const:10:30)
+eikon_cli_error("metric for a solver that solves one in 2-D only"
+  "solver 'lsm' solves Riemannian problems in up to 2 dimensions; solvers for a Riemannian metric in 3-D: fmm, fmm-binary, fim"
+  solve --solver lsm --grid 10x10x10 --source 1,1,1 --metric const:10:1,1,1)
 eikon_cli_error("metric file of the wrong shape" "metric file '.*const.npy' has shape 32x32x3 but the 32x31 grid needs 32x31x3"
   solve --grid 32x31 --source 1,1 --metric ${_cli_out}/metric/const.npy)
 eikon_cli_error("metric file without the entries axis" "metric file '.*flat.npy' has shape 32x96 but the 32x32 grid needs 32x32x3"
@@ -423,8 +426,8 @@ eikon_cli_error("metric file not positive definite"
 set_tests_properties("cli: error: metric file of the wrong shape" "cli: error: metric file without the entries axis"
   "cli: error: metric file with NaN" "cli: error: metric file not positive definite" PROPERTIES FIXTURES_REQUIRED metric_npy)
 eikon_cli_error("bench of a metric scenario without a metric-capable solver"
-  "scenario 'aniso-const' has a Riemannian metric, which none of the solvers given solves; solvers for a Riemannian metric: fmm, fmm-binary, fim"
-  bench --scenario aniso-const --sizes 32 --solvers lsm,fsm)
+  "scenario 'aniso-const' has a Riemannian metric, which none of the solvers given solves in 3-D; solvers that do: fmm, fmm-binary, fim"
+  bench --scenario aniso-const --dims 3 --sizes 16 --solvers lsm,fsm)
 eikon_cli_error("bench with a bad anisotropy ratio" "scenario 'aniso-spiral:0.5' ratio is 0.5; it must lie in .1, 10000."
   bench --scenario aniso-spiral:0.5 --sizes 32 --solvers fmm)
 eikon_cli_error("--extend without --out-extension" "--extend VALUES.npy and --out-extension E.npy go together"

@@ -193,7 +193,7 @@ FmlModel<N, GridT> FmlModel<N, GridT>::learn(const Experience<N>& experience, co
   engine::checkAllocation(estimateLearnBytes(geometry, options, obstacles != nullptr),
                           "learning on the " + engine::shapeString<N>(geometry.shape()) +
                               " grid (masks, F_demo, F, T and the waves' scratch)");
-  checkLearnSolver(options);
+  checkLearnSolver(options, N);
   const engine::Stopwatch watch;
   LearnReport report;
   report.cells = geometry.cellCount();

@@ -23,14 +23,17 @@ LearnOptions chooseLearnOptions(const LearnChoice& c, std::string_view prefix) {
   return o;
 }
 
-void checkLearnSolver(const LearnOptions& options) {
+void checkLearnSolver(const LearnOptions& options, int dims) {
   const auto& info = solvers::Registry::global().info(options.solver);
   if (options.metric != MetricKind::Anisotropic) return;
   engine::checkAnisotropyRatio(options.anisotropy, "anisotropy");
-  if (!info.traits.riemannian) {
-    throw InvalidArgument("an anisotropic metric needs a riemannian solver; '" + options.solver +
-                          "' solves isotropic problems only; solvers for a Riemannian metric: " +
-                          solvers::solverNamesWith(&solvers::SolverTraits::riemannian) +
+  if (!(info.traits.riemannian && info.traits.riemannianDims >= dims)) {
+    const std::string what = info.traits.riemannian ? "' solves Riemannian problems in up to " +
+                                                          std::to_string(info.traits.riemannianDims) + " dimensions"
+                                                    : "' solves isotropic problems only";
+    throw InvalidArgument("an anisotropic metric needs a riemannian solver; '" + options.solver + what +
+                          "; solvers for a Riemannian metric in " + std::to_string(dims) +
+                          "-D: " + solvers::riemannianSolverNames(dims) +
                           " (or learn with an isotropic metric, as the paper does)");
   }
 }

@@ -279,7 +279,7 @@ ParameterSearch searchParameters(const Experience<N>& experience, const engine::
   checkSearchOptions(options.search);
   checkAoi(options.aoi);
   checkSaturation(options.sat);
-  checkLearnSolver(options);
+  checkLearnSolver(options, N);
   // The folds run side by side, each holding a learn's memory.
   LearnOptions one = options;
   one.autoParameters = false;

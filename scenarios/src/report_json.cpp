@@ -40,15 +40,20 @@ nlohmann::json toJson(const solvers::SolverInfo& info) {
     }
     params.push_back(std::move(param));
   }
-  return {{"name", info.name},
-          {"summary", info.summary},
-          {"parallel", info.traits.parallel},
-          {"exact", info.traits.exact},
-          {"order", info.traits.order},
-          {"early_stop", info.traits.earlyStop},
-          {"metric", metricKinds(info.traits)},
-          {"scratch_bytes_per_cell", info.traits.scratchBytesPerCell},
-          {"params", params}};
+  nlohmann::json out{{"name", info.name},
+                     {"summary", info.summary},
+                     {"parallel", info.traits.parallel},
+                     {"exact", info.traits.exact},
+                     {"order", info.traits.order},
+                     {"early_stop", info.traits.earlyStop},
+                     {"metric", metricKinds(info.traits)},
+                     {"scratch_bytes_per_cell", info.traits.scratchBytesPerCell},
+                     {"params", params}};
+  if (info.traits.riemannian) {
+    out["riemannian_dims"] = info.traits.riemannianDims;
+    out["metric_scheme"] = solvers::toString(info.traits.metricScheme);
+  }
+  return out;
 }
 
 }  // namespace eikon::scenarios

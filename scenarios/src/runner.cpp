@@ -72,13 +72,20 @@ double largestReference(const ScenarioInstance<N>& instance, const std::optional
   return largest;
 }
 
-// The solvers of the run that solve @p scenario: those with the `riemannian`
-// trait for a Riemannian scenario, all of them otherwise.
+// Whether solver @p name solves a metric problem in @p dims dimensions.
+bool solvesMetricIn(const std::string& name, int dims) {
+  if (!solvers::Registry::global().contains(name)) return false;
+  const solvers::SolverTraits traits = solvers::Registry::global().info(name).traits;
+  return traits.riemannian && traits.riemannianDims >= dims;
+}
+
+// The solvers of the run that solve @p scenario: those that solve a metric
+// problem in the run's dimension for a Riemannian scenario, all of them otherwise.
 std::vector<std::string> solversFor(const BenchConfig& config, const std::string& scenario) {
   if (!scenarioInfo(scenario).riemannian) return config.solvers;
   std::vector<std::string> out;
   for (const auto& name : config.solvers) {
-    if (solvers::Registry::global().info(name).traits.riemannian) out.push_back(name);
+    if (solvesMetricIn(name, config.dims)) out.push_back(name);
   }
   return out;
 }
@@ -239,9 +246,8 @@ BenchConfig expandConfig(BenchConfig config) {
   };
   expand(config.solvers, solvers::Registry::global().names());
   // "all" has the Riemannian scenarios when a solver of the run solves them.
-  const bool anyRiemannian = std::any_of(config.solvers.begin(), config.solvers.end(), [](const std::string& name) {
-    return solvers::Registry::global().contains(name) && solvers::Registry::global().info(name).traits.riemannian;
-  });
+  const bool anyRiemannian = std::any_of(config.solvers.begin(), config.solvers.end(),
+                                         [&](const std::string& name) { return solvesMetricIn(name, config.dims); });
   std::vector<std::string> allScenarios;
   for (const auto& s : scenarioCatalogue()) {
     if (std::find(s.dims.begin(), s.dims.end(), config.dims) != s.dims.end() && (anyRiemannian || !s.riemannian)) {
@@ -274,8 +280,8 @@ BenchConfig expandConfig(BenchConfig config) {
   for (const auto& s : config.solvers) solvers::Registry::global().create<engine::DenseGrid2d>(s, config.params);
   for (const auto& s : config.scenarios) {
     if (solversFor(config, s).empty()) {
-      throw InvalidArgument("scenario '" + s + "' has a Riemannian metric, which none of the solvers given solves; "
-                            "solvers for a Riemannian metric: " + solvers::solverNamesWith(&solvers::SolverTraits::riemannian));
+      throw InvalidArgument("scenario '" + s + "' has a Riemannian metric, which none of the solvers given solves in " +
+                            std::to_string(config.dims) + "-D; solvers that do: " + solvers::riemannianSolverNames(config.dims));
     }
   }
   for (const auto n : config.sizes) {

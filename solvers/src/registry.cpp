@@ -43,6 +43,14 @@ std::string solverNamesWith(bool SolverTraits::*trait) {
   return out.empty() ? "(none)" : out;
 }
 
+std::string riemannianSolverNames(int dims) {
+  std::string out;
+  for (const SolverInfo& info : Registry::global().list()) {
+    if (info.traits.riemannian && info.traits.riemannianDims >= dims) out.append(out.empty() ? "" : ", ").append(info.name);
+  }
+  return out.empty() ? "(none)" : out;
+}
+
 SolverInfo Registry::info(std::string_view name) const { return find(name).info; }
 
 bool Registry::contains(std::string_view name) const {

@@ -219,9 +219,18 @@ TEST_CASE("eikon solve --metric with a solver that cannot: the library's error, 
   args.grid = "16x16";
   args.sources = {"3,3"};
   args.metric = "const:10:30";
+  args.solver = "ufmm";
+  CHECK_THROWS_WITH(apps::runSolve(args), Contains("solver 'ufmm' solves isotropic problems only; solvers for a "
+                                                   "Riemannian metric in 2-D: fmm, fmm-binary"));
   args.solver = "lsm";
-  CHECK_THROWS_WITH(apps::runSolve(args), Contains("solver 'lsm' solves isotropic problems only; solvers for a "
-                                                   "Riemannian metric: fmm, fmm-binary, fim"));
+  args.grid = "16x16x16";
+  args.sources = {"3,3,3"};
+  args.metric = "const:10:1,2,3";
+  CHECK_THROWS_WITH(apps::runSolve(args), Contains("solver 'lsm' solves Riemannian problems in up to 2 dimensions; "
+                                                   "solvers for a Riemannian metric in 3-D: fmm, fmm-binary, fim"));
+  args.grid = "16x16";
+  args.sources = {"3,3"};
+  args.metric = "const:10:30";
   args.solver = "fmm";
   args.order = 2;
   CHECK_THROWS_WITH(apps::runSolve(args), Contains("Riemannian metric at order 1 only"));

@@ -161,7 +161,7 @@ TEST_CASE("anisotropic fml: bad options and mismatched models are errors", "[fml
   auto o = anisotropic(5, 0.05, 0.5);
   CHECK_THROWS_WITH(fml::FmlModel<2>::learn(experience, g, o), Contains("anisotropy is 0.5; it must lie in [1, 10000]"));
   o = anisotropic(5, 0.05);
-  o.solver = "lsm";  // isotropic only
+  o.solver = "ufmm";  // isotropic only
   CHECK_THROWS_WITH(fml::FmlModel<2>::learn(experience, g, o), Contains("fmm"));
   CHECK(fml::parseMetricKind("anisotropic") == fml::MetricKind::Anisotropic);
   CHECK_THROWS_WITH(fml::parseMetricKind("curved", "--metric"),

@@ -423,9 +423,15 @@ TEST_CASE("LearnOptions: direction-aware by default, the paper's settings one ca
   c.anisotropy = 0.5;
   CHECK_THROWS_WITH(fml::chooseLearnOptions(c), Catch::Contains("anisotropy is 0.5"));
   // The default metric needs a riemannian solver: refused before any work, naming those that are.
+  fml::LearnOptions ufmm;
+  ufmm.solver = "ufmm";
+  CHECK_THROWS_WITH(fml::checkLearnSolver(ufmm, 2), Catch::Contains("'ufmm' solves isotropic problems only") && Catch::Contains("fmm"));
+  ufmm.metric = fml::MetricKind::Isotropic;
+  CHECK_NOTHROW(fml::checkLearnSolver(ufmm, 2));
+  // lsm solves a metric in 2-D only: a 4-D learn (the arm's) is refused, naming the solvers that do.
   fml::LearnOptions lsm;
   lsm.solver = "lsm";
-  CHECK_THROWS_WITH(fml::checkLearnSolver(lsm), Catch::Contains("'lsm' solves isotropic problems only") && Catch::Contains("fmm"));
-  lsm.metric = fml::MetricKind::Isotropic;
-  CHECK_NOTHROW(fml::checkLearnSolver(lsm));
+  CHECK_NOTHROW(fml::checkLearnSolver(lsm, 2));
+  CHECK_THROWS_WITH(fml::checkLearnSolver(lsm, 4), Catch::Contains("'lsm' solves Riemannian problems in up to 2 dimensions") &&
+                                                       Catch::Contains("in 4-D: fmm, fmm-binary, fim"));
 }

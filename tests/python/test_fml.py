@@ -401,7 +401,7 @@ def bad_inputs():
         "paper and aoi": (lambda: fml.learn(demo, paper=True, aoi=4), ValueError, "paper sets aoi, sat and metric"),
         "paper and auto": (lambda: fml.learn(demo, paper=True, auto=True), ValueError, "auto chooses them"),
         "auto from one": (lambda: fml.learn(demo, auto=True), ValueError, "at least two demonstrations"),
-        "isotropic solver": (lambda: fml.learn(demo, solver="lsm"), ValueError, "'lsm' solves isotropic"),
+        "isotropic solver": (lambda: fml.learn(demo, solver="ufmm"), ValueError, "'ufmm' solves isotropic"),
     }
 
 

@@ -64,10 +64,10 @@ def test_an_added_ball_is_avoided_and_the_goal_still_reached(cli, model, tmp_pat
 
 
 def test_a_solver_without_riemannian_metrics_is_refused_before_learning(cli, tmp_path):
-    done = eikon(cli, "learn", "--demos", SHAPE, "--metric", "anisotropic", "--solver", "lsm",
+    done = eikon(cli, "learn", "--demos", SHAPE, "--metric", "anisotropic", "--solver", "ufmm",
                  "--out", tmp_path / "m")
     assert done.returncode == 2
-    assert "an anisotropic metric needs a riemannian solver; 'lsm'" in done.stderr, done.stderr
+    assert "an anisotropic metric needs a riemannian solver; 'ufmm'" in done.stderr, done.stderr
     assert len(done.stderr.strip().splitlines()) == 1
     assert not (tmp_path / "m").exists()
 

@@ -153,7 +153,7 @@ def test_learn_is_direction_aware_by_default_and_paper_gives_the_papers_settings
 @pytest.mark.parametrize("args, message", [
     (["--paper", "--aoi", 5], "excludes --paper"),
     (["--paper", "--auto"], "excludes --paper"),
-    (["--solver", "lsm"], "'lsm' solves isotropic problems only"),
+    (["--solver", "ufmm"], "'ufmm' solves isotropic problems only"),
 ])
 def test_paper_and_the_default_metric_refuse_what_contradicts_them(cli, tmp_path, args, message):
     done = eikon(cli, "learn", "--demos", SHAPE, *args, "--out", tmp_path / "m")

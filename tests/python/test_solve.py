@@ -46,7 +46,9 @@ def test_solvers_lists_the_registry_as_the_cli_does():
     fmm = next(s for s in eikon.solvers() if s["name"] == "fmm")
     assert fmm["order"] == 2 and fmm["early_stop"] is True
     assert fmm["metric"] == ["isotropic", "riemannian"]
-    assert next(s for s in eikon.solvers() if s["name"] == "lsm")["metric"] == ["isotropic"]
+    assert next(s for s in eikon.solvers() if s["name"] == "ufmm")["metric"] == ["isotropic"]
+    lsm = next(s for s in eikon.solvers() if s["name"] == "lsm")
+    assert (lsm["metric"], lsm["riemannian_dims"], lsm["metric_scheme"]) == (["isotropic", "riemannian"], 2, "hopf-lax-ring")
     assert [p["name"] for p in fmm["params"]] == ["order"]
 
 

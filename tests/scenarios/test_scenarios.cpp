@@ -97,9 +97,10 @@ TEST_CASE("The runner gives a Riemannian scenario to the solvers that solve it o
                            [&](std::string_view line) { progress.emplace_back(line); });
   std::multiset<std::string> solvers;
   for (const auto& r : rows) solvers.insert(r["solver"].get<std::string>());
-  CHECK(solvers == std::multiset<std::string>{"auto", "auto", "fim", "fim", "fmm", "fmm", "fmm-binary", "fmm-binary"});
+  CHECK(solvers == std::multiset<std::string>{"auto", "auto", "fim", "fim", "fmm", "fmm", "fmm-binary", "fmm-binary",
+                                               "fsm", "fsm", "lsm", "lsm"});
   CHECK(progress.size() == rows.size());
-  CHECK(progress.back().rfind("[8/8]", 0) == 0);
+  CHECK(progress.back().rfind("[12/12]", 0) == 0);
   for (const auto& r : rows) {
     INFO(r.dump());
     CHECK(r["ratio"].get<double>() == (r["scenario"] == "aniso-const" ? 10.0 : 5.0));
@@ -114,23 +115,38 @@ TEST_CASE("The runner gives a Riemannian scenario to the solvers that solve it o
     } else {
       CHECK(r["reference"] == "fmm");
       CHECK_FALSE(r.contains("angle_deg"));
-      CHECK(r["max_err"].get<double>() <= 1e-9 * scale);  // every solver solves fmm's scheme
+      if (r["solver"] == "fsm" || r["solver"] == "lsm") {
+        // The sweepers' scheme (Hopf-Lax on eight neighbours) against fmm's: two first-order schemes.
+        CHECK(r["max_err"].get<double>() <= 0.1 * scale);
+      } else {
+        CHECK(r["max_err"].get<double>() <= 1e-9 * scale);  // fmm's scheme
+      }
     }
   }
   // "all" scenarios have the Riemannian ones only when a solver of the run solves them.
   config.scenarios = {"all"};
-  config.solvers = {"lsm"};
+  config.solvers = {"ufmm"};
   auto expanded = scenarios::expandConfig(config);
   CHECK(std::find(expanded.scenarios.begin(), expanded.scenarios.end(), "aniso-const") == expanded.scenarios.end());
-  config.solvers = {"lsm", "fim"};
+  config.solvers = {"ufmm", "fim"};
   expanded = scenarios::expandConfig(config);
   CHECK(std::find(expanded.scenarios.begin(), expanded.scenarios.end(), "aniso-spiral") != expanded.scenarios.end());
+  // lsm solves a metric in 2-D only: "all" has the Riemannian scenarios in 2-D, not in 3-D.
+  config.solvers = {"lsm"};
+  config.dims = 2;
+  expanded = scenarios::expandConfig(config);
+  CHECK(std::find(expanded.scenarios.begin(), expanded.scenarios.end(), "aniso-const") != expanded.scenarios.end());
+  config.scenarios = {"all"};
+  config.dims = 3;
+  expanded = scenarios::expandConfig(config);
+  CHECK(std::find(expanded.scenarios.begin(), expanded.scenarios.end(), "aniso-const") == expanded.scenarios.end());
   // Named, a Riemannian scenario needs one.
   config.scenarios = {"aniso-const"};
   config.solvers = {"lsm", "ufmm"};
   CHECK_THROWS_WITH(scenarios::expandConfig(config),
-                    Contains("scenario 'aniso-const' has a Riemannian metric, which none of the solvers given solves; "
-                             "solvers for a Riemannian metric: fmm, fmm-binary, fim"));
+                    Contains("scenario 'aniso-const' has a Riemannian metric, which none of the solvers given solves in "
+                             "3-D; solvers that do: fmm, fmm-binary, fim"));
+  config.dims = 2;
 }
 
 TEST_CASE("The maze is perfect: one free region, walls in between", "[scenarios]") {
@@ -208,7 +224,15 @@ TEST_CASE("eikon solvers --json lists the problems each solver solves", "[scenar
     CHECK(j["metric"] == expected);
   }
   CHECK(scenarios::toJson(solvers::Registry::global().info("fim"))["metric"].size() == 2);
-  CHECK(scenarios::toJson(solvers::Registry::global().info("lsm"))["metric"].size() == 1);
+  CHECK(scenarios::toJson(solvers::Registry::global().info("ufmm"))["metric"].size() == 1);
+  CHECK_FALSE(scenarios::toJson(solvers::Registry::global().info("ufmm")).contains("metric_scheme"));
+  // lsm solves a metric in 2-D, on its own scheme.
+  const nlohmann::json lsm = scenarios::toJson(solvers::Registry::global().info("lsm"));
+  CHECK(lsm["metric"].size() == 2);
+  CHECK(lsm["riemannian_dims"] == 2);
+  CHECK(lsm["metric_scheme"] == "hopf-lax-ring");
+  CHECK(scenarios::toJson(solvers::Registry::global().info("fmm"))["metric_scheme"] == "adaptive-stencils");
+  CHECK(scenarios::toJson(solvers::Registry::global().info("fmm"))["riemannian_dims"] == 4);
 }
 
 TEST_CASE("toJson writes every field of a SolveReport under one name", "[scenarios][json]") {

@@ -1,6 +1,8 @@
 // The Riemannian solvers (every solver with the `riemannian` trait: fmm,
-// fmm-binary, fim) against exact solutions: a constant metric from a point
-// source has the exact distance √((x−s)ᵀ M (x−s)); the scheme is first order.
+// fmm-binary, fim on adaptive stencils, in 2-D to 4-D; fsm, lsm on the
+// eight-neighbour Hopf-Lax scheme, in 2-D) against exact solutions: a
+// constant metric from a point source has the exact distance
+// √((x−s)ᵀ M (x−s)); both schemes are first order.
 // Also: M = I/F² is the isotropic problem, solvers agree, thread counts and
 // tiled grids give the same bits, obstacles, several sources, anisotropic
 // spacing, early stop, and clear errors for bad metrics.
@@ -18,6 +20,7 @@
 
 #include <cmath>
 #include <memory>
+#include <optional>
 #include <vector>
 
 using namespace eikon;
@@ -30,12 +33,15 @@ using Grid = engine::DenseGrid<double, N>;
 template <int N>
 using MetricGrid = engine::DenseGrid<engine::SymMatrix<N>, N>;
 
-[[maybe_unused]] std::vector<std::string> riemannianSolvers() {
+// The solvers that solve a metric problem in @p dims dimensions, of @p scheme only if given.
+[[maybe_unused]] std::vector<std::string> riemannianSolvers(int dims = 2,
+                                                            std::optional<solvers::MetricSchemeKind> scheme = {}) {
   std::vector<std::string> out;
   for (const auto& info : solvers::Registry::global().list()) {
     // auto hands a problem to one of the others, an isotropic one perhaps to
     // a non-Riemannian solver (test_auto_solver.cpp checks what it chooses).
-    if (info.traits.riemannian && info.name != "auto") out.push_back(info.name);
+    if (!info.traits.riemannian || info.traits.riemannianDims < dims || info.name == "auto") continue;
+    if (!scheme || info.traits.metricScheme == *scheme) out.push_back(info.name);
   }
   return out;
 }
@@ -178,7 +184,7 @@ void checkIsotropicAsMetric(std::int64_t n) {
   const Grid<N> ones(g, 1.0);
   for (Index i = 0; i < g.cellCount(); ++i) metric[i] = engine::SymMatrix<N>::scaledIdentity(1.0 / (speed[i] * speed[i]));
   const std::vector<engine::Coord<N>> sources{test::cube<N>(n / 3)};
-  for (const std::string& solver : riemannianSolvers()) {
+  for (const std::string& solver : riemannianSolvers(N, solvers::MetricSchemeKind::AdaptiveStencils)) {
     const auto iso = solveWith<N>(solver, speed, static_cast<const MetricGrid<N>*>(nullptr), sources);
     const auto aniso = solveWith<N>(solver, ones, &metric, sources);
     // The metric form with M = I: the same scheme, coefficients 1/h² exactly.
@@ -192,8 +198,8 @@ void checkIsotropicAsMetric(std::int64_t n) {
 
 }  // namespace
 
-TEST_CASE("M = I/F² is the isotropic problem: every Riemannian solver matches its isotropic field to 1e-12", "[metric]") {
-  REQUIRE(riemannianSolvers().size() >= 2);
+TEST_CASE("M = I/F² is the isotropic problem: every adaptive-stencil solver matches its isotropic field to 1e-12", "[metric]") {
+  REQUIRE(riemannianSolvers(4).size() >= 2);
   checkIsotropicAsMetric<2>(40);
   checkIsotropicAsMetric<3>(14);
   checkIsotropicAsMetric<4>(7);
@@ -374,9 +380,12 @@ TEST_CASE("bad metrics and unsupported solvers are clear errors", "[metric][seri
   CHECK_THAT(solveError("fmm"), Catch::Contains("metric at cell (3, 4) entry m01 is nan"));
   metric[3 * 16 + 4] = engine::SymMatrix<2>::scaledIdentity(1.0);
   REQUIRE(solveError("fmm").empty());
-  for (const std::string solver : {"ufmm", "pufmm", "fsm", "lsm"}) {
-    CHECK_THAT(solveError(solver), Catch::Contains("isotropic problems only") && Catch::Contains("fmm, fmm-binary, fim"));
+  for (const std::string solver : {"ufmm", "pufmm"}) {
+    CHECK_THAT(solveError(solver), Catch::Contains("isotropic problems only") && Catch::Contains("fmm, fmm-binary"));
   }
+  metric[3 * 16 + 4].at(0, 1) = 2.0;  // the sweepers' scheme checks the metric alike
+  CHECK_THAT(solveError("lsm"), Catch::Contains("metric at cell (3, 4)") && Catch::Contains("not positive definite"));
+  metric[3 * 16 + 4] = engine::SymMatrix<2>::scaledIdentity(1.0);
   solvers::ParamSet order2;
   order2.set("order", "2");
   CHECK_THAT(solveError("fmm", order2), Catch::Contains("order 1 only"));
@@ -443,4 +452,143 @@ TEST_CASE("the dependents a dense scheme lists are those the tiled scheme's test
     total += a.size();
   }
   CHECK(total > 0);
+}
+
+// ---- The sweepers' scheme: Hopf-Lax on the eight neighbours (ring_scheme.hpp), 2-D ----
+
+TEST_CASE("the sweepers' metric scheme: the error falls at first order, within 1 % at ratio 10 and 3 % at ratio 100 on 1024²",
+          "[metric][study]") {
+  for (double ratio : {1.0, 10.0, 100.0}) {
+    for (double angle : {0.0, 30.0, 45.0}) {
+      const auto m = engine::alongDirection<2>(engine::planeDirection<2>(angle), ratio);
+      double previousMean = test::inf, previous = test::inf;
+      for (std::int64_t n : {65, 129, 257, 513, 1024}) {
+        const FieldErr e = constantMetricError<2>("lsm", unitCube<2>(n), m, {test::cube<2>(n / 2)});
+        INFO("ratio " << ratio << " angle " << angle << " n " << n << " max " << e.max << " mean " << e.mean);
+        CHECK(e.max < previous);
+        // The mean error's rate over a doubling, measured: 0.5 to 0.8, rising
+        // with the resolution (first order less the point source's log
+        // factor; ratio 100 is the slowest to settle); over the last two
+        // doublings 0.68 to 0.80.
+        if (n >= 513) CHECK(std::log2(previousMean / e.mean) >= 0.65);
+        if (n == 1024 && ratio > 1.0) CHECK(e.max <= (ratio == 10.0 ? 0.01 : 0.03));
+        previous = e.max;
+        previousMean = e.mean;
+      }
+    }
+  }
+}
+
+TEST_CASE("the sweepers' metric scheme: lsm's unlocking reaches fsm's fixed point; threads and blocks change no bit",
+          "[metric]") {
+  // A turning metric, random speeds (the unlock bounds scale with the slowest),
+  // an obstacle block and two sources.
+  auto m = spiral<2>(96, 10.0);
+  Grid<2> speed(m.geometry(), 1.0);
+  engine::fillRandom<2>(speed, 1.0, 4.0, 5);
+  for (std::int64_t c0 = 40; c0 < 56; ++c0) {
+    for (std::int64_t c1 = 60; c1 < 70; ++c1) speed[c0 * 96 + c1] = 0.0;
+  }
+  const std::vector<engine::Coord<2>> sources{{20, 48}, {70, 30}};
+  const auto one = solveWith<2>("lsm", speed, &m, sources, 1);
+  REQUIRE(one.report.status == solvers::SolveStatus::Converged);
+  for (const int threads : {2, 3}) {
+    const auto other = solveWith<2>("lsm", speed, &m, sources, threads);
+    for (Index i = 0; i < m.layout().indexSpace(); ++i) REQUIRE(one.arrival[i] == other.arrival[i]);
+  }
+  const auto fsm1 = solveWith<2>("fsm", speed, &m, sources, 1);
+  const auto fsm2 = solveWith<2>("fsm", speed, &m, sources, 2);
+  for (Index i = 0; i < m.layout().indexSpace(); ++i) REQUIRE(fsm1.arrival[i] == fsm2.arrival[i]);
+  // fsm updates every cell every sweep until nothing changes: lsm skips only updates that could not.
+  CHECK(largestDifference<2>(one.arrival, fsm1.arrival) <= 1e-9 * largestFinite<2>(one.arrival));
+  CHECK(one.report.updates < fsm1.report.updates);
+  // Another block side orders the sweeps differently: the same fixed point.
+  solvers::Problem<Grid<2>> p(speed);
+  p.setMetric(m);
+  for (const auto& s : sources) p.addSource(s);
+  for (const std::string block : {"2", "7"}) {
+    solvers::ParamSet params;
+    params.set("block", block);
+    const auto b = solvers::solve(p, "lsm", params, {.threads = 2, .observer = nullptr});
+    INFO("block " << block);
+    CHECK(largestDifference<2>(one.arrival, b.arrival) <= 1e-9 * largestFinite<2>(one.arrival));
+  }
+  for (Index k = 0; k < m.layout().indexSpace(); ++k) {
+    if (speed[k] == 0.0) REQUIRE(std::isinf(one.arrival[k]));
+  }
+}
+
+TEST_CASE("the sweepers' metric scheme with M = I: the eight-neighbour scheme, speed and metric combined alike",
+          "[metric]") {
+  // F random with M = I, and F = 1 with M = I/F²: one scheme, to rounding.
+  const engine::GridGeometry<2> g({40, 40}, {0.5, 0.75});
+  Grid<2> speed(g, 1.0);
+  engine::fillRandom<2>(speed, 1.0, 4.0, 11);
+  MetricGrid<2> scaled(g);
+  for (Index i = 0; i < g.cellCount(); ++i) scaled[i] = engine::SymMatrix<2>::scaledIdentity(1.0 / (speed[i] * speed[i]));
+  const MetricGrid<2> identity(g, engine::SymMatrix<2>::scaledIdentity(1.0));
+  const Grid<2> ones(g, 1.0);
+  const auto a = solveWith<2>("lsm", speed, &identity, {{13, 13}});
+  const auto b = solveWith<2>("lsm", ones, &scaled, {{13, 13}});
+  CHECK(largestDifference<2>(a.arrival, b.arrival) <= 1e-12 * largestFinite<2>(a.arrival));
+  // From a point source at unit speed the diagonal neighbours make it closer
+  // to the Euclidean distance than the isotropic solvers' four-neighbour scheme.
+  const engine::GridGeometry<2> u = unitCube<2>(257);
+  const FieldErr ring = constantMetricError<2>("lsm", u, engine::SymMatrix<2>::scaledIdentity(1.0), {{128, 128}});
+  const FieldErr faces = constantMetricError<2>("fmm", u, engine::SymMatrix<2>::scaledIdentity(1.0), {{128, 128}});
+  INFO("ring " << ring.max << " faces " << faces.max);
+  CHECK(ring.max < faces.max);
+}
+
+TEST_CASE("the sweepers' metric scheme: several sources, anisotropic spacing, a wall, a torus", "[metric]") {
+  const auto m = engine::alongDirection<2>(engine::planeDirection<2>(30.0), 10.0);
+  // Several sources: first order, the error about halves with the cells a side (measured 1.98 % at 257²).
+  const FieldErr coarse = constantMetricError<2>("lsm", unitCube<2>(257), m, {{40, 40}, {200, 100}, {128, 230}});
+  const FieldErr fine = constantMetricError<2>("lsm", unitCube<2>(513), m, {{80, 80}, {400, 200}, {256, 460}});
+  CHECK(coarse.max <= 0.03);
+  CHECK(fine.max <= 0.65 * coarse.max);
+  const engine::GridGeometry<2> g({400, 200}, {0.0025, 0.005});
+  CHECK(constantMetricError<2>("lsm", g, engine::alongDirection<2>(engine::planeDirection<2>(60.0), 10.0), {{200, 100}}).max <=
+        0.01);
+  // The wall of the obstacle test: never entered, and the route goes round its end.
+  const engine::GridGeometry<2> w({120, 120}, {1.0, 1.0});
+  Grid<2> speed(w, 1.0);
+  for (std::int64_t c0 = 0; c0 < 100; ++c0) {
+    for (std::int64_t c1 = 54; c1 < 66; ++c1) speed[c0 * 120 + c1] = 0.0;
+  }
+  const MetricGrid<2> metric(w, engine::alongDirection<2>(engine::planeDirection<2>(45.0), 5.0));
+  const auto f = solveWith<2>("lsm", speed, &metric, {{10, 10}}, 2);
+  REQUIRE(f.report.status == solvers::SolveStatus::Converged);
+  for (Index k = 0; k < w.cellCount(); ++k) {
+    if (speed[k] == 0.0) REQUIRE(std::isinf(f.arrival[k]));
+  }
+  const double around = engine::metricLength<2>(metric[0], {95.0, 50.0}) + engine::metricLength<2>(metric[0], {-95.0, 50.0});
+  CHECK(f.arrival[10 * 120 + 110] == Approx(around).epsilon(0.05));
+  // A torus of 3 blocks along a periodic axis (block 16 on 48 cells): the
+  // plan's block side is raised so that blocks touching across the border are
+  // never swept at once; the bits stay those of one thread.
+  const engine::GridGeometry<2> t(engine::Coord<2>{48, 40}, {1.0, 1.0}, engine::WorldPoint<2>::Zero(), {true, true});
+  const Grid<2> ones(t, 1.0);
+  const MetricGrid<2> tm(t, m);
+  solvers::Problem<Grid<2>> p(ones);
+  p.setMetric(tm).addSource({2, 37});
+  solvers::ParamSet block;
+  block.set("block", "16");
+  const auto t1 = solvers::solve(p, "lsm", block, {.threads = 1, .observer = nullptr});
+  const auto t2 = solvers::solve(p, "lsm", block, {.threads = 2, .observer = nullptr});
+  REQUIRE(t1.report.status == solvers::SolveStatus::Converged);
+  for (Index i = 0; i < t.cellCount(); ++i) REQUIRE(t1.arrival[i] == t2.arrival[i]);
+}
+
+TEST_CASE("the sweepers solve a metric in 2-D only: in 3-D a clear error names the solvers that do", "[metric][serial]") {
+  const engine::GridGeometry<3> g(test::cube<3>(8), {1.0, 1.0, 1.0});
+  const Grid<3> ones(g, 1.0);
+  const MetricGrid<3> metric(g, engine::SymMatrix<3>::scaledIdentity(1.0));
+  for (const std::string solver : {"lsm", "fsm"}) {
+    solvers::Problem<Grid<3>> p(ones);
+    p.setMetric(metric).addSource({4, 4, 4});
+    CHECK_THROWS_WITH(solvers::solve(p, solver),
+                      Catch::Contains("'" + solver + "' solves Riemannian problems in up to 2 dimensions") &&
+                          Catch::Contains("in 3-D: fmm, fmm-binary, fim"));
+  }
 }

@@ -92,9 +92,12 @@ void checkAgainstUnrolled(const std::string& name, const DenseGrid<double, N>& s
     for (int a = 0; a < N; ++a) image[a] += (k[a] + (g.periodic(a) ? reach : 0)) * g.extent(a);
     flat.addSource(image);
   });
-  const auto reference = run(std::string("fmm"), flat);
-
   const auto& info = solvers::Registry::global().info(name);
+  // The reference is fmm's field, or with a metric the solver's own scheme's
+  // where it is not fmm's (the sweepers' Hopf-Lax ring).
+  const bool ownScheme = metric != nullptr && info.traits.metricScheme != solvers::MetricSchemeKind::AdaptiveStencils;
+  const auto reference = run(ownScheme ? name : std::string("fmm"), flat);
+
   double largest = 0.0, worst = 0.0;
   test::forEachCell<N>(g, [&](Index i, const Coord<N>& c) {
     Coord<N> middle = c;
@@ -192,6 +195,7 @@ TEST_CASE("Every Riemannian solver on a torus solves the unrolled grid with the 
     DYNAMIC_SECTION(name << " in 2-D, ratio 5 at 30 degrees") {
       checkAgainstUnrolled<2>(name, DenseGrid<double, 2>(g2, 1.0), {1, 34}, &m2, 2);
     }
+    if (solvers::Registry::global().info(name).traits.riemannianDims < 3) continue;
     DYNAMIC_SECTION(name << " in 3-D, ratio 4, two axes periodic") {
       checkAgainstUnrolled<3>(name, DenseGrid<double, 3>(g3, 1.0), {12, 6, 0}, &m3, 2);
     }

@@ -117,9 +117,10 @@ struct LearnChoice {
 LearnOptions chooseLearnOptions(const LearnChoice& choice, std::string_view prefix = "");
 
 /// @brief The check learn makes of @p options' metric and solver before any
-/// work: an anisotropic metric needs R in range and a riemannian solver.
-/// @throw eikon::InvalidArgument naming the solver and those that are riemannian,
+/// work: an anisotropic metric needs R in range and a solver that solves a
+/// metric problem in @p dims dimensions.
+/// @throw eikon::InvalidArgument naming the solver and those that would do,
 ///        or for an unknown solver name.
-void checkLearnSolver(const LearnOptions& options);
+void checkLearnSolver(const LearnOptions& options, int dims);
 
 }  // namespace eikon::fml

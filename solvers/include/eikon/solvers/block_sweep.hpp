@@ -25,17 +25,25 @@ template <int N>
 class BlockSweepPlan {
  public:
   /// @param shape grid extents; @param side cells per block along every axis (≥ 1).
-  BlockSweepPlan(const engine::Coord<N>& shape, std::int64_t side) : shape_(shape), side_(side) {
+  /// @param diagonals whether a cell's update reads its diagonal neighbours
+  ///        too (every cell at |offset|∞ = 1): then the hyperplanes are
+  ///        Σ 2^a c_a = k, which no two blocks sharing a corner have in common
+  ///        (a sum of ±2^a over some axes is never 0), and a block's predecessors
+  ///        in the sweep's direction still come in earlier hyperplanes.
+  BlockSweepPlan(const engine::Coord<N>& shape, std::int64_t side, bool diagonals = false)
+      : shape_(shape), side_(side) {
     std::int64_t planes = 1;
+    engine::Coord<N> weight;
     for (int a = 0; a < N; ++a) {
+      weight[a] = diagonals ? std::int64_t{1} << a : 1;
       blocks_[a] = (shape[a] + side - 1) / side;
-      planes += blocks_[a] - 1;
+      planes += weight[a] * (blocks_[a] - 1);
     }
     hyperplanes_.resize(static_cast<std::size_t>(planes));
     engine::Coord<N> b{};
     while (true) {
       std::int64_t sum = 0;
-      for (int a = 0; a < N; ++a) sum += b[a];
+      for (int a = 0; a < N; ++a) sum += weight[a] * b[a];
       hyperplanes_[static_cast<std::size_t>(sum)].push_back(b);
       int a = N - 1;
       while (a >= 0 && ++b[a] == blocks_[a]) b[a--] = 0;
@@ -44,7 +52,7 @@ class BlockSweepPlan {
   }
 
   std::size_t hyperplaneCount() const { return hyperplanes_.size(); }
-  /// Blocks with block-coordinate sum @p k, for the unflipped direction.
+  /// Blocks with block-coordinate sum @p k (weighted with diagonals), for the unflipped direction.
   std::span<const engine::Coord<N>> hyperplane(std::size_t k) const { return hyperplanes_[k]; }
   const engine::Coord<N>& blocks() const { return blocks_; }
   std::int64_t side() const { return side_; }
@@ -95,9 +103,10 @@ class BlockSweepPlan {
   /// each row of @p length cells along the last axis in steps of @p step. The
   /// strips come in the order forEachRow visits their rows. A caller may
   /// visit a strip's cells by anti-diagonals (row k's cell m after row k-1's
-  /// cell m and row k's cell m-1): every face neighbour then comes in the same
-  /// relative order as in forEachCell, so a Gauss–Seidel sweep gives the same
-  /// bits, while the cells of one diagonal are independent.
+  /// cell m and row k's cell m-1, a diagonal's rows in ascending order):
+  /// every neighbour, face or diagonal, then comes in the same relative order
+  /// as in forEachCell, so a Gauss–Seidel sweep gives the same bits, while
+  /// the cells of one anti-diagonal are independent of each other's faces.
   template <class LayoutT, class FnT>
   void forEachStrip(const LayoutT& layout, const engine::Coord<N>& b, unsigned direction, std::int64_t stripRows,
                     FnT&& fn) const {

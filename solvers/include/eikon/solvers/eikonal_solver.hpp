@@ -114,17 +114,20 @@ class EikonalSolver {
   ///        obstacles, a mismatched or aliased arrival grid (validateProblem), a
   ///        thread count outside [0, maxThreads], stop conditions a solver without
   ///        `earlyStop` cannot honour, a metric given to a solver without
-  ///        `riemannian` (naming those with it), a grid with a periodic axis
+  ///        `riemannian` or in more dimensions than its `riemannianDims` (naming
+  ///        those that solve it), a grid with a periodic axis
   ///        given to a solver without `periodic` (naming those with it), or a metric outside the
   ///        supported range (metricDefect, naming the cell).
   SolveReport solve(const Problem<GridT>& problem, GridT& arrival, const SolveOptions& options = {}) {
     SolveContext context{{}, std::chrono::steady_clock::now(), 1, options.observer};
     checkThreads(options.threads);
     if (!traits().earlyStop) rejectStopConditions(problem, name());
-    if (problem.metric() != nullptr && !traits().riemannian) {
-      throw InvalidArgument("solver '" + std::string(name()) +
-                            "' solves isotropic problems only; solvers for a Riemannian metric: " +
-                            solverNamesWith(&SolverTraits::riemannian));
+    if (problem.metric() != nullptr && !(traits().riemannian && traits().riemannianDims >= GridT::dims)) {
+      const std::string what = traits().riemannian
+                                   ? "' solves Riemannian problems in up to " + std::to_string(traits().riemannianDims) + " dimensions"
+                                   : "' solves isotropic problems only";
+      throw InvalidArgument("solver '" + std::string(name()) + what + "; solvers for a Riemannian metric in " +
+                            std::to_string(GridT::dims) + "-D: " + riemannianSolverNames(GridT::dims));
     }
     if (problem.speed().layout().geometry().anyPeriodic() && !traits().periodic) {
       throw InvalidArgument("solver '" + std::string(name()) +

@@ -51,6 +51,7 @@
 #include "eikon/engine/sym_matrix.hpp"
 #include "eikon/error.hpp"
 #include "eikon/solvers/local_update.hpp"
+#include "eikon/solvers/metric_ids.hpp"
 #include "eikon/solvers/metric_stencil.hpp"
 #include "eikon/solvers/scratch.hpp"
 
@@ -64,7 +65,6 @@
 #include <limits>
 #include <set>
 #include <span>
-#include <unordered_map>
 #include <vector>
 
 namespace eikon::solvers {
@@ -96,26 +96,7 @@ class MetricScheme {
     reach_.clear();
     dependentsStart_.clear();
     dependents_.clear();
-    std::unordered_map<engine::SymMatrix<n>, std::uint32_t, engine::SymMatrixBitsHash<n>, engine::SymMatrixBitsEqual<n>>
-        seen;
-    std::uint32_t uniformId = 0;
-    if constexpr (requires { metric.uniformValue(); }) {
-      // Cells of unallocated tiles share the uniform value: its id is the
-      // id grid's own uniform value, so that grid allocates only where they differ.
-      uniformId = lookup(seen, metric.uniformValue(), nullptr);
-    }
-    IdGrid& ids = ids_.get(*layout_, uniformId);
-    engine::SymMatrix<n> previous{};
-    std::uint32_t previousId = std::numeric_limits<std::uint32_t>::max();
-    layout_->forEachIndex([&](engine::Index i) {
-      if (!(static_cast<double>(speed.get(i)) > 0.0)) return;
-      const engine::SymMatrix<n> m = metric.get(i);
-      if (previousId == std::numeric_limits<std::uint32_t>::max() || !m.sameBits(previous)) {
-        previousId = lookup(seen, m, &i);
-        previous = m;
-      }
-      if (previousId != uniformId) ids.set(i, previousId);
-    });
+    IdGrid& ids = *ids_.number(speed, metric, [&](const engine::SymMatrix<n>& m) { return addMetric(m); });
     idGrid_ = &ids;
     collectReach();
     markFallbacks(speed, ids, sources);
@@ -291,23 +272,12 @@ class MetricScheme {
     return !wraps || layout_->geometry().wrap(y);
   }
 
-  template <class SeenT>
-  std::uint32_t lookup(SeenT& seen, const engine::SymMatrix<n>& m, const engine::Index* cell) {
-    const auto found = seen.find(m);
-    if (found != seen.end()) return found->second;
-    const std::string defect = metricDefect<n>(m);
-    if (!defect.empty()) {
-      const std::string where =
-          cell != nullptr ? "metric at cell " + engine::toString<n>(layout_->cellOf(*cell)) : "the metric's uniform value";
-      throw InvalidArgument(where + " " + defect);
-    }
+  // A new distinct metric (checked by MetricIds): decomposed, given the next id.
+  std::uint32_t addMetric(const engine::SymMatrix<n>& m) {
     const engine::SymMatrix<n> dual = indexDual<n>(m, layout_->geometry().spacing());
-    if (table_.size() >= fallbackBit) throw InvalidArgument("metric: more than 2^31 distinct values");
     table_.push_back(decomposeDual<n>(dual));
     fallback_.push_back(smallestEigenvalue(dual));
-    const auto id = static_cast<std::uint32_t>(table_.size() - 1);
-    seen.emplace(m, id);
-    return id;
+    return static_cast<std::uint32_t>(table_.size() - 1);
   }
 
   static constexpr std::uint32_t fallbackBit = 1u << 31;  // in a cell's id: it takes the fallback
@@ -473,7 +443,7 @@ class MetricScheme {
   std::vector<double> fallback_;
   std::vector<Offset> reach_;
   std::int64_t margin_ = 1;  // the longest stencil step, |e|∞
-  Scratch<IdGrid> ids_;
+  MetricIds<GridT> ids_;
   const IdGrid* idGrid_ = nullptr;
 };
 

@@ -6,6 +6,7 @@
 #include "eikon/engine/sym_matrix.hpp"
 #include "eikon/solvers/extension.hpp"
 #include "eikon/solvers/metric_stencil.hpp"
+#include "eikon/solvers/ring_scheme.hpp"
 #include "eikon/solvers/registry.hpp"
 
 #include <algorithm>
@@ -51,11 +52,22 @@ enum class MetricBytes {
 /// while they are built, and the list of every cell's dependents (dense grids:
 /// a start, 8 B, and 2 B a dependent, 2·terms + 2N at most; while it is built,
 /// each distinct stencil's 2·terms offsets as 2-byte indices and a count).
+/// In 2-D the sweepers' ring scheme (RingScheme) may need more: the id, a
+/// byte of changed directions, its constants per distinct metric (twice) and
+/// the hash map's entry; the larger of the two is taken.
 template <int N>
-inline constexpr double metricSchemeBytesPerCell =
-    4.0 + 2.0 * static_cast<double>(sizeof(StencilDecomposition<N>) + sizeof(double)) +
-    static_cast<double>(sizeof(engine::SymMatrix<N>)) + 32.0 + 8.0 + 2.0 * (2.0 * maxStencilTerms<N> + 2.0 * N) +
-    2.0 * (2.0 * maxStencilTerms<N>) + 1.0;
+inline constexpr double metricSchemeBytesPerCell = [] {
+  const double stencils = 4.0 + 2.0 * static_cast<double>(sizeof(StencilDecomposition<N>) + sizeof(double)) +
+                          static_cast<double>(sizeof(engine::SymMatrix<N>)) + 32.0 + 8.0 +
+                          2.0 * (2.0 * maxStencilTerms<N> + 2.0 * N) + 2.0 * (2.0 * maxStencilTerms<N>) + 1.0;
+  if constexpr (N != 2) {
+    return stencils;
+  } else {
+    const double ring = 4.0 + 1.0 + 2.0 * static_cast<double>(sizeof(RingScheme<engine::DenseGrid<double, 2>>::Constants)) +
+                        static_cast<double>(sizeof(engine::SymMatrix<N>)) + 32.0;
+    return std::max(stencils, ring);
+  }
+}();
 
 /// @brief Bytes a solve on @p geometry with the solver @p info needs at most,
 /// the speed grid included: speed and arrival (@p valueBytes a cell each: 8

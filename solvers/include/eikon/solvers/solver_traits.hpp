@@ -9,6 +9,17 @@
 
 namespace eikon::solvers {
 
+/// @brief How a Riemannian solver discretises a metric (SolverTraits::metricScheme).
+enum class MetricSchemeKind {
+  AdaptiveStencils,  ///< Selling's / Voronoi's stencils (metric_scheme.hpp): fmm, fmm-binary, fim
+  HopfLaxRing,       ///< Hopf–Lax on the eight neighbours (ring_scheme.hpp): fsm, lsm
+};
+
+/// "adaptive-stencils" or "hopf-lax-ring", as `eikon solvers --json` shows it.
+inline const char* toString(MetricSchemeKind kind) {
+  return kind == MetricSchemeKind::AdaptiveStencils ? "adaptive-stencils" : "hopf-lax-ring";
+}
+
 /// @brief Capabilities a caller can select on.
 struct SolverTraits {
   bool parallel = false;  ///< uses more than one thread when SolveOptions::threads allows
@@ -17,6 +28,10 @@ struct SolverTraits {
   int order = 1;          ///< highest order of accuracy it offers
   bool earlyStop = true;  ///< honours target cells, time budgets and arrival limits
   bool riemannian = false;  ///< also solves problems with a metric (Problem::setMetric), at first order
+  int riemannianDims = 4;   ///< with `riemannian`: the most dimensions it solves a metric problem in
+  /// With `riemannian`: its scheme. Solvers of one scheme converge to the same
+  /// field; the two schemes agree to the first order of the grid.
+  MetricSchemeKind metricScheme = MetricSchemeKind::AdaptiveStencils;
   bool periodic = false;    ///< honours periodic axes of the grid's geometry (GridGeometry::periodic)
   /// Scratch the solver allocates per cell of a dense grid (padded copies,
   /// queues, state bytes), beyond the speed and arrival grids: an upper
@@ -27,6 +42,10 @@ struct SolverTraits {
 /// @brief The registered solvers with @p trait set, as "fmm, fim" (for
 /// messages; "(none)" if none); defined with the global registry.
 std::string solverNamesWith(bool SolverTraits::*trait);
+
+/// @brief The registered solvers that solve a metric problem in @p dims
+/// dimensions (`riemannian`, `riemannianDims` ≥ dims), as "fmm, fim".
+std::string riemannianSolverNames(int dims);
 
 /// @brief A registered solver: what `eikon solvers` lists.
 struct SolverInfo {

@@ -36,11 +36,23 @@
 /// tiled ones — and calls the one per-cell kernel (visit) through a cell
 /// access (DenseCells or TiledCells) that reads and writes cells its grid's
 /// way. The upwind terms come from upwindGather, as in every solver.
+///
+/// Riemannian problems (2-D): the sweeps update the ring scheme
+/// (ring_scheme.hpp, Hopf–Lax on the eight neighbours) instead, which follows
+/// straight characteristics in 2^N sweeps for any anisotropy, where the
+/// adaptive stencils of fmm and fim would need O(n). The blocks are ordered
+/// by hyperplanes that keep blocks sharing a corner apart (BlockSweepPlan's
+/// `diagonals`), so the field stays bitwise the same for any thread count;
+/// lsm unlocks the ring neighbours RingScheme::unlockBound allows, and keeps
+/// per cell which of them changed (RingScheme::update's `changed`). On a
+/// periodic axis the ring wraps, and the block side is raised where two
+/// blocks touching across the border would share a hyperplane.
 
 #include "eikon/solvers/block_sweep.hpp"
 #include "eikon/solvers/eikonal_solver.hpp"
 #include "eikon/solvers/local_update.hpp"
 #include "eikon/solvers/march_access.hpp"
+#include "eikon/solvers/ring_scheme.hpp"
 #include "eikon/solvers/scratch.hpp"
 #include "eikon/solvers/solver_kind.hpp"
 
@@ -75,13 +87,19 @@ struct SweepingKind {
   }
   static SolverInfo info() {
     // Scratch: a state byte a cell (and a byte a block for lsm).
-    const SolverTraits traits{.parallel = true, .exact = true, .order = 1, .earlyStop = false, .periodic = true, .scratchBytesPerCell = 2};
+    const SolverTraits traits{.parallel = true, .exact = true, .order = 1, .earlyStop = false, .riemannian = true,
+                              .riemannianDims = 2, .metricScheme = MetricSchemeKind::HopfLaxRing, .periodic = true,
+                              .scratchBytesPerCell = 2};
     if (LockingT) {
-      return {"lsm", "locking sweeping (Bak, McLaughlin, Renzi 2010), parallel by block-hyperplanes", traits,
-              {toleranceSpec(), blockSpec()}};
+      return {"lsm",
+              "locking sweeping (Bak, McLaughlin, Renzi 2010), parallel by block-hyperplanes, and for 2-D metrics Hopf-Lax on "
+              "eight neighbours (Tsai et al. 2003)",
+              traits, {toleranceSpec(), blockSpec()}};
     }
-    return {"fsm", "fast sweeping (Zhao 2005), parallel by block-hyperplanes (Detrixhe et al. 2013)", traits,
-            {toleranceSpec(), blockSpec()}};
+    return {"fsm",
+            "fast sweeping (Zhao 2005), parallel by block-hyperplanes (Detrixhe et al. 2013), and for 2-D metrics Hopf-Lax on "
+            "eight neighbours (Tsai et al. 2003)",
+            traits, {toleranceSpec(), blockSpec()}};
   }
 };
 
@@ -109,17 +127,30 @@ class SweepingSolver final : public EikonalSolver<GridT> {
     // Periodic axes get their own instance of the sweeps: in the plain one no
     // test of the wrap is left (a test per read, or per cell, slowed the plain
     // sweeps: benchmarks/results/NOTES.md, "periodic axes").
-    if (problem.speed().geometry().anyPeriodic()) return sweepAll<true>(problem, arrival, context);
-    return sweepAll<false>(problem, arrival, context);
+    const bool periodic = problem.speed().geometry().anyPeriodic();
+    if (problem.metric() != nullptr) {
+      if constexpr (n == 2) {
+        ring_.build(problem.speed(), *problem.metric(), context.stats.minSpeed, context.stats.maxSpeed);
+        SolveReport report = sweepAll<false, true>(problem, arrival, context);
+        report.peakBytes += ring_.bytes();
+        return report;
+      } else {
+        // solve() refuses a metric in more dimensions than riemannianDims.
+        throw InvalidArgument("solver '" + info_.name + "' solves Riemannian problems in 2-D only");
+      }
+    }
+    if (periodic) return sweepAll<true, false>(problem, arrival, context);
+    return sweepAll<false, false>(problem, arrival, context);
   }
 
  private:
-  template <bool WrapT>
+  template <bool WrapT, bool RingT>
   SolveReport sweepAll(const Problem<GridT>& problem, GridT& arrival, const SolveContext& context) {
     const Layout& layout = problem.speed().layout();
-    Sweep<WrapT> sweep{problem.speed(), arrival, layout, state_.getUninitialised(layout),
-                BlockSweepPlan<n>(layout.shape(), blockFor(layout.shape())), inverseSquaredSpacing(layout),
-                tolerance_, {}, {}};
+    const std::int64_t side = RingT ? ringBlockFor(layout) : blockFor(layout.shape());
+    Sweep<WrapT, RingT> sweep{problem.speed(), arrival, layout, state_.getUninitialised(layout),
+                BlockSweepPlan<n>(layout.shape(), side, RingT), inverseSquaredSpacing(layout),
+                tolerance_, {}, {}, ringScheme(), RingT && LockingT ? &mask_.get(layout, 0) : nullptr, {}, {}, {}};
     sweep.initialise(problem, context.threads);
     SolveReport report;
     report.peakBytes = sweep.state.bytes() + sweep.blockPending.size();
@@ -161,6 +192,14 @@ class SweepingSolver final : public EikonalSolver<GridT> {
     Value* t;
     std::uint8_t* st;
     const engine::Coord<n>& strides;
+    std::uint8_t* mk;  // lsm with a metric: the ring directions whose neighbour changed
+    std::uint8_t mask(Index i) const { return mk[i]; }
+    void setMask(Index i, std::uint8_t m) const { mk[i] = m; }
+    // A cell of another block: every direction, stored atomically (idempotent, like markPending).
+    void flagAll(Index j) const {
+      std::atomic_ref<std::uint8_t> m(mk[j]);
+      if (m.load(std::memory_order_relaxed) != 0xFF) m.store(0xFF, std::memory_order_relaxed);
+    }
     std::uint8_t state(Index i) const { return st[i]; }
     void setState(Index i, std::uint8_t s) const { st[i] = s; }
     std::uint8_t neighbourState(Index j) const {
@@ -184,6 +223,12 @@ class SweepingSolver final : public EikonalSolver<GridT> {
     TiledT& arrival;
     StatesT& st;
     const Layout& layout;
+    StatesT* mk;
+    std::uint8_t mask(Index i) const { return mk->getShared(i); }
+    void setMask(Index i, std::uint8_t m) const { mk->setShared(i, m); }
+    void flagAll(Index j) const {
+      if (mk->getRelaxed(j) != 0xFF) mk->setRelaxed(j, 0xFF);
+    }
     std::uint8_t state(Index i) const { return st.getShared(i); }
     void setState(Index i, std::uint8_t s) const { st.setShared(i, s); }
     std::uint8_t neighbourState(Index j) const { return st.getRelaxed(j); }
@@ -225,8 +270,9 @@ class SweepingSolver final : public EikonalSolver<GridT> {
   };
 
   /// One solve's sweeps: the grids, the plan and (lsm) the pending blocks;
-  /// with @p WrapT, on a grid with periodic axes.
-  template <bool WrapT>
+  /// with @p WrapT, on a grid with periodic axes; with @p RingT, the ring
+  /// scheme of a metric problem (2-D).
+  template <bool WrapT, bool RingT>
   struct Sweep {
     const GridT& speed;
     GridT& arrival;
@@ -237,6 +283,11 @@ class SweepingSolver final : public EikonalSolver<GridT> {
     double tol;
     std::vector<std::uint8_t> blockPending;  // lsm: a block is visited only while it holds a pending cell
     engine::Coord<n> blockStrides;
+    const RingScheme<GridT>* ring;  // RingT: the metric's scheme
+    StateGrid* mask;                 // RingT and lsm: a cell's ring directions whose neighbour changed since its update
+    std::array<Index, 8> ringSteps;  // RingT, dense grids: the index step to each ring neighbour
+    std::array<double, 8> unlockBounds;        // RingT: RingScheme::unlockBound
+    std::array<std::uint8_t, 4> passedMask;    // RingT: bit k, whether ring[k] comes before in direction d
 
     bool onPeriodicBorder(const engine::Coord<n>& c) const {
       for (int a = 0; a < n; ++a) {
@@ -259,13 +310,66 @@ class SweepingSolver final : public EikonalSolver<GridT> {
         blockPending.assign(static_cast<std::size_t>(total), 0);
         for (const Source& s : problem.sources()) {
           const engine::Coord<n> c = layout.cellOf(s.index);
-          engine::forEachFaceNeighbour(layout, s.index, c, [&](Index j, const engine::Coord<n>& cj, int, int) {
+          const auto seed = [&](Index j, const engine::Coord<n>& cj) {
             if (state.get(j) != freeCell) return;
             state.set(j, pendingCell);
             blockPending[blockOf(cj)] = 1;
-          });
+          };
+          if constexpr (RingT) {
+            forEachRingNeighbour(c, [&](int k, const engine::Coord<n>& cj, bool) {
+              const Index j = layout.indexOf(cj);
+              if (state.get(j) != freeCell) return;
+              // The source is at ring[k + 4] from j.
+              mask->set(j, static_cast<std::uint8_t>(mask->get(j) | (1u << ((k + 4) & 7))));
+              blockPending[blockOf(cj)] = 1;
+            });
+          } else {
+            engine::forEachFaceNeighbour(layout, s.index, c, [&](Index j, const engine::Coord<n>& cj, int, int) { seed(j, cj); });
+          }
         }
       }
+      if constexpr (RingT) {
+        for (int k = 0; k < 8; ++k) {
+          const auto& r = RingScheme<GridT>::ring[static_cast<std::size_t>(k)];
+          if constexpr (isDenseGrid<GridT>) {
+            ringSteps[static_cast<std::size_t>(k)] = r[0] * layout.strides()[0] + r[1] * layout.strides()[1];
+          }
+          unlockBounds[static_cast<std::size_t>(k)] = ring->unlockBound(k);
+        }
+        for (unsigned d = 0; d < 4; ++d) {
+          passedMask[d] = 0;
+          for (int k = 0; k < 8; ++k) {
+            if (passed(RingScheme<GridT>::ring[static_cast<std::size_t>(k)], d)) passedMask[d] |= static_cast<std::uint8_t>(1u << k);
+          }
+        }
+      }
+    }
+
+    /// Calls fn(k, neighbour, wrapped) for each ring neighbour c + ring[k] in
+    /// the grid (RingT); on a periodic axis across the border, wrapped.
+    template <class FnT>
+    void forEachRingNeighbour(const engine::Coord<n>& c, FnT&& fn) const {
+      for (int k = 0; k < 8; ++k) {
+        const auto& r = RingScheme<GridT>::ring[static_cast<std::size_t>(k)];
+        engine::Coord<n> y = c;
+        y[0] += r[0];
+        y[1] += r[1];
+        if (y[0] >= 0 && y[1] >= 0 && y[0] < layout.shape()[0] && y[1] < layout.shape()[1]) {
+          fn(k, y, false);
+        } else if (layout.geometry().wrap(y)) {
+          fn(k, y, true);
+        }
+      }
+    }
+
+    /// Marks block @p index pending, from any thread: a relaxed store of 1,
+    /// made only if the flag is not set already. The flags of all blocks sit
+    /// in a few cache lines both threads read; a store to a line the other
+    /// core holds takes it away (hundreds of nanoseconds between vCPUs here),
+    /// a load of it does not.
+    void markBlock(std::size_t index) {
+      std::atomic_ref<std::uint8_t> flag(blockPending[index]);
+      if (flag.load(std::memory_order_relaxed) == 0) flag.store(1, std::memory_order_relaxed);
     }
 
     std::size_t blockOf(const engine::Coord<n>& cell) const {
@@ -365,12 +469,23 @@ class SweepingSolver final : public EikonalSolver<GridT> {
     template <bool BorderT>
     void visitCells(const engine::Coord<n>& b, unsigned direction, BlockSpan& span, Counters& counters) {
       if constexpr (isDenseGrid<GridT>) {
-        const DenseCells cells{speed.data(), arrival.data(), state.data(), layout.strides()};
-        walkStrips(b, direction, [&](Index i, const engine::Coord<n>& c) { visit<BorderT>(cells, i, c, span, counters); });
+        const DenseCells cells{speed.data(), arrival.data(), state.data(), layout.strides(),
+                               mask != nullptr ? mask->data() : nullptr};
+        walkStrips(b, direction, [&](Index i, const engine::Coord<n>& c) { visitAny<BorderT>(cells, i, c, span, counters); });
       } else {
-        const TiledCells<GridT> cells{speed, arrival, state, layout};
+        const TiledCells<GridT> cells{speed, arrival, state, layout, mask};
         plan.forEachCell(layout, b, direction,
-                         [&](Index i, const engine::Coord<n>& c) { visit<BorderT>(cells, i, c, span, counters); });
+                         [&](Index i, const engine::Coord<n>& c) { visitAny<BorderT>(cells, i, c, span, counters); });
+      }
+    }
+
+    template <bool BorderT, class CellsT>
+    [[gnu::always_inline]] void visitAny(const CellsT& cells, Index i, const engine::Coord<n>& c, BlockSpan& span,
+                                         Counters& counters) {
+      if constexpr (RingT) {
+        visitRing(cells, i, c, span, counters);
+      } else {
+        visit<BorderT>(cells, i, c, span, counters);
       }
     }
 
@@ -424,6 +539,87 @@ class SweepingSolver final : public EikonalSolver<GridT> {
       if constexpr (LockingT) unlockNeighbours<BorderT>(cells, i, c, span);
     }
 
+    /// The per-cell kernel of a metric problem (RingT): the ring scheme's
+    /// update of cell @p i; for lsm, the unlocking of the ring neighbours
+    /// whose segments through @p i could now give them less.
+    template <class CellsT>
+    void visitRing(const CellsT& cells, Index i, const engine::Coord<n>& c, BlockSpan& span, Counters& counters) {
+      unsigned changed = 0xFF;  // fsm: every segment
+      if constexpr (LockingT) {
+        changed = cells.mask(i);  // only free cells get one
+        if (changed == 0) return;
+        cells.setMask(i, 0);
+      } else {
+        if (cells.state(i) != freeCell) return;
+      }
+      ++counters.updates;
+      std::array<double, 8> t;
+      const bool inner = c[0] > 0 && c[1] > 0 && c[0] + 1 < layout.shape()[0] && c[1] + 1 < layout.shape()[1];
+      if (isDenseGrid<GridT> && inner) {
+        for (int k = 0; k < 8; ++k) t[static_cast<std::size_t>(k)] = cells.value(i + ringSteps[static_cast<std::size_t>(k)]);
+      } else {
+        t.fill(inf);
+        forEachRingNeighbour(c, [&](int k, const engine::Coord<n>& y, bool) {
+          t[static_cast<std::size_t>(k)] = cells.value(layout.indexOf(y));
+        });
+      }
+      const double old = cells.value(i);
+      const double tNew = roundToField<Value>(RingScheme<GridT>::update(ring->at(i), cells.speed(i), t, old, changed));
+      if (!(tNew < old)) return;
+      cells.setValue(i, tNew);
+      counters.reached += old == inf;
+      if (!(old - tNew > tol * std::abs(tNew))) return;
+      ++counters.changed;
+      if constexpr (LockingT) unlockRing(cells, i, c, inner, span);
+    }
+
+    /// lsm's unlocking of cell @p i's ring neighbours that can use its new
+    /// value (RingScheme::unlockBound); @p inner: none of them is outside the
+    /// grid. A cell inside its block (not on the block's border) has its ring
+    /// in the block: which of them the sweep has passed is a mask of the
+    /// direction.
+    template <class CellsT>
+    void unlockRing(const CellsT& cells, Index i, const engine::Coord<n>& c, bool inner, BlockSpan& span) {
+      const double stored = cells.value(i);
+      // j = i + ring[k] sees i at ring[k + 4]. A neighbour across a periodic
+      // border counts as another block's, even in this one: whether the sweep
+      // has passed it is not its offset's.
+      const auto unlock = [&](int k, Index j, const engine::Coord<n>& y, bool blockInner, bool wrapped) {
+        if (cells.neighbourState(j) != freeCell || !(stored < cells.value(j) + unlockBounds[static_cast<std::size_t>(k)])) return;
+        bool otherBlock = wrapped;
+        if (!blockInner) {
+          for (int a = 0; a < n; ++a) otherBlock = otherBlock || y[a] < span.lo[a] || y[a] > span.hi[a];
+        }
+        if (otherBlock) {
+          cells.flagAll(j);
+          markBlock(blockOf(y));
+          return;
+        }
+        cells.setMask(j, static_cast<std::uint8_t>(cells.mask(j) | (1u << ((k + 4) & 7))));
+        span.stillPending = span.stillPending || ((passedMask[span.direction] >> k) & 1u) != 0;
+      };
+      if constexpr (isDenseGrid<GridT>) {
+        const bool blockInner = c[0] > span.lo[0] && c[0] < span.hi[0] && c[1] > span.lo[1] && c[1] < span.hi[1];
+        if (inner && blockInner) {
+          for (int k = 0; k < 8; ++k) unlock(k, i + ringSteps[static_cast<std::size_t>(k)], c, true, false);
+          return;
+        }
+      }
+      forEachRingNeighbour(c, [&](int k, const engine::Coord<n>& y, bool wrapped) {
+        unlock(k, layout.indexOf(y), y, false, wrapped);
+      });
+    }
+
+    /// Whether the cell at @p offset from the current one comes before it in
+    /// the sweep's order (rows along the last axis, axis 0 outermost).
+    static bool passed(const std::array<int, 2>& offset, unsigned direction) {
+      for (int a = 0; a < n; ++a) {
+        const int o = ((direction >> a) & 1u) ? -offset[static_cast<std::size_t>(a)] : offset[static_cast<std::size_t>(a)];
+        if (o != 0) return o < 0;
+      }
+      return false;
+    }
+
     /// Bak et al.'s unlocking, restricted to the neighbours that can use the
     /// new value: a neighbour j with T_j <= T_i cannot (an upwind update
     /// depends only on smaller values, and values only decrease), so it stays
@@ -470,7 +666,7 @@ class SweepingSolver final : public EikonalSolver<GridT> {
       if (cells.neighbourState(j) != freeCell || !(tNew < cells.value(j))) return;
       cells.markPending(j);
       if (otherBlock) {
-        std::atomic_ref<std::uint8_t>(blockPending[otherIndex]).store(1, std::memory_order_relaxed);
+        markBlock(otherIndex);
       } else if (upstream) {
         span.stillPending = true;
       }
@@ -490,6 +686,40 @@ class SweepingSolver final : public EikonalSolver<GridT> {
     }
   }
 
+  const RingScheme<GridT>* ringScheme() const {
+    if constexpr (n == 2) return &ring_;
+    return nullptr;
+  }
+
+  // The block side of the ring scheme's plan: blockFor's, made larger while
+  // two blocks that touch across a periodic border would share a hyperplane
+  // Σ 2^a b_a (3 blocks on periodic axis 0, or B0 − 1 = 2 (B1 − 1) with both
+  // periodic): they would be swept at once.
+  std::int64_t ringBlockFor(const Layout& layout) const {
+    std::int64_t side = blockFor(layout.shape());
+    const auto& g = layout.geometry();
+    if (!g.anyPeriodic()) return side;
+    const auto collides = [&](std::int64_t s) {
+      std::array<std::vector<std::int64_t>, 2> steps;
+      for (int a = 0; a < 2; ++a) {
+        const std::int64_t blocks = (layout.shape()[a] + s - 1) / s;
+        steps[a] = {0, 1, -1};
+        if (g.periodic(a) && blocks >= 2) {
+          steps[a].push_back(blocks - 1);
+          steps[a].push_back(1 - blocks);
+        }
+      }
+      for (const std::int64_t d0 : steps[0]) {
+        for (const std::int64_t d1 : steps[1]) {
+          if ((d0 != 0 || d1 != 0) && d0 + 2 * d1 == 0) return true;
+        }
+      }
+      return false;
+    };
+    while (collides(side)) ++side;
+    return side;
+  }
+
   // The block side: the parameter if given, else the default for the grid.
   std::int64_t blockFor(const engine::Coord<n>& shape) const {
     if (block_ > 0) return block_;
@@ -506,6 +736,9 @@ class SweepingSolver final : public EikonalSolver<GridT> {
   double tolerance_;
   std::int64_t block_;  // 0: blockFor's default
   Scratch<StateGrid> state_;
+  Scratch<StateGrid> mask_;  // lsm with a metric: Sweep::mask
+  struct NoRing {};
+  [[no_unique_address]] std::conditional_t<n == 2, RingScheme<GridT>, NoRing> ring_;  // a metric problem's scheme
 };
 
 }  // namespace eikon::solvers
