@@ -9,6 +9,7 @@
 // No parallel solver takes stop conditions (their traits say so); the serial
 // early-stopping ones run with a target in the registry test, several at once.
 
+#include "eikon/engine/metric_fields.hpp"
 #include "eikon/engine/tiled_grid.hpp"
 #include "eikon/solvers/solve.hpp"
 
@@ -19,6 +20,7 @@
 
 #include <omp.h>
 
+#include <cmath>
 #include <cstring>
 #include <random>
 #include <thread>
@@ -140,6 +142,46 @@ TEST_CASE("Parallel solvers give the serial bits with 2 and 4 threads, dense and
   checkAllThreadCounts<3>("pufmm", GridGeometry<3>({21, 18, 15}), 2, "");
   checkAllThreadCounts<4>("pufmm", GridGeometry<4>({11, 10, 9, 10}), 3, "");
   checkAllThreadCounts<4>("pufmm", GridGeometry<4>({13, 8, 9, 7}), 4, "width=0.05");
+}
+
+TEST_CASE("The sweepers' metric path gives the serial bits with 2 and 4 threads, dense and tiled, on a torus too",
+          "[race][metric]") {
+  // A metric that turns from cell to cell, over the obstacle speed: every
+  // cell has its own constants, lsm marks ring neighbours in other blocks
+  // (diagonal ones included) while those blocks' neighbours run.
+  for (const bool periodic : {false, true}) {
+    const GridGeometry<2> g(Coord<2>{61, 47}, {1.0, 0.7}, engine::WorldPoint<2>::Zero(), {periodic, periodic});
+    const auto speed = obstacleSpeed<2>(g, 1);
+    const auto tiledSpeed = toTiled<2>(speed);
+    DenseGrid<engine::SymMatrix<2>, 2> metric(g, engine::SymMatrix<2>::scaledIdentity(1.0));
+    TiledGrid<engine::SymMatrix<2>, 2> tiledMetric(g, engine::SymMatrix<2>::scaledIdentity(1.0));
+    for (Index i = 0; i < g.cellCount(); ++i) {
+      const Coord<2> c = metric.layout().cellOf(i);
+      const double angle = 0.21 * static_cast<double>(c[0]) + 0.05 * static_cast<double>(c[1]);
+      metric[i] = engine::alongDirection<2>({std::cos(angle), std::sin(angle)}, 8.0);
+      tiledMetric.set(c, metric[i]);
+    }
+    Problem<DenseGrid<double, 2>> dp(speed);
+    Problem<TiledGrid<double, 2>> tp(tiledSpeed);
+    dp.setMetric(metric);
+    tp.setMetric(tiledMetric);
+    for (const auto& s : cornerSources<2>(g)) {
+      dp.addSource(s);
+      tp.addSource(s);
+    }
+    for (const std::string name : {"fsm", "lsm"}) {
+      for (const std::string params : {"", "block=5", "block=3"}) {
+        const auto reference = run(name, dp, 1, params);
+        INFO(name << " " << params << (periodic ? " torus" : ""));
+        REQUIRE(reference.report.status == solvers::SolveStatus::Unreachable);  // the pocket
+        for (int threads : {2, 4}) {
+          INFO(threads << " threads");
+          CHECK(sameBits<2>(run(name, dp, threads, params).arrival, reference.arrival));
+          CHECK(cellsDiffering<2>(reference.arrival, run(name, tp, threads, params).arrival) == 0);
+        }
+      }
+    }
+  }
 }
 
 TEST_CASE("fim's parallel loops give the serial bits with 2 and 4 threads", "[race]") {

@@ -471,7 +471,15 @@ class SweepingSolver final : public EikonalSolver<GridT> {
       if constexpr (isDenseGrid<GridT>) {
         const DenseCells cells{speed.data(), arrival.data(), state.data(), layout.strides(),
                                mask != nullptr ? mask->data() : nullptr};
-        walkStrips(b, direction, [&](Index i, const engine::Coord<n>& c) { visitAny<BorderT>(cells, i, c, span, counters); });
+        const auto fn = [&](Index i, const engine::Coord<n>& c) { visitAny<BorderT>(cells, i, c, span, counters); };
+        // A ring wrapping around a periodic last axis within one block pairs
+        // cell (r, last) with (r + 1, 0): the strips' diagonals would visit
+        // them in the other order than rows do. Those blocks go by rows.
+        if (RingT && layout.geometry().periodic(n - 1) && plan.blocks()[n - 1] == 1) {
+          plan.forEachCell(layout, b, direction, fn);
+        } else {
+          walkStrips(b, direction, fn);
+        }
       } else {
         const TiledCells<GridT> cells{speed, arrival, state, layout, mask};
         plan.forEachCell(layout, b, direction,
