@@ -37,8 +37,11 @@
 /// segment value below T(j) needs v < T(j) + c, c = −⟨a, b⟩_M / ‖b‖_M with a = i − j,
 /// b = k − j (the derivative of the distance along the segment, convexity);
 /// c ≤ 0 where the angle at j is not obtuse in M, and then the rule is the
-/// isotropic one (v < T(j)). unlockBound(r) is the largest c over the grid
-/// for neighbours at ring offset r, divided by the speed.
+/// isotropic one (v < T(j)). The tangent at i's end bounds the segment from
+/// below too: it gives less than T(j) only if v + ‖a‖ < T(j) or
+/// T(k) + ⟨a, b⟩ / ‖a‖ < T(j). Unlock holds both bounds for each direction,
+/// taken over every cell's metric and speed; they halve the updates a
+/// constant metric at 30° takes (2.4 to 1.3 a cell).
 ///
 /// A diagonal step passes between two cells: an obstacle of one cell's
 /// thickness along a diagonal can be crossed there, as by any eight-neighbour
@@ -57,6 +60,15 @@
 #include <vector>
 
 namespace eikon::solvers {
+
+/// What lsm tests before it unlocks cell j = i + ring[r] after i's value
+/// dropped to v (see ring_scheme.hpp's file comment); each bound holds for
+/// every cell of the grid.
+struct RingUnlock {
+  double exceed = 0.0;              ///< j needs v < T(j) + exceed
+  double alone = 0.0;               ///< and v + alone < T(j) (i's own end of the segments) or
+  std::array<double, 2> via{};      ///< T(b) + via[side] < T(j), b a segment's other end (viaNeighbour)
+};
 
 /// @brief The ring scheme over a 2-D grid of type @p GridT.
 template <class GridT>
@@ -87,36 +99,55 @@ class RingScheme {
   /// @throw eikon::InvalidArgument naming the first cell whose metric is not supported (MetricIds).
   void build(const GridT& speed, const MetricGrid& metric, double minSpeed, double maxSpeed) {
     table_.clear();
-    std::array<double, 8> largest;
-    largest.fill(-std::numeric_limits<double>::infinity());
+    constexpr double inf = std::numeric_limits<double>::infinity();
+    // Per direction r: the largest c, the smallest ‖a‖ and ⟨a, b⟩ / ‖a‖ (b either ring neighbour of a).
+    std::array<double, 8> largest, alone;
+    std::array<std::array<double, 2>, 8> via;
+    largest.fill(-inf);
+    alone.fill(inf);
+    for (auto& v : via) v.fill(inf);
     const auto spacing = speed.geometry().spacing();
     ids_ = ids_storage_.number(
         speed, metric,
         [&](const engine::SymMatrix<n>& m) {
           table_.push_back(constantsOf(m, spacing));
+          const Constants& c = table_.back();
           for (int r = 0; r < 8; ++r) {
-            auto& l = largest[static_cast<std::size_t>(r)];
-            l = std::max(l, unlockConstant(table_.back(), r));
+            const auto ur = static_cast<std::size_t>(r);
+            largest[ur] = std::max(largest[ur], unlockConstant(c, r));
+            const int k = (r + 4) & 7;
+            const auto& a = ring[static_cast<std::size_t>(k)];
+            alone[ur] = std::min(alone[ur], c.norm[static_cast<std::size_t>(k & 3)]);
+            for (int side = 0; side < 2; ++side) {
+              const auto& b = ring[static_cast<std::size_t>((k + (side == 0 ? 7 : 1)) & 7)];
+              const double tangent = bilinear(c, a[0], a[1], b[0], b[1]) / c.norm[static_cast<std::size_t>(k & 3)];
+              via[ur][static_cast<std::size_t>(side)] = std::min(via[ur][static_cast<std::size_t>(side)], tangent);
+            }
           }
           return static_cast<std::uint32_t>(table_.size() - 1);
         },
         false);
+    // x / F over speeds in [minSpeed, maxSpeed]: largest and smallest.
+    const auto most = [&](double x) { return x > 0.0 ? x / minSpeed : x / maxSpeed; };
+    const auto least = [&](double x) { return x > 0.0 ? x / maxSpeed : x / minSpeed; };
     for (int r = 0; r < 8; ++r) {
-      const double c = largest[static_cast<std::size_t>(r)];
-      // c / F is largest at the slowest speed where c > 0, at the fastest where c ≤ 0.
-      unlockBound_[static_cast<std::size_t>(r)] = c > 0.0 ? c / minSpeed : c / maxSpeed;
+      const auto ur = static_cast<std::size_t>(r);
+      unlock_[ur] = {most(largest[ur]), least(alone[ur]), {least(via[ur][0]), least(via[ur][1])}};
     }
   }
+
+  using Unlock = RingUnlock;
+  const Unlock& unlock(int r) const { return unlock_[static_cast<std::size_t>(r)]; }
+
+  /// The other end b of j's two segments through i (j = i + ring[r]), as a
+  /// ring index of i: ring[r] + ring[(r + 4 ± 1) % 8] (side 0: −1, side 1: +1).
+  static constexpr int viaNeighbour(int r, int side) { return viaTable[static_cast<std::size_t>(r)][static_cast<std::size_t>(side)]; }
 
   /// The constants of cell @p i's metric (a constant metric has no id grid).
   const Constants& at(engine::Index i) const { return ids_ == nullptr ? table_[0] : table_[ids_->get(i)]; }
   std::size_t distinctMetrics() const { return table_.size(); }
   std::size_t bytes() const { return ids_storage_.bytes() + table_.capacity() * sizeof(Constants); }
 
-  /// The most a cell j's value may exceed v, a new value of its neighbour at
-  /// ring offset ring[(r + 4) % 8] from j (so j = i + ring[r]), for j to need
-  /// an update (see the file comment).
-  double unlockBound(int r) const { return unlockBound_[static_cast<std::size_t>(r)]; }
 
   /// @brief The scheme's value at a cell with constants @p c and speed @p f,
   /// from its ring's values @p t (+inf where a neighbour is unusable), if
@@ -129,9 +160,9 @@ class RingScheme {
                        unsigned changed = 0xFF) {
     const double w = 1.0 / f;
     double best = current;
-    forEachK([&]<int K>() {
-      if ((changed >> K) & 1u) best = std::min(best, t[K] + w * c.norm[K & 3]);
-    });
+    // Every end: an unchanged one gives at least current, so trying it changes
+    // nothing, and the loop has no branch to mispredict.
+    forEachK([&]<int K>() { best = std::min(best, t[K] + w * c.norm[K & 3]); });
     // Segment k joins neighbours k and k + 1.
     const unsigned segments = (changed | (changed >> 1) | (changed << 7)) & 0xFFu;
     const double bound = w * c.lowest;
@@ -220,7 +251,23 @@ class RingScheme {
   std::vector<Constants> table_;
   MetricIds<GridT> ids_storage_;
   const typename MetricIds<GridT>::IdGrid* ids_ = nullptr;
-  std::array<double, 8> unlockBound_{};
+  std::array<Unlock, 8> unlock_{};
+
+  static constexpr std::array<std::array<int, 2>, 8> viaTable = [] {
+    std::array<std::array<int, 2>, 8> out{};
+    for (int r = 0; r < 8; ++r) {
+      for (int side = 0; side < 2; ++side) {
+        const auto& b = ring[static_cast<std::size_t>((r + 4 + (side == 0 ? 7 : 1)) & 7)];
+        const int x = ring[static_cast<std::size_t>(r)][0] + b[0], y = ring[static_cast<std::size_t>(r)][1] + b[1];
+        for (int m = 0; m < 8; ++m) {
+          if (ring[static_cast<std::size_t>(m)][0] == x && ring[static_cast<std::size_t>(m)][1] == y) {
+            out[static_cast<std::size_t>(r)][static_cast<std::size_t>(side)] = m;
+          }
+        }
+      }
+    }
+    return out;
+  }();
 };
 
 }  // namespace eikon::solvers

@@ -43,7 +43,7 @@
 /// adaptive stencils of fmm and fim would need O(n). The blocks are ordered
 /// by hyperplanes that keep blocks sharing a corner apart (BlockSweepPlan's
 /// `diagonals`), so the field stays bitwise the same for any thread count;
-/// lsm unlocks the ring neighbours RingScheme::unlockBound allows, and keeps
+/// lsm unlocks the ring neighbours RingScheme::unlock allows, and keeps
 /// per cell which of them changed (RingScheme::update's `changed`). On a
 /// periodic axis the ring wraps, and the block side is raised where two
 /// blocks touching across the border would share a hyperplane.
@@ -286,7 +286,7 @@ class SweepingSolver final : public EikonalSolver<GridT> {
     const RingScheme<GridT>* ring;  // RingT: the metric's scheme
     StateGrid* mask;                 // RingT and lsm: a cell's ring directions whose neighbour changed since its update
     std::array<Index, 8> ringSteps;  // RingT, dense grids: the index step to each ring neighbour
-    std::array<double, 8> unlockBounds;        // RingT: RingScheme::unlockBound
+    std::array<RingUnlock, 8> unlockBounds;  // RingT: RingScheme::unlock
     std::array<std::uint8_t, 4> passedMask;    // RingT: bit k, whether ring[k] comes before in direction d
 
     bool onPeriodicBorder(const engine::Coord<n>& c) const {
@@ -334,7 +334,7 @@ class SweepingSolver final : public EikonalSolver<GridT> {
           if constexpr (isDenseGrid<GridT>) {
             ringSteps[static_cast<std::size_t>(k)] = r[0] * layout.strides()[0] + r[1] * layout.strides()[1];
           }
-          unlockBounds[static_cast<std::size_t>(k)] = ring->unlockBound(k);
+          unlockBounds[static_cast<std::size_t>(k)] = ring->unlock(k);
         }
         for (unsigned d = 0; d < 4; ++d) {
           passedMask[d] = 0;
@@ -578,22 +578,30 @@ class SweepingSolver final : public EikonalSolver<GridT> {
       counters.reached += old == inf;
       if (!(old - tNew > tol * std::abs(tNew))) return;
       ++counters.changed;
-      if constexpr (LockingT) unlockRing(cells, i, c, inner, span);
+      if constexpr (LockingT) unlockRing(cells, i, c, inner, t, span);
     }
 
     /// lsm's unlocking of cell @p i's ring neighbours that can use its new
-    /// value (RingScheme::unlockBound); @p inner: none of them is outside the
-    /// grid. A cell inside its block (not on the block's border) has its ring
+    /// value (RingScheme::Unlock), from @p t, the ring's values; @p inner:
+    /// none of them is outside the grid. A cell inside its block (not on the block's border) has its ring
     /// in the block: which of them the sweep has passed is a mask of the
     /// direction.
     template <class CellsT>
-    void unlockRing(const CellsT& cells, Index i, const engine::Coord<n>& c, bool inner, BlockSpan& span) {
+    void unlockRing(const CellsT& cells, Index i, const engine::Coord<n>& c, bool inner, const std::array<double, 8>& t,
+                    BlockSpan& span) {
       const double stored = cells.value(i);
       // j = i + ring[k] sees i at ring[k + 4]. A neighbour across a periodic
       // border counts as another block's, even in this one: whether the sweep
       // has passed it is not its offset's.
       const auto unlock = [&](int k, Index j, const engine::Coord<n>& y, bool blockInner, bool wrapped) {
-        if (cells.neighbourState(j) != freeCell || !(stored < cells.value(j) + unlockBounds[static_cast<std::size_t>(k)])) return;
+        if (cells.neighbourState(j) != freeCell) return;
+        const auto& u = unlockBounds[static_cast<std::size_t>(k)];
+        const double tj = cells.value(j);
+        if (!(stored < tj + u.exceed)) return;
+        if (!(stored + u.alone < tj || t[static_cast<std::size_t>(RingScheme<GridT>::viaNeighbour(k, 0))] + u.via[0] < tj ||
+              t[static_cast<std::size_t>(RingScheme<GridT>::viaNeighbour(k, 1))] + u.via[1] < tj)) {
+          return;
+        }
         bool otherBlock = wrapped;
         if (!blockInner) {
           for (int a = 0; a < n; ++a) otherBlock = otherBlock || y[a] < span.lo[a] || y[a] > span.hi[a];
