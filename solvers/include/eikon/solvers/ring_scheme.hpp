@@ -40,8 +40,9 @@
 /// isotropic one (v < T(j)). The tangent at i's end bounds the segment from
 /// below too: it gives less than T(j) only if v + ‖a‖ < T(j) or
 /// T(k) + ⟨a, b⟩ / ‖a‖ < T(j). Unlock holds both bounds for each direction,
-/// taken over every cell's metric and speed; they halve the updates a
-/// constant metric at 30° takes (2.4 to 1.3 a cell).
+/// taken over every cell's metric and speed. An update that a neighbour's
+/// change could not lower is still made where both bounds pass: exact tests
+/// (the segment's own minimum) cost more than the visits they save.
 ///
 /// A diagonal step passes between two cells: an obstacle of one cell's
 /// thickness along a diagonal can be crossed there, as by any eight-neighbour
