@@ -457,7 +457,7 @@ TEST_CASE("the dependents a dense scheme lists are those the tiled scheme's test
 // ---- The sweepers' scheme: Hopf-Lax on the eight neighbours (ring_scheme.hpp), 2-D ----
 
 TEST_CASE("the sweepers' metric scheme: the error falls at first order, within 1 % at ratio 10 and 3 % at ratio 100 on 1024²",
-          "[metric][study]") {
+          "[metric][serial][study]") {
   for (double ratio : {1.0, 10.0, 100.0}) {
     for (double angle : {0.0, 30.0, 45.0}) {
       const auto m = engine::alongDirection<2>(engine::planeDirection<2>(angle), ratio);
