@@ -11,6 +11,7 @@
 
 #include "eikon/engine/metric_fields.hpp"
 #include "eikon/engine/tiled_grid.hpp"
+#include "eikon/solvers/block_sweep.hpp"
 #include "eikon/solvers/solve.hpp"
 
 #include "../test_support.hpp"
@@ -280,4 +281,35 @@ TEST_CASE("Archer is loaded: an OpenMP reduction under the race check", "[.arche
 #pragma omp parallel for num_threads(4) reduction(+ : sum)
   for (int i = 0; i < 1000; ++i) sum += i;
   CHECK(sum == 999 * 1000 / 2);
+}
+
+TEST_CASE("The ring's block plan keeps blocks that touch across a periodic border in different hyperplanes", "[race][metric]") {
+  using Plan = solvers::BlockSweepPlan<2>;
+  // Three blocks along a periodic axis 0: blocks (2, j) and (0, j + 1) touch
+  // across the border, and with weights (1, 2) their offset (−2, 1) sums to 0.
+  CHECK(Plan::diagonalsMeetAcrossBorder({48, 40}, 16, {true, false}));
+  CHECK_FALSE(Plan::diagonalsMeetAcrossBorder({48, 40}, 16, {false, false}));
+  CHECK_FALSE(Plan::diagonalsMeetAcrossBorder({48, 40}, 24, {true, false}));  // two blocks: no offset of 2
+  // Both periodic, B0 − 1 = 2 (B1 − 1): 5 and 3 blocks.
+  CHECK(Plan::diagonalsMeetAcrossBorder({80, 48}, 16, {true, true}));
+  CHECK_FALSE(Plan::diagonalsMeetAcrossBorder({80, 48}, 16, {false, true}));
+  // Every block pair of the plan that shares a hyperplane is apart by more than one block on some axis, wrap included.
+  for (const auto& [shape, side] : std::vector<std::pair<Coord<2>, std::int64_t>>{{{48, 40}, 12}, {{61, 47}, 5}, {{80, 48}, 20}}) {
+    REQUIRE_FALSE(Plan::diagonalsMeetAcrossBorder(shape, side, {true, true}));
+    const Plan plan(shape, side, true);
+    for (std::size_t k = 0; k < plan.hyperplaneCount(); ++k) {
+      const auto blocks = plan.hyperplane(k);
+      for (std::size_t p = 0; p < blocks.size(); ++p) {
+        for (std::size_t q = p + 1; q < blocks.size(); ++q) {
+          bool apart = false;
+          for (int a = 0; a < 2; ++a) {
+            const std::int64_t d = std::abs(blocks[p][a] - blocks[q][a]);
+            apart = apart || std::min(d, plan.blocks()[a] - d) > 1;
+          }
+          INFO(shape[0] << "x" << shape[1] << " side " << side << " hyperplane " << k);
+          CHECK(apart);
+        }
+      }
+    }
+  }
 }

@@ -15,6 +15,8 @@
 #include "eikon/engine/coord.hpp"
 
 #include <algorithm>
+#include <array>
+#include <cstdint>
 #include <span>
 #include <vector>
 
@@ -48,6 +50,39 @@ class BlockSweepPlan {
       int a = N - 1;
       while (a >= 0 && ++b[a] == blocks_[a]) b[a--] = 0;
       if (a < 0) break;
+    }
+  }
+
+  /// @brief Whether, with `diagonals`, two blocks that touch only across a
+  /// periodic border (axes marked in @p periodic) would share a hyperplane, so
+  /// that a sweep would visit them at once: a block offset with components in
+  /// {0, ±1, ±(B_a − 1)} (the last only on periodic axes) and Σ 2^a δ_a = 0.
+  /// Happens for a few block counts only (3 along a periodic axis 0, say).
+  static bool diagonalsMeetAcrossBorder(const engine::Coord<N>& shape, std::int64_t side,
+                                        const std::array<bool, N>& periodic) {
+    std::array<std::vector<std::int64_t>, N> steps;
+    for (int a = 0; a < N; ++a) {
+      const std::int64_t blocks = (shape[a] + side - 1) / side;
+      steps[a] = {0, 1, -1};
+      if (periodic[a] && blocks >= 2) {
+        steps[a].push_back(blocks - 1);
+        steps[a].push_back(1 - blocks);
+      }
+    }
+    // Every combination of one step per axis, axis N−1 fastest.
+    std::array<std::size_t, N> pick{};
+    while (true) {
+      std::int64_t sum = 0;
+      bool zero = true;
+      for (int a = 0; a < N; ++a) {
+        const std::int64_t d = steps[a][pick[a]];
+        sum += (std::int64_t{1} << a) * d;
+        zero = zero && d == 0;
+      }
+      if (!zero && sum == 0) return true;
+      int a = N - 1;
+      while (a >= 0 && ++pick[a] == steps[a].size()) pick[a--] = 0;
+      if (a < 0) return false;
     }
   }
 

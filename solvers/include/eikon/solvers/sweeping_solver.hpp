@@ -310,11 +310,6 @@ class SweepingSolver final : public EikonalSolver<GridT> {
         blockPending.assign(static_cast<std::size_t>(total), 0);
         for (const Source& s : problem.sources()) {
           const engine::Coord<n> c = layout.cellOf(s.index);
-          const auto seed = [&](Index j, const engine::Coord<n>& cj) {
-            if (state.get(j) != freeCell) return;
-            state.set(j, pendingCell);
-            blockPending[blockOf(cj)] = 1;
-          };
           if constexpr (RingT) {
             forEachRingNeighbour(c, [&](int k, const engine::Coord<n>& cj, bool) {
               const Index j = layout.indexOf(cj);
@@ -324,7 +319,11 @@ class SweepingSolver final : public EikonalSolver<GridT> {
               blockPending[blockOf(cj)] = 1;
             });
           } else {
-            engine::forEachFaceNeighbour(layout, s.index, c, [&](Index j, const engine::Coord<n>& cj, int, int) { seed(j, cj); });
+            engine::forEachFaceNeighbour(layout, s.index, c, [&](Index j, const engine::Coord<n>& cj, int, int) {
+              if (state.get(j) != freeCell) return;
+              state.set(j, pendingCell);
+              blockPending[blockOf(cj)] = 1;
+            });
           }
         }
       }
@@ -709,30 +708,12 @@ class SweepingSolver final : public EikonalSolver<GridT> {
 
   // The block side of the ring scheme's plan: blockFor's, made larger while
   // two blocks that touch across a periodic border would share a hyperplane
-  // Σ 2^a b_a (3 blocks on periodic axis 0, or B0 − 1 = 2 (B1 − 1) with both
-  // periodic): they would be swept at once.
+  // (BlockSweepPlan::diagonalsMeetAcrossBorder): they would be swept at once.
   std::int64_t ringBlockFor(const Layout& layout) const {
     std::int64_t side = blockFor(layout.shape());
     const auto& g = layout.geometry();
     if (!g.anyPeriodic()) return side;
-    const auto collides = [&](std::int64_t s) {
-      std::array<std::vector<std::int64_t>, 2> steps;
-      for (int a = 0; a < 2; ++a) {
-        const std::int64_t blocks = (layout.shape()[a] + s - 1) / s;
-        steps[a] = {0, 1, -1};
-        if (g.periodic(a) && blocks >= 2) {
-          steps[a].push_back(blocks - 1);
-          steps[a].push_back(1 - blocks);
-        }
-      }
-      for (const std::int64_t d0 : steps[0]) {
-        for (const std::int64_t d1 : steps[1]) {
-          if ((d0 != 0 || d1 != 0) && d0 + 2 * d1 == 0) return true;
-        }
-      }
-      return false;
-    };
-    while (collides(side)) ++side;
+    while (BlockSweepPlan<n>::diagonalsMeetAcrossBorder(layout.shape(), side, g.periodicity())) ++side;
     return side;
   }
 
