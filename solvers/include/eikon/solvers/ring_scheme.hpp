@@ -44,6 +44,10 @@
 /// change could not lower is still made where both bounds pass: exact tests
 /// (the segment's own minimum) cost more than the visits they save.
 ///
+/// Complexity: building is one pass over the cells and one table entry per
+/// distinct metric (MetricIds; a grid of 4-byte ids only if the metric is
+/// not constant); an update is O(1): eight ends and at most eight segments.
+///
 /// A diagonal step passes between two cells: an obstacle of one cell's
 /// thickness along a diagonal can be crossed there, as by any eight-neighbour
 /// scheme.

@@ -364,8 +364,7 @@ class SweepingSolver final : public EikonalSolver<GridT> {
     /// Marks block @p index pending, from any thread: a relaxed store of 1,
     /// made only if the flag is not set already. The flags of all blocks sit
     /// in a few cache lines both threads read; a store to a line the other
-    /// core holds takes it away (hundreds of nanoseconds between vCPUs here),
-    /// a load of it does not.
+    /// core holds takes it away, a load of it does not.
     void markBlock(std::size_t index) {
       std::atomic_ref<std::uint8_t> flag(blockPending[index]);
       if (flag.load(std::memory_order_relaxed) == 0) flag.store(1, std::memory_order_relaxed);
