@@ -27,13 +27,8 @@ void checkLearnSolver(const LearnOptions& options, int dims) {
   const auto& info = solvers::Registry::global().info(options.solver);
   if (options.metric != MetricKind::Anisotropic) return;
   engine::checkAnisotropyRatio(options.anisotropy, "anisotropy");
-  if (!(info.traits.riemannian && info.traits.riemannianDims >= dims)) {
-    const std::string what = info.traits.riemannian ? "' solves Riemannian problems in up to " +
-                                                          std::to_string(info.traits.riemannianDims) + " dimensions"
-                                                    : "' solves isotropic problems only";
-    throw InvalidArgument("an anisotropic metric needs a riemannian solver; '" + options.solver + what +
-                          "; solvers for a Riemannian metric in " + std::to_string(dims) +
-                          "-D: " + solvers::riemannianSolverNames(dims) +
+  if (!solvers::solvesMetricIn(info.traits, dims)) {
+    throw InvalidArgument("an anisotropic metric needs a riemannian solver; " + solvers::metricRefusal(info, dims) +
                           " (or learn with an isotropic metric, as the paper does)");
   }
 }

@@ -74,9 +74,8 @@ double largestReference(const ScenarioInstance<N>& instance, const std::optional
 
 // Whether solver @p name solves a metric problem in @p dims dimensions.
 bool solvesMetricIn(const std::string& name, int dims) {
-  if (!solvers::Registry::global().contains(name)) return false;
-  const solvers::SolverTraits traits = solvers::Registry::global().info(name).traits;
-  return traits.riemannian && traits.riemannianDims >= dims;
+  return solvers::Registry::global().contains(name) &&
+         solvers::solvesMetricIn(solvers::Registry::global().info(name).traits, dims);
 }
 
 // The solvers of the run that solve @p scenario: those that solve a metric

@@ -46,9 +46,17 @@ std::string solverNamesWith(bool SolverTraits::*trait) {
 std::string riemannianSolverNames(int dims) {
   std::string out;
   for (const SolverInfo& info : Registry::global().list()) {
-    if (info.traits.riemannian && info.traits.riemannianDims >= dims) out.append(out.empty() ? "" : ", ").append(info.name);
+    if (solvesMetricIn(info.traits, dims)) out.append(out.empty() ? "" : ", ").append(info.name);
   }
   return out.empty() ? "(none)" : out;
+}
+
+std::string metricRefusal(const SolverInfo& info, int dims) {
+  const std::string what = info.traits.riemannian
+                               ? "' solves Riemannian problems in up to " + std::to_string(info.traits.riemannianDims) + " dimensions"
+                               : "' solves isotropic problems only";
+  return "'" + info.name + what + "; solvers for a Riemannian metric in " + std::to_string(dims) +
+         "-D: " + riemannianSolverNames(dims);
 }
 
 SolverInfo Registry::info(std::string_view name) const { return find(name).info; }

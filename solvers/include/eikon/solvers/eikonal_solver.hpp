@@ -122,12 +122,8 @@ class EikonalSolver {
     SolveContext context{{}, std::chrono::steady_clock::now(), 1, options.observer};
     checkThreads(options.threads);
     if (!traits().earlyStop) rejectStopConditions(problem, name());
-    if (problem.metric() != nullptr && !(traits().riemannian && traits().riemannianDims >= GridT::dims)) {
-      const std::string what = traits().riemannian
-                                   ? "' solves Riemannian problems in up to " + std::to_string(traits().riemannianDims) + " dimensions"
-                                   : "' solves isotropic problems only";
-      throw InvalidArgument("solver '" + std::string(name()) + what + "; solvers for a Riemannian metric in " +
-                            std::to_string(GridT::dims) + "-D: " + riemannianSolverNames(GridT::dims));
+    if (problem.metric() != nullptr && !solvesMetricIn(traits(), GridT::dims)) {
+      throw InvalidArgument("solver " + metricRefusal(info(), GridT::dims));
     }
     if (problem.speed().layout().geometry().anyPeriodic() && !traits().periodic) {
       throw InvalidArgument("solver '" + std::string(name()) +

@@ -43,8 +43,13 @@ struct SolverTraits {
 /// messages; "(none)" if none); defined with the global registry.
 std::string solverNamesWith(bool SolverTraits::*trait);
 
+/// Whether a solver with @p traits solves a metric problem in @p dims dimensions.
+inline bool solvesMetricIn(const SolverTraits& traits, int dims) {
+  return traits.riemannian && traits.riemannianDims >= dims;
+}
+
 /// @brief The registered solvers that solve a metric problem in @p dims
-/// dimensions (`riemannian`, `riemannianDims` ≥ dims), as "fmm, fim".
+/// dimensions (solvesMetricIn), as "fmm, fim".
 std::string riemannianSolverNames(int dims);
 
 /// @brief A registered solver: what `eikon solvers` lists.
@@ -54,5 +59,11 @@ struct SolverInfo {
   SolverTraits traits;
   std::vector<ParamSpec> params;
 };
+
+/// @brief Why the solver @p info refuses a metric problem in @p dims
+/// dimensions, naming those that solve it: "'lsm' solves Riemannian problems
+/// in up to 2 dimensions; solvers for a Riemannian metric in 3-D: fmm, ...".
+/// Defined with the global registry; for the library's and FML's errors alike.
+std::string metricRefusal(const SolverInfo& info, int dims);
 
 }  // namespace eikon::solvers
