@@ -12,7 +12,7 @@
 ///
 /// T_I linear along each of the ring's eight segments (between a face and a
 /// diagonal neighbour). The minimum on a segment has a closed form (one
-/// square root, one division); the eight endpoints are the candidates where
+/// square root); the eight endpoints are the candidates where
 /// it is not interior. The scheme is monotone and consistent for every
 /// symmetric positive definite M, so Gauss–Seidel sweeps converge to its
 /// solution (Barles–Souganidis), but it is not causal once the ring's
@@ -93,9 +93,10 @@ class RingScheme {
   struct Constants {
     double m00, m01, m11;
     double det;                  // of M'
+    double sqrtDet;              // √det
     double inv00, inv11;         // 1/m00, 1/m11
     std::array<double, 4> norm;  // ‖ring[k]‖ (= ‖ring[k + 4]‖)
-    double lowest;               // √λmin(M'): every ring point y has |y|₂ ≥ 1, so ‖y‖ ≥ this
+    std::array<double, 4> invNorm;  // 1 / norm
   };
 
   /// @brief Numbers the metrics of the passable cells and tabulates their
@@ -170,24 +171,25 @@ class RingScheme {
     forEachK([&]<int K>() { best = std::min(best, t[K] + w * c.norm[K & 3]); });
     // Segment k joins neighbours k and k + 1.
     const unsigned segments = (changed | (changed >> 1) | (changed << 7)) & 0xFFu;
-    const double bound = w * c.lowest;
     // Unrolled: each segment's direction (an axis) and the coefficients of its B are constants.
     forEachK([&]<int K>() {
       if (((segments >> K) & 1u) == 0) return;
-      const double u1 = t[K];
-      const double u2 = t[(K + 1) & 7];
-      if (!(std::min(u1, u2) + bound < best)) return;  // also an unusable end
       // q(s) = A s² + 2 B s + C along the segment a + s e (e = ring[k+1] − ring[k],
-      // an axis step); at the optimum √q = √(det / (A − d²)) with d the value
-      // difference at unit speed, and s = −(B + d √q) / A.
+      // an axis step; AC − B² = det, as |a × e| = 1), and F T(s) = F T_I(s) + √q(s)
+      // is convex. Its minimum is interior where it falls at s = 0 and rises at
+      // s = 1: with d = F (u2 − u1), d + B / ‖a‖ < 0 < d + (A + B) / ‖a + e‖
+      // (an infinite or NaN d fails). There √q = √(det / D), D = A − d², and
+      // s = −(B + d √q) / A, so the value is u1 + (√det √D − B d) / (A F): one
+      // square root, no division, and only for the segments that have one.
       constexpr bool alongAxis1 = segmentAxis[K] == 1;
+      const double u1 = t[K];
+      const double d = (t[(K + 1) & 7] - u1) * f;
       const double a = alongAxis1 ? c.m11 : c.m00;
-      const double d = (u2 - u1) * f;
-      const double den = a - d * d;
-      if (!(den > 0.0)) return;  // the value difference outruns the segment: an end is best
-      const double root = std::sqrt(c.det / den);
-      const double s = -(segmentB<K>(c) + d * root) * (alongAxis1 ? c.inv11 : c.inv00);
-      if (s > 0.0 && s < 1.0) best = std::min(best, u1 + s * (u2 - u1) + w * root);
+      const double b = segmentB<K>(c);
+      if (!(d < -b * c.invNorm[K & 3] && d > -(a + b) * c.invNorm[(K + 1) & 3])) return;
+      const double root = std::sqrt(std::max(a - d * d, 0.0));  // D > 0 but for rounding
+      const double v = u1 + (c.sqrtDet * root - b * d) * (w * (alongAxis1 ? c.inv11 : c.inv00));
+      best = std::min(best, v);
     });
     return best;
   }
@@ -227,16 +229,14 @@ class RingScheme {
     c.m01 = m(0, 1) * h[0] * h[1];
     c.m11 = m(1, 1) * h[1] * h[1];
     c.det = c.m00 * c.m11 - c.m01 * c.m01;
+    c.sqrtDet = std::sqrt(c.det);
     c.inv00 = 1.0 / c.m00;
     c.inv11 = 1.0 / c.m11;
     for (int k = 0; k < 4; ++k) {
       const auto& r = ring[static_cast<std::size_t>(k)];
       c.norm[static_cast<std::size_t>(k)] = std::sqrt(bilinear(c, r[0], r[1], r[0], r[1]));
+      c.invNorm[static_cast<std::size_t>(k)] = 1.0 / c.norm[static_cast<std::size_t>(k)];
     }
-    const double half = 0.5 * (c.m00 + c.m11);
-    const double spread = std::hypot(0.5 * (c.m00 - c.m11), c.m01);
-    // λmin = det / λmax, without the cancellation of half − spread.
-    c.lowest = std::sqrt(c.det / (half + spread));
     return c;
   }
 
