@@ -406,8 +406,10 @@ TEST_CASE("the dependents a dense scheme lists are those the tiled scheme's test
           "[metric][serial]") {
   // A direction that turns from cell to cell (as a learned direction field's), an
   // obstacle block and a source: hundreds of distinct stencils, fallback cells
-  // around the source, beside the block and along the borders.
+  // around the source, beside the block and along the borders. A constant
+  // direction: one stencil, whose dependents the dense scheme finds without a list.
   const bool periodic = GENERATE(false, true);
+  const bool constant = GENERATE(false, true);
   engine::Periodicity<2> wrap{};
   wrap[0] = periodic;
   const engine::GridGeometry<2> g(engine::Coord<2>{47, 31}, {1.0, 1.0}, engine::WorldPoint<2>::Zero(), wrap);
@@ -417,7 +419,7 @@ TEST_CASE("the dependents a dense scheme lists are those the tiled scheme's test
   engine::TiledGrid<double, 2> tiledSpeed(g, 1.0);
   for (Index i = 0; i < dense.layout().indexSpace(); ++i) {
     const auto c = dense.layout().cellOf(i);
-    const double angle = 0.37 * static_cast<double>(c[0]) + 0.11 * static_cast<double>(c[0] * c[1] % 17);
+    const double angle = constant ? 0.52 : 0.37 * static_cast<double>(c[0]) + 0.11 * static_cast<double>(c[0] * c[1] % 17);
     const auto m = engine::alongDirection<2>({std::cos(angle), std::sin(angle)}, 10.0);
     dense[i] = m;
     tiled.set(c, m);
@@ -436,17 +438,26 @@ TEST_CASE("the dependents a dense scheme lists are those the tiled scheme's test
   const std::vector<Index> tiledSources{tiledSpeed.layout().indexOf({10, 15})};
   listed.build(speed, dense, denseSources);
   tested.build(tiledSpeed, tiled, tiledSources);
-  REQUIRE(listed.distinctStencils() > 100);
+  if (constant) {
+    REQUIRE(listed.distinctStencils() == 1);
+  } else {
+    REQUIRE(listed.distinctStencils() > 100);
+  }
   REQUIRE(listed.reach().size() == tested.reach().size());
   std::size_t total = 0;
   for (Index i = 0; i < dense.layout().indexSpace(); ++i) {
     const auto x = dense.layout().cellOf(i);
     std::vector<engine::Coord<2>> a, b;
+    // Obstacles never update (a march skips them), and their stencil is id 0's:
+    // the first passable cell's on a dense grid, the uniform value's on a tiled one.
+    const auto passable = [&](const engine::Coord<2>& y) { return speed[dense.layout().indexOf(y)] > 0.0; };
     listed.forEachDependent(x, [&](Index j, const engine::Coord<2>& y) {
       REQUIRE(dense.layout().indexOf(y) == j);
-      a.push_back(y);
+      if (passable(y)) a.push_back(y);
     });
-    tested.forEachDependent(x, [&](Index, const engine::Coord<2>& y) { b.push_back(y); });
+    tested.forEachDependent(x, [&](Index, const engine::Coord<2>& y) {
+      if (passable(y)) b.push_back(y);
+    });
     INFO("cell " << x[0] << "," << x[1]);
     REQUIRE(a == b);
     total += a.size();

@@ -39,7 +39,10 @@
 /// turns from cell to cell, as a learned direction field does). Tiled grids
 /// keep the test, so that the list does not cost memory in unallocated tiles,
 /// and so do early-stopped waves (an FML query), which accept a fraction of
-/// the cells the list would cost.
+/// the cells the list would cost. Where every cell has the same stencil (a
+/// constant metric) no list is needed: the dependents of a cell a stencil
+/// length from the border are the stencil's offsets, and the face steps
+/// whose cell takes the fallback, in reach() order as the list would hold them.
 ///
 /// Wide stencils have a property of every such scheme (Mirebeau 2019): a
 /// stencil vector e steps over the cells between x and x ± e, so an obstacle
@@ -100,7 +103,15 @@ class MetricScheme {
     idGrid_ = &ids;
     collectReach();
     markFallbacks(speed, ids, sources);
-    if (listDependents) listAllDependents();
+    stepReach();
+    // One stencil for every cell: its dependents are the same offsets
+    // everywhere, which forEachDependent finds without a list.
+    uniformRungs_.clear();
+    if (table_.size() == 1 && !reachStep_.empty()) {
+      for (const Offset& u : reach_) uniformRungs_.push_back(uses(table_[0], u) ? 1 : 0);
+    } else if (listDependents) {
+      listAllDependents();
+    }
   }
 
   const Decomposition& at(engine::Index i) const { return table_[idGrid_->get(i) & ~fallbackBit]; }
@@ -142,6 +153,17 @@ class MetricScheme {
           (void)shift(x, u, y);  // listed only where it lands in the grid
           fn(layout_->indexOf(y), y);
         }
+      }
+      return;
+    }
+    if (deep && !uniformRungs_.empty()) {
+      // The one stencil's ±e_k always read x; the face steps where y takes the fallback.
+      const engine::Index i = layout_->indexOf(x);
+      for (std::size_t r = 0; r < reach_.size(); ++r) {
+        engine::Coord<n> y;
+        for (int a = 0; a < n; ++a) y[a] = x[a] + reach_[r][a];
+        const engine::Index j = i + reachStep_[r];
+        if (uniformRungs_[r] != 0 || takesFallback(j, y)) fn(j, y);
       }
       return;
     }
@@ -341,19 +363,25 @@ class MetricScheme {
     }
   }
 
-  // Lists every cell's dependents (see the file comment): for each cell y and
-  // each vector u its update reads (±e_k, and the face steps where it takes
-  // the fallback), y is a dependent of x = y - u. The lists hold exactly the
-  // cells forEachDependent's test would find, in the same order.
-  void listAllDependents() {
+  // Each reach_ offset as an index step (dense grids; tiled: none).
+  void stepReach() {
     reachStep_.clear();
     if constexpr (requires { layout_->strides(); }) {
-      if (table_.empty() || reach_.size() > std::numeric_limits<std::uint16_t>::max()) return;
       for (const Offset& u : reach_) {
         engine::Index step = 0;
         for (int a = 0; a < n; ++a) step += u[a] * layout_->strides()[a];
         reachStep_.push_back(step);
       }
+    }
+  }
+
+  // Lists every cell's dependents (see the file comment): for each cell y and
+  // each vector u its update reads (±e_k, and the face steps where it takes
+  // the fallback), y is a dependent of x = y - u. The lists hold exactly the
+  // cells forEachDependent's test would find, in the same order.
+  void listAllDependents() {
+    if constexpr (requires { layout_->strides(); }) {
+      if (table_.empty() || reachStep_.empty() || reach_.size() > std::numeric_limits<std::uint16_t>::max()) return;
       const auto cells = static_cast<std::size_t>(layout_->indexSpace());
       dependentsStart_.assign(cells + 1, 0);
       const auto rung = [&](const Offset& u) {
@@ -439,6 +467,7 @@ class MetricScheme {
   std::vector<std::uint64_t> dependentsStart_;  // dense grids: where each cell's dependents start in dependents_
   std::vector<std::uint16_t> dependents_;       // indices into reach_
   std::vector<engine::Index> reachStep_;        // each reach_ offset as an index step (dense)
+  std::vector<std::uint8_t> uniformRungs_;      // one stencil, dense: whether it reads reach_[r] (else empty)
   std::vector<Decomposition> table_;
   std::vector<double> fallback_;
   std::vector<Offset> reach_;
