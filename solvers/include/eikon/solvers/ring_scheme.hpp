@@ -92,8 +92,7 @@ class RingScheme {
   /// H = diag(spacing)): what the update needs of it.
   struct Constants {
     double m00, m01, m11;
-    double det;                  // of M'
-    double sqrtDet;              // √det
+    double sqrtDet;              // √det M'
     double inv00, inv11;         // 1/m00, 1/m11
     std::array<double, 4> norm;  // ‖ring[k]‖ (= ‖ring[k + 4]‖)
     std::array<double, 4> invNorm;  // 1 / norm
@@ -153,7 +152,6 @@ class RingScheme {
   const Constants& at(engine::Index i) const { return ids_ == nullptr ? table_[0] : table_[ids_->get(i)]; }
   std::size_t distinctMetrics() const { return table_.size(); }
   std::size_t bytes() const { return ids_storage_.bytes() + table_.capacity() * sizeof(Constants); }
-
 
   /// @brief The scheme's value at a cell with constants @p c and speed @p f,
   /// from its ring's values @p t (+inf where a neighbour is unusable), if
@@ -228,8 +226,7 @@ class RingScheme {
     c.m00 = m(0, 0) * h[0] * h[0];
     c.m01 = m(0, 1) * h[0] * h[1];
     c.m11 = m(1, 1) * h[1] * h[1];
-    c.det = c.m00 * c.m11 - c.m01 * c.m01;
-    c.sqrtDet = std::sqrt(c.det);
+    c.sqrtDet = std::sqrt(c.m00 * c.m11 - c.m01 * c.m01);
     c.inv00 = 1.0 / c.m00;
     c.inv11 = 1.0 / c.m11;
     for (int k = 0; k < 4; ++k) {
