@@ -54,6 +54,8 @@ std::string learnReportJson(const fml::FmlModel<N, GridT>& model) {
                       {"goal", std::vector<double>(model.goal().data(), model.goal().data() + N)},
                       {"solver", model.options().solver},
                       {"second_wave_solver", r.secondWave.solver},
+                      {"second_wave_iterations", r.secondWave.iterations},
+                      {"second_wave_updates", r.secondWave.updates},
                       {"status", solvers::toString(r.secondWave.status)},
                       {"tiled", !engine::isDenseGrid<GridT>},
                       {"aoi", model.options().aoi},

@@ -10,11 +10,14 @@
 #include "eikon/fml/rasterise.hpp"
 #include "eikon/fml/workspace.hpp"
 #include "eikon/fml_io/model_io.hpp"
+#include "eikon/engine/stencil.hpp"
+#include "eikon/solvers/solve.hpp"
 
 #include "../test_support.hpp"
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <random>
@@ -191,7 +194,12 @@ TEST_CASE("cells near marks on a periodic grid: exactly those within the radius 
   // radii below, near and above half a period give the full transform's cells.
   const engine::GridGeometry<3> g({23, 9, 17}, {0.5, 1.0, 0.8}, engine::WorldPoint<3>::Zero(), {true, false, true});
   engine::DenseGrid<std::uint8_t, 3> mask(g, 0);
-  const std::vector<engine::Coord<3>> marked = randomCells(g, 3, 8);
+  // Spread marks, and marks clustered across both seams (the box is then an
+  // arc through the seam, engine::coveringArc, and only a long radius makes it whole).
+  const std::vector<engine::Coord<3>> spread = randomCells(g, 3, 8);
+  const std::vector<engine::Coord<3>> seam = {{22, 4, 16}, {0, 5, 0}, {21, 3, 1}, {1, 4, 15}};
+  const bool clustered = GENERATE(false, true);
+  const std::vector<engine::Coord<3>>& marked = clustered ? seam : spread;
   for (const auto& c : marked) mask.at(c) = 1;
   for (double radius : {0.9, 2.3, 4.0, 6.5, 40.0}) {
     engine::DenseGrid<double, 3> found(g, -1.0);
@@ -199,12 +207,80 @@ TEST_CASE("cells near marks on a periodic grid: exactly those within the radius 
                             [&](engine::Index i, double d) { found[i] = d; });
     test::forEachCell<3>(g, [&](engine::Index i, const engine::Coord<3>& c) {
       const double best = std::sqrt(nearestImageSquared(g, marked, c));
-      INFO("radius " << radius << " cell " << c[0] << "," << c[1] << "," << c[2] << " exact " << best);
+      INFO("clustered " << clustered << " radius " << radius << " cell " << c[0] << "," << c[1] << "," << c[2] << " exact " << best);
       if (best <= radius * (1 - 1e-12)) {
         REQUIRE(found[i] == Approx(best).margin(1e-12));
       } else if (best > radius * (1 + 1e-12)) {
         REQUIRE(found[i] == -1.0);
       }
     });
+  }
+}
+
+TEST_CASE("coveringArc: the shortest arc of a periodic axis that holds the grown coordinates", "[engine][periodic]") {
+  auto arc = [](std::vector<int> at, engine::Index grow) {
+    std::vector<char> occupied(10, 0);
+    for (int q : at) occupied[static_cast<std::size_t>(q)] = 1;
+    engine::Index lo = -1, hi = -1;
+    engine::coveringArc(occupied, grow, lo, hi);
+    return std::pair<engine::Index, engine::Index>{lo, hi};
+  };
+  using Arc = std::pair<engine::Index, engine::Index>;
+  CHECK(arc({3, 4}, 0) == Arc{3, 4});
+  CHECK(arc({3, 4}, 2) == Arc{1, 6});
+  CHECK(arc({0, 9}, 0) == Arc{9, 0});  // across the seam: hi < lo
+  CHECK(arc({0, 9}, 1) == Arc{8, 1});
+  CHECK(arc({0, 5}, 1) == Arc{4, 1});  // two runs of 4: the first found goes
+  CHECK(arc({0, 5}, 2) == Arc{0, 9});  // grown, they leave no gap: the whole axis
+  CHECK(arc({2}, 4) == Arc{8, 6});     // one cell of gap left
+  CHECK(arc({2}, 5) == Arc{0, 9});
+  CHECK(arc({}, 1) == Arc{0, 9});
+  CHECK(arc({0, 1, 2, 3, 4, 5, 6, 7, 8, 9}, 0) == Arc{0, 9});
+}
+
+TEST_CASE("fml on a periodic axis: the first wave over a tube across the seam is the whole grid's",
+          "[fml][periodic]") {
+  // The first wave runs on the tube's box: along the periodic axis the arc
+  // through the seam, not the whole turn. Its F must be that of the wave on
+  // the whole periodic grid (Solver) and of the exact distance to the
+  // nearest image of an outside cell (Exact).
+  const fml::Experience<2> demos = seamDemos();
+  const auto g = fml::makeWorkspace<2>(demos.bounds(), periodicSpec(64));
+  fml::LearnOptions o = fml::LearnOptions::paper();
+  o.aoi = 3;
+  o.solver = "fmm";
+  for (auto wave : {fml::FirstWave::Exact, fml::FirstWave::Solver}) {
+    o.firstWave = wave;
+    const auto model = fml::FmlModel<2>::learn(demos, g, o);
+    const auto& f = model.velocity();
+    engine::DenseGrid<double, 2> speed(g, 0.0);  // the whole grid's wave: the tube, and its outside neighbours as sources
+    const auto& layout = speed.layout();
+    std::vector<engine::Index> tube, outside;
+    test::forEachCell<2>(g, [&](engine::Index i, const engine::Coord<2>&) {
+      (f[i] > o.sat ? tube : outside).push_back(i);
+      if (f[i] > o.sat) speed[i] = 1.0;
+    });
+    REQUIRE(tube.size() > 100);
+    solvers::Problem<engine::DenseGrid<double, 2>> problem(speed);
+    for (engine::Index i : tube) {
+      engine::forEachFaceNeighbour(layout, i, layout.cellOf(i), [&](engine::Index j, const engine::Coord<2>& nb, int, int) {
+        if (speed[j] > 0) return;
+        speed[j] = 1.0;
+        problem.addSource(nb, 0.0);
+      });
+    }
+    const auto whole = solvers::solve(problem, "fmm");
+    std::vector<double> fp;
+    for (engine::Index i : tube) {
+      double exact = test::inf;
+      for (engine::Index j : outside) exact = std::min(exact, g.worldDelta(g.worldOf(layout.cellOf(i)), g.worldOf(layout.cellOf(j))).norm());
+      fp.push_back(wave == fml::FirstWave::Exact ? exact : whole.arrival[i]);
+    }
+    const double peak = *std::max_element(fp.begin(), fp.end());
+    for (std::size_t k = 0; k < tube.size(); ++k) {
+      const engine::Coord<2> c = layout.cellOf(tube[k]);
+      INFO((wave == fml::FirstWave::Exact ? "exact" : "solver") << " cell " << c[0] << "," << c[1]);
+      REQUIRE(f[tube[k]] == Approx(o.sat + (1 - o.sat) * fp[k] / peak).epsilon(1e-12));
+    }
   }
 }

@@ -9,6 +9,7 @@
 #include "eikon/solvers/solve.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -60,11 +61,16 @@ GridT demonstrationVelocity(const typename GridT::template Rebind<std::uint8_t>&
                           " cells) covers the whole workspace: no cell lies outside it to start the first wave "
                           "from; use a smaller aoi or a larger margin");
   }
+  std::array<std::vector<char>, N> occupied;  // per periodic axis, the coordinates tube cells take
+  for (int a = 0; a < N; ++a) {
+    if (g.periodic(a)) occupied[a].assign(static_cast<std::size_t>(g.shape()[a]), 0);
+  }
   for (engine::Index i : tubeCells) {
     const engine::Coord<N> c = layout.cellOf(i);
     for (int a = 0; a < N; ++a) {
       lo[a] = std::min(lo[a], c[a]);
       hi[a] = std::max(hi[a], c[a]);
+      if (!occupied[a].empty()) occupied[a][static_cast<std::size_t>(c[a])] = 1;
     }
   }
   const double dilateSeconds = dilateWatch.seconds();
@@ -75,16 +81,18 @@ GridT demonstrationVelocity(const typename GridT::template Rebind<std::uint8_t>&
   engine::LargeVector<double> fp(tubeCells.size(), std::numeric_limits<double>::infinity());
   // The nearest outside cell of a tube cell lies in the tube's bounding box
   // grown by one cell (clamping any outside cell into that box only brings
-  // it closer); along a periodic axis the box is the whole axis, which wraps.
+  // it closer). Along a periodic axis the box is the shortest arc holding the
+  // tube grown by one (engine::coveringArc): its two end cells lie outside
+  // the tube, so the same clamping holds round the axis; only an arc that
+  // spans the axis whole wraps.
   engine::Periodicity<N> boxPeriodic{};
+  engine::Coord<N> extent;
   for (int a = 0; a < N; ++a) {
     lo[a] = std::max<engine::Index>(0, lo[a] - 1);
     hi[a] = std::min<engine::Index>(g.shape()[a] - 1, hi[a] + 1);
-    if (g.periodic(a)) {
-      lo[a] = 0;
-      hi[a] = g.shape()[a] - 1;
-      boxPeriodic[a] = true;
-    }
+    if (g.periodic(a)) engine::coveringArc(occupied[a], 1, lo[a], hi[a]);
+    extent[a] = hi[a] - lo[a] + 1 + (hi[a] < lo[a] ? g.shape()[a] : 0);
+    boxPeriodic[a] = g.periodic(a) && extent[a] == g.shape()[a];
   }
   if (options.firstWave == FirstWave::Exact) {
     GridT distance(layout, std::numeric_limits<double>::infinity());
@@ -100,15 +108,16 @@ GridT demonstrationVelocity(const typename GridT::template Rebind<std::uint8_t>&
     // covers the tube alone. It runs on the tube's bounding box grown by one
     // cell (which holds those sources), not on the whole grid: the same cells
     // and updates, so the same values, without the whole-grid passes.
-    // (Grown as above; whole and wrapping along periodic axes.)
+    // (The box above: an arc along a periodic axis, wrapping only if whole.)
     const engine::Coord<N> boxLo = lo;
-    engine::Coord<N> extent;
-    for (int a = 0; a < N; ++a) extent[a] = hi[a] - lo[a] + 1;
     const engine::GridGeometry<N> boxGeometry(extent, g.spacing(), engine::WorldPoint<N>::Zero(), boxPeriodic);
     GridT speed(boxGeometry, 0.0);
     const auto& box = speed.layout();
     auto boxCell = [&](engine::Coord<N> c) {
-      for (int a = 0; a < N; ++a) c[a] -= boxLo[a];
+      for (int a = 0; a < N; ++a) {
+        c[a] -= boxLo[a];
+        if (c[a] < 0) c[a] += g.shape()[a];  // an arc past a periodic axis' last cell
+      }
       return c;
     };
     engine::LargeVector<engine::Index> tubeInBox(tubeCells.size());
