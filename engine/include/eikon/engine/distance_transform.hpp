@@ -10,12 +10,12 @@
 /// distances involved, so dilating by a ball of radius r costs the same for
 /// every r.
 
+#include "eikon/engine/covering_box.hpp"
 #include "eikon/engine/dense_grid.hpp"
 
 #include <omp.h>
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -175,47 +175,11 @@ DenseGrid<double, N> distanceToMask(const DenseGrid<MaskT, N>& mask, int threads
   return d;
 }
 
-/// @brief The shortest arc of a periodic axis of @p n cells that holds every
-/// coordinate where @p occupied is true grown by @p grow cells each way: the
-/// axis without its longest run of other coordinates. Sets lo and hi (hi < lo:
-/// the arc wraps past n − 1 to 0); the whole axis (0, n − 1) if the grown
-/// coordinates leave no gap. Cost O(n). Why: a box that spans a periodic axis
-/// whole pays for the whole axis, although a motion (a joint's demonstrated
-/// angles) often covers a short arc of it.
-inline void coveringArc(const std::vector<char>& occupied, Index grow, Index& lo, Index& hi) {
-  const Index n = static_cast<Index>(occupied.size());
-  lo = 0;
-  hi = n - 1;
-  Index first = -1;
-  for (Index q = 0; q < n && first < 0; ++q) {
-    if (occupied[static_cast<std::size_t>(q)]) first = q;
-  }
-  if (first < 0) return;
-  // The longest run of unoccupied coordinates, walked once round from the first occupied one.
-  Index bestStart = 0, bestLength = 0, runStart = 0, run = 0;
-  for (Index k = 1; k <= n; ++k) {
-    const Index q = (first + k) % n;
-    if (!occupied[static_cast<std::size_t>(q)]) {
-      if (run++ == 0) runStart = q;
-      continue;
-    }
-    if (run > bestLength) {
-      bestLength = run;
-      bestStart = runStart;
-    }
-    run = 0;
-  }
-  const Index gap = bestLength - 2 * grow;  // what remains of the run once both ends have grown into it
-  if (gap < 1) return;
-  lo = (bestStart + bestLength - grow) % n;  // the first cell after what remains of the run
-  hi = ((bestStart + grow - 1) % n + n) % n;   // the last cell before it
-}
-
 /// @brief Exact distances inside a box of any grid's cells: calls fn(index,
 /// distance) for every cell c of @p layout with lo ≤ c ≤ hi whose distance
 /// (world units) to the nearest cell of the box where marked(index) holds is
 /// at most @p radius. Along a periodic axis, hi < lo is the arc from lo past
-/// the last cell to hi (coveringArc); a box that spans a periodic axis whole
+/// the last cell to hi (CoveringBox); a box that spans a periodic axis whole
 /// wraps, and only then do distances in it wrap. The transform runs on a
 /// dense copy of the box only, so a tiled grid pays for the box, not for the
 /// whole grid. @p threads as in squaredDistanceTransform (fn is called from
@@ -266,35 +230,23 @@ void forEachDistanceInBox(const LayoutT& layout, const Coord<LayoutT::dims>& lo,
 /// Euclidean distance, the short way round periodic axes; nothing if no
 /// cell is marked. Costs a pass over the grid's cells plus a distance
 /// transform of the marked cells' bounding box grown by the radius (along a
-/// periodic axis the shortest arc holding them grown, coveringArc). @p threads
+/// periodic axis the shortest arc holding them grown, CoveringBox). @p threads
 /// as in squaredDistanceTransform.
 template <class LayoutT, class MarkedT, class FnT>
 void forEachCellNear(const LayoutT& layout, MarkedT&& marked, double radius, FnT&& fn, int threads = 0) {
   constexpr int n = LayoutT::dims;
-  Coord<n> lo, hi;
-  lo.fill(std::numeric_limits<Index>::max());
-  hi.fill(-1);
-  std::array<std::vector<char>, n> occupied;  // per periodic axis, the coordinates marked cells take
-  for (int a = 0; a < n; ++a) {
-    if (layout.geometry().periodic(a)) occupied[a].assign(static_cast<std::size_t>(layout.shape()[a]), 0);
-  }
+  CoveringBox<n> cover(layout.geometry());
   layout.forEachIndex([&](Index i) {
-    if (!marked(i)) return;
-    const Coord<n> c = layout.cellOf(i);
-    for (int a = 0; a < n; ++a) {
-      lo[a] = std::min(lo[a], c[a]);
-      hi[a] = std::max(hi[a], c[a]);
-      if (!occupied[a].empty()) occupied[a][static_cast<std::size_t>(c[a])] = 1;
-    }
+    if (marked(i)) cover.add(layout.cellOf(i));
   });
-  if (hi[0] < 0) return;
+  if (cover.empty()) return;
+  Coord<n> grow;
   for (int a = 0; a < n; ++a) {
     const double cells = std::ceil(radius / layout.geometry().spacing()[a]);
-    const Index grow = cells < 1e15 ? static_cast<Index>(cells) : layout.shape()[a];
-    lo[a] = std::max<Index>(0, lo[a] - grow);
-    hi[a] = std::min<Index>(layout.shape()[a] - 1, hi[a] + grow);
-    if (layout.geometry().periodic(a)) coveringArc(occupied[a], grow, lo[a], hi[a]);
+    grow[a] = cells < 1e15 ? static_cast<Index>(cells) : layout.shape()[a];
   }
+  Coord<n> lo, hi;
+  cover.grown(grow, lo, hi);
   forEachDistanceInBox(layout, lo, hi, marked, radius, fn, threads);
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 // Implementation of velocity_map.hpp: templates over the grid kind.
 
+#include "eikon/engine/covering_box.hpp"
 #include "eikon/engine/distance_transform.hpp"
 #include "eikon/engine/ranges.hpp"
 #include "eikon/engine/stencil.hpp"
@@ -46,9 +47,6 @@ GridT demonstrationVelocity(const typename GridT::template Rebind<std::uint8_t>&
   // Dilation: the tube is every cell within aoi of a demonstrated cell.
   Mask tube(layout, 0);
   engine::LargeVector<engine::Index> tubeCells;  // engine blocks: reused by the next learn (no page faults)
-  engine::Coord<N> lo, hi;
-  lo.fill(std::numeric_limits<engine::Index>::max());
-  hi.fill(-1);
   engine::forEachCellNear(layout, [&](engine::Index i) { return demoCells.get(i) != 0; }, radius,
                           [&](engine::Index i, double) {
                             tube.set(i, 1);
@@ -61,18 +59,8 @@ GridT demonstrationVelocity(const typename GridT::template Rebind<std::uint8_t>&
                           " cells) covers the whole workspace: no cell lies outside it to start the first wave "
                           "from; use a smaller aoi or a larger margin");
   }
-  std::array<std::vector<char>, N> occupied;  // per periodic axis, the coordinates tube cells take
-  for (int a = 0; a < N; ++a) {
-    if (g.periodic(a)) occupied[a].assign(static_cast<std::size_t>(g.shape()[a]), 0);
-  }
-  for (engine::Index i : tubeCells) {
-    const engine::Coord<N> c = layout.cellOf(i);
-    for (int a = 0; a < N; ++a) {
-      lo[a] = std::min(lo[a], c[a]);
-      hi[a] = std::max(hi[a], c[a]);
-      if (!occupied[a].empty()) occupied[a][static_cast<std::size_t>(c[a])] = 1;
-    }
-  }
+  engine::CoveringBox<N> cover(g);
+  for (engine::Index i : tubeCells) cover.add(layout.cellOf(i));
   const double dilateSeconds = dilateWatch.seconds();
 
   // F_p: the distance from the outside of the tube, for the tube's cells.
@@ -82,15 +70,15 @@ GridT demonstrationVelocity(const typename GridT::template Rebind<std::uint8_t>&
   // The nearest outside cell of a tube cell lies in the tube's bounding box
   // grown by one cell (clamping any outside cell into that box only brings
   // it closer). Along a periodic axis the box is the shortest arc holding the
-  // tube grown by one (engine::coveringArc): its two end cells lie outside
+  // tube grown by one (engine::CoveringBox): its two end cells lie outside
   // the tube, so the same clamping holds round the axis; only an arc that
   // spans the axis whole wraps.
+  engine::Coord<N> lo, hi, one;
+  one.fill(1);
+  cover.grown(one, lo, hi);
   engine::Periodicity<N> boxPeriodic{};
   engine::Coord<N> extent;
   for (int a = 0; a < N; ++a) {
-    lo[a] = std::max<engine::Index>(0, lo[a] - 1);
-    hi[a] = std::min<engine::Index>(g.shape()[a] - 1, hi[a] + 1);
-    if (g.periodic(a)) engine::coveringArc(occupied[a], 1, lo[a], hi[a]);
     extent[a] = hi[a] - lo[a] + 1 + (hi[a] < lo[a] ? g.shape()[a] : 0);
     boxPeriodic[a] = g.periodic(a) && extent[a] == g.shape()[a];
   }
