@@ -284,3 +284,35 @@ TEST_CASE("fml on a periodic axis: the first wave over a tube across the seam is
     }
   }
 }
+
+TEST_CASE("cells near marks in 4-D: exact within the radius, and only those, for radii that cut most lines",
+          "[engine][distance]") {
+  // A radius bound turns values beyond it into +inf between the passes and
+  // skips lines of +inf alone; what is reported must not change.
+  const engine::GridGeometry<4> g({11, 7, 9, 6}, {0.5, 1.0, 0.8, 0.7}, engine::WorldPoint<4>::Zero(),
+                                  {false, true, false, true});
+  engine::DenseGrid<std::uint8_t, 4> mask(g, 0);
+  std::mt19937 rng(11);
+  std::vector<engine::Coord<4>> marked;
+  for (int k = 0; k < 5; ++k) {
+    engine::Coord<4> c;
+    for (int a = 0; a < 4; ++a) c[a] = static_cast<std::int64_t>(rng() % static_cast<unsigned>(g.extent(a)));
+    marked.push_back(c);
+    mask.at(c) = 1;
+  }
+  for (double radius : {0.6, 1.3, 2.2, 3.7}) {
+    engine::DenseGrid<double, 4> found(g, -1.0);
+    engine::forEachCellNear(mask.layout(), [&](engine::Index i) { return mask[i] != 0; }, radius,
+                            [&](engine::Index i, double d) { found[i] = d; });
+    test::forEachCell<4>(g, [&](engine::Index i, const engine::Coord<4>& c) {
+      double best = test::inf;
+      for (const auto& m : marked) best = std::min(best, g.worldDelta(g.worldOf(m), g.worldOf(c)).norm());
+      INFO("radius " << radius << " exact " << best);
+      if (best <= radius * (1 - 1e-12)) {
+        REQUIRE(found[i] == Approx(best).margin(1e-12));
+      } else if (best > radius * (1 + 1e-12)) {
+        REQUIRE(found[i] == -1.0);
+      }
+    });
+  }
+}

@@ -100,10 +100,13 @@ inline void nearestZeroSquared(const double* in, double* out, Index n, double w2
 ///
 /// @param reach where only values up to reach² matter (a dilation by a
 ///        radius): a periodic line is extended by ceil(reach / h) + 1 cells
-///        on each side instead of a whole copy. Values at most reach² are
-///        exact all the same (their nearest point lies within reach along
-///        every axis, so each pass sees it), the others stay above reach²
-///        (restricting the candidates only raises a minimum). +inf: exact everywhere.
+///        on each side instead of a whole copy, values above reach² become
+///        +inf after each pass, and lines of +inf alone are skipped. Values
+///        at most reach² are exact all the same (their nearest point lies
+///        within reach along every axis, so each pass sees it, and every
+///        partial sum on the way is at most reach²), the others are above
+///        reach² or +inf (restricting the candidates only raises a minimum).
+///        +inf: exact everywhere.
 /// @param threads how many threads share the lines (the caller's thread
 ///        option, checked by it: solvers::checkThreads); 0 or less: OpenMP's
 ///        default (OMP_NUM_THREADS). Grids of up to 16384 cells run on one.
@@ -135,18 +138,22 @@ void squaredDistanceTransform(DenseGrid<double, N>& f, double reach = std::numer
                            : cellsOfReach < static_cast<double>(n) ? static_cast<Index>(cellsOfReach)
                                                                    : n;
       const Index length = n + 2 * margin;
+      const double reach2 = reach * reach;  // +inf for an exact transform: nothing is cut
       std::vector<double> in(static_cast<std::size_t>(length)), out(in.size()), z(in.size() + 1);
       std::vector<Index> v(in.size());
 #pragma omp for schedule(static)
       for (Index l = 0; l < lines; ++l) {
         double* line = data + (l / stride) * block + l % stride;
         // No division per cell: a line is read once and its ends copied for the wrap.
-        bool binary = true;  // only 0 and +inf: the scans do
+        bool binary = true;   // only 0 and +inf: the scans do
+        bool finite = false;  // a line of +inf alone stays so: not written back
         for (Index q = 0; q < n; ++q) {
           const double value = line[q * stride];
           binary = binary && (value == 0.0 || value == inf);
+          finite = finite || value < inf;
           in[static_cast<std::size_t>(margin + q)] = value;
         }
+        if (!finite) continue;
         std::copy_n(in.begin() + n, margin, in.begin());                    // the line's last cells, before it
         std::copy_n(in.begin() + margin, margin, in.begin() + margin + n);  // its first cells, after it
         if (binary) {
@@ -154,7 +161,12 @@ void squaredDistanceTransform(DenseGrid<double, N>& f, double reach = std::numer
         } else {
           detail::parabolaEnvelope(in.data(), out.data(), length, w2, v.data(), z.data());
         }
-        for (Index q = 0; q < n; ++q) line[q * stride] = out[static_cast<std::size_t>(margin + q)];
+        // Beyond reach² a value only has to stay beyond it: +inf, so that later
+        // passes find more lines of +inf alone to skip.
+        for (Index q = 0; q < n; ++q) {
+          const double d2 = out[static_cast<std::size_t>(margin + q)];
+          line[q * stride] = d2 <= reach2 ? d2 : inf;
+        }
       }
     }
   }
