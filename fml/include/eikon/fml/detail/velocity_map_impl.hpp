@@ -10,7 +10,6 @@
 #include "eikon/solvers/solve.hpp"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <limits>
 #include <string>
