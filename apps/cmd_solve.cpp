@@ -192,7 +192,9 @@ int solveIn(const SolveArgs& args, const std::vector<std::int64_t>& shapeVec) {
   const char* parts = metricSpec ? " (speed, metric, arrival, the solver's and the stencils' scratch and the outputs)"
                      : extend    ? " (speed, arrival, the values to extend, the solver's and the extension's scratch and the outputs)"
                                  : " (speed, arrival, the solver's scratch and the outputs)";
-  engine::checkAllocation(solvers::estimateSolveBytes(info, geometry, metricBytes, sizeof(Value)) + extra,
+  // A constant metric has one value: one stencil, no list of dependents.
+  const double distinctMetrics = metricSpec && metricSpec->kind == MetricKind::Constant ? 1.0 : -1.0;
+  engine::checkAllocation(solvers::estimateSolveBytes(info, geometry, metricBytes, sizeof(Value), distinctMetrics) + extra,
                           "solving the " + engine::shapeString<N>(geometry.shape()) + " grid with " + info.name + parts);
   SpeedField<N> field = makeSpeed<N>(args.speed, geometry);
   const std::optional<double> uniformSpeed = field.uniform;

@@ -603,3 +603,55 @@ TEST_CASE("the sweepers solve a metric in 2-D only: in 3-D a clear error names t
                           Catch::Contains("in 3-D: fmm, fmm-binary, fim"));
   }
 }
+
+namespace {
+
+// The memory a solve used: its speed and arrival grids and the scratch it reports.
+template <int N>
+double solveBytes(const solvers::Solution<Grid<N>>& sol) {
+  return 16.0 * static_cast<double>(sol.arrival.geometry().cellCount()) + static_cast<double>(sol.report.peakBytes);
+}
+
+template <int N>
+void checkEstimates(std::int64_t n) {
+  const engine::GridGeometry<N> g(test::cube<N>(n), [] {
+    std::array<double, N> h{};
+    h.fill(1.0);
+    return h;
+  }());
+  const Grid<N> speed(g, 1.0);
+  const auto turning = spiral<N>(n, 10.0);
+  std::array<double, N> u{};
+  u.fill(1.0);
+  u[0] = -0.5;
+  const MetricGrid<N> constant(g, engine::alongDirection<N>(u, 10.0));
+  CHECK(solvers::distinctMetricsBound(constant) == 1.0);
+  CHECK(solvers::distinctMetricsBound(turning) == static_cast<double>(g.cellCount()));
+  const auto centre = test::cube<N>(n / 2);
+  for (const auto& name : riemannianSolvers(N)) {
+    INFO(name << " on " << N << "-D " << n);
+    const auto info = solvers::Registry::global().info(name);
+    const double isotropicEstimate = solvers::estimateSolveBytes<N>(info, g);
+    const auto flat = solveWith<N>(name, speed, &constant, {centre});
+    const double flatEstimate = solvers::estimateSolveBytes<N>(info, g, solvers::MetricBytes::Scheme, 8, 1.0);
+    const auto turned = solveWith<N>(name, speed, &turning, {centre});
+    const double turnedEstimate = solvers::estimateSolveBytes<N>(info, g, solvers::MetricBytes::Scheme);
+    // An upper bound on what each solve used...
+    CHECK(solveBytes<N>(flat) <= flatEstimate);
+    CHECK(solveBytes<N>(turned) <= turnedEstimate);
+    // ...that a constant metric keeps near the isotropic one: its scheme is an
+    // id a cell and one stencil (the worst case counts a stencil and a list of
+    // dependents a cell, hundreds of bytes).
+    CHECK(flatEstimate - isotropicEstimate <= 8.0 * static_cast<double>(g.cellCount()));
+    CHECK(flatEstimate <= 1.5 * isotropicEstimate);
+    CHECK(turnedEstimate > flatEstimate);
+  }
+}
+
+}  // namespace
+
+TEST_CASE("the memory estimate bounds a Riemannian solve's scratch, a constant metric's near the isotropic one", "[metric]") {
+  checkEstimates<2>(64);
+  checkEstimates<3>(20);
+  checkEstimates<4>(9);
+}

@@ -45,45 +45,65 @@ enum class MetricBytes {
   WithGrid,  ///< the stencils' scratch and the metric grid, for a caller yet to create it
 };
 
-/// @brief Bytes per cell of MetricScheme's scratch at worst: the stencil id
-/// (4 B) and, when every cell's metric differs, one StencilDecomposition and
-/// one fallback coefficient per cell (twice: the tables grow by doubling) and
-/// one entry of the tables' hash map (key, id, cached hash, link, bucket)
-/// while they are built, and the list of every cell's dependents (dense grids:
-/// a start, 8 B, and 2 B a dependent, 2·terms + 2N at most; while it is built,
-/// each distinct stencil's 2·terms offsets as 2-byte indices and a count).
-/// In 2-D the sweepers' ring scheme (RingScheme) may need more: the id, a
-/// byte of changed directions, its constants per distinct metric (twice) and
-/// the hash map's entry; the larger of the two is taken.
+/// @brief Bytes of MetricScheme's scratch at worst for @p cells cells holding
+/// at most @p distinct distinct metric values. Every cell: the stencil id (4 B).
+/// Each distinct value: one StencilDecomposition and one fallback coefficient
+/// (twice: the tables grow by doubling), one entry of the tables' hash map
+/// (key, id, cached hash, link, bucket) while they are built, and, while the
+/// dependents are listed, its 2·terms offsets as 2-byte indices and a count.
+/// More than one distinct value (dense grids): the list of every cell's
+/// dependents, a start (8 B) and 2 B a dependent, 2·terms + 2N at most; one
+/// value needs no list (MetricScheme's uniform stencil). In 2-D the sweepers'
+/// ring scheme (RingScheme) may need more: the id and a byte of changed
+/// directions a cell, its constants (twice) and the hash map's entry a
+/// distinct value; the larger of the two is taken.
 template <int N>
-inline constexpr double metricSchemeBytesPerCell = [] {
-  const double stencils = 4.0 + 2.0 * static_cast<double>(sizeof(StencilDecomposition<N>) + sizeof(double)) +
-                          static_cast<double>(sizeof(engine::SymMatrix<N>)) + 32.0 + 8.0 +
-                          2.0 * (2.0 * maxStencilTerms<N> + 2.0 * N) + 2.0 * (2.0 * maxStencilTerms<N>) + 1.0;
+double metricSchemeBytes(double cells, double distinct) {
+  distinct = std::clamp(distinct, 1.0, std::max(cells, 1.0));
+  constexpr double hashEntry = static_cast<double>(sizeof(engine::SymMatrix<N>)) + 32.0 + 8.0;
+  constexpr double perStencil = 2.0 * static_cast<double>(sizeof(StencilDecomposition<N>) + sizeof(double)) + hashEntry +
+                                2.0 * (2.0 * maxStencilTerms<N>) + 1.0;
+  constexpr double listPerCell = 8.0 + 2.0 * (2.0 * maxStencilTerms<N> + 2.0 * N);
+  const double stencils = 4.0 * cells + (distinct > 1.0 ? listPerCell * cells : 0.0) + perStencil * distinct;
   if constexpr (N != 2) {
     return stencils;
   } else {
-    const double ring = 4.0 + 1.0 + 2.0 * static_cast<double>(sizeof(RingScheme<engine::DenseGrid<double, 2>>::Constants)) +
-                        static_cast<double>(sizeof(engine::SymMatrix<N>)) + 32.0;
-    return std::max(stencils, ring);
+    constexpr double perRing =
+        2.0 * static_cast<double>(sizeof(RingScheme<engine::DenseGrid<double, 2>>::Constants)) + hashEntry;
+    return std::max(stencils, 5.0 * cells + perRing * distinct);
   }
-}();
+}
+
+/// @brief An upper bound on the distinct values of a dense metric grid: 1 if
+/// every cell holds the first one's bits, else every cell's. Stops at the
+/// first cell that differs, so only a constant metric is read whole.
+template <class MetricGridT>
+double distinctMetricsBound(const MetricGridT& metric) {
+  const auto cells = static_cast<std::size_t>(metric.geometry().cellCount());
+  const auto* values = metric.data();
+  for (std::size_t i = 1; i < cells; ++i) {
+    if (!values[i].sameBits(values[0])) return static_cast<double>(cells);
+  }
+  return 1.0;
+}
 
 /// @brief Bytes a solve on @p geometry with the solver @p info needs at most,
 /// the speed grid included: speed and arrival (@p valueBytes a cell each: 8
 /// for double fields, 4 for float) and the
 /// solver's scratch (SolverTraits::scratchBytesPerCell over the grid padded by
 /// a cell on each side, two on a periodic axis); with a metric (@p metric), the stencils' scratch
-/// (metricSchemeBytesPerCell) and, for MetricBytes::WithGrid, the metric grid
-/// (N(N+1)/2 doubles a cell). For tiled grids, the dense worst case.
+/// (metricSchemeBytes for @p distinctMetrics distinct values, every cell's if
+/// negative) and, for MetricBytes::WithGrid, the metric grid (N(N+1)/2
+/// doubles a cell). For tiled grids, the dense worst case.
 template <int N>
 double estimateSolveBytes(const SolverInfo& info, const engine::GridGeometry<N>& geometry,
-                          MetricBytes metric = MetricBytes::None, std::size_t valueBytes = sizeof(double)) {
+                          MetricBytes metric = MetricBytes::None, std::size_t valueBytes = sizeof(double),
+                          double distinctMetrics = -1.0) {
   double padded = 1.0;
   for (int a = 0; a < N; ++a) padded *= static_cast<double>(geometry.extent(a) + (geometry.periodic(a) ? 4 : 2));
   const double cells = static_cast<double>(geometry.cellCount());
   double bytes = 2.0 * static_cast<double>(valueBytes) * cells + info.traits.scratchBytesPerCell * padded;
-  if (metric != MetricBytes::None) bytes += metricSchemeBytesPerCell<N> * cells;
+  if (metric != MetricBytes::None) bytes += metricSchemeBytes<N>(cells, distinctMetrics < 0.0 ? cells : distinctMetrics);
   if (metric == MetricBytes::WithGrid) bytes += static_cast<double>(sizeof(engine::SymMatrix<N>)) * cells;
   return bytes;
 }
@@ -110,8 +130,9 @@ Solution<GridT> solve(const Problem<GridT>& problem, std::string_view solverName
   if constexpr (requires { problem.speed().data(); }) {
     const auto& g = problem.speed().geometry();
     const MetricBytes metric = problem.metric() != nullptr ? MetricBytes::Scheme : MetricBytes::None;
+    const double distinct = problem.metric() != nullptr ? distinctMetricsBound(*problem.metric()) : -1.0;
     constexpr std::size_t valueBytes = sizeof(typename GridT::value_type);
-    engine::checkAllocation(estimateSolveBytes(solver->info(), g, metric, valueBytes) -
+    engine::checkAllocation(estimateSolveBytes(solver->info(), g, metric, valueBytes, distinct) -
                                 static_cast<double>(valueBytes) * static_cast<double>(g.cellCount()),
                             "a " + std::string(solverName) + " solve on the " + engine::shapeString<GridT::dims>(g.shape()) +
                                 " grid (arrival and the solver's scratch)");
