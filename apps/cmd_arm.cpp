@@ -264,7 +264,8 @@ int armIn(const ArmArgs& args) {
                         {"demo_length_ratio_max", lengthRatio},
                         {"reproduce_seconds", reproduceSeconds},
                         {"total_seconds", totalSeconds},
-                        {"rss_peak_bytes", engine::peakRssBytes()}};
+                        {"rss_peak_bytes", engine::peakRssBytes()},
+                        {"learn_estimate_bytes", Model::estimateLearnBytes(g, o, true, &scene.demonstrations)}};
     addTileCounts(j, model);
     std::cout << j.dump() << "\n";
   } else {

@@ -68,7 +68,7 @@ int learnImpl(const LearnArgs& args, const fml_io::DemoSet& set) {
   o.solveOptions.threads = solvers::checkThreads(args.threads, "--threads");
   o.obstacleDistance = args.obstacles.distance.value_or(0.0);
   // The whole job before any grid: the learn, and the copies written out.
-  engine::checkAllocation(Model::estimateLearnBytes(g, o, args.obstacles.any()) +
+  engine::checkAllocation(Model::estimateLearnBytes(g, o, args.obstacles.any(), &experience) +
                               (tiled ? 0.0 : 8.0 * static_cast<double>(g.cellCount())),
                           "learning on the " + engine::shapeString<N>(g.shape()) +
                               " grid (masks, F_demo, F, T, the waves' scratch and the model's files)");

@@ -154,7 +154,7 @@ FmlModel<N, GridT> FmlModel<N, GridT>::fromFields(Grid demoVelocity, Grid veloci
 
 template <int N, class GridT>
 double FmlModel<N, GridT>::estimateLearnBytes(const engine::GridGeometry<N>& geometry, const LearnOptions& options,
-                                              bool withObstacles) {
+                                              bool withObstacles, const Experience<N>* experience) {
   if constexpr (!engine::isDenseGrid<GridT>) {
     return 0.0;
   } else {
@@ -162,9 +162,19 @@ double FmlModel<N, GridT>::estimateLearnBytes(const engine::GridGeometry<N>& geo
     const double cells = static_cast<double>(geometry.cellCount());
     // Masks (2 bytes), F_demo, F, T (24), and a wave: its speed, arrival, scratch.
     const bool metric = options.metric == MetricKind::Anisotropic;
+    // The learned metric differs from M = I only in the tube.
+    double distinctMetrics = -1.0;
+    if (metric && experience != nullptr && !(withObstacles && options.variant == Variant::Authors)) {
+      double aoi = options.aoi;
+      if (options.autoParameters) {
+        for (const double a : options.search.aois) aoi = std::max(aoi, a);
+      }
+      distinctMetrics = tubeCellsBound<N>(*experience, geometry, aoi) + 1.0;
+    }
     double bytes = 26.0 * cells + solvers::estimateSolveBytes(info, geometry,
                                                               metric ? solvers::MetricBytes::Scheme
-                                                                     : solvers::MetricBytes::None);
+                                                                     : solvers::MetricBytes::None,
+                                                              sizeof(double), distinctMetrics);
     if (withObstacles) bytes += 9.0 * cells;  // the mask and the FM² map
     if (metric) {
       // The metric (twice with obstacles: the wave's copy), and while it is built the
@@ -190,7 +200,7 @@ FmlModel<N, GridT> FmlModel<N, GridT>::learn(const Experience<N>& experience, co
     model.report_.search = std::move(search);
     return model;
   }
-  engine::checkAllocation(estimateLearnBytes(geometry, options, obstacles != nullptr),
+  engine::checkAllocation(estimateLearnBytes(geometry, options, obstacles != nullptr, &experience),
                           "learning on the " + engine::shapeString<N>(geometry.shape()) +
                               " grid (masks, F_demo, F, T and the waves' scratch)");
   checkLearnSolver(options, N);

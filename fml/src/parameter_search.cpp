@@ -283,9 +283,10 @@ ParameterSearch searchParameters(const Experience<N>& experience, const engine::
   // The folds run side by side, each holding a learn's memory.
   LearnOptions one = options;
   one.autoParameters = false;
+  for (const double a : options.search.aois) one.aoi = std::max(one.aoi, a);  // the tube's largest
   const double folds = static_cast<double>(
       std::min<std::size_t>(static_cast<std::size_t>(std::max(1, searchThreads(options))), experience.size()));
-  engine::checkAllocation(FmlModel<N, GridT>::estimateLearnBytes(geometry, one, obstacles != nullptr) * folds,
+  engine::checkAllocation(FmlModel<N, GridT>::estimateLearnBytes(geometry, one, obstacles != nullptr, &experience) * folds,
                           "choosing the parameters on the " + engine::shapeString<N>(geometry.shape()) +
                               " grid (one learn for each fold run at once)");
   return Search<N, GridT>(experience, geometry, options, obstacles).run();

@@ -245,3 +245,46 @@ TEST_CASE("anisotropic fml: an obstacle on the demonstrations: every start still
   free.setObstacles(std::nullopt);
   CHECK(free.waveMetric() == &*free.metric());
 }
+
+namespace {
+
+// Learns @p e anisotropically at each aoi; the tube and the cells whose
+// learned metric is not the identity stay within tubeCellsBound, and the
+// memory estimate that uses the bound lies below the worst case's.
+template <int N>
+void checkTubeBound(const fml::Experience<N>& e, const engine::GridGeometry<N>& g) {
+  const engine::SymMatrix<N> identity = engine::SymMatrix<N>::scaledIdentity(1.0);
+  for (const double aoi : {1.0, 2.5, 6.0}) {
+    INFO(N << "-D, aoi " << aoi);
+    const auto options = anisotropic(aoi, 0.05);
+    const auto model = fml::FmlModel<N>::learn(e, g, options);
+    const double bound = fml::tubeCellsBound<N>(e, g, aoi);
+    CHECK(static_cast<double>(model.report().tubeCells) <= bound);
+    double anisotropicCells = 0;
+    const auto& metric = *model.metric();
+    for (engine::Index i = 0; i < g.cellCount(); ++i) anisotropicCells += metric[i] == identity ? 0.0 : 1.0;
+    CHECK(anisotropicCells > 0);
+    CHECK(anisotropicCells <= bound);
+    const double bounded = fml::FmlModel<N>::estimateLearnBytes(g, options, false, &e);
+    const double worst = fml::FmlModel<N>::estimateLearnBytes(g, options, false);
+    if (bound < 0.5 * static_cast<double>(g.cellCount())) CHECK(bounded < worst);
+    CHECK(bounded <= worst);
+    // An isotropic learn has no metric to bound.
+    const auto isotropic = fml::FmlModel<N>::estimateLearnBytes(g, fml::LearnOptions{}, false, &e);
+    CHECK(isotropic == fml::FmlModel<N>::estimateLearnBytes(g, fml::LearnOptions{}, false));
+  }
+}
+
+}  // namespace
+
+TEST_CASE("anisotropic fml: the memory estimate bounds the learned metric's values by the tube's cells",
+          "[fml][anisotropic][memory]") {
+  checkTubeBound<2>(parallelLines(), fml::makeWorkspace<2>(parallelLines().bounds(), cubeCells<2>(120)));
+  const auto e3 = fml::syntheticDemonstrations<3>(3, 120);
+  checkTubeBound<3>(e3, fml::makeWorkspace<3>(e3.bounds(), cubeCells<3>(40)));
+  const auto e4 = fml::syntheticDemonstrations<4>(3, 80);
+  checkTubeBound<4>(e4, fml::makeWorkspace<4>(e4.bounds(), cubeCells<4>(14)));
+  // A tube that covers most of the grid: the bound is every cell.
+  const auto g = fml::makeWorkspace<2>(parallelLines().bounds(), cubeCells<2>(12));
+  CHECK(fml::tubeCellsBound<2>(parallelLines(), g, 6.0) == static_cast<double>(g.cellCount()));
+}

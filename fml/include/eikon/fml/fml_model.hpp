@@ -116,9 +116,13 @@ class FmlModel {
   /// given, and for an anisotropic metric the metric, the direction field's
   /// grids and the Riemannian scheme's scratch. Tiled grids allocate tiles as the waves reach them (each tile
   /// table is checked as it is made): 0.
+  /// @param experience if given, bounds the learned metric's distinct values by
+  ///        the tube's cells (tubeCellsBound, at the largest aoi the options
+  ///        may use) plus one, M = I outside; else every cell's. The authors'
+  ///        variant with obstacles joins samples by paths found later: every cell's.
   /// @throw eikon::InvalidArgument for an unknown solver name.
   static double estimateLearnBytes(const engine::GridGeometry<N>& geometry, const LearnOptions& options,
-                                   bool withObstacles);
+                                   bool withObstacles, const Experience<N>* experience = nullptr);
 
   /// @brief Rebuilds a model from a stored demonstration velocity map
   /// (F before obstacles): merges @p obstacles, if any, and solves T.

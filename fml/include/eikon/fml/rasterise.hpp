@@ -77,18 +77,45 @@ void forEachCellOnSegment(const engine::GridGeometry<N>& g, const engine::WorldP
   }
 }
 
+/// @brief Calls fn(cell) for every cell a demonstration of @p experience passes
+/// through, consecutive samples joined by segments (forEachCellOnSegment): a
+/// cell once per segment that crosses it.
+template <int N, class FnT>
+void forEachDemonstrationCell(const engine::GridGeometry<N>& geometry, const Experience<N>& experience, FnT&& fn) {
+  for (const Demonstration<N>& demo : experience.demonstrations()) {
+    const auto& pts = demo.points;
+    if (pts.size() == 1) forEachCellOnSegment<N>(geometry, pts[0], pts[0], fn);
+    for (std::size_t k = 1; k < pts.size(); ++k) forEachCellOnSegment<N>(geometry, pts[k - 1], pts[k], fn);
+  }
+}
+
 /// @brief Sets to 1 every cell of @p mask (any grid kind) a demonstration passes
 /// through, consecutive samples joined by segments.
 template <int N, class MaskT>
 void rasteriseInto(MaskT& mask, const Experience<N>& experience) {
-  const auto& geometry = mask.geometry();
   const auto& layout = mask.layout();
-  for (const Demonstration<N>& demo : experience.demonstrations()) {
-    const auto& pts = demo.points;
-    auto mark = [&](const engine::Coord<N>& c) { mask.set(layout.indexOf(c), 1); };
-    if (pts.size() == 1) forEachCellOnSegment<N>(geometry, pts[0], pts[0], mark);
-    for (std::size_t k = 1; k < pts.size(); ++k) forEachCellOnSegment<N>(geometry, pts[k - 1], pts[k], mark);
+  forEachDemonstrationCell<N>(mask.geometry(), experience,
+                              [&](const engine::Coord<N>& c) { mask.set(layout.indexOf(c), 1); });
+}
+
+/// @brief An upper bound on the cells within @p aoi cells (of the smallest
+/// spacing) of a cell a demonstration passes through, the FML tube: the cells
+/// the segments visit, repeats counted, each times the box of cells within
+/// aoi of it; at most every cell. No grid is allocated: the memory guard's
+/// bound on a learned metric's distinct values (FmlModel::estimateLearnBytes).
+/// Cost: one walk of the segments, O(cells visited).
+template <int N>
+double tubeCellsBound(const Experience<N>& experience, const engine::GridGeometry<N>& geometry, double aoi) {
+  double visits = 0.0;
+  forEachDemonstrationCell<N>(geometry, experience, [&](const engine::Coord<N>&) { visits += 1.0; });
+  const auto& h = geometry.spacing();
+  const double smallest = *std::min_element(h.begin(), h.end());
+  double box = 1.0;
+  for (int a = 0; a < N; ++a) {
+    const double reach = std::floor(aoi * smallest * (1.0 + 1e-9) / h[a]);
+    box *= std::min(2.0 * reach + 1.0, static_cast<double>(geometry.extent(a)));
   }
+  return std::min(visits * box, static_cast<double>(geometry.cellCount()));
 }
 
 /// @brief A dense grid with 1 in every cell a demonstration passes through
