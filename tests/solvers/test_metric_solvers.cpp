@@ -655,3 +655,51 @@ TEST_CASE("the memory estimate bounds a Riemannian solve's scratch, a constant m
   checkEstimates<3>(20);
   checkEstimates<4>(9);
 }
+
+namespace {
+
+// Dense and tiled fields of a metric that is I but for a band of long
+// stencils along the border layers and across the seam of periodic axis 0:
+// each cell's own stencil decides where an index step may stand for a shift.
+template <int N>
+void checkMixedStencilsAtBorders(std::int64_t n) {
+  engine::Periodicity<N> periodic{};
+  periodic[0] = true;
+  std::array<double, N> h{};
+  h.fill(1.0);
+  const engine::GridGeometry<N> g(test::cube<N>(n), h, engine::WorldPoint<N>::Zero(), periodic);
+  std::array<double, N> u{};
+  u.fill(0.3);
+  u[0] = 1.0;
+  const auto long_ = engine::alongDirection<N>(u, 20.0);
+  MetricGrid<N> dense(g, engine::SymMatrix<N>::scaledIdentity(1.0));
+  engine::TiledGrid<engine::SymMatrix<N>, N> tiled(g, engine::SymMatrix<N>::scaledIdentity(1.0));
+  test::forEachCell<N>(g, [&](Index i, const engine::Coord<N>& c) {
+    const bool seam = c[0] < 3 || c[0] >= n - 3;
+    const bool border = c[N - 1] < 4;
+    if (seam || border) {
+      dense[i] = long_;
+      tiled.set(c, long_);
+    }
+  });
+  const Grid<N> ones(g, 1.0);
+  const engine::TiledGrid<double, N> tiledOnes(g, 1.0);
+  for (const std::string& solver : riemannianSolvers(N)) {
+    INFO(solver << " in " << N << "-D");
+    const auto d = solveWith<N>(solver, ones, &dense, {test::cube<N>(n / 2)});
+    const auto t = solveWith<N>(solver, tiledOnes, &tiled, {test::cube<N>(n / 2)});
+    REQUIRE(d.report.status == solvers::SolveStatus::Converged);
+    CHECK(d.report.unreachableCells == 0);
+    std::int64_t differ = 0;
+    test::forEachCell<N>(g, [&](Index i, const engine::Coord<N>& c) { differ += d.arrival[i] == t.arrival.get(c) ? 0 : 1; });
+    CHECK(differ == 0);
+  }
+}
+
+}  // namespace
+
+TEST_CASE("long stencils at the borders and across a periodic seam, I elsewhere: dense and tiled give the same bits",
+          "[metric]") {
+  checkMixedStencilsAtBorders<2>(48);
+  checkMixedStencilsAtBorders<3>(20);
+}

@@ -96,6 +96,7 @@ class MetricScheme {
     layout_ = &speed.layout();
     table_.clear();
     fallback_.clear();
+    stencilReach_.clear();
     reach_.clear();
     dependentsStart_.clear();
     dependents_.clear();
@@ -119,7 +120,8 @@ class MetricScheme {
   double fallbackRho(engine::Index i) const { return fallback_[idGrid_->get(i) & ~fallbackBit]; }
   /// Whether the cell takes the fallback (a marked cell, or one whose stencil leaves the grid).
   bool takesFallback(engine::Index i, const engine::Coord<n>& cell) const {
-    return (idGrid_->get(i) & fallbackBit) != 0 || (!inside(cell, margin_) && leavesGrid(at(i), cell));
+    const std::uint32_t id = idGrid_->get(i);
+    return (id & fallbackBit) != 0 || (!inside(cell, stencilReach_[id & ~fallbackBit]) && leavesGrid(at(i), cell));
   }
   /// The longest step of any stencil, max |e|∞ (at least 1).
   std::int64_t longestStep() const { return margin_; }
@@ -128,6 +130,7 @@ class MetricScheme {
   std::size_t distinctStencils() const { return table_.size(); }
   std::size_t bytes() const {
     return ids_.bytes() + table_.capacity() * sizeof(Decomposition) + fallback_.capacity() * sizeof(double) +
+           stencilReach_.capacity() * sizeof(std::int32_t) +
            dependentsStart_.capacity() * sizeof(std::uint64_t) + dependents_.capacity() * sizeof(std::uint16_t);
   }
 
@@ -150,8 +153,19 @@ class MetricScheme {
           for (int a = 0; a < n; ++a) y[a] = x[a] + u[a];
           fn(i + reachStep_[r], y);
         } else {
-          (void)shift(x, u, y);  // listed only where it lands in the grid
-          fn(layout_->indexOf(y), y);
+          // Near a border: an index step unless this step leaves the grid
+          // (listed only where it lands in it, round a periodic axis).
+          bool within = true;
+          for (int a = 0; a < n; ++a) {
+            y[a] = x[a] + u[a];
+            within = within && y[a] >= 0 && y[a] < layout_->shape()[a];
+          }
+          if (within) {
+            fn(i + reachStep_[r], y);
+          } else {
+            (void)shift(x, u, y);
+            fn(layout_->indexOf(y), y);
+          }
         }
       }
       return;
@@ -189,7 +203,9 @@ class MetricScheme {
     const Decomposition& d = at(i);
     const double fallback = takesFallback(i, cell) ? fallbackUpdate(i, cell, rhs, value, known)
                                                    : std::numeric_limits<double>::infinity();
-    if (inside(cell, margin_)) {
+    // The cell's own stencil decides, not the longest: where the metric is
+    // I (FML outside the tube) the unit steps leave the grid from the border layer only.
+    if (inside(cell, stencilReach_[idGrid_->get(i) & ~fallbackBit])) {
       // Every x ± e_k is in the grid: the neighbour is an index step away (dense) or a cell step.
       return std::min(fallback, metricGather<n>(d, rhs, [&](int k, int side) {
         const Offset& e = d.offset[static_cast<std::size_t>(k)];
@@ -299,6 +315,11 @@ class MetricScheme {
     const engine::SymMatrix<n> dual = indexDual<n>(m, layout_->geometry().spacing());
     table_.push_back(decomposeDual<n>(dual));
     fallback_.push_back(smallestEigenvalue(dual));
+    std::int32_t reach = 1;
+    for (int k = 0; k < table_.back().count; ++k) {
+      for (int a = 0; a < n; ++a) reach = std::max(reach, std::abs(table_.back().offset[static_cast<std::size_t>(k)][a]));
+    }
+    stencilReach_.push_back(reach);
     return static_cast<std::uint32_t>(table_.size() - 1);
   }
 
@@ -472,6 +493,7 @@ class MetricScheme {
   std::vector<double> fallback_;
   std::vector<Offset> reach_;
   std::int64_t margin_ = 1;  // the longest stencil step, |e|∞
+  std::vector<std::int32_t> stencilReach_;  // each table_ entry's longest step, |e|∞ (at least 1)
   MetricIds<GridT> ids_;
   const IdGrid* idGrid_ = nullptr;
 };

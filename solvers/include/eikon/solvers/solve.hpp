@@ -47,8 +47,8 @@ enum class MetricBytes {
 
 /// @brief Bytes of MetricScheme's scratch at worst for @p cells cells holding
 /// at most @p distinct distinct metric values. Every cell: the stencil id (4 B).
-/// Each distinct value: one StencilDecomposition and one fallback coefficient
-/// (twice: the tables grow by doubling), one entry of the tables' hash map
+/// Each distinct value: one StencilDecomposition, one fallback coefficient and
+/// its longest step (twice: the tables grow by doubling), one entry of the tables' hash map
 /// (key, id, cached hash, link, bucket) while they are built, and, while the
 /// dependents are listed, its 2·terms offsets as 2-byte indices and a count.
 /// More than one distinct value (dense grids): the list of every cell's
@@ -61,7 +61,8 @@ template <int N>
 double metricSchemeBytes(double cells, double distinct) {
   distinct = std::clamp(distinct, 1.0, std::max(cells, 1.0));
   constexpr double hashEntry = static_cast<double>(sizeof(engine::SymMatrix<N>)) + 32.0 + 8.0;
-  constexpr double perStencil = 2.0 * static_cast<double>(sizeof(StencilDecomposition<N>) + sizeof(double)) + hashEntry +
+  constexpr double perStencil =
+      2.0 * static_cast<double>(sizeof(StencilDecomposition<N>) + sizeof(double) + sizeof(std::int32_t)) + hashEntry +
                                 2.0 * (2.0 * maxStencilTerms<N>) + 1.0;
   constexpr double listPerCell = 8.0 + 2.0 * (2.0 * maxStencilTerms<N> + 2.0 * N);
   const double stencils = 4.0 * cells + (distinct > 1.0 ? listPerCell * cells : 0.0) + perStencil * distinct;
