@@ -1,5 +1,6 @@
 #include "eikon/fml/direction_field.hpp"
 
+#include "eikon/engine/covering_box.hpp"
 #include "eikon/engine/metric_fields.hpp"
 #include "eikon/engine/tiled_grid.hpp"
 #include "eikon/error.hpp"
@@ -13,6 +14,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <optional>
 #include <vector>
 
 namespace eikon::fml {
@@ -30,12 +32,12 @@ struct TangentSums {
   GridT count;
 };
 
+// The unit tangents of the segments summed over the box's cells they cross (every such cell lies in the box).
 template <class GridT>
-TangentSums<GridT> tangentSums(const Experience<GridT::dims>& experience, const GridT& like) {
+TangentSums<GridT> tangentSums(const Experience<GridT::dims>& experience, const engine::GridGeometry<GridT::dims>& g,
+                               const engine::BoxFrame<GridT::dims>& frame, const typename GridT::LayoutType& box) {
   constexpr int N = GridT::dims;
-  const auto& g = like.geometry();
-  const auto& layout = like.layout();
-  TangentSums<GridT> t(layout);
+  TangentSums<GridT> t(box);
   for (const Demonstration<N>& demo : experience.demonstrations()) {
     for (std::size_t k = 1; k < demo.points.size(); ++k) {
       const engine::WorldPoint<N> d = g.worldDelta(demo.points[k - 1], demo.points[k]);
@@ -43,7 +45,7 @@ TangentSums<GridT> tangentSums(const Experience<GridT::dims>& experience, const 
       if (!(length > 0)) continue;
       const engine::WorldPoint<N> u = d / length;
       forEachCellOnSegment<N>(g, demo.points[k - 1], demo.points[k], [&](const engine::Coord<N>& c) {
-        const engine::Index i = layout.indexOf(c);
+        const engine::Index i = box.indexOf(frame.inBox(c));
         for (int a = 0; a < N; ++a) {
           GridT& s = *t.sum[static_cast<std::size_t>(a)];
           s.set(i, s.get(i) + u[a]);
@@ -53,6 +55,24 @@ TangentSums<GridT> tangentSums(const Experience<GridT::dims>& experience, const 
     }
   }
   return t;
+}
+
+// The box that holds the tube (F_demo > sat) and every cell a demonstration crosses.
+template <class GridT>
+std::optional<engine::BoxFrame<GridT::dims>> tubeFrame(const Experience<GridT::dims>& experience,
+                                                       const GridT& demoVelocity, double sat) {
+  constexpr int N = GridT::dims;
+  const auto& layout = demoVelocity.layout();
+  const auto& g = layout.geometry();
+  engine::CoveringBox<N> cover(g);
+  layout.forEachIndex([&](engine::Index i) {
+    if (demoVelocity.get(i) > sat) cover.add(layout.cellOf(i));
+  });
+  forEachDemonstrationCell<N>(g, experience, [&](const engine::Coord<N>& c) { cover.add(c); });
+  if (cover.empty()) return std::nullopt;
+  engine::Coord<N> lo, hi, none{};
+  cover.grown(none, lo, hi);
+  return engine::BoxFrame<N>(g, lo, hi);
 }
 
 // The anisotropy a mean resultant length earns: R at agreementFull and above, 1 at agreementNone and below.
@@ -76,23 +96,30 @@ typename GridT::template Rebind<engine::SymMatrix<GridT::dims>> demonstrationMet
   using MetricGrid = typename GridT::template Rebind<engine::SymMatrix<N>>;
   engine::checkAnisotropyRatio(options.anisotropy, "anisotropy");
   const auto& layout = demoVelocity.layout();
+  const auto& g = layout.geometry();
   MetricGrid metric(layout, engine::SymMatrix<N>::scaledIdentity(1.0));
-  TangentSums<GridT> t = tangentSums(experience, demoVelocity);
+  // Everything below runs on the box of the tube and the demonstrations'
+  // cells, not the whole grid: outside the tube M = I and the wave has speed 0.
+  const auto frame = tubeFrame(experience, demoVelocity, sat);
+  if (!frame) return metric;
+  GridT speed(frame->geometry(), 0.0);
+  const auto& box = speed.layout();
+  TangentSums<GridT> t = tangentSums<GridT>(experience, g, *frame, box);
+  const auto gridIndex = [&](engine::Index b) { return layout.indexOf(frame->inGrid(box.cellOf(b))); };
 
   // A wave from the demonstration cells through the tube, and each axis' mean tangent carried along it.
-  GridT speed(layout, 0.0);
   std::vector<engine::Index> sources;
-  layout.forEachIndex([&](engine::Index i) {
-    if (t.count.get(i) > 0) {
-      sources.push_back(i);
-      speed.set(i, 1.0);
-    } else if (demoVelocity.get(i) > sat) {
-      speed.set(i, 1.0);
+  box.forEachIndex([&](engine::Index b) {
+    if (t.count.get(b) > 0) {
+      sources.push_back(b);
+      speed.set(b, 1.0);
+    } else if (demoVelocity.get(gridIndex(b)) > sat) {
+      speed.set(b, 1.0);
     }
   });
   if (sources.empty()) return metric;
   solvers::Problem<GridT> problem(speed);
-  for (engine::Index i : sources) problem.addSource(layout.cellOf(i), 0.0);
+  for (engine::Index b : sources) problem.addSource(box.cellOf(b), 0.0);
   // First order, so that the extension below follows the same terms.
   solvers::ParamSet firstOrder;
   solvers::requestOrder(solvers::Registry::global().info(options.solver), firstOrder, 1);
@@ -100,21 +127,21 @@ typename GridT::template Rebind<engine::SymMatrix<GridT::dims>> demonstrationMet
   std::array<std::unique_ptr<GridT>, N> mean;
   for (int a = 0; a < N; ++a) {
     auto& m = mean[static_cast<std::size_t>(a)];
-    m = std::make_unique<GridT>(layout, 0.0);
-    for (engine::Index i : sources) m->set(i, t.sum[static_cast<std::size_t>(a)]->get(i) / t.count.get(i));
+    m = std::make_unique<GridT>(box, 0.0);
+    for (engine::Index b : sources) m->set(b, t.sum[static_cast<std::size_t>(a)]->get(b) / t.count.get(b));
     solvers::extendFromSources(problem, wave.arrival, *m, 1);
   }
-  layout.forEachIndex([&](engine::Index i) {
-    if (!(speed.get(i) > 0)) return;
+  box.forEachIndex([&](engine::Index b) {
+    if (!(speed.get(b) > 0)) return;
     std::array<double, N> w;
     double length2 = 0;
     for (int a = 0; a < N; ++a) {
-      w[static_cast<std::size_t>(a)] = mean[static_cast<std::size_t>(a)]->get(i);
+      w[static_cast<std::size_t>(a)] = mean[static_cast<std::size_t>(a)]->get(b);
       length2 += w[static_cast<std::size_t>(a)] * w[static_cast<std::size_t>(a)];
     }
     const double ratio = ratioFor(std::sqrt(length2), options.anisotropy);
     if (!(ratio > 1.0)) return;  // isotropic, NaN (unreached) included
-    metric.set(i, engine::alongDirection<N>(w, ratio));
+    metric.set(gridIndex(b), engine::alongDirection<N>(w, ratio));
   });
   return metric;
 }

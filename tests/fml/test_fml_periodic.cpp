@@ -316,3 +316,43 @@ TEST_CASE("cells near marks in 4-D: exact within the radius, and only those, for
     });
   }
 }
+
+TEST_CASE("anisotropic fml on a periodic axis: the direction field across the seam is the one half a turn away",
+          "[fml][periodic][anisotropic]") {
+  // The direction field runs on the box of the tube (an arc through the seam
+  // here). Shifted half a turn the same demonstrations lie away from the
+  // seam, on a box that does not wrap: the learned metric must be the same,
+  // cell for cell, half a turn (32 of 64 cells) along.
+  const fml::Experience<2> demos = seamDemos();
+  std::vector<fml::Demonstration<2>> moved;
+  for (const auto& d : demos.demonstrations()) {
+    fml::Demonstration<2> m = d;
+    for (auto& p : m.points) p[0] = p[0] < 0 ? p[0] + pi : p[0] - pi;
+    moved.push_back(std::move(m));
+  }
+  const fml::Experience<2> shifted(std::move(moved));
+  const auto g = fml::makeWorkspace<2>(demos.bounds(), periodicSpec(64));
+  fml::LearnOptions o;
+  o.aoi = 3;
+  o.sat = 0.05;
+  o.metric = fml::MetricKind::Anisotropic;
+  o.solver = "fmm";
+  const auto across = fml::FmlModel<2>::learn(demos, g, o);
+  const auto away = fml::FmlModel<2>::learn(shifted, g, o);
+  const auto identity = engine::SymMatrix<2>::scaledIdentity(1.0);
+  const auto& a = *across.metric();
+  const auto& b = *away.metric();
+  const auto& layout = a.layout();
+  std::int64_t anisotropic = 0, differ = 0, seamCells = 0;
+  test::forEachCell<2>(g, [&](engine::Index i, const engine::Coord<2>& c) {
+    const engine::Coord<2> there{(c[0] + 32) % 64, c[1]};
+    if (!(a[i] == identity)) {
+      ++anisotropic;
+      if (c[0] < 3 || c[0] >= 61) ++seamCells;
+    }
+    if (!a[i].sameBits(b[layout.indexOf(there)])) ++differ;
+  });
+  CHECK(anisotropic > 100);
+  CHECK(seamCells > 10);
+  CHECK(differ == 0);
+}

@@ -100,4 +100,60 @@ class CoveringBox {
   std::array<std::vector<char>, N> occupied_;  // per periodic axis, the coordinates the cells take
 };
 
+/// @brief A box lo..hi of a grid's cells (an arc, hi[a] < lo[a], where it
+/// wraps along a periodic axis) as a grid of its own: its geometry (the
+/// grid's spacing, at the origin, periodic only along the axes it spans
+/// whole) and the maps between the grid's cells and the box's. A wave over a
+/// set of cells runs on such a box instead of the whole grid (the FML first
+/// wave, the direction field): the same cells, without whole-grid passes.
+template <int N>
+class BoxFrame {
+ public:
+  BoxFrame(const GridGeometry<N>& g, const Coord<N>& lo, const Coord<N>& hi)
+      : lo_(lo), shape_(g.shape()), geometry_(boxGeometry(g, lo, hi)) {}
+
+  /// The box as a grid: extent hi − lo + 1 per axis (an arc: round the axis).
+  const GridGeometry<N>& geometry() const { return geometry_; }
+
+  /// The box's cell of the grid's cell @p c (meaningful where contains(c)).
+  Coord<N> inBox(Coord<N> c) const {
+    for (int a = 0; a < N; ++a) {
+      c[a] -= lo_[a];
+      if (c[a] < 0) c[a] += shape_[a];  // an arc past a periodic axis' last cell
+    }
+    return c;
+  }
+  /// Whether the grid's cell @p c lies in the box.
+  bool contains(const Coord<N>& c) const {
+    const Coord<N> b = inBox(c);
+    for (int a = 0; a < N; ++a) {
+      if (b[a] >= geometry_.extent(a)) return false;
+    }
+    return true;
+  }
+  /// The grid's cell of the box's cell @p b.
+  Coord<N> inGrid(Coord<N> b) const {
+    for (int a = 0; a < N; ++a) {
+      b[a] += lo_[a];
+      if (b[a] >= shape_[a]) b[a] -= shape_[a];
+    }
+    return b;
+  }
+
+ private:
+  static GridGeometry<N> boxGeometry(const GridGeometry<N>& g, const Coord<N>& lo, const Coord<N>& hi) {
+    Coord<N> extent;
+    Periodicity<N> periodic{};
+    for (int a = 0; a < N; ++a) {
+      extent[a] = hi[a] - lo[a] + 1 + (hi[a] < lo[a] ? g.shape()[a] : 0);
+      periodic[a] = g.periodic(a) && extent[a] == g.shape()[a];
+    }
+    return GridGeometry<N>(extent, g.spacing(), WorldPoint<N>::Zero(), periodic);
+  }
+
+  Coord<N> lo_;
+  Coord<N> shape_;
+  GridGeometry<N> geometry_;
+};
+
 }  // namespace eikon::engine

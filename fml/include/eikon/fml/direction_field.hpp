@@ -28,9 +28,11 @@
 ///   demonstrations cross or disagree the motion stays isotropic.
 /// Outside the tube M = I (sat, isotropic, as the paper).
 ///
-/// Cost: one isotropic wave over the tube's cells (O(t log t) for a marcher,
-/// t tube cells), N extensions and a metric per cell: passes over the whole
-/// grid, O(cells).
+/// Cost: one pass over the grid to find the tube; then, on the box that
+/// holds the tube and the demonstrations' cells (engine::BoxFrame: an arc
+/// along a periodic axis), one isotropic wave over the tube's cells (O(t log t)
+/// for a marcher, t tube cells), N extensions and a metric per tube cell:
+/// passes over that box, not the whole grid.
 
 #include "eikon/engine/sym_matrix.hpp"
 #include "eikon/fml/experience.hpp"

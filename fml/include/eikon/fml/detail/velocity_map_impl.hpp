@@ -75,12 +75,6 @@ GridT demonstrationVelocity(const typename GridT::template Rebind<std::uint8_t>&
   engine::Coord<N> lo, hi, one;
   one.fill(1);
   cover.grown(one, lo, hi);
-  engine::Periodicity<N> boxPeriodic{};
-  engine::Coord<N> extent;
-  for (int a = 0; a < N; ++a) {
-    extent[a] = hi[a] - lo[a] + 1 + (hi[a] < lo[a] ? g.shape()[a] : 0);
-    boxPeriodic[a] = g.periodic(a) && extent[a] == g.shape()[a];
-  }
   if (options.firstWave == FirstWave::Exact) {
     GridT distance(layout, std::numeric_limits<double>::infinity());
     engine::forEachDistanceInBox(layout, lo, hi, [&](engine::Index i) { return tube.get(i) == 0; },
@@ -96,17 +90,10 @@ GridT demonstrationVelocity(const typename GridT::template Rebind<std::uint8_t>&
     // cell (which holds those sources), not on the whole grid: the same cells
     // and updates, so the same values, without the whole-grid passes.
     // (The box above: an arc along a periodic axis, wrapping only if whole.)
-    const engine::Coord<N> boxLo = lo;
-    const engine::GridGeometry<N> boxGeometry(extent, g.spacing(), engine::WorldPoint<N>::Zero(), boxPeriodic);
-    GridT speed(boxGeometry, 0.0);
+    const engine::BoxFrame<N> frame(g, lo, hi);
+    GridT speed(frame.geometry(), 0.0);
     const auto& box = speed.layout();
-    auto boxCell = [&](engine::Coord<N> c) {
-      for (int a = 0; a < N; ++a) {
-        c[a] -= boxLo[a];
-        if (c[a] < 0) c[a] += g.shape()[a];  // an arc past a periodic axis' last cell
-      }
-      return c;
-    };
+    auto boxCell = [&](const engine::Coord<N>& c) { return frame.inBox(c); };
     engine::LargeVector<engine::Index> tubeInBox(tubeCells.size());
     for (std::size_t k = 0; k < tubeCells.size(); ++k) {
       tubeInBox[k] = box.indexOf(boxCell(layout.cellOf(tubeCells[k])));
