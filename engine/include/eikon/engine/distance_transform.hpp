@@ -200,17 +200,12 @@ template <class LayoutT, class MarkedT, class FnT>
 void forEachDistanceInBox(const LayoutT& layout, const Coord<LayoutT::dims>& lo, const Coord<LayoutT::dims>& hi,
                           MarkedT&& marked, double radius, FnT&& fn, int threads = 0) {
   constexpr int n = LayoutT::dims;
-  Coord<n> extent;
   for (int a = 0; a < n; ++a) {
-    const bool wraps = hi[a] < lo[a] && layout.geometry().periodic(a);
-    if (hi[a] < lo[a] && !wraps) return;
-    extent[a] = hi[a] - lo[a] + 1 + (wraps ? layout.shape()[a] : 0);
+    if (hi[a] < lo[a] && !layout.geometry().periodic(a)) return;  // an empty box
   }
-  // A periodic axis the box covers whole wraps in the box too.
-  Periodicity<n> periodic{};
-  for (int a = 0; a < n; ++a) periodic[a] = layout.geometry().periodic(a) && extent[a] == layout.shape()[a];
-  DenseGrid<double, n> d(GridGeometry<n>(extent, layout.geometry().spacing(), WorldPoint<n>::Zero(), periodic),
-                         std::numeric_limits<double>::infinity());
+  // The box as a grid: a periodic axis it covers whole wraps in it too.
+  const BoxFrame<n> frame(layout.geometry(), lo, hi);
+  DenseGrid<double, n> d(frame.geometry(), std::numeric_limits<double>::infinity());
   const DenseLayout<n>& box = d.layout();
   const Index count = box.indexSpace();
   // Walk the box cell by cell: c is the grid cell of box index k.

@@ -93,10 +93,9 @@ GridT demonstrationVelocity(const typename GridT::template Rebind<std::uint8_t>&
     const engine::BoxFrame<N> frame(g, lo, hi);
     GridT speed(frame.geometry(), 0.0);
     const auto& box = speed.layout();
-    auto boxCell = [&](const engine::Coord<N>& c) { return frame.inBox(c); };
     engine::LargeVector<engine::Index> tubeInBox(tubeCells.size());
     for (std::size_t k = 0; k < tubeCells.size(); ++k) {
-      tubeInBox[k] = box.indexOf(boxCell(layout.cellOf(tubeCells[k])));
+      tubeInBox[k] = box.indexOf(frame.inBox(layout.cellOf(tubeCells[k])));
       speed.set(tubeInBox[k], 1.0);
     }
     solvers::Problem<GridT> problem(speed);
@@ -104,7 +103,7 @@ GridT demonstrationVelocity(const typename GridT::template Rebind<std::uint8_t>&
       const engine::Coord<N> cell = layout.cellOf(i);
       engine::forEachFaceNeighbour(layout, i, cell, [&](engine::Index j, const engine::Coord<N>& nb, int, int) {
         if (tube.get(j)) return;
-        const engine::Coord<N> b = boxCell(nb);
+        const engine::Coord<N> b = frame.inBox(nb);
         if (speed.get(box.indexOf(b)) > 0) return;
         speed.set(box.indexOf(b), 1.0);
         problem.addSource(b, 0.0);
